@@ -45,7 +45,7 @@ export function createApplier(ctx) {
 
   /**
    * The material on the mesh: a debug view, the warning colour after a shader error, an accuracy
-   * variant of the lesson (js/variants.js), or the lesson's.
+   * variant of the lesson (research/page/variants.js), or the lesson's.
    */
   function updateMaterial() {
     mesh.material = ctx.debugViews?.(state.debugView) ?? (ctx.shaderFailed ? ctx.warningMaterial : ctx.variantMaterial ?? material);
@@ -111,7 +111,7 @@ export function createApplier(ctx) {
         latest.mesh = source ?? meshLabel();
         return setMesh(source, previous);
       case 'sphereSegments':
-        // The bundled sphere at another tessellation (js/variants.js), through the mesh pipeline;
+        // The bundled sphere at another tessellation (research/page/variants.js), through the mesh pipeline;
         // nothing to do for another mesh, or when 'mesh' is already loading this one.
         if (state.mesh !== 'sphere' || latest.mesh === meshLabel()) return true;
         latest.mesh = meshLabel();
@@ -122,7 +122,7 @@ export function createApplier(ctx) {
       case 'mipmaps':
       case 'errorView':
       case 'stats':
-        // Accuracy / speed variants (issue 5): js/variants.js, loaded once one leaves its default.
+        // Accuracy / speed variants (issue 5): research/page/variants.js, loaded once one leaves its default.
         return ctx.applyVariant?.(key) ?? true;
       case 'texture':
       case 'normalMap':

@@ -82,7 +82,7 @@ const STRINGS = {
     tip_reloadShaders: 'Reads this page\'s file again and recompiles its shaders, keeping the camera, files and controls.',
     tip_screenshot: 'Downloads the picture as a PNG file.',
     tip_frameMesh: 'Moves the camera so the whole mesh is in view.',
-    // Accuracy / speed variants (issue 5: js/variants.js, js/error-view.js, js/stats.js)
+    // Accuracy / speed variants (issue 5: research/page/variants.js, research/page/error-view.js, research/page/stats.js)
     accuracy: 'Accuracy / speed',
     // shading: the folder's 'Shading' also labels the per-fragment / per-vertex choice
     precision: 'Float precision',
@@ -192,7 +192,7 @@ const STRINGS = {
     tip_reloadShaders: 'Vuelve a leer el fichero de esta página y recompila sus shaders, sin perder cámara, ficheros ni controles.',
     tip_screenshot: 'Descarga la imagen como fichero PNG.',
     tip_frameMesh: 'Mueve la cámara para que se vea toda la malla.',
-    // Variantes de precisión / velocidad (issue 5: js/variants.js, js/error-view.js, js/stats.js)
+    // Variantes de precisión / velocidad (issue 5: research/page/variants.js, research/page/error-view.js, research/page/stats.js)
     accuracy: 'Precisión / velocidad',
     // shading: 'Sombreado' (la carpeta) también rotula la elección fragment / vértice
     precision: 'Precisión de float',

@@ -6,7 +6,7 @@ import { PARAMS, parseParams, formatParams, validate, ACCURACY_KEYS, isDefault }
 import { pickLanguage, translator } from './i18n.js';
 import { createViewer } from './viewer.js';
 import { createMaterial, createBackFaces, shaderSource, updateLights, LIGHTS } from './material.js';
-import { withStrictMath } from './strict-math.js';
+import { withStrictMath } from '../research/page/strict-math.js';
 import { captureShaderErrors, scriptTagLine } from './shader-errors.js';
 import { lintShaders } from './shader-lint.js';
 import { fetchShaderSources } from './shader-reload.js';
@@ -66,17 +66,17 @@ export function startLab(config) {
   };
   const { apply: applyKey, updateMaterial } = createApplier(ctx);
 
-  // Issue 5's accuracy / speed variants (js/variants.js, with the error view and the stats
+  // Issue 5's accuracy / speed variants (research/page/variants.js, with the error view and the stats
   // readout): imported only once a key leaves its default, so the lessons as written load none.
   Object.assign(ctx, { sources, updateMaterial, variantMaterial: null });
   let variants = null;
   ctx.applyVariant = (key) => {
     if (!variants && isDefault(key, state[key])) return true;
-    variants ??= import('./variants.js').then((m) => m.createVariants(ctx));
+    variants ??= import('../research/page/variants.js').then((m) => m.createVariants(ctx));
     return variants.then((v) => v.apply(key));
   };
   ctx.generatedMesh = () => (state.mesh === 'sphere' && state.sphereSegments > 0
-    ? import('./variants.js').then((m) => m.sphereMesh(state.sphereSegments, { tangents: Boolean(config.tangents) }))
+    ? import('../research/page/variants.js').then((m) => m.sphereMesh(state.sphereSegments, { tangents: Boolean(config.tangents) }))
     : null);
 
   /** Gives the material the current sources, with the strict-math prelude when asked for. */
@@ -170,8 +170,8 @@ export function startLab(config) {
   const actions = {
     reloadShaders,
     screenshot: () => downloadScreenshot(viewer, pageName),
-    // The hand-in page (tools/handin/index.html) checks the pages and builds the zip.
-    handin: () => window.open('tools/handin/index.html', '_blank'),
+    // The hand-in page (course/handin/index.html) checks the pages and builds the zip.
+    handin: () => window.open('course/handin/index.html', '_blank'),
     frameMesh: () => {
       const radius = mesh.geometry.boundingSphere?.radius ?? 1;
       state.camera = framingPosition(viewer.camera, radius);
@@ -222,8 +222,8 @@ export function startLab(config) {
     reloadShaders,
     debugViews: debugViewNames,
     lesson: config.lesson,
-    /** Float render of the mesh's geometry (js/geometry-pass.js), loaded only when asked for. */
-    geometryPass: (options) => import('./geometry-pass.js').then((m) => m.geometryPass(lab, options)),
+    /** Float render of the mesh's geometry (research/page/geometry-pass.js), loaded only when asked for. */
+    geometryPass: (options) => import('../research/page/geometry-pass.js').then((m) => m.geometryPass(lab, options)),
     get state() {
       return structuredClone(state);
     },

@@ -30,7 +30,7 @@ const size = {
   },
   format: (v) => v.join('x'),
 };
-// One of a few named values (the accuracy / speed variants of issue 5, js/variants.js).
+// One of a few named values (the accuracy / speed variants of issue 5, research/page/variants.js).
 const choice = (values) => ({ ...text, values });
 const numberChoice = (values) => ({ parse: Number, format: (v) => String(v), values });
 
@@ -58,7 +58,7 @@ export const PARAMS = {
   strictMath: { ...bool, default: false },
   lights: { ...lightList, default: null },
   lang: { ...text, default: '' },
-  // Accuracy / speed variants (issue 5; js/variants.js, js/error-view.js, js/stats.js). The
+  // Accuracy / speed variants (issue 5; research/page/variants.js, research/page/error-view.js, research/page/stats.js). The
   // defaults are the lessons as written: per-fragment, highp, exact sRGB, the bundled sphere,
   // mipmapped textures, no error view, no stats readout.
   shading: { ...choice(['fragment', 'gouraud']), default: 'fragment' },

@@ -7,10 +7,10 @@ import os from 'node:os';
 import path from 'node:path';
 import http from 'node:http';
 import { expectMatchesReference, decodePng, encodePng, PIXEL_THRESHOLD, MAX_DIFF_PIXELS } from './harness/compare.js';
-import { startServer } from '../tools/static-server.js';
+import { startServer } from '../infra/static-server.js';
 import { findChromium } from '../tools/ensure-chromium.js';
-import { startLab } from './harness/browser.js';
-import { openPage, screenshot, pageUrl } from './harness/page.js';
+import { startLab } from '../infra/browser.js';
+import { openPage, screenshot, pageUrl } from '../infra/open-page.js';
 
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-selftest-'));
 after(() => fs.rmSync(tmp, { recursive: true, force: true }));

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // First step of `npm test`: the browser tests drive the system Chromium through playwright-core
 // (which cannot download its own browser here), so make sure one is installed before they run.
-// Also exports findChromium() for tests/harness/browser.js, so both agree on which binary is used.
+// Also exports findChromium() for infra/browser.js, so both agree on which binary is used.
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';

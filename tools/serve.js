@@ -3,7 +3,7 @@
 // models (browsers refuse ES modules and textures from file:// URLs).
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startServer } from './static-server.js';
+import { startServer } from '../infra/static-server.js';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const DEFAULT_PORT = 8000;

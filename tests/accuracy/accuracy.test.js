@@ -1,19 +1,19 @@
 // The float64 reference renderer against the pages (issue 5, section 1), on the default scenes
-// of tools/accuracy/scenes.js, with the goals of the issue:
+// of research/accuracy/scenes.js, with the goals of the issue:
 // - phong and normalMapping: the page's shader output (its float colour target, rounded to bytes
 //   as the canvas stores them) within 1 LSB of the reference at every compared pixel and within
 //   0.1 LSB on average;
 // - envMapping: the page within 1 LSB of three.js's own envMap material (canvas and float), and
 //   the reference close to both.
 // The canvas (4x MSAA) is reported, not bounded: where an edge between two triangles crosses a
-// pixel it resolves two fragments with different mip levels (tools/accuracy/README.md); what the
+// pixel it resolves two fragments with different mip levels (research/accuracy/README.md); what the
 // canvas adds is bounded by comparing it with the page's own float target, which needs no model.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startLab } from '../harness/browser.js';
-import { openPage } from '../harness/page.js';
-import { measureScene } from '../../tools/accuracy/run.js';
-import { ACCURACY_SCENES, GOALS } from '../../tools/accuracy/scenes.js';
+import { startLab } from '../../infra/browser.js';
+import { openPage } from '../../infra/open-page.js';
+import { measureScene } from '../../research/accuracy/run.js';
+import { ACCURACY_SCENES, GOALS } from '../../research/accuracy/scenes.js';
 
 const scene = (page, name) => ACCURACY_SCENES.find((s) => s.page === page && s.name === name);
 const describe = (s) => `max ${s.maxLsb} LSB, mean ${s.meanLsb.toFixed(4)} LSB, ${(100 * s.overOneShare).toFixed(2)}% over 1 LSB (${s.pixels} pixels)` +

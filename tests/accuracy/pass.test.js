@@ -1,5 +1,5 @@
-// js/geometry-pass.js in the browser: what the float64 reference is built on. On the bundled
-// plane (flat, so every pixel's exact surface point is known, tools/reference/flat-polygon.js)
+// research/page/geometry-pass.js in the browser: what the float64 reference is built on. On the bundled
+// plane (flat, so every pixel's exact surface point is known, research/reference/flat-polygon.js)
 // the pass's view-space positions, normals, uv and uv derivatives match the float64 geometry;
 // the reference computed from the pass matches the reference from exact ray-plane hits; the
 // page's state is left as it was; the texels and mip levels the reference builds in Node are the
@@ -7,20 +7,20 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../harness/browser.js';
-import { openPage, screenshot } from '../harness/page.js';
-import { decodePass, coverageMask, vec3At } from '../../tools/reference/float-pass.js';
-import { loadImage } from '../../tools/reference/texture.js';
-import { mipChain } from '../../tools/reference/mipmap.js';
-import { FACES } from '../../tools/reference/cube-map.js';
-import { renderReference } from '../../tools/reference/page-reference.js';
-import { renderFlatPolygon } from '../../tools/reference/flat-polygon.js';
-import { viewRay, worldToView, directionToView } from '../../tools/reference/camera.js';
-import { rayPlane, orderConvexPolygon } from '../../tools/reference/intersect.js';
-import { blinnPhong } from '../../tools/reference/blinn-phong.js';
-import { srgbEncode3, srgbDecode } from '../../tools/reference/color.js';
-import { readPageState, readPageTextures, sceneFromState } from '../../tools/accuracy/page-state.js';
-import { passQuantities, floatToImage } from '../../tools/accuracy/measure.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
+import { decodePass, coverageMask, vec3At } from '../../research/reference/float-pass.js';
+import { loadImage } from '../../research/reference/texture.js';
+import { mipChain } from '../../research/reference/mipmap.js';
+import { FACES } from '../../research/reference/cube-map.js';
+import { renderReference } from '../../research/reference/page-reference.js';
+import { renderFlatPolygon } from '../../research/reference/flat-polygon.js';
+import { viewRay, worldToView, directionToView } from '../../research/reference/camera.js';
+import { rayPlane, orderConvexPolygon } from '../../research/reference/intersect.js';
+import { blinnPhong } from '../../research/reference/blinn-phong.js';
+import { srgbEncode3, srgbDecode } from '../../research/reference/color.js';
+import { readPageState, readPageTextures, sceneFromState } from '../../research/accuracy/page-state.js';
+import { passQuantities, floatToImage } from '../../research/accuracy/measure.js';
 import { decodePng } from '../harness/compare.js';
 
 const W = 256;
@@ -186,7 +186,7 @@ const differing = (a, b) => {
 test('textureTexels: the GPU holds pngjs\'s decode of a PNG exactly, a JPEG within 3 of jpeg-js\'s, and the mip levels the reference builds', async (t) => {
   const opened = await openPage(lab, 'normalMapping.html', { size: '64x64', ui: 0 });
   try {
-    const read = (uniform, level) => opened.page.evaluate(async ([u, l]) => (await import('./js/geometry-pass.js')).textureTexels(window.lab, u, { level: l }), [uniform, level]);
+    const read = (uniform, level) => opened.page.evaluate(async ([u, l]) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, u, { level: l }), [uniform, level]);
     const normalMap = bytes(await read('normalMap', 0));
     const png = loadImage(path.join(REPO_ROOT, 'data/textures/earthNormalMap_1k.png'));
     assert.deepEqual(differing(normalMap.data, png.data), { n: 0, max: 0 }, 'PNG: lossless, one decode');
@@ -208,7 +208,7 @@ test('textureTexels: the GPU holds pngjs\'s decode of a PNG exactly, a JPEG with
 test('textureTexels: the cube map\'s mip levels are the reference\'s too, face by face', async () => {
   const opened = await openPage(lab, 'envMapping.html', { size: '64x64', ui: 0 });
   try {
-    const read = (level) => opened.page.evaluate(async (l) => (await import('./js/geometry-pass.js')).textureTexels(window.lab, 'environmentMap', { level: l }), level);
+    const read = (level) => opened.page.evaluate(async (l) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, 'environmentMap', { level: l }), level);
     const level0 = (await read(0)).faces.map(bytes);
     const level3 = (await read(3)).faces.map(bytes);
     FACES.forEach((face, k) => assert.deepEqual(differing(level3[k].data, mipChain(level0[k])[3].data), { n: 0, max: 0 }, face));

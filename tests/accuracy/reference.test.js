@@ -1,21 +1,21 @@
-// The float64 reference renderer's building blocks (tools/reference/, tools/accuracy/), in Node,
+// The float64 reference renderer's building blocks (research/reference/, research/accuracy/), in Node,
 // against hand-computed values: texture and cube-map lookups, mip levels and levels of detail,
 // the lessons' equations on single fragments, the float-pass decoding, heatmaps and fixtures.
 // So a failing accuracy test points at the page or the GPU, not at the model.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import pngjs from 'pngjs';
-import { decodeImage, sampleBilinear, solidImage } from '../../tools/reference/texture.js';
-import { cubeFace, sampleCube, FACES } from '../../tools/reference/cube-map.js';
-import { mipChain, roundHalfEven, piecewiseLog2, lambda2D, lambdaCube, sampleMipmapped } from '../../tools/reference/mipmap.js';
-import { LESSON_SHADERS, LESSON_LOOKUPS, mappedNormal, mirrorLookup } from '../../tools/reference/lesson-shading.js';
-import { decodeFloat32, decodePass, coverageMask, nonFinite, screenDerivatives } from '../../tools/reference/float-pass.js';
-import { renderReference } from '../../tools/reference/page-reference.js';
-import { blinnPhong } from '../../tools/reference/blinn-phong.js';
-import { srgbEncode3, srgbDecode3 } from '../../tools/reference/color.js';
-import { heatmapImage, lsbMap, RAMP } from '../../tools/accuracy/heatmap.js';
-import { scaleObj, collapseUvs } from '../../tools/accuracy/fixtures.js';
-import { formatReport } from '../../tools/accuracy/report.js';
+import { decodeImage, sampleBilinear, solidImage } from '../../research/reference/texture.js';
+import { cubeFace, sampleCube, FACES } from '../../research/reference/cube-map.js';
+import { mipChain, roundHalfEven, piecewiseLog2, lambda2D, lambdaCube, sampleMipmapped } from '../../research/reference/mipmap.js';
+import { LESSON_SHADERS, LESSON_LOOKUPS, mappedNormal, mirrorLookup } from '../../research/reference/lesson-shading.js';
+import { decodeFloat32, decodePass, coverageMask, nonFinite, screenDerivatives } from '../../research/reference/float-pass.js';
+import { renderReference } from '../../research/reference/page-reference.js';
+import { blinnPhong } from '../../research/reference/blinn-phong.js';
+import { srgbEncode3, srgbDecode3 } from '../../research/reference/color.js';
+import { heatmapImage, lsbMap, RAMP } from '../../research/accuracy/heatmap.js';
+import { scaleObj, collapseUvs } from '../../research/accuracy/fixtures.js';
+import { formatReport } from '../../research/accuracy/report.js';
 
 const near = (a, b, eps, what) => assert.ok(a.every((x, i) => Math.abs(x - b[i]) <= eps), `${what}: [${a}] vs [${b}]`);
 /** An image from rows of [r, g, b] texels, top row first (file order). */

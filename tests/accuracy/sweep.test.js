@@ -1,6 +1,6 @@
 // The extremes swept (issue 5, section 2): every page, every slider at its minimum, default and
 // maximum, under every geometric condition class below, each state checked in normal and in
-// strict math (js/strict-math.js) by tools/accuracy/sweep.js: no NaN or Inf in the float
+// strict math (research/page/strict-math.js) by research/accuracy/sweep.js: no NaN or Inf in the float
 // geometry pass or the float colour target, no object pixel black where the float64 reference
 // is not, no shader or page error.
 //
@@ -11,12 +11,12 @@
 // 256x256 keeps the whole sweep (132 states, two math modes each) at about 80 s on 2 cores.
 import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startLab, REPO_ROOT } from '../harness/browser.js';
-import { openPage } from '../harness/page.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage } from '../../infra/open-page.js';
 import { PARAMS } from '../../js/params.js';
-import { writeFixtures } from '../../tools/accuracy/fixtures.js';
-import { readPageTextures } from '../../tools/accuracy/page-state.js';
-import { checkState } from '../../tools/accuracy/sweep.js';
+import { writeFixtures } from '../../research/accuracy/fixtures.js';
+import { readPageTextures } from '../../research/accuracy/page-state.js';
+import { checkState } from '../../research/accuracy/sweep.js';
 
 const SIZE = '256x256';
 // The pages' sliders (their startLab `controls` with a numeric range, js/params.js).

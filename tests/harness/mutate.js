@@ -4,8 +4,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import assert from 'node:assert/strict';
-import { REPO_ROOT } from './browser.js';
-import { openPage } from './page.js';
+import { REPO_ROOT } from '../../infra/browser.js';
+import { openPage } from '../../infra/open-page.js';
 
 /** The page's HTML with `line` (which must occur exactly once) replaced by `replacement`. */
 export function mutatedHtml(pagePath, line, replacement) {

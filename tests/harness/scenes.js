@@ -1,8 +1,8 @@
 // Table-driven screenshot tests: each scene is a page state (URL parameters) compared with its
 // committed reference image, tests/references/<page>/<name>.png.
 import { test, before, after } from 'node:test';
-import { startLab } from './browser.js';
-import { openPage, screenshot } from './page.js';
+import { startLab } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { expectMatchesReference } from './compare.js';
 import { findSpeckles } from './speckles.js';
 import assert from 'node:assert/strict';

@@ -12,11 +12,11 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../harness/browser.js';
-import { openPage } from '../harness/page.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
-import { compareOnMask, describeDiff, rgbValues, erode, diffImage } from '../../tools/reference/image-diff.js';
+import { compareOnMask, describeDiff, rgbValues, erode, diffImage } from '../../research/reference/image-diff.js';
 
 const PAGE = 'envMapping.html';
 const OUTPUT = path.join(REPO_ROOT, 'tests/output/lessons/envmap');

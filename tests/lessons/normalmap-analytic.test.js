@@ -12,18 +12,18 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import pngjs from 'pngjs';
-import { startLab, REPO_ROOT } from '../harness/browser.js';
-import { openPage, screenshot } from '../harness/page.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue } from '../../js/params.js';
-import { blinnPhong } from '../../tools/reference/blinn-phong.js';
-import { srgbEncode3, srgbDecode } from '../../tools/reference/color.js';
-import { worldToView, directionToView, viewMatrixElements } from '../../tools/reference/camera.js';
-import { orderConvexPolygon } from '../../tools/reference/intersect.js';
-import { renderFlatPolygon } from '../../tools/reference/flat-polygon.js';
-import { encodeNormalDirectX, decodeNormalDirectX, tangentToView } from '../../tools/reference/normal-map.js';
-import { compareOnMask, describeDiff, referenceImage, diffImage, rangeOnMask } from '../../tools/reference/image-diff.js';
+import { blinnPhong } from '../../research/reference/blinn-phong.js';
+import { srgbEncode3, srgbDecode } from '../../research/reference/color.js';
+import { worldToView, directionToView, viewMatrixElements } from '../../research/reference/camera.js';
+import { orderConvexPolygon } from '../../research/reference/intersect.js';
+import { renderFlatPolygon } from '../../research/reference/flat-polygon.js';
+import { encodeNormalDirectX, decodeNormalDirectX, tangentToView } from '../../research/reference/normal-map.js';
+import { compareOnMask, describeDiff, referenceImage, diffImage, rangeOnMask } from '../../research/reference/image-diff.js';
 
 const PAGE = 'normalMapping.html';
 // Generated files go under tests/output/ (gitignored) so the lab's static server, rooted at

@@ -1,15 +1,15 @@
-// The float64 reference (tools/reference/) checked on its own, against hand-computed values
+// The float64 reference (research/reference/) checked on its own, against hand-computed values
 // and three.js's camera maths, so a lesson test that fails points at the page, not at the model.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import * as THREE from 'three';
-import { srgbEncode, srgbDecode, quantize8 } from '../../tools/reference/color.js';
-import { pixelRay, viewRay, projectView, viewMatrixElements, worldToView } from '../../tools/reference/camera.js';
-import { rayPlane, insideConvexPolygon, orderConvexPolygon } from '../../tools/reference/intersect.js';
-import { blinnPhong } from '../../tools/reference/blinn-phong.js';
-import { encodeNormalDirectX, decodeNormalDirectX, tangentToView } from '../../tools/reference/normal-map.js';
-import { renderFlatPolygon } from '../../tools/reference/flat-polygon.js';
-import { compareOnMask, erode } from '../../tools/reference/image-diff.js';
+import { srgbEncode, srgbDecode, quantize8 } from '../../research/reference/color.js';
+import { pixelRay, viewRay, projectView, viewMatrixElements, worldToView } from '../../research/reference/camera.js';
+import { rayPlane, insideConvexPolygon, orderConvexPolygon } from '../../research/reference/intersect.js';
+import { blinnPhong } from '../../research/reference/blinn-phong.js';
+import { encodeNormalDirectX, decodeNormalDirectX, tangentToView } from '../../research/reference/normal-map.js';
+import { renderFlatPolygon } from '../../research/reference/flat-polygon.js';
+import { compareOnMask, erode } from '../../research/reference/image-diff.js';
 
 const near = (a, b, eps = 1e-12) => Math.abs(a - b) <= eps;
 const nearAll = (a, b, eps, what) => assert.ok(a.every((x, i) => near(x, b[i], eps)), `${what}: [${a}] vs [${b}]`);

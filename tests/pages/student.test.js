@@ -4,8 +4,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../harness/browser.js';
-import { openPage, screenshot } from '../harness/page.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { expectMatchesReference, decodePng } from '../harness/compare.js';
 import { strings } from '../../js/i18n.js';
 

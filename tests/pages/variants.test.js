@@ -5,11 +5,11 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { startLab } from '../harness/browser.js';
-import { openPage, screenshot } from '../harness/page.js';
+import { startLab } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
-import { emulateFp16, roundHalf } from '../../js/fp16-emulation.js';
-import { withGamma22 } from '../../js/variant-shaders.js';
+import { emulateFp16, roundHalf } from '../../research/page/fp16-emulation.js';
+import { withGamma22 } from '../../research/page/variant-shaders.js';
 import { parseParams, formatParams } from '../../js/params.js';
 
 let lab;

@@ -1,5 +1,5 @@
-// Reading hand-in zips safely (tools/grade/archive.js) and turning them into hand-ins
-// (tools/grade/handins.js), on zips this test builds, hostile ones included. No browser.
+// Reading hand-in zips safely (course/grade/archive.js) and turning them into hand-ins
+// (course/grade/handins.js), on zips this test builds, hostile ones included. No browser.
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -7,10 +7,10 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import { listZip, readEntry, unsafeName, looksLikeZip, crc32, ArchiveError, LIMITS } from '../../tools/grade/archive.js';
-import { openHandin, listHandins, shiftLines } from '../../tools/grade/handins.js';
-import { readKitPages } from '../../tools/kit/pages.js';
-import { formatReadme } from '../../tools/handin/readme.js';
+import { listZip, readEntry, unsafeName, looksLikeZip, crc32, ArchiveError, LIMITS } from '../../course/grade/archive.js';
+import { openHandin, listHandins, shiftLines } from '../../course/grade/handins.js';
+import { readKitPages } from '../../course/kit/pages.js';
+import { formatReadme } from '../../course/handin/readme.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-archive-'));

@@ -8,11 +8,11 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import { grade } from '../../tools/grade/grade.js';
-import { CSV_COLUMNS } from '../../tools/grade/score.js';
-import { readKitPages } from '../../tools/kit/pages.js';
-import { formatReadme } from '../../tools/handin/readme.js';
-import { LIMITS } from '../../tools/grade/archive.js';
+import { grade } from '../../course/grade/grade.js';
+import { CSV_COLUMNS } from '../../course/grade/score.js';
+import { readKitPages } from '../../course/kit/pages.js';
+import { formatReadme } from '../../course/handin/readme.js';
+import { LIMITS } from '../../course/grade/archive.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-test-'));
@@ -20,7 +20,7 @@ const dirs = { inputs: path.join(tmp, 'inputs'), out: path.join(tmp, 'out'), wor
 Object.values(dirs).forEach((d) => fs.mkdirSync(d));
 const { solution, kit } = readKitPages(ROOT);
 
-// Two scenes per page, chosen (tools/grade/README.md) so that each wrong variant fails at least one.
+// Two scenes per page, chosen (course/grade/README.md) so that each wrong variant fails at least one.
 const SCENES = {
   size: '256x256',
   pages: {

@@ -3,11 +3,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { unzipSync, strFromU8 } from 'fflate';
-import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../tools/handin/shader-tags.js';
-import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../tools/handin/line-diff.js';
-import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../tools/handin/readme.js';
-import { buildHandin } from '../../tools/handin/bundle.js';
-import { handinFileName, parseGroup } from '../../tools/handin/lessons.js';
+import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../course/handin/shader-tags.js';
+import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../course/handin/line-diff.js';
+import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../course/handin/readme.js';
+import { buildHandin } from '../../course/handin/bundle.js';
+import { handinFileName, parseGroup } from '../../course/handin/lessons.js';
 
 const PAGE = [
   '<html><body>', // 1

@@ -6,10 +6,10 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { stripSolutions, MarkerError } from '../../tools/kit/markers.js';
-import { importSpecifiers, importClosure, browserResolver, nodeResolver, importMapOf, inlineModules } from '../../tools/kit/closure.js';
-import { reachedFiles, kitFiles, buildKit } from '../../tools/kit/build.js';
-import { readKitPages } from '../../tools/kit/pages.js';
+import { stripSolutions, MarkerError } from '../../course/kit/markers.js';
+import { importSpecifiers, importClosure, browserResolver, nodeResolver, importMapOf, inlineModules } from '../../course/kit/closure.js';
+import { reachedFiles, kitFiles, buildKit } from '../../course/kit/build.js';
+import { readKitPages } from '../../course/kit/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -38,7 +38,7 @@ for (const { name, input, line, message } of BAD_MARKERS) {
     assert.throws(() => stripSolutions(input, 'phong.html'), (err) => {
       assert.ok(err instanceof MarkerError);
       assert.equal(err.line, line);
-      assert.match(err.message, new RegExp(`^tools/kit/markers\\.js: phong\\.html:${line}: `));
+      assert.match(err.message, new RegExp(`^course/kit/markers\\.js: phong\\.html:${line}: `));
       assert.match(err.message, message);
       return true;
     });
@@ -77,7 +77,7 @@ test('browserResolver maps bare names and prefixes through the import map, and r
   assert.equal(resolve('three', '/kit/js/a.js'), '/kit/nm/three.js');
   assert.equal(resolve('three/addons/controls/O.js', '/kit/js/a.js'), '/kit/nm/jsm/controls/O.js');
   assert.equal(resolve('./b.js', '/kit/js/a.js'), '/kit/js/b.js');
-  assert.throws(() => resolve('lodash', '/kit/js/a.js'), /tools\/kit\/closure\.js: .*'lodash'.*import map/);
+  assert.throws(() => resolve('lodash', '/kit/js/a.js'), /course\/kit\/closure\.js: .*'lodash'.*import map/);
 });
 
 test('the closure of the lesson pages reaches three.core.js and the addons js/ imports, nothing unrelated', () => {
@@ -94,12 +94,12 @@ test('the closure of the lesson pages reaches three.core.js and the addons js/ i
     'node_modules/fflate/esm/browser.js',
     'node_modules/fflate/esm/index.mjs',
     'node_modules/three/LICENSE',
-    'tools/handin/bundle.js',
+    'course/handin/bundle.js',
   ]) {
     assert.ok(files.includes(expected), `the kit should ship ${expected}`);
   }
   assert.ok(!files.includes('node_modules/three/build/three.webgpu.js'), 'the kit should not ship three.webgpu.js');
-  assert.ok(!files.some((f) => f.startsWith('tools/grade/') || f.startsWith('tools/kit/')), 'no grader or kit builder code in the kit');
+  assert.ok(!files.some((f) => f.startsWith('course/grade/') || f.startsWith('course/kit/')), 'no grader or kit builder code in the kit');
 });
 
 test('importClosure follows inline modules and reports a missing file by name', () => {
@@ -121,7 +121,7 @@ test('importClosure follows inline modules and reports a missing file by name', 
 
 test('nodeResolver finds fflate through its package exports and skips built-ins', () => {
   const resolve = nodeResolver(ROOT);
-  assert.equal(resolve('fflate', path.join(ROOT, 'tools/handin/bundle.js')), path.join(ROOT, 'node_modules/fflate/esm/index.mjs'));
+  assert.equal(resolve('fflate', path.join(ROOT, 'course/handin/bundle.js')), path.join(ROOT, 'node_modules/fflate/esm/index.mjs'));
   assert.equal(resolve('node:fs', 'x'), null);
   assert.equal(resolve('module', 'x'), null);
 });
@@ -131,9 +131,9 @@ test('kitFiles: no file of the kit holds a solution marker, and the pages are th
   for (const [name, content] of files) {
     if (/\.(html|js|json|md|css)$/.test(name)) assert.doesNotMatch(String(content), /BEGIN SOLUTION/, name);
   }
-  assert.ok(files.has('tools/handin/kit-manifest.json'));
+  assert.ok(files.has('course/handin/kit-manifest.json'));
   assert.ok(files.has('README.md') && /python3 -m http\.server 8000/.test(files.get('README.md')));
-  const manifest = JSON.parse(files.get('tools/handin/kit-manifest.json'));
+  const manifest = JSON.parse(files.get('course/handin/kit-manifest.json'));
   assert.deepEqual(Object.keys(manifest.pages), ['phong.html', 'envMapping.html', 'normalMapping.html']);
   assert.doesNotMatch(manifest.pages['phong.html'].blanked, /gl_FragColor/, 'the manifest stores pages with their shaders blanked');
 });

@@ -9,14 +9,14 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync, strFromU8 } from 'fflate';
-import { buildKit, KIT_NAME } from '../../tools/kit/build.js';
-import { renderReferenceSet } from '../../tools/grade/references.js';
-import { DEFAULT_SCENES } from '../../tools/grade/scenes.js';
-import { grade } from '../../tools/grade/grade.js';
-import { readKitPages } from '../../tools/kit/pages.js';
-import { replaceShaders, shaderSources } from '../../tools/handin/shader-tags.js';
-import { startLab } from '../harness/browser.js';
-import { openPage, screenshot } from '../harness/page.js';
+import { buildKit, KIT_NAME } from '../../course/kit/build.js';
+import { renderReferenceSet } from '../../course/grade/references.js';
+import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
+import { grade } from '../../course/grade/grade.js';
+import { readKitPages } from '../../course/kit/pages.js';
+import { replaceShaders, shaderSources } from '../../course/handin/shader-tags.js';
+import { startLab } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -46,7 +46,7 @@ test('the kit folder and zip hold the same files, and none holds solution marker
   for (const [name, bytes] of Object.entries(entries)) {
     if (/\.(html|js|mjs|json|md|css)$/.test(name)) assert.doesNotMatch(strFromU8(bytes), /BEGIN SOLUTION|END SOLUTION/, name);
   }
-  for (const needed of ['README.md', 'simpleTexture.html', 'js/lab.js', 'data/meshes/sphere.obj', 'tools/handin/index.html', 'tools/handin/kit-manifest.json', 'tools/handin/references/phong/default.png', 'node_modules/fflate/esm/browser.js']) {
+  for (const needed of ['README.md', 'simpleTexture.html', 'js/lab.js', 'data/meshes/sphere.obj', 'course/handin/index.html', 'course/handin/kit-manifest.json', 'course/handin/references/phong/default.png', 'node_modules/fflate/esm/browser.js']) {
     assert.ok(files.includes(needed), `the kit has ${needed}`);
   }
   assert.equal(fs.readFileSync(path.join(kitDir, 'simpleTexture.html'), 'utf8'), fs.readFileSync(path.join(ROOT, 'simpleTexture.html'), 'utf8'), 'simpleTexture.html is complete');
@@ -87,7 +87,7 @@ test('kit simpleTexture.html renders like the repository one', async () => {
 async function openHandinPage() {
   const context = await lab.browser.newContext({ viewport: { width: 1200, height: 900 }, acceptDownloads: true });
   const page = await context.newPage();
-  await page.goto(`${lab.baseUrl}/tools/handin/index.html`);
+  await page.goto(`${lab.baseUrl}/course/handin/index.html`);
   await page.waitForFunction(() => window.handin !== undefined);
   await page.evaluate(() => window.handin.ready);
   return { page, close: () => context.close() };

@@ -1,0 +1,129 @@
+// From the files given to the grader to hand-ins ready to render: which files, what each zip
+// holds, which entry is which lesson page, and the composed pages (the pristine kit page with
+// ONLY the text of the student's shader tags), so no student JavaScript ever runs.
+import fs from 'node:fs';
+import path from 'node:path';
+import { LESSONS, SHADER_IDS, HANDIN_PATTERN, README_PATTERN } from '../handin/lessons.js';
+import { findShaderTags, replaceShaders, unsafeShaderText } from '../handin/shader-tags.js';
+import { outsideChanges, describeChanges } from '../handin/line-diff.js';
+import { parseReadme } from '../handin/readme.js';
+import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
+
+const MAX_DEPTH = 3; // Moodle's download nests each submission in a folder of its own
+
+/** The hand-in files named by `inputs` (files, or folders searched MAX_DEPTH deep), sorted. */
+export function listHandins(inputs) {
+  const found = [];
+  const walk = (dir, depth) => {
+    for (const entry of fs.readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
+      if (entry.name.startsWith('.')) continue;
+      const full = path.join(dir, entry.name);
+      if (entry.isFile()) found.push(full);
+      else if (entry.isDirectory() && depth < MAX_DEPTH) walk(full, depth + 1);
+    }
+  };
+  for (const input of inputs) {
+    const stat = fs.lstatSync(input, { throwIfNoEntry: false });
+    if (!stat) throw new Error(`course/grade/handins.js: ${input} does not exist; pass hand-in zips or folders of them`);
+    if (stat.isDirectory()) walk(input, 1);
+    else if (stat.isFile()) found.push(input);
+    else throw new Error(`course/grade/handins.js: ${input} is neither a file nor a folder`);
+  }
+  return [...new Set(found.map((f) => path.resolve(f)))];
+}
+
+const basename = (name) => name.split(/[\\/]/).pop();
+// Resource forks and Finder metadata that macOS adds to zips, never a student's page.
+const isJunk = (name) => /(^|[\\/])__MACOSX[\\/]/.test(name) || basename(name).startsWith('._');
+
+function decode(bytes) {
+  return new TextDecoder('utf-8').decode(bytes).replace(/^\uFEFF/, '');
+}
+
+/** Shifts the HTML line numbers in a shader error text by `delta` ("line 57:", "> 57 |"). */
+export function shiftLines(text, delta) {
+  if (!delta) return text;
+  return text
+    .replace(/\bline (\d+):/g, (_, n) => `line ${Number(n) + delta}:`)
+    .replace(/^([ >]) (\d+) \|/gm, (_, mark, n) => `${mark} ${Number(n) + delta} |`);
+}
+
+/** One lesson page of a hand-in: { problem } or { composed, changes, lineDelta, warning }. */
+function preparePage(page, text, kitPage) {
+  const tags = findShaderTags(text);
+  const sources = {};
+  for (const tag of tags) if (tag.id && !(tag.id in sources)) sources[tag.id] = tag;
+  if (tags.length === 0) return { problem: `${page}: no shader script tags` };
+  const missing = SHADER_IDS.filter((id) => !sources[id]);
+  if (missing.length) return { problem: `${page}: no shader tag with id="${missing.join('", "')}"` };
+  for (const id of SHADER_IDS) {
+    const unsafe = unsafeShaderText(sources[id].text);
+    if (unsafe) return { problem: `${page}: shader ${id} ${unsafe}` };
+  }
+  const composed = replaceShaders(kitPage, Object.fromEntries(SHADER_IDS.map((id) => [id, sources[id].text])));
+  // Errors are reported at the composed page's lines; the student's file may have its shaders
+  // elsewhere (lines added above them, a longer vertex shader than the kit's...).
+  const composedTags = Object.fromEntries(findShaderTags(composed).map((t) => [t.id, t.line]));
+  const lineDelta = {
+    vertex: sources.vertexShader.line - composedTags.vertexShader,
+    fragment: sources.fragmentShader.line - composedTags.fragmentShader,
+  };
+  const changes = outsideChanges(kitPage, text);
+  const warning = changes.length ? `${page}: changes outside the shaders ignored (${describeChanges(changes)})` : '';
+  return { composed, changes, lineDelta, warning };
+}
+
+/**
+ * Opens one hand-in file. Returns { file, group, rejected (reason or ''), warnings, pages:
+ * { 'phong.html': { problem } | { composed, lineDelta, changes } }, readme: { text, fields } | null }.
+ * Never throws for a bad hand-in: a refusal is a `rejected` reason for the grades row.
+ */
+export function openHandin(file, kitPages, limits = LIMITS) {
+  const result = { file, group: null, rejected: '', warnings: [], pages: {}, readme: null };
+  const nameMatch = HANDIN_PATTERN.exec(path.basename(file));
+  if (nameMatch) result.group = Number(nameMatch[1]);
+  else result.warnings.push(`file name ${path.basename(file)} is not VID_practica03_GrupoNN.zip`);
+  try {
+    const size = fs.statSync(file).size;
+    if (size > limits.maxArchiveBytes) throw new ArchiveError(`file is ${size} bytes, more than the ${limits.maxArchiveBytes} allowed`);
+    const bytes = new Uint8Array(fs.readFileSync(file));
+    if (!looksLikeZip(bytes)) throw new ArchiveError('not a zip file');
+    const { entries, skipped } = listZip(bytes, limits);
+    for (const s of skipped) result.warnings.push(`${s.name} skipped: ${s.why}`);
+    const files = entries.filter((e) => !isJunk(e.name));
+    if (files.length === 0) throw new ArchiveError('empty zip (no files in it)');
+    let anyPage = false;
+    for (const page of LESSONS) {
+      const candidates = files.filter((e) => basename(e.name).toLowerCase() === page.toLowerCase());
+      if (candidates.length === 0) {
+        result.pages[page] = { problem: `${page} missing` };
+        continue;
+      }
+      anyPage = true;
+      if (candidates.length > 1) {
+        result.pages[page] = { problem: `${page}: ${candidates.length} candidate pages (${candidates.map((c) => c.name).join(', ')}); hand in one` };
+        continue;
+      }
+      const [entry] = candidates;
+      if (basename(entry.name) !== page) result.warnings.push(`${entry.name} taken as ${page} (the name's case differs)`);
+      const prepared = preparePage(page, decode(readEntry(bytes, entry)), kitPages[page]);
+      if (prepared.warning) result.warnings.push(prepared.warning);
+      result.pages[page] = prepared;
+    }
+    if (!anyPage) throw new ArchiveError(`no lesson pages in the zip (expected ${LESSONS.join(', ')})`);
+    const readme = files.filter((e) => README_PATTERN.test(basename(e.name))).sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
+    if (readme) {
+      const text = decode(readEntry(bytes, readme));
+      result.readme = { name: readme.name, text, fields: parseReadme(text) };
+      const readmeGroup = result.readme.fields.group;
+      if (result.group === null && readmeGroup !== null) result.group = readmeGroup;
+      else if (readmeGroup !== null && readmeGroup !== result.group) result.warnings.push(`readme says group ${readmeGroup}, file name says ${result.group}`);
+    } else {
+      result.warnings.push('no readme (README.md with authors, hours, design decisions and sources)');
+    }
+  } catch (err) {
+    if (!(err instanceof ArchiveError)) throw err;
+    result.rejected = err.message;
+  }
+  return result;
+}

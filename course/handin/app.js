@@ -1,0 +1,181 @@
+// The hand-in page (course/handin/index.html): checks the student's pages where they are served
+// (python3 -m http.server in the kit), asks for the readme's fields and downloads the zip.
+// Everything runs in the browser; the checks and the zip are the same modules the CLI uses.
+import { LESSONS, lessonKey } from './lessons.js';
+import { buildHandin, nonShaderChanges } from './bundle.js';
+import { readmeProblems, formatReadme } from './readme.js';
+import { describeChanges } from './line-diff.js';
+import { compareImages, diffImage } from './metric.js';
+import { runPage, imagePixels, pixelsUrl } from './check.js';
+
+const KIT_ROOT = new URL('../../', import.meta.url);
+const HERE = new URL('./', import.meta.url);
+const DEFAULT_SIZE = '256x256';
+
+const el = (tag, props = {}, ...children) => {
+  const node = Object.assign(document.createElement(tag), props);
+  node.append(...children.filter((c) => c !== null && c !== undefined));
+  return node;
+};
+const both = ({ es, en }) => el('li', {}, el('span', { lang: 'es', textContent: es }), ' · ', el('span', { lang: 'en', textContent: en }));
+
+async function loadJson(url) {
+  const response = await fetch(url, { cache: 'no-store' }).catch(() => null);
+  return response?.ok ? response.json() : null;
+}
+
+async function fetchPages() {
+  const pages = {};
+  for (const name of LESSONS) {
+    const response = await fetch(new URL(name, KIT_ROOT), { cache: 'no-store' }).catch(() => null);
+    if (response?.ok) pages[name] = await response.text();
+  }
+  return pages;
+}
+
+function pageUrl(page, size, params) {
+  const query = new URLSearchParams({ size, ui: '0', ...params });
+  return new URL(`${page}?${query}`, KIT_ROOT).href;
+}
+
+export function startHandin(doc = document) {
+  const $ = (sel) => doc.querySelector(sel);
+  const state = { manifest: null, scenes: null, compiled: {} };
+  const ready = Promise.all([loadJson(new URL('kit-manifest.json', HERE)), loadJson(new URL('../scenes.json', HERE))])
+    .then(([manifest, scenes]) => Object.assign(state, { manifest, scenes }));
+  const size = () => state.scenes?.size ?? DEFAULT_SIZE;
+  const dims = () => {
+    const [w, h] = size().split('x').map(Number);
+    return { width: w, height: h };
+  };
+
+  function status(message) {
+    $('#status').replaceChildren(...(message ? [both(message)] : []));
+  }
+
+  /** Compiles one page (its first scene); records and shows its errors. */
+  async function compile(page, text) {
+    const first = state.scenes?.pages?.[lessonKey(page)]?.[0];
+    const result = await runPage($('#stage'), pageUrl(page, size(), first?.params ?? {}), dims());
+    state.compiled[page] = { text, ...result, firstScene: first?.name ?? null };
+    return state.compiled[page];
+  }
+
+  function showPage(page, compiled, changes) {
+    const box = el('section', { className: 'page', id: `page-${lessonKey(page)}` }, el('h3', { textContent: page }));
+    const shaderErrors = compiled.errors.filter((e) => /shader/i.test(e));
+    if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
+    else if (shaderErrors.length) {
+      box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
+      for (const e of shaderErrors) box.append(el('pre', { className: 'error', textContent: e }));
+    } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
+    for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
+    if (changes?.length) {
+      box.append(el('p', { className: 'warn', textContent: `Cambios fuera de los shaders (se ignoran al corregir) · Changes outside the shaders (ignored when grading): ${describeChanges(changes)}` }));
+    }
+    return box;
+  }
+
+  async function selfCheck(page, box) {
+    const table = el('div', { className: 'scenes' });
+    box.append(el('p', { className: 'legend', textContent: 'Referencia · Reference — tu render · yours — diferencias en rojo · differences in red' }), table);
+    for (const scene of state.scenes?.pages?.[lessonKey(page)] ?? []) {
+      const compiled = state.compiled[page];
+      const result = scene.name === compiled.firstScene ? compiled : await runPage($('#stage'), pageUrl(page, size(), scene.params), dims());
+      const refUrl = new URL(`references/${lessonKey(page)}/${scene.name}.png`, HERE).href;
+      const row = el('figure', { className: 'scene' });
+      table.append(row);
+      let verdict;
+      try {
+        if (!result.png) throw new Error(result.failure ?? 'no image');
+        const [reference, mine] = await Promise.all([imagePixels(refUrl), imagePixels(result.png)]);
+        const cmp = compareImages(reference, mine);
+        row.append(el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }), el('img', { src: result.png, alt: 'yours', title: 'Tu render · Yours' }));
+        if (cmp.diffs) row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
+        verdict = cmp.pass
+          ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%)`
+          : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels`;
+        row.classList.add(cmp.pass ? 'good' : 'bad');
+      } catch (err) {
+        verdict = `sin imagen de referencia o sin render · no reference image or no render (${err.message})`;
+      }
+      row.append(el('figcaption', { textContent: `${scene.name}: ${verdict}` }));
+    }
+  }
+
+  async function check({ full }) {
+    await ready;
+    const pages = await fetchPages();
+    const changes = nonShaderChanges(pages, state.manifest);
+    const results = $('#results');
+    results.replaceChildren();
+    for (const page of LESSONS) {
+      if (typeof pages[page] !== 'string') {
+        results.append(el('p', { className: 'bad', textContent: `✗ ${page}: no se encuentra · not found` }));
+        continue;
+      }
+      status({ es: `Comprobando ${page}…`, en: `Checking ${page}…` });
+      const compiled = await compile(page, pages[page]);
+      const box = showPage(page, compiled, changes[page]);
+      results.append(box);
+      if (full && !compiled.failure && !compiled.errors.some((e) => /shader/i.test(e))) await selfCheck(page, box);
+    }
+    status(null);
+    return pages;
+  }
+
+  function fields() {
+    return {
+      group: $('#group').value,
+      authors: [...doc.querySelectorAll('.author')].map((row) => ({
+        name: row.querySelector('.author-name').value,
+        hours: row.querySelector('.author-hours').value,
+      })),
+      decisions: $('#decisions').value,
+      sources: $('#sources').value,
+    };
+  }
+
+  async function build() {
+    const problems = $('#problems');
+    problems.replaceChildren();
+    const form = fields();
+    const found = readmeProblems(form);
+    await ready;
+    const pages = await fetchPages();
+    const stale = LESSONS.some((p) => state.compiled[p]?.text !== pages[p]);
+    if (stale) await check({ full: false });
+    for (const page of LESSONS) {
+      const c = state.compiled[page];
+      if (c && (c.failure || c.errors.some((e) => /shader/i.test(e)))) {
+        found.push({ es: `${page}: el shader no compila; corrige los errores indicados arriba.`, en: `${page}: the shader does not compile; fix the errors listed above.` });
+      }
+    }
+    const readme = found.length ? '' : formatReadme(form);
+    const handin = found.length ? { problems: found, warnings: [] } : buildHandin({ group: form.group, pages, readme, manifest: state.manifest });
+    if (handin.problems.length) {
+      problems.append(el('p', { className: 'bad', textContent: 'No se ha creado el zip · The zip was not built:' }), el('ul', {}, ...handin.problems.map(both)));
+      return null;
+    }
+    if (handin.warnings.length) problems.append(el('ul', { className: 'warn' }, ...handin.warnings.map(both)));
+    const link = el('a', { href: URL.createObjectURL(new Blob([handin.bytes], { type: 'application/zip' })), download: handin.fileName, textContent: handin.fileName });
+    problems.append(el('p', { className: 'good' }, '✓ Zip creado · Zip built: ', link));
+    link.click();
+    return handin.fileName;
+  }
+
+  function addAuthor() {
+    const row = el('div', { className: 'author' },
+      el('input', { className: 'author-name', placeholder: 'Nombre y apellidos · Full name', type: 'text' }),
+      el('input', { className: 'author-hours', placeholder: 'Horas · Hours', type: 'text', inputMode: 'decimal', size: 6 }));
+    $('#authors').append(row);
+  }
+
+  addAuthor();
+  addAuthor();
+  $('#add-author').addEventListener('click', addAuthor);
+  $('#check').addEventListener('click', () => check({ full: true }));
+  $('#build').addEventListener('click', () => build());
+  // The page's own API, for the tests: the same actions as the buttons.
+  window.handin = { check, build, ready };
+}

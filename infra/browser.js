@@ -1,0 +1,74 @@
+// Browser side of the test harness: one headless system Chromium and one static server per test file.
+// Launching takes seconds, so test files call startLab() in before() and lab.close() in after().
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { findChromium, chromiumCandidate } from '../tools/ensure-chromium.js';
+import { startServer } from './static-server.js';
+
+export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+
+// SwiftShader (software WebGL) instead of a GPU: every machine, CI included, renders the same
+// bytes, which is what lets the reference images be compared with tight thresholds.
+// The network/update flags stop Chromium from calling home, which would fail and slow startup here.
+export const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--enable-unsafe-swiftshader',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--disable-quic',
+];
+
+const LAUNCH_TIMEOUT_MS = 60_000;
+
+/** Launches headless Chromium (CHROMIUM_PATH or /usr/bin/chromium). @returns {Promise<import('playwright-core').Browser>} */
+export async function launchBrowser({ executablePath = findChromium(), args = CHROMIUM_ARGS } = {}) {
+  if (!executablePath) {
+    throw new Error(
+      `infra/browser.js: Chromium not found at ${chromiumCandidate()}; ` +
+        'run `node tools/ensure-chromium.js` (npm test does this first), ' +
+        '`sudo apt-get install chromium`, or set CHROMIUM_PATH',
+    );
+  }
+  try {
+    return await chromium.launch({ executablePath, args, timeout: LAUNCH_TIMEOUT_MS });
+  } catch (err) {
+    throw new Error(
+      `infra/browser.js: could not launch ${executablePath}: ${err.message}\n` +
+        `Check that \`${executablePath} --headless --no-sandbox --version\` works; reinstall with apt-get install chromium.`,
+    );
+  }
+}
+
+/**
+ * Starts the static server on `root` (default: repo root) at a free port and launches Chromium.
+ * @returns {Promise<{ server, browser, baseUrl: string, close(): Promise<void> }>}
+ */
+export async function startLab({ root = REPO_ROOT, ...launchOptions } = {}) {
+  const server = await startServer({ root, port: 0 });
+  let browser;
+  try {
+    browser = await launchBrowser(launchOptions);
+  } catch (err) {
+    await server.close();
+    throw err;
+  }
+  let closing;
+  return {
+    server,
+    browser,
+    baseUrl: server.url,
+    // Idempotent, so an after() hook and a failing test can both call it.
+    close() {
+      closing ??= (async () => {
+        await browser.close().catch(() => {});
+        await server.close();
+      })();
+      return closing;
+    },
+  };
+}

@@ -1,0 +1,210 @@
+// Float render of what a lesson's fragment shader receives, read back for the float64
+// reference renderer in Node (research/reference/, research/accuracy/README.md; issue 5, section 1).
+// Loaded on demand by lab.geometryPass(options) (js/lab.js), never by the lessons themselves.
+//
+// Each quantity is drawn in its own pass into an RGBA32F render target the size of the canvas
+// (drawing-buffer pixels, so the pixel ratio is included), without MSAA and with the lesson's
+// own camera, and read back with readRenderTargetPixels:
+// - position, normal, uv, tangent, bitangent: the varyings the pages' solutions interpolate
+//   (view space: modelViewMatrix * position, normalMatrix * normal, mat3(modelViewMatrix) *
+//   tangent/bitangent, as phong.html and normalMapping.html write them), xyz, w = 1 where a front
+//   face of the mesh is nearest, 0 (the clear value) elsewhere. The page draws back faces flat in
+//   a separate child mesh (js/material.js); it is hidden here, so w marks front faces only.
+// - the same name + '.dx' or '.dy' (e.g. 'uv.dx'): dFdx/dFdy of that varying, the screen-space
+//   differences the GPU's texture unit takes its level of detail from (per 2x2 quad, on the
+//   triangle that covers the pixel), which the reference cannot rebuild from neighbouring
+//   pixels where those belong to another triangle.
+// - color: the page's own frame (lab.scene with the mesh's material as it is: the lesson's, or
+//   the warning colour after a shader error; lights updated by lab.render()) drawn into the
+//   float target instead of the 8-bit canvas, so a NaN or Inf the lesson writes survives to be
+//   counted instead of being turned into a byte.
+// Float targets need EXT_color_buffer_float (WebGL2; SwiftShader and desktop GPUs have it).
+//
+// The result is plain JSON: { width, height, data: { quantity: base64 of Float32Array bytes } }
+// with rows top to bottom (the order of PNG snapshots; WebGL reads bottom to top), so
+// page.evaluate hands a few MB to Node as strings instead of millions of numbers.
+
+const VARYINGS = {
+  position: { value: 'viewPosition.xyz' },
+  normal: { value: 'normalMatrix * normal', attribute: 'normal' },
+  uv: { value: 'vec3(uv, 0.0)', attribute: 'uv' },
+  tangent: { value: 'mat3(modelViewMatrix) * tangent', attribute: 'tangent', declare: 'attribute vec3 tangent;' },
+  bitangent: { value: 'mat3(modelViewMatrix) * bitangent', attribute: 'bitangent', declare: 'attribute vec3 bitangent;' },
+};
+const DERIVATIVES = { '': (v) => v, '.dx': (v) => `dFdx(${v})`, '.dy': (v) => `dFdy(${v})` };
+export const GEOMETRY_QUANTITIES = Object.keys(VARYINGS);
+export const QUANTITIES = [
+  ...Object.keys(DERIVATIVES).flatMap((suffix) => GEOMETRY_QUANTITIES.map((q) => q + suffix)),
+  'color',
+];
+
+/** 'uv.dx' -> { varying: 'uv', suffix: '.dx' }. */
+function parse(quantity) {
+  const [, varying, suffix = ''] = /^(\w+)(\.d[xy])?$/.exec(quantity) ?? [];
+  return { varying, suffix };
+}
+
+// One material per quantity, kept for the page's lifetime: a sweep calls the pass hundreds of
+// times, and compiling a program each time cost most of a call (measured: ~250 ms of ~300 ms).
+const materials = new Map();
+
+function passMaterial(THREE, quantity) {
+  if (!materials.has(quantity)) materials.set(quantity, makeMaterial(THREE, quantity));
+  return materials.get(quantity);
+}
+
+function makeMaterial(THREE, quantity) {
+  const { varying, suffix } = parse(quantity);
+  const { value, declare = '' } = VARYINGS[varying];
+  return new THREE.ShaderMaterial({
+    // gl_Position is computed exactly as in the lessons' vertex shaders, so the same pixels are
+    // covered and every varying is interpolated at the same sample points as on the page.
+    vertexShader: `${declare}
+varying vec3 vValue;
+void main() {
+  vec4 viewPosition = modelViewMatrix * vec4(position, 1.0);
+  gl_Position = projectionMatrix * viewPosition;
+  vValue = ${value};
+}`,
+    // w is written, not interpolated: a constant 1 through barycentric weights need not stay 1.
+    fragmentShader: `varying vec3 vValue;\nvoid main() { gl_FragColor = vec4(${DERIVATIVES[suffix]('vValue')}, 1.0); }`,
+    side: THREE.FrontSide,
+  });
+}
+
+function toBase64(bytes) {
+  let text = '';
+  const CHUNK = 0x8000; // String.fromCharCode takes its arguments on the stack
+  for (let i = 0; i < bytes.length; i += CHUNK) text += String.fromCharCode.apply(null, bytes.subarray(i, i + CHUNK));
+  return btoa(text);
+}
+
+/** Reads an RGBA float target top row first, as base64 of its Float32Array bytes. */
+function readTarget(renderer, target, width, height) {
+  const raw = new Float32Array(width * height * 4);
+  renderer.readRenderTargetPixels(target, 0, 0, width, height, raw);
+  const rows = new Float32Array(raw.length);
+  const stride = width * 4;
+  for (let y = 0; y < height; y++) rows.set(raw.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
+  return toBase64(new Uint8Array(rows.buffer));
+}
+
+/**
+ * lab: window.lab of a lesson page. quantities: any of QUANTITIES; by default every geometry
+ * quantity the mesh has (tangent and bitangent only on pages that compute them).
+ * @returns {Promise<{width: number, height: number, quantities: string[], data: Object<string, string>}>}
+ */
+export async function geometryPass(lab, { quantities } = {}) {
+  const { THREE, renderer, scene, camera, mesh } = lab;
+  const attributes = mesh.geometry.attributes;
+  const attribute = (q) => VARYINGS[parse(q).varying]?.attribute;
+  const has = (q) => q === 'color' || !attribute(q) || Boolean(attributes[attribute(q)]);
+  const wanted = quantities ?? GEOMETRY_QUANTITIES.filter(has);
+  for (const q of wanted) {
+    if (!QUANTITIES.includes(q)) throw new Error(`geometry-pass: unknown quantity '${q}' (known: ${QUANTITIES.join(', ')})`);
+    if (!has(q)) throw new Error(`geometry-pass: the mesh has no '${attribute(q)}' attribute for '${q}' (only pages that ask for tangents compute them)`);
+  }
+  if (!renderer.extensions.has('EXT_color_buffer_float')) {
+    throw new Error('geometry-pass: this WebGL context cannot render to float targets (EXT_color_buffer_float missing)');
+  }
+
+  // Runs the page's per-frame hooks (lights to view space, back-face sync) and settles after a
+  // frame, so what is drawn below is exactly the state the page shows.
+  await lab.render();
+
+  const size = renderer.getDrawingBufferSize(new THREE.Vector2());
+  const { x: width, y: height } = size;
+  const target = new THREE.WebGLRenderTarget(width, height, {
+    type: THREE.FloatType,
+    format: THREE.RGBAFormat,
+    minFilter: THREE.NearestFilter,
+    magFilter: THREE.NearestFilter,
+    generateMipmaps: false,
+    depthBuffer: true,
+    samples: 0,
+  });
+  const saved = {
+    target: renderer.getRenderTarget(),
+    clearColor: renderer.getClearColor(new THREE.Color()),
+    clearAlpha: renderer.getClearAlpha(),
+    material: mesh.material,
+    children: mesh.children.map((child) => child.visible),
+  };
+  const data = {};
+  try {
+    renderer.setRenderTarget(target);
+    for (const q of wanted) {
+      if (q === 'color') {
+        // The page's frame as it is: background, back faces, helpers and all.
+        renderer.setClearColor(saved.clearColor, saved.clearAlpha);
+        renderer.render(scene, camera);
+      } else {
+        mesh.material = passMaterial(THREE, q);
+        mesh.material.wireframe = saved.material.wireframe; // the same primitives as the page
+        mesh.children.forEach((child) => { child.visible = false; });
+        renderer.setClearColor(0x000000, 0);
+        // The mesh alone as the root: no background, axes or helpers, its own world matrix.
+        renderer.render(mesh, camera);
+        mesh.material = saved.material;
+        mesh.children.forEach((child, i) => { child.visible = saved.children[i]; });
+      }
+      data[q] = readTarget(renderer, target, width, height);
+    }
+  } finally {
+    mesh.material = saved.material;
+    mesh.children.forEach((child, i) => { child.visible = saved.children[i]; });
+    renderer.setRenderTarget(saved.target);
+    renderer.setClearColor(saved.clearColor, saved.clearAlpha);
+    target.dispose();
+  }
+  return { width, height, quantities: wanted, data };
+}
+
+/**
+ * Level 0 of a texture uniform exactly as the GPU holds it (RGBA8, read back through a
+ * framebuffer): the decoded bytes of the page's image file. JPEG decoders differ by a few
+ * levels (the standard fixes the IDCT only to a tolerance and leaves chroma upsampling open),
+ * so the reference reads the browser's decode instead of guessing it. Rows in file order, top
+ * first: undone three's flipY for 2D textures (cube faces are uploaded unflipped).
+ * `level` > 0 reads a mip level instead (the reference builds its own; tests compare them).
+ * @returns {{width: number, height: number, data: string} | {faces: object[]}} base64 RGBA bytes
+ */
+export function textureTexels(lab, uniform, { level = 0 } = {}) {
+  const { renderer, uniforms } = lab;
+  const texture = uniforms[uniform]?.value;
+  if (!texture) throw new Error(`geometry-pass: the page has no texture in uniform '${uniform}'`);
+  const gl = renderer.getContext();
+  const handle = renderer.properties.get(texture).__webglTexture;
+  if (!handle) throw new Error(`geometry-pass: '${uniform}' is not on the GPU yet (draw a frame first)`);
+  const { state } = renderer;
+  const saved = renderer.getRenderTarget();
+  const framebuffer = gl.createFramebuffer();
+  const levelSize = (n) => Math.max(1, n >> level);
+  const read = (target, width, height, flip) => {
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, target, handle, level);
+    const raw = new Uint8Array(width * height * 4);
+    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
+    const rows = flip ? new Uint8Array(raw.length) : raw;
+    if (flip) for (let y = 0; y < height; y++) rows.set(raw.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+    return { width, height, data: toBase64(rows) };
+  };
+  try {
+    // Through three's state cache, so its idea of the bound framebuffer stays true.
+    state.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
+    if (texture.isCubeTexture) {
+      return { faces: texture.image.map((image, i) => read(gl.TEXTURE_CUBE_MAP_POSITIVE_X + i, levelSize(image.width), levelSize(image.height), false)) };
+    }
+    const { width, height } = texture.image;
+    return read(gl.TEXTURE_2D, levelSize(width), levelSize(height), texture.flipY);
+  } finally {
+    state.bindFramebuffer(gl.FRAMEBUFFER, null);
+    renderer.setRenderTarget(saved);
+    gl.deleteFramebuffer(framebuffer);
+  }
+}
+
+/** The page's frame in float: base64 of width * height * 4 Float32 values (RGBA, top row first). */
+export async function floatColor(lab) {
+  const { width, height, data } = await geometryPass(lab, { quantities: ['color'] });
+  return { width, height, data: data.color };
+}

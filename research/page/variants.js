@@ -1,0 +1,174 @@
+// The accuracy / speed variants of a lesson (issue 5, section 3): Gouraud instead of per-fragment
+// shading, emulated mediump, pow(2.2) instead of exact sRGB, textures without mipmaps, and the
+// sphere at other tessellations. Each is its own material next to the lesson's, built from the
+// lesson's current sources, so the student's shader (lab.material) is never touched and
+// switching a variant off shows the lesson again. Loaded by js/lab.js only when a variant key
+// leaves its default; the bench (research/bench/) builds the same materials through buildVariant().
+
+import * as THREE from 'three';
+import { ACCURACY_KEYS, isDefault } from '../../js/params.js';
+import { withStrictMath } from './strict-math.js';
+import { meshFromObj } from '../../js/mesh.js';
+import { withoutMipmaps } from '../../js/assets.js';
+import { gouraudShaders, withGamma22 } from './variant-shaders.js';
+import { emulateFp16 } from './fp16-emulation.js';
+
+export const SHADER_KEYS = ['shading', 'precision', 'srgb', 'mipmaps'];
+const TEXTURE_UNIFORMS = ['diffuseTexture', 'normalMap', 'environmentMap'];
+
+/** What a spec changes, as a short label for the stats readout and the bench ('gouraud+mediump'). */
+export function describeSpec(spec) {
+  const parts = SHADER_KEYS.filter((k) => spec[k] !== undefined && !isDefault(k, spec[k]))
+    .map((k) => (k === 'mipmaps' ? 'no mipmaps' : spec[k]));
+  return parts.length ? parts.join('+') : 'lesson';
+}
+
+/**
+ * A variant material of `lesson` (the page's ShaderMaterial). spec: { shading, precision, srgb,
+ * mipmaps } with the URL's values; sources: { vertex, fragment }, the student's text;
+ * strictMath: wrap as the page does. Uniform objects are shared with the lesson (the sliders and
+ * lights move both), except texture uniforms when mipmaps are off: those hold a copy of the
+ * lesson's texture without mipmaps, kept current by the returned sync().
+ * @returns {{ material: THREE.ShaderMaterial, sync(): void, dispose(): void }}
+ */
+export function buildVariant(lesson, spec, { sources, strictMath = false }) {
+  let { vertex: vertexShader, fragment: fragmentShader } = sources;
+  if (spec.shading === 'gouraud') {
+    if (!lesson.uniforms.lightPositions) throw new Error('variants: shading=gouraud needs a lit lesson (lightPositions)');
+    ({ vertexShader, fragmentShader } = gouraudShaders(fragmentShader));
+  }
+  if (spec.srgb === 'gamma22') fragmentShader = withGamma22(fragmentShader);
+  if (spec.precision === 'mediump') fragmentShader = emulateFp16(fragmentShader);
+  const wrap = strictMath ? withStrictMath : (s) => s;
+
+  const uniforms = { ...lesson.uniforms };
+  const copies = new Map(); // uniform name -> { source, copy }
+  const mipmapsOff = spec.mipmaps === false;
+  function sync() {
+    if (!mipmapsOff) return;
+    for (const name of TEXTURE_UNIFORMS) {
+      const source = lesson.uniforms[name]?.value;
+      if (source === undefined || copies.get(name)?.source === source) continue;
+      copies.get(name)?.copy?.dispose?.();
+      const copy = source ? withoutMipmaps(source) : source;
+      copies.set(name, { source, copy });
+      uniforms[name] = { value: copy };
+    }
+  }
+  const material = new THREE.ShaderMaterial({
+    vertexShader: wrap(vertexShader),
+    fragmentShader: wrap(fragmentShader),
+    uniforms,
+    defines: { ...lesson.defines },
+    side: lesson.side,
+  });
+  material.name = `variant: ${describeSpec(spec)}`;
+  sync();
+  return {
+    material,
+    sync,
+    dispose() {
+      material.dispose();
+      for (const { source, copy } of copies.values()) if (copy !== source) copy?.dispose?.();
+    },
+  };
+}
+
+// OBJ numbers as tools/data/obj.js writes them (6 decimals), so sphereSegments=64 goes through
+// exactly the bytes of the bundled data/meshes/sphere.obj (three's SphereGeometry(1, 64, 32)).
+const formatNumber = (n) => String(Number(n.toFixed(6)) || 0);
+
+/** OBJ text of three's SphereGeometry(1, segments, segments / 2). */
+export function sphereObj(segments) {
+  const geometry = new THREE.SphereGeometry(1, segments, segments / 2);
+  const lines = [`# three.js r${THREE.REVISION} SphereGeometry(1, ${segments}, ${segments / 2}) (research/page/variants.js)`];
+  const { position, uv, normal } = geometry.attributes;
+  for (const [tag, attribute] of [['v', position], ['vt', uv], ['vn', normal]]) {
+    for (let i = 0; i < attribute.count; i++) {
+      lines.push(`${tag} ${Array.from(attribute.array.slice(i * attribute.itemSize, (i + 1) * attribute.itemSize), formatNumber).join(' ')}`);
+    }
+  }
+  const index = geometry.index.array;
+  for (let i = 0; i < index.length; i += 3) {
+    lines.push(`f ${[index[i], index[i + 1], index[i + 2]].map((k) => `${k + 1}/${k + 1}/${k + 1}`).join(' ')}`);
+  }
+  geometry.dispose();
+  return `${lines.join('\n')}\n`;
+}
+
+/** The sphere at `segments` x segments/2 through the page's own mesh pipeline (js/mesh.js). */
+export function sphereMesh(segments, { tangents = false } = {}) {
+  const { geometry, info } = meshFromObj(sphereObj(segments), { tangents });
+  const name = `sphere ${segments}×${segments / 2}`;
+  geometry.name = name;
+  return { geometry, info: { ...info, name } };
+}
+
+/**
+ * The page side: keeps ctx.variantMaterial in step with the state's variant keys, and offers the
+ * error view and the stats readout (loaded on first use). ctx is js/lab.js's page context.
+ * @returns {{ apply(key: string): Promise<boolean>, referenceGeometry(): THREE.BufferGeometry }}
+ */
+export function createVariants(ctx) {
+  const { state, config, material: lesson, mesh, viewer } = ctx;
+  const offered = new Set(ACCURACY_KEYS[config.lesson] ?? []);
+  let current = null; // { variant, key }
+  let errorView = null;
+  let stats = null;
+  let referenceSphere = null;
+
+  // The spec the page shows: keys this lesson offers, at their state values.
+  const spec = () => Object.fromEntries(SHADER_KEYS.filter((k) => offered.has(k)).map((k) => [k, state[k]]));
+  const specKey = () => JSON.stringify([spec(), state.strictMath, lesson.vertexShader, lesson.fragmentShader, lesson.defines]);
+
+  function rebuild() {
+    const key = specKey();
+    if (current?.key === key) return;
+    current?.variant?.dispose();
+    current = { key, variant: null };
+    if (describeSpec(spec()) !== 'lesson') {
+      try {
+        current.variant = buildVariant(lesson, spec(), { sources: ctx.sources, strictMath: state.strictMath });
+      } catch (error) {
+        ctx.messages.show(error.message, { kind: 'error', group: 'variants' });
+      }
+    }
+    ctx.variantMaterial = current.variant?.material ?? null;
+    ctx.updateMaterial();
+  }
+
+  // Before every frame, in this order: follow a reloaded shader, a new light count or a new
+  // texture; then the error view's passes; then the stats clock starts.
+  viewer.onBeforeRender(() => {
+    rebuild();
+    current?.variant?.sync();
+    stats?.frameStarts();
+    errorView?.draw();
+  });
+
+  async function apply(key) {
+    if (!offered.has(key) && !isDefault(key, state[key])) {
+      ctx.messages.show(`variants: ${key}=${state[key]} is not offered on ${config.lesson}; ignored`, { kind: 'notice' });
+      return true;
+    }
+    if (SHADER_KEYS.includes(key)) rebuild();
+    if (key === 'errorView' && (state.errorView || errorView)) {
+      errorView ??= (await import('./error-view.js')).createErrorView(ctx, { referenceGeometry });
+      errorView.setEnabled(state.errorView);
+    }
+    if (key === 'stats' && (state.stats || stats)) {
+      stats ??= (await import('./stats.js')).createStats(ctx, { label: () => describeSpec(spec()) });
+      stats.setEnabled(state.stats);
+    }
+    return true;
+  }
+
+  /** Geometry the error view's reference is drawn on: the bundled sphere stands for any tessellation. */
+  function referenceGeometry() {
+    if (state.mesh !== 'sphere' || !state.sphereSegments) return mesh.geometry;
+    referenceSphere ??= sphereMesh(64, { tangents: Boolean(config.tangents) }).geometry;
+    return referenceSphere;
+  }
+
+  return { apply, referenceGeometry };
+}

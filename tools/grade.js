@@ -1,0 +1,51 @@
+#!/usr/bin/env node
+// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S]
+// Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
+import os from 'node:os';
+import path from 'node:path';
+import { parseArgs } from 'node:util';
+import { grade } from '../course/grade/grade.js';
+import { DEFAULT_SCENES } from '../course/grade/scenes.js';
+
+const USAGE = 'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS]';
+
+let args;
+try {
+  args = parseArgs({
+    allowPositionals: true,
+    options: {
+      out: { type: 'string', default: 'grading' },
+      scenes: { type: 'string', multiple: true },
+      jobs: { type: 'string', default: String(os.availableParallelism()) },
+      timeout: { type: 'string', default: '30' },
+      help: { type: 'boolean', short: 'h' },
+    },
+  });
+} catch (err) {
+  console.error(`tools/grade.js: ${err.message}\n${USAGE}`);
+  process.exit(2);
+}
+const { values, positionals } = args;
+const jobs = Number(values.jobs);
+const timeout = Number(values.timeout);
+if (values.help || positionals.length === 0 || !(Number.isInteger(jobs) && jobs >= 1) || !(timeout > 0)) {
+  console.error(values.help ? USAGE : `tools/grade.js: give hand-in zips or folders, --jobs >= 1, --timeout > 0\n${USAGE}`);
+  process.exit(values.help ? 0 : 2);
+}
+
+const tty = process.stderr.isTTY;
+const started = Date.now();
+const progress = ({ done, total, file, total100 }) => {
+  const line = `grading: ${done}/${total} hand-ins${file ? `, last ${path.basename(file)}: ${total100}` : ''} (${((Date.now() - started) / 1000).toFixed(0)} s)`;
+  process.stderr.write(tty ? `\r\x1b[K${line}` : `${line}\n`);
+};
+
+try {
+  const { rows } = await grade({ inputs: positionals, out: values.out, sceneFiles: values.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: progress });
+  if (tty) process.stderr.write('\n');
+  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s: ${values.out}/grades.csv, ${values.out}/report.html`);
+} catch (err) {
+  if (tty) process.stderr.write('\n');
+  console.error(err.message.startsWith('tools/') ? err.message : `tools/grade.js: ${err.message}`);
+  process.exit(1);
+}

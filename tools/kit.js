@@ -1,0 +1,43 @@
+#!/usr/bin/env node
+// npm run kit [-- --out DIR] [--no-references]
+// Exit codes: 0 kit written, 1 the kit could not be built (nothing was written), 2 bad arguments.
+import path from 'node:path';
+import { parseArgs } from 'node:util';
+import { buildKit, REPO_ROOT } from '../course/kit/build.js';
+import { renderReferenceSet } from '../course/grade/references.js';
+import { DEFAULT_SCENES } from '../course/grade/scenes.js';
+
+const USAGE = 'usage: npm run kit [-- --out DIR] [--no-references]   (default DIR: dist)';
+
+let values;
+try {
+  ({ values } = parseArgs({
+    options: {
+      out: { type: 'string', default: path.join(REPO_ROOT, 'dist') },
+      'no-references': { type: 'boolean', default: false },
+      help: { type: 'boolean', short: 'h' },
+    },
+  }));
+} catch (err) {
+  console.error(`tools/kit.js: ${err.message}\n${USAGE}`);
+  process.exit(2);
+}
+if (values.help) {
+  console.log(USAGE);
+  process.exit(0);
+}
+
+try {
+  const started = Date.now();
+  // The self-check images need Chromium; --no-references builds a kit whose hand-in page then
+  // says the references are missing (for machines without a browser).
+  const renderReferences = values['no-references']
+    ? null
+    : (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir });
+  const { dir, zip, files } = await buildKit({ root: REPO_ROOT, out: path.resolve(values.out), renderReferences });
+  console.log(`kit: ${files} files in ${path.relative(process.cwd(), dir) || dir} and ${path.relative(process.cwd(), zip) || zip} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
+} catch (err) {
+  console.error(err.message.startsWith('tools/') ? err.message : `tools/kit.js: ${err.message}`);
+  console.error('tools/kit.js: nothing was written');
+  process.exit(1);
+}
