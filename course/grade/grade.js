@@ -89,7 +89,7 @@ async function gradeHandin(ctx, file, index) {
   const display = relative && !relative.startsWith('..') ? relative : file;
   const graded = { id, file: display, group: null, rejected: '', warnings: [], readme: null, pages: {}, total: 0, reason: '' };
   try {
-    const handin = openHandin(file, ctx.kit);
+    const handin = await openHandin(file, ctx.kit);
     Object.assign(graded, { group: handin.group, rejected: handin.rejected, warnings: handin.warnings, readme: handin.readme });
     if (handin.rejected) return graded;
     const dir = path.join(ctx.work, id);

@@ -33,8 +33,6 @@ export function listHandins(inputs) {
 }
 
 const basename = (name) => name.split(/[\\/]/).pop();
-// Resource forks and Finder metadata that macOS adds to zips, never a student's page.
-const isJunk = (name) => /(^|[\\/])__MACOSX[\\/]/.test(name) || basename(name).startsWith('._');
 
 function decode(bytes) {
   return new TextDecoder('utf-8').decode(bytes).replace(/^\uFEFF/, '');
@@ -76,9 +74,9 @@ function preparePage(page, text, kitPage) {
 /**
  * Opens one hand-in file. Returns { file, group, rejected (reason or ''), warnings, pages:
  * { 'phong.html': { problem } | { composed, lineDelta, changes } }, readme: { text, fields } | null }.
- * Never throws for a bad hand-in: a refusal is a `rejected` reason for the grades row.
+ * Never rejects for a bad hand-in: a refusal is a `rejected` reason for the grades row.
  */
-export function openHandin(file, kitPages, limits = LIMITS) {
+export async function openHandin(file, kitPages, limits = LIMITS) {
   const result = { file, group: null, rejected: '', warnings: [], pages: {}, readme: null };
   const nameMatch = HANDIN_PATTERN.exec(path.basename(file));
   if (nameMatch) result.group = Number(nameMatch[1]);
@@ -88,9 +86,9 @@ export function openHandin(file, kitPages, limits = LIMITS) {
     if (size > limits.maxArchiveBytes) throw new ArchiveError(`file is ${size} bytes, more than the ${limits.maxArchiveBytes} allowed`);
     const bytes = new Uint8Array(fs.readFileSync(file));
     if (!looksLikeZip(bytes)) throw new ArchiveError('not a zip file');
-    const { entries, skipped } = listZip(bytes, limits);
+    // listZip leaves out directories and macOS Finder metadata (__MACOSX/, ._*, .DS_Store).
+    const { entries: files, skipped } = await listZip(bytes, limits);
     for (const s of skipped) result.warnings.push(`${s.name} skipped: ${s.why}`);
-    const files = entries.filter((e) => !isJunk(e.name));
     if (files.length === 0) throw new ArchiveError('empty zip (no files in it)');
     let anyPage = false;
     for (const page of LESSONS) {
@@ -106,14 +104,14 @@ export function openHandin(file, kitPages, limits = LIMITS) {
       }
       const [entry] = candidates;
       if (basename(entry.name) !== page) result.warnings.push(`${entry.name} taken as ${page} (the name's case differs)`);
-      const prepared = preparePage(page, decode(readEntry(bytes, entry)), kitPages[page]);
+      const prepared = preparePage(page, decode(await readEntry(entry)), kitPages[page]);
       if (prepared.warning) result.warnings.push(prepared.warning);
       result.pages[page] = prepared;
     }
     if (!anyPage) throw new ArchiveError(`no lesson pages in the zip (expected ${LESSONS.join(', ')})`);
     const readme = files.filter((e) => README_PATTERN.test(basename(e.name))).sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
     if (readme) {
-      const text = decode(readEntry(bytes, readme));
+      const text = decode(await readEntry(readme));
       result.readme = { name: readme.name, text, fields: parseReadme(text) };
       const readmeGroup = result.readme.fields.group;
       if (result.group === null && readmeGroup !== null) result.group = readmeGroup;
