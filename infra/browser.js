@@ -48,7 +48,7 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
  * Starts the static server on `root` (default: repo root) at a free port and launches Chromium.
  * @returns {Promise<{ server, browser, baseUrl: string, close(): Promise<void> }>}
  */
-export async function startLab({ root = REPO_ROOT, ...launchOptions } = {}) {
+export async function startLab({ root = REPO_ROOT, plugins = [], ...launchOptions } = {}) {
   const server = await startServer({ root, port: 0 });
   let browser;
   try {
@@ -62,6 +62,8 @@ export async function startLab({ root = REPO_ROOT, ...launchOptions } = {}) {
     server,
     browser,
     baseUrl: server.url,
+    // Plugins every page opened through this session loads (infra/open-page.js).
+    plugins,
     // Idempotent, so an after() hook and a failing test can both call it.
     close() {
       closing ??= (async () => {

@@ -1,5 +1,7 @@
-// Applies one state key to the scene: the single place where a URL parameter, a panel control,
-// a dropped file or lab.set() turns into a change of mesh, texture, uniform or helper.
+// The handlers that turn a state key into a change of the scene. Each row of js/keys.js names
+// one of these (`apply`); a plugin's row brings its own function. A handler resolves to true
+// (the change took), false (it was refused: the caller restores the state) or null (a newer
+// change of the same key superseded it while it loaded).
 
 import { VertexNormalsHelper } from 'three/addons/helpers/VertexNormalsHelper.js';
 import { VertexTangentsHelper } from 'three/addons/helpers/VertexTangentsHelper.js';
@@ -7,27 +9,35 @@ import { uniformValue } from './params.js';
 import { LIGHTS, setLightCount } from './material.js';
 import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap } from './assets.js';
 
-// State key → the uniform that receives the texture, and what stands in for "none".
-const TEXTURE_SLOTS = {
-  texture: { uniform: 'diffuseTexture', none: defaultDiffuse, load: loadTexture, error: 'badImage' },
-  normalMap: { uniform: 'normalMap', none: flatNormalMap, load: loadTexture, error: 'badImage' },
-  envMap: { uniform: 'environmentMap', none: null, load: loadCubeMap, error: 'badCube' },
+// Texture keys: what loads them, what stands in for "none", the message when a load fails.
+const TEXTURES = {
+  texture: { none: defaultDiffuse, load: loadTexture, error: 'badImage' },
+  normalMap: { none: flatNormalMap, load: loadTexture, error: 'badImage' },
+  envMap: { none: () => null, load: loadCubeMap, error: 'badCube' },
 };
-// Line helpers: state key → what draws them and the attribute they need.
+// Line helpers: key -> what draws them and the attribute they need.
 const HELPERS = {
   normals: { make: (mesh, size) => new VertexNormalsHelper(mesh, size, 0xffff00), attribute: 'normal' },
   showTangents: { make: (mesh, size) => new VertexTangentsHelper(mesh, size, 0x00ffff), attribute: 'tangent' },
 };
 
+/** The names a row of js/keys.js may give as `apply`. */
+export const HANDLER_NAMES = ['lights', 'mesh', 'texture', 'environment', 'axes', 'material', 'helpers', 'uniform', 'camera', 'frame', 'start'];
+
+/** The handler of a row, or an error naming the key: a key nobody applies is a bug, not a no-op. */
+export function handlerName(key, row) {
+  if (typeof row.apply === 'function' || HANDLER_NAMES.includes(row.apply)) return row.apply;
+  throw new Error(`keys: '${key}' has apply ${JSON.stringify(row.apply)}; use one of ${HANDLER_NAMES.join(', ')} or a function`);
+}
+
 /**
- * Creates the applier for one page. `ctx` holds the viewer, the mesh, the material, the
- * messages, the translator, the state and the page config. Returns apply(key, source), where
- * source is a File for a student's file, or undefined to use state[key]. Resolves to true if
- * the change took, false if it was refused (and the state was restored).
+ * The handlers of one page. `scene` is js/scene.js's lesson scene, `viewer` js/viewer.js's,
+ * `messages` js/messages.js's, `t` the translator, `state` the page state, `rows` its schema.
+ * Returns apply(key, file?): file is a File a student dropped, else state[key] is applied.
  */
-export function createApplier(ctx) {
-  const { viewer, mesh, material, messages, t, state, config } = ctx;
-  const latest = {}; // key → token of the newest load, so a slow old load cannot win a race
+export function createApplier({ scene, viewer, messages, t, state, rows, tangents }) {
+  const { mesh, material } = scene;
+  const latest = {}; // key -> token of the newest load, so a slow old load cannot win a race
   const helpers = {};
 
   function updateHelpers() {
@@ -41,132 +51,96 @@ export function createApplier(ctx) {
       helpers[key] = make(mesh, state.normalLength);
       viewer.scene.add(helpers[key]);
     }
+    return true;
   }
 
-  /**
-   * The material on the mesh: a debug view, the warning colour after a shader error, an accuracy
-   * variant of the lesson (research/page/variants.js), or the lesson's.
-   */
-  function updateMaterial() {
-    mesh.material = ctx.debugViews?.(state.debugView) ?? (ctx.shaderFailed ? ctx.warningMaterial : ctx.variantMaterial ?? material);
-    mesh.material.wireframe = state.wireframe;
-    ctx.showLegend?.(state.debugView);
-  }
-
-  // What is loading: the URL, plus the tessellation when the sphere is generated (sphereSegments).
-  const meshLabel = () => `${meshUrl(state.mesh)}${state.mesh === 'sphere' && state.sphereSegments ? `#${state.sphereSegments}` : ''}`;
-
-  async function setMesh(source, previous) {
-    const label = source ?? meshLabel();
-    const loading = messages.show(t('loading', { file: source?.name ?? state.mesh }), { kind: 'info' });
+  /** Runs a load under a "Loading …" line; false with the key's message when it fails. */
+  async function loading(key, file, name, load, onError) {
+    const token = {};
+    latest[key] = token;
+    const line = messages.show(t('loading', { file: name }), { kind: 'info' });
     try {
-      const { geometry, info } = (!source && (await ctx.generatedMesh?.())) ||
-        (await loadMesh(source ?? meshUrl(state.mesh), { tangents: config.tangents }));
-      if (latest.mesh !== label) return false;
-      mesh.geometry.dispose();
-      mesh.geometry = geometry;
-      updateHelpers();
-      ctx.meshInfo = info;
-      messages.show(t('meshInfo', { file: info.name, vertices: info.vertices, triangles: info.triangles }), { kind: 'notice' });
-      if (info.generatedUVs) messages.show(t('generatedUVs', { file: info.name }), { kind: 'info' });
-      if (info.generatedNormals) messages.show(t('generatedNormals', { file: info.name }), { kind: 'info' });
-      return true;
+      const value = await load();
+      return latest[key] === token ? value : null;
     } catch (error) {
-      const file = source?.name ?? state.mesh;
-      messages.show(t('badObj', { file, reason: error.message }), { kind: 'error' });
-      state.mesh = previous;
+      if (latest[key] === token) onError(error);
       return false;
     } finally {
-      loading.remove();
+      line.remove();
     }
   }
 
-  async function setTexture(key, source, previous) {
-    const slot = TEXTURE_SLOTS[key];
-    const uniform = material.uniforms[slot.uniform];
-    if (!uniform) return false;
+  async function applyMesh(key, file) {
+    const name = file?.name ?? state.mesh;
+    const loaded = await loading('mesh', file, name,
+      async () => (!file && (await scene.meshSource?.(state))) || loadMesh(file ?? meshUrl(state.mesh), { tangents }),
+      (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }));
+    if (!loaded) return loaded;
+    const { geometry, info } = loaded;
+    mesh.geometry.dispose();
+    mesh.geometry = geometry;
+    updateHelpers();
+    scene.meshInfo = info;
+    messages.show(t('meshInfo', { file: info.name, vertices: info.vertices, triangles: info.triangles }), { kind: 'notice' });
+    if (info.generatedUVs) messages.show(t('generatedUVs', { file: info.name }), { kind: 'info' });
+    if (info.generatedNormals) messages.show(t('generatedNormals', { file: info.name }), { kind: 'info' });
+    return true;
+  }
+
+  async function applyTexture(key, file) {
+    const uniform = material.uniforms[rows[key].uniform];
+    if (!uniform) return true; // this lesson does not sample it
+    const slot = TEXTURES[key];
     const value = state[key];
-    const label = source ?? value;
-    const loading = messages.show(t('loading', { file: source?.name ?? value }), { kind: 'info' });
-    try {
-      const texture = source || value !== 'none' ? await slot.load(source ?? value) : slot.none?.() ?? null;
-      if (latest[key] !== label) return false;
-      uniform.value?.dispose();
-      uniform.value = texture;
-      if (key === 'envMap') ctx.environment?.update(texture, state.showEnvironment);
+    const name = file?.name ?? value;
+    const texture = await loading(key, file, name,
+      async () => (file || value !== 'none' ? slot.load(file ?? value) : slot.none()),
+      () => messages.show(t(slot.error, { file: name }), { kind: 'error' }));
+    if (!texture) return texture;
+    // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.
+    viewer.renderer.initTexture(texture);
+    uniform.value?.dispose();
+    uniform.value = texture;
+    if (key === 'envMap') scene.environment?.update(texture, state.showEnvironment);
+    return true;
+  }
+
+  const handlers = {
+    lights: () => {
+      setLightCount(material, (state.lights ?? LIGHTS).length);
       return true;
-    } catch (error) {
-      messages.show(t(slot.error, { file: source?.name ?? value }), { kind: 'error' });
-      state[key] = previous;
-      return false;
-    } finally {
-      loading.remove();
-    }
-  }
+    },
+    mesh: applyMesh,
+    texture: applyTexture,
+    environment: () => {
+      scene.environment?.update(material.uniforms.environmentMap?.value ?? null, state.showEnvironment);
+      return true;
+    },
+    axes: () => {
+      viewer.axes.visible = state.axes;
+      return true;
+    },
+    material: () => {
+      scene.updateMaterial();
+      return true;
+    },
+    helpers: updateHelpers,
+    uniform: (key) => {
+      const uniform = material.uniforms[rows[key].uniform];
+      if (uniform) uniform.value = uniformValue(key, state[key], rows);
+      return true;
+    },
+    camera: () => {
+      viewer.setCamera(state.camera);
+      return true;
+    },
+    // Read before every frame (fixLights) or once at start (size, ui, lang).
+    frame: () => true,
+    start: () => true,
+  };
 
-  async function apply(key, source, previous = state[key]) {
-    if (source) state[key] = source.name;
-    switch (key) {
-      case 'mesh':
-        latest.mesh = source ?? meshLabel();
-        return setMesh(source, previous);
-      case 'sphereSegments':
-        // The bundled sphere at another tessellation (research/page/variants.js), through the mesh pipeline;
-        // nothing to do for another mesh, or when 'mesh' is already loading this one.
-        if (state.mesh !== 'sphere' || latest.mesh === meshLabel()) return true;
-        latest.mesh = meshLabel();
-        return setMesh(undefined, state.mesh);
-      case 'shading':
-      case 'precision':
-      case 'srgb':
-      case 'mipmaps':
-      case 'errorView':
-      case 'stats':
-        // Accuracy / speed variants (issue 5): research/page/variants.js, loaded once one leaves its default.
-        return ctx.applyVariant?.(key) ?? true;
-      case 'texture':
-      case 'normalMap':
-      case 'envMap':
-        latest[key] = source ?? state[key];
-        return setTexture(key, source, previous);
-      case 'showEnvironment':
-        ctx.environment?.update(material.uniforms.environmentMap?.value ?? null, state.showEnvironment);
-        return true;
-      case 'axes':
-        viewer.axes.visible = state.axes;
-        return true;
-      case 'wireframe':
-        material.wireframe = state.wireframe;
-        updateMaterial();
-        return true;
-      case 'debugView':
-        updateMaterial();
-        return true;
-      case 'normals':
-      case 'showTangents':
-      case 'normalLength':
-        updateHelpers();
-        return true;
-      case 'exposure':
-      case 'roughness':
-      case 'bumpiness':
-        if (material.uniforms[key]) material.uniforms[key].value = uniformValue(key, state[key]);
-        return true;
-      case 'lights':
-        setLightCount(material, (state.lights ?? LIGHTS).length);
-        ctx.onLightsChanged?.();
-        return true;
-      case 'strictMath':
-        ctx.compileShaders?.();
-        return true;
-      case 'camera':
-        viewer.setCamera(state.camera);
-        return true;
-      default:
-        // fixLights is read every frame; size, ui and lang only at start.
-        return true;
-    }
-  }
-
-  return { apply, updateMaterial };
+  return function apply(key, file) {
+    const how = handlerName(key, rows[key]);
+    return typeof how === 'function' ? how(key, file) : handlers[how](key, file);
+  };
 }

@@ -76,21 +76,6 @@ export function loadTexture(source) {
   });
 }
 
-/**
- * A copy of an image texture sampled without mipmaps (minFilter LinearFilter), for the
- * mipmaps=0 variant (issue 5): it shares the image, gets its own GPU texture, and leaves the
- * lesson's mipmapped one as it was. Data textures (the 1x1 stand-ins) have none to remove.
- */
-export function withoutMipmaps(texture) {
-  if (texture.isDataTexture || !texture.generateMipmaps) return texture;
-  const copy = texture.clone();
-  copy.generateMipmaps = false;
-  copy.minFilter = THREE.LinearFilter;
-  copy.name = `${texture.name} (no mipmaps)`;
-  copy.needsUpdate = true;
-  return copy;
-}
-
 /** Loads a six-face cube map from a folder holding posx.jpg … negz.jpg. */
 export function loadCubeMap(folder) {
   return new Promise((resolve, reject) => {

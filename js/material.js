@@ -7,7 +7,7 @@
 import * as THREE from 'three';
 import { isClosed } from './closed-mesh.js';
 
-// The original course's two point lights, in world space (issue 2).
+// The original course's two point lights, in world space (handout, section 3).
 export const LIGHTS = [
   { position: [50, 50, 100], color: [0.8, 0.8, 0.8] },
   { position: [-50, -50, -50], color: [0.5, 0.5, 0.6] },
@@ -52,8 +52,8 @@ export function createMaterial({ vertexShader, fragmentShader, uniforms: names }
     uniforms,
     defines,
     // Front faces only: the back faces of a closed mesh are hidden, and running the lesson's
-    // shader on them cost about 40% of the frame (issue 5's measurement). They are drawn by
-    // the cheap pass below, in the same flat colour the lessons' !gl_FrontFacing branch uses.
+    // shader on them cost about 40% of the frame (research/bench/RESULTS.md). They are drawn
+    // by the cheap flat pass below instead.
     side: THREE.FrontSide,
   });
 }
@@ -73,6 +73,12 @@ export function createBackFaces(mesh) {
     new THREE.MeshBasicMaterial({
       color: new THREE.Color().setHex(BACK_FACE_COLOR, THREE.LinearSRGBColorSpace), // bytes as shown
       side: THREE.BackSide,
+      // Pushed back in depth: where a back face meets the front surface at a silhouette the two
+      // have nearly equal depths, and without the offset which one wins depends on the
+      // rasteriser (the teapot's rim came out yellow in one browser and not another).
+      polygonOffset: true,
+      polygonOffsetFactor: 1,
+      polygonOffsetUnits: 1,
     }),
   );
   back.renderOrder = 1; // after the front faces, so depth testing rejects most of its fragments
@@ -93,7 +99,7 @@ export function createBackFaces(mesh) {
 
 /**
  * Makes room for `count` lights: NUM_LIGHTS is a #define, so a different count recompiles.
- * (Only the accuracy sweeps change it, through lab.set({ lights }).)
+ * (lab.set({ lights }) changes it: the accuracy sweeps put lights on and inside the surface.)
  */
 export function setLightCount(material, count) {
   const { lightPositions, lightColors } = material.uniforms;

@@ -1,5 +1,6 @@
 // The small things around the canvas: a screenshot download, framing the mesh, keyboard
-// shortcuts, and the one-line legend of a debug view.
+// shortcuts, the one-line legend of a debug view, and the file picker and drops wired to the page.
+import { createFilePicker, acceptDrops } from './files.js';
 
 /** File name for a screenshot: page name and local time, e.g. phong-2026-12-14-20-31-05.png. */
 export function screenshotName(page, date = new Date()) {
@@ -53,5 +54,28 @@ export function createLegend(container, t) {
   return (view) => {
     legend.hidden = view === 'none';
     legend.textContent = view === 'none' ? '' : t(`legend_${view}`);
+  };
+}
+
+/**
+ * The page's tools: the actions of the Tools folder and their keys (R, F), the file picker and
+ * drag and drop. `reload()` reloads the shaders; `setCamera(position)` moves the camera
+ * through the state; `loadFile(slot, file)` loads a student's file (js/state.js).
+ */
+export function createPageTools({ viewer, scene, pageName, messages, t, reload, setCamera, loadFile }) {
+  const onFile = (slot, file) => (slot ? loadFile(slot, file) : messages.show(t('badDrop', { file: file.name }), { kind: 'error' }));
+  const actions = {
+    reloadShaders: reload,
+    screenshot: () => downloadScreenshot(viewer, pageName),
+    // The hand-in page (course/handin/index.html) checks the pages and builds the zip.
+    handin: () => window.open('course/handin/index.html', '_blank'),
+    frameMesh: () => setCamera(framingPosition(viewer.camera, scene.mesh.geometry.boundingSphere?.radius ?? 1)),
+  };
+  bindKeys(actions);
+  return {
+    actions,
+    pickFile: createFilePicker(onFile),
+    /** Drops onto the page go to the slots among `controls` (mesh, texture, normalMap). */
+    acceptDrops: (controls) => acceptDrops(document.body, controls.filter((k) => ['mesh', 'texture', 'normalMap'].includes(k)), onFile),
   };
 }

@@ -3,7 +3,7 @@
 //
 // Measures the default scenes of phong, normalMapping and envMapping against the float64
 // reference (research/accuracy/README.md), prints the table, writes heatmaps and accuracy.json to
-// tests/output/accuracy/. Exits 1 when a goal of issue 5 is missed (scenes.js's GOALS).
+// tests/output/accuracy/. Exits 1 when a goal is missed (scenes.js's GOALS).
 
 import path from 'node:path';
 import { parseArgs } from 'node:util';

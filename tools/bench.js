@@ -1,4 +1,4 @@
-// npm run bench (issue 5, section 3): the accuracy / speed trade of each lesson, measured.
+// npm run bench: the accuracy / speed trade of each lesson, measured.
 // Drives the lesson pages in headless Chromium (SwiftShader, as the tests do), prints one table
 // per page and writes research/bench/results.json, research/bench/RESULTS.md and the results section
 // of research/bench/README.md; the error view's heatmaps go to research/bench/screenshots/.
@@ -13,6 +13,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
 import { startLab, REPO_ROOT } from '../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../research/plugin.js';
 import { openPage } from '../infra/open-page.js';
 import { compareOnMask, rgbValues, erode } from '../research/reference/image-diff.js';
 import { meshFromObj } from '../js/mesh.js';
@@ -147,7 +148,7 @@ async function benchPage(lab, lesson) {
 }
 
 async function main() {
-  const lab = await startLab();
+  const lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
   const meta = { date: new Date().toISOString().slice(0, 16).replace('T', ' '), cpus: os.cpus().length, loadBefore: os.loadavg(), frames, browser: `Chromium ${lab.browser.version()}` };
   const results = { meta, pages: [], loads: [] };
   try {

@@ -11,6 +11,7 @@ import { blankShaders } from '../handin/shader-tags.js';
 import { readKitPages } from './pages.js';
 import { importClosure, importMapOf, inlineModules, browserResolver, nodeResolver } from './closure.js';
 import { studentReadme } from './student-readme.js';
+import { refuseLeaks } from './leaks.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const KIT_NAME = 'practica03-kit';
@@ -19,7 +20,6 @@ const HANDIN_PAGE = 'course/handin/index.html';
 const FOLDERS = ['js', 'data'];
 const HANDIN_ASSETS = ['course/handin/index.html', 'course/handin/handin.css'];
 const PUBLIC_SCENES = 'course/scenes.json';
-const SOLUTION_TEXT = /BEGIN SOLUTION|END SOLUTION/;
 
 function walk(root, rel) {
   const dir = path.join(root, rel);
@@ -71,7 +71,7 @@ export function kitManifest(kitPages) {
 
 /**
  * Every file of the kit: Map(relative path -> Buffer | string), without the reference images.
- * Throws if a page has bad markers or a shipped file still holds solution markers.
+ * Throws if a page has bad markers or a shipped file would hold an answer (course/kit/leaks.js).
  */
 export function kitFiles(root = REPO_ROOT) {
   const { kit } = readKitPages(root);
@@ -82,11 +82,7 @@ export function kitFiles(root = REPO_ROOT) {
   files.set('course/handin/kit-manifest.json', `${JSON.stringify(kitManifest(kit), null, 2)}\n`);
   files.set('README.md', studentReadme({ lessons: LESSONS }));
   files.set('package.json', `${JSON.stringify({ name: KIT_NAME, private: true, type: 'module', scripts: { handin: 'node tools/handin.js' } }, null, 2)}\n`);
-  for (const [name, content] of files) {
-    if (/\.(html|js|mjs|css|json|md|txt)$/.test(name) && SOLUTION_TEXT.test(String(content))) {
-      throw new Error(`course/kit/build.js: ${name} would ship solution markers; remove them from that file`);
-    }
-  }
+  refuseLeaks(files);
   return files;
 }
 

@@ -1,4 +1,4 @@
-// Meshes for the extreme sweeps (issue 5, section 2), made from the bundled OBJ files: a mesh
+// Meshes for the extreme sweeps, made from the bundled OBJ files: a mesh
 // scaled to 1e-4 or 1e4 before the page fits it to the unit sphere (js/mesh.js), and one whose
 // texture coordinates all collapse to one point (every UV triangle degenerate: the tangent
 // frames fall back, js/tangents.js, and uv derivatives are 0). Written under tests/output/ (git

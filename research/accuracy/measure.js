@@ -1,4 +1,4 @@
-// One page state measured against the float64 reference (issue 5, section 1), on a Playwright
+// One page state measured against the float64 reference, on a Playwright
 // page whose window.lab is ready (infra/open-page.js's openPage).
 //
 // Three comparisons, all on the pixels whose 3x3 neighbourhood the mesh's front faces cover

@@ -1,4 +1,4 @@
-// The scenes `npm run accuracy` measures (issue 5, section 1): each page's default state, and
+// The scenes `npm run accuracy` measures: each page's default state, and
 // where the default minifies its textures everywhere, one that magnifies them, so the bilinear
 // part of the model is checked on its own. Axes are hidden: the helper lines are not the lesson's
 // shading. The canvas is fixed at `size` (512x512, as tests/pages).
@@ -12,7 +12,7 @@ export const ACCURACY_SCENES = [
   { page: 'envMapping', name: 'teapot', params: { mesh: 'teapot' }, about: 'the teapot (generated normals), default camera' },
 ];
 
-// Goals (issue 5): the page's shader output within 1 LSB of the reference at every pixel and
+// Goals: the page's shader output within 1 LSB of the reference at every pixel and
 // 0.1 LSB on average for phong and normalMapping's default scenes, and envMapping within 1 LSB of
 // three's own envMap material.
 export const GOALS = { maxLsb: 1, meanLsb: 0.1 };

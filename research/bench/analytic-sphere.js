@@ -1,4 +1,4 @@
-// The sphere rows' references (issue 5, section 3: "for the sphere-segments rows the geometry
+// The sphere rows' references ("for the sphere-segments rows the geometry
 // error against the analytic sphere"), in float64:
 // - image: phong.html's default scene (the untextured #cccccc sphere of radius 1 at the origin,
 //   the two lights, the default camera) with every pixel's ray hitting the exact unit sphere,

@@ -1,4 +1,4 @@
-// The bench's baselines (issue 5, section 3): three.js's own materials doing each lesson's job on
+// The bench's baselines: three.js's own materials doing each lesson's job on
 // the same mesh, lights and camera. Runs in the page (imported by research/bench/in-page.js).
 //
 // The parameters make three's shading equal the handout's where three allows it (r187 sources:

@@ -1,4 +1,4 @@
-// The bench inside a lesson page (issue 5, section 3): builds the rows (lesson, variants,
+// The bench inside a lesson page: builds the rows (lesson, variants,
 // baselines, probes, proposals) as materials and geometries on the page's own mesh, times them
 // frame by frame in turn, and reads back each row's picture. Imported by tools/bench.js with
 // page.evaluate(() => import('/research/bench/in-page.js')); state lives in this module.

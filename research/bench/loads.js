@@ -1,4 +1,4 @@
-// Page load -> lab.ready, and frames drawn while idle (issue 5, section 3: "must be 0: render on
+// Page load -> lab.ready, and frames drawn while idle ("must be 0: render on
 // demand"), for each lesson page as a student opens it (no parameters, panel shown).
 
 const PAGES = ['simpleTexture', 'phong', 'envMapping', 'normalMapping'];

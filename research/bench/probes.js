@@ -1,4 +1,4 @@
-// Cost probes (issue 5, section 3: "find the other costs with the table"): the lesson's fragment
+// Cost probes: the lesson's fragment
 // shader with one piece taken out, so the difference in frame time to the lesson row is what
 // that piece costs. They are measuring tools, not correct shaders: most change the picture.
 // Proposals (research/bench/proposals.js) are the rewrites that keep the handout's formula.
@@ -29,10 +29,6 @@ export const PROBES = {
   'no-dfdx': {
     label: 'probe: no dFdx/dFdy fallback normal',
     fragment: chain(replaceAll(/dFdx\(vPosition\)/, 'vec3(1.0, 0.0, 0.0)'), replaceAll(/dFdy\(vPosition\)/, 'vec3(0.0, 1.0, 0.0)')),
-  },
-  'no-front-facing': {
-    label: 'probe: no !gl_FrontFacing branch',
-    fragment: (s) => (/if \(!gl_FrontFacing\) \{[^}]*\}/.test(s) ? s.replace(/if \(!gl_FrontFacing\) \{[^}]*\}/, '') : null),
   },
   'no-srgb': {
     label: 'probe: no sRGB curves (to_sRGB/from_sRGB = clamp)',

@@ -1,4 +1,4 @@
-// Proposed rewrites of the lessons' fragment shaders (issue 5, section 3): the same handout
+// Proposed rewrites of the lessons' fragment shaders: the same handout
 // formula, the same values, less work per fragment. The pages are the course's solution and are
 // not edited; the bench measures these next to the lesson so the report can say what each would
 // gain, and the error columns show they stay at 0 LSB from the lesson. Pure string work.
@@ -22,13 +22,9 @@ const BRANCH_FRAME = `vec3 dpdx = dFdx(vPosition);
   if (dot(vTangent, vTangent) > 1e-12) T = normalize(vTangent); else T = normalize(dpdx);
   if (dot(vBitangent, vBitangent) > 1e-12) B = normalize(vBitangent); else B = cross(N, T);`;
 
-// The page draws back faces in their own flat pass (js/material.js, side: FrontSide), so the
-// lesson's !gl_FrontFacing branch is never taken; it still costs a test per fragment.
-const FRONT_FACING = /if \(!gl_FrontFacing\) \{[^}]*\}/;
 
 const branchFallback = (s) => (TERNARY_NORMAL.test(s) ? s.replace(TERNARY_NORMAL, BRANCH_NORMAL)
   : FRAME_LINES.test(s) ? s.replace(FRAME_LINES, BRANCH_FRAME) : null);
-const noFrontFacing = (s) => (FRONT_FACING.test(s) ? s.replace(FRONT_FACING, '// back faces: drawn by the page\'s flat pass') : null);
 
 // The light loop written out, one block per light, [i] -> [0], [1], ...: SwiftShader runs a
 // loop as a loop (per-lane masks, dynamic indexing of the uniform arrays) where three.js's own
@@ -56,20 +52,9 @@ export const PROPOSALS = {
     label: 'proposal A: derivative fallback as if/else, not ?:',
     fragment: branchFallback,
   },
-  'no-front-facing': {
-    label: 'proposal B: drop the !gl_FrontFacing branch (back faces have their own pass)',
-    fragment: noFrontFacing,
-  },
   'unrolled': {
     label: 'proposal D: the two lights written out instead of the loop',
     fragment: (s) => unrollLights(s),
-  },
-  'b+d': {
-    label: 'proposals B + D',
-    fragment: (s) => {
-      const b = noFrontFacing(s);
-      return b === null ? null : unrollLights(b);
-    },
   },
 };
 

@@ -1,4 +1,4 @@
-// The bench's rows per lesson page (issue 5, section 3): the baselines (three.js's own
+// The bench's rows per lesson page: the baselines (three.js's own
 // materials), the lesson as written, each accuracy / speed variant the page offers, then the
 // measuring rows: cost probes, floors (what a frame costs before any shading) and proposals.
 // Each spec is built in the page by research/bench/in-page.js.
@@ -39,7 +39,8 @@ const PAGE_PROPOSALS = [
   { id: 'proposal-no-back-pass', label: 'proposal C: lesson, back-face pass skipped (camera outside a closed mesh)', kind: 'no-back-faces' },
   { id: 'lesson+back', label: 'lesson with the back-face pass forced on (the page before proposal C)', kind: 'lesson', backFaces: true },
   // A is left out: it measured no gain (research/bench/README.md).
-  { id: 'proposal-all', label: 'proposals B + C + D', kind: 'proposal', proposal: 'b+d', fallback: 'no-front-facing', backFaces: false },
+  // B (drop the lessons' !gl_FrontFacing branch) has been taken: the pages no longer have it.
+  { id: 'proposal-all', label: 'proposals C + D', kind: 'proposal', proposal: 'unrolled', backFaces: false },
 ];
 
 const FLOORS = [
@@ -65,8 +66,7 @@ export function rowsFor(lesson, fragment) {
     { id: 'lesson', label: 'lesson: per fragment, highp, exact sRGB', kind: 'lesson', group: 'lesson' },
     ...VARIANTS[lesson].map((v) => ({ ...v, group: 'variant' })),
     ...proposalsFor(fragment).map((p) => ({ id: `proposal-${p}`, label: PROPOSALS[p].label, kind: 'proposal', proposal: p, group: 'proposal' })),
-    ...PAGE_PROPOSALS.map(({ fallback, ...p }) => (p.proposal && !applicable.has(p.proposal)
-      ? { ...p, proposal: fallback, label: 'proposals B + C' } : p))
+    ...PAGE_PROPOSALS
       .filter((p) => !p.proposal || applicable.has(p.proposal)).map((p) => ({ ...p, group: 'proposal' })),
     ...probesFor(fragment).map((p) => ({ id: `probe-${p}`, label: PROBES[p].label, kind: 'probe', probe: p, group: 'probe' })),
     ...FLOORS.map((f) => ({ ...f, group: 'floor' })),

@@ -1,4 +1,4 @@
-// The error view (issue 5, section 4) for each variant that has one, as PNG files for the
+// The error view for each variant that has one, as PNG files for the
 // README: what a student sees with errorView=1 (heatmap of |variant - lesson| in LSB).
 
 import fs from 'node:fs';

@@ -1,4 +1,4 @@
-// "Error vs reference" (issue 5, section 4; errorView=1): instead of the picture, a heatmap of
+// "Error vs reference" (errorView=1; research/bench/README.md): instead of the picture, a heatmap of
 // how far the current variant's bytes are from the lesson's per-fragment highp shading, computed
 // on the GPU. Each frame draws the scene twice into 8-bit multisampled targets, once with the
 // lesson's material (on the bundled sphere when the tessellation is a variant) and once as the
@@ -49,12 +49,12 @@ function createLegend(t) {
 }
 
 /**
- * ctx: js/lab.js's page context (viewer, mesh, material = the lesson, variantMaterial, t);
+ * page: { viewer, mesh, material = the lesson's, t } (research/page/plugin.js);
  * referenceGeometry(): the geometry the reference pass uses. Returns draw(), to call before the
  * page's render each frame, and setEnabled(on).
  */
-export function createErrorView(ctx, { referenceGeometry }) {
-  const { viewer, mesh } = ctx;
+export function createErrorView(page, { referenceGeometry }) {
+  const { viewer, mesh } = page;
   const { renderer, scene, camera } = viewer;
   const targets = [0, 1].map(() => new THREE.WebGLRenderTarget(1, 1, { samples: 4, type: THREE.UnsignedByteType }));
   const quad = new THREE.Mesh(
@@ -73,7 +73,7 @@ export function createErrorView(ctx, { referenceGeometry }) {
   // between frames (a snapshot, lab.geometryPass) sees the scene, not the heatmap.
   quad.onAfterRender = () => camera.layers.set(0);
   scene.add(quad);
-  const legend = createLegend(ctx.t);
+  const legend = createLegend(page.t);
   let enabled = false;
   const size = new THREE.Vector2();
 
@@ -96,7 +96,7 @@ export function createErrorView(ctx, { referenceGeometry }) {
     for (const target of targets) if (target.width !== size.x || target.height !== size.y) target.setSize(size.x, size.y);
     const saved = renderer.getRenderTarget();
     // The page's current material (a variant, or the lesson itself: then the heatmap is black).
-    renderInto(targets[0], ctx.material, referenceGeometry());
+    renderInto(targets[0], page.material, referenceGeometry());
     renderInto(targets[1], mesh.material, mesh.geometry);
     renderer.setRenderTarget(saved);
     camera.layers.set(HEATMAP_LAYER); // the page's render now draws only the heatmap

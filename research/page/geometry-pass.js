@@ -1,5 +1,5 @@
 // Float render of what a lesson's fragment shader receives, read back for the float64
-// reference renderer in Node (research/reference/, research/accuracy/README.md; issue 5, section 1).
+// reference renderer in Node (research/reference/, research/accuracy/README.md).
 // Loaded on demand by lab.geometryPass(options) (js/lab.js), never by the lessons themselves.
 //
 // Each quantity is drawn in its own pass into an RGBA32F render target the size of the canvas

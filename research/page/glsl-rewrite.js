@@ -1,5 +1,5 @@
 // A rewrite of GLSL ES 3.00 shaders that puts a rounding call around every intermediate value,
-// for research/page/fp16-emulation.js (issue 5: mediump emulated as fp16). A small recursive-descent parser
+// for research/page/fp16-emulation.js (mediump emulated as fp16). A small recursive-descent parser
 // over research/page/glsl-tokens.js's tokens, following the grammar and precedences of the GLSL ES 3.00
 // specification (section 5.1 operators, chapter 6 statements, section 9 grammar) for what shaders
 // like the lessons' use: declarations, functions, if/for/while/do, return, expressions with

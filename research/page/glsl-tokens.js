@@ -1,4 +1,4 @@
-// A GLSL ES 3.00 tokenizer for the shader rewrites of research/page/fp16-emulation.js (issue 5): comments
+// A GLSL ES 3.00 tokenizer for the shader rewrites of research/page/fp16-emulation.js: comments
 // dropped, preprocessor lines kept whole, each token with the line it is on (for errors).
 // Lexical rules: GLSL ES 3.00 specification, section 3 (3.4 preprocessor, 3.6 keywords,
 // 3.8 operators, 4.1.4 and 4.1.5 integer and float literals). Pure, no DOM.

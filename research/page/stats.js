@@ -1,4 +1,4 @@
-// Live frame time (stats=1, issue 5 section 3): a small readout of how long the page's frames
+// Live frame time (stats=1, research/bench/README.md): a small readout of how long the page's frames
 // take with the current variant. Frames are still drawn only on demand; the readout times the
 // ones that are drawn (orbiting gives a stream of them) and, when clicked, a burst of 30.
 //
@@ -11,11 +11,11 @@ const KEEP = 30; // frames in the running median
 const BURST = 30;
 
 /**
- * ctx: js/lab.js's page context; label(): the variant now shown ('lesson', 'gouraud', ...).
+ * page: { viewer, t } (research/page/plugin.js); label(): the variant now shown ('lesson', 'gouraud', ...).
  * Returns frameStarts(), to call from the page's before-render hook, and setEnabled(on).
  */
-export function createStats(ctx, { label }) {
-  const { viewer, t } = ctx;
+export function createStats(page, { label }) {
+  const { viewer, t } = page;
   const { renderer, scene } = viewer;
   const gl = renderer.getContext();
   const pixel = new Uint8Array(4);

@@ -1,4 +1,4 @@
-// Shader text of the accuracy / speed variants (issue 5, section 3), derived from the lesson's own
+// Shader text of the accuracy / speed variants (research/bench/README.md), derived from the lesson's own
 // fragment shader so a variant differs from the lesson in exactly one respect. Pure string work,
 // no DOM: Node tests import it directly. The student's text itself is never changed; these
 // functions return new sources for a separate material (research/page/variants.js).

@@ -1,15 +1,14 @@
-// The accuracy / speed variants of a lesson (issue 5, section 3): Gouraud instead of per-fragment
+// The accuracy / speed variants of a lesson (research/bench/README.md): Gouraud instead of per-fragment
 // shading, emulated mediump, pow(2.2) instead of exact sRGB, textures without mipmaps, and the
 // sphere at other tessellations. Each is its own material next to the lesson's, built from the
 // lesson's current sources, so the student's shader (lab.material) is never touched and
-// switching a variant off shows the lesson again. Loaded by js/lab.js only when a variant key
-// leaves its default; the bench (research/bench/) builds the same materials through buildVariant().
+// switching a variant off shows the lesson again. Installed into a page by the research plugin
+// (research/page/plugin.js); the bench (research/bench/) builds the same materials through buildVariant().
 
 import * as THREE from 'three';
-import { ACCURACY_KEYS, isDefault } from '../../js/params.js';
+import { isDefault } from './keys.js';
 import { withStrictMath } from './strict-math.js';
 import { meshFromObj } from '../../js/mesh.js';
-import { withoutMipmaps } from '../../js/assets.js';
 import { gouraudShaders, withGamma22 } from './variant-shaders.js';
 import { emulateFp16 } from './fp16-emulation.js';
 
@@ -74,6 +73,21 @@ export function buildVariant(lesson, spec, { sources, strictMath = false }) {
   };
 }
 
+/**
+ * A copy of an image texture sampled without mipmaps (minFilter LinearFilter), for mipmaps=0:
+ * it shares the image, gets its own GPU texture, and leaves the lesson's mipmapped one as it
+ * was. Data textures (the 1x1 stand-ins) have none to remove.
+ */
+export function withoutMipmaps(texture) {
+  if (texture.isDataTexture || !texture.generateMipmaps) return texture;
+  const copy = texture.clone();
+  copy.generateMipmaps = false;
+  copy.minFilter = THREE.LinearFilter;
+  copy.name = `${texture.name} (no mipmaps)`;
+  copy.needsUpdate = true;
+  return copy;
+}
+
 // OBJ numbers as tools/data/obj.js writes them (6 decimals), so sphereSegments=64 goes through
 // exactly the bytes of the bundled data/meshes/sphere.obj (three's SphereGeometry(1, 64, 32)).
 const formatNumber = (n) => String(Number(n.toFixed(6)) || 0);
@@ -102,73 +116,4 @@ export function sphereMesh(segments, { tangents = false } = {}) {
   const name = `sphere ${segments}×${segments / 2}`;
   geometry.name = name;
   return { geometry, info: { ...info, name } };
-}
-
-/**
- * The page side: keeps ctx.variantMaterial in step with the state's variant keys, and offers the
- * error view and the stats readout (loaded on first use). ctx is js/lab.js's page context.
- * @returns {{ apply(key: string): Promise<boolean>, referenceGeometry(): THREE.BufferGeometry }}
- */
-export function createVariants(ctx) {
-  const { state, config, material: lesson, mesh, viewer } = ctx;
-  const offered = new Set(ACCURACY_KEYS[config.lesson] ?? []);
-  let current = null; // { variant, key }
-  let errorView = null;
-  let stats = null;
-  let referenceSphere = null;
-
-  // The spec the page shows: keys this lesson offers, at their state values.
-  const spec = () => Object.fromEntries(SHADER_KEYS.filter((k) => offered.has(k)).map((k) => [k, state[k]]));
-  const specKey = () => JSON.stringify([spec(), state.strictMath, lesson.vertexShader, lesson.fragmentShader, lesson.defines]);
-
-  function rebuild() {
-    const key = specKey();
-    if (current?.key === key) return;
-    current?.variant?.dispose();
-    current = { key, variant: null };
-    if (describeSpec(spec()) !== 'lesson') {
-      try {
-        current.variant = buildVariant(lesson, spec(), { sources: ctx.sources, strictMath: state.strictMath });
-      } catch (error) {
-        ctx.messages.show(error.message, { kind: 'error', group: 'variants' });
-      }
-    }
-    ctx.variantMaterial = current.variant?.material ?? null;
-    ctx.updateMaterial();
-  }
-
-  // Before every frame, in this order: follow a reloaded shader, a new light count or a new
-  // texture; then the error view's passes; then the stats clock starts.
-  viewer.onBeforeRender(() => {
-    rebuild();
-    current?.variant?.sync();
-    stats?.frameStarts();
-    errorView?.draw();
-  });
-
-  async function apply(key) {
-    if (!offered.has(key) && !isDefault(key, state[key])) {
-      ctx.messages.show(`variants: ${key}=${state[key]} is not offered on ${config.lesson}; ignored`, { kind: 'notice' });
-      return true;
-    }
-    if (SHADER_KEYS.includes(key)) rebuild();
-    if (key === 'errorView' && (state.errorView || errorView)) {
-      errorView ??= (await import('./error-view.js')).createErrorView(ctx, { referenceGeometry });
-      errorView.setEnabled(state.errorView);
-    }
-    if (key === 'stats' && (state.stats || stats)) {
-      stats ??= (await import('./stats.js')).createStats(ctx, { label: () => describeSpec(spec()) });
-      stats.setEnabled(state.stats);
-    }
-    return true;
-  }
-
-  /** Geometry the error view's reference is drawn on: the bundled sphere stands for any tessellation. */
-  function referenceGeometry() {
-    if (state.mesh !== 'sphere' || !state.sphereSegments) return mesh.geometry;
-    referenceSphere ??= sphereMesh(64, { tangents: Boolean(config.tangents) }).geometry;
-    return referenceSphere;
-  }
-
-  return { apply, referenceGeometry };
 }

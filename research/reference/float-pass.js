@@ -1,5 +1,5 @@
 // The float render targets research/page/geometry-pass.js reads back, on the Node side: decoding, the
-// coverage mask, per-pixel access and the NaN/Inf scan of issue 5, section 2.
+// coverage mask, per-pixel access and the NaN/Inf scan of the accuracy sweep (research/accuracy/README.md).
 //
 // A pass arrives as { width, height, quantities, data: { name: base64 } }, each buffer RGBA
 // Float32 (width * height * 4), rows top to bottom like a PNG snapshot. In the geometry

@@ -1,4 +1,4 @@
-// The float64 reference image of a lesson page (issue 5, section 1): for every pixel the mesh
+// The float64 reference image of a lesson page: for every pixel the mesh
 // covers in the float geometry pass (research/page/geometry-pass.js), the lesson's equation evaluated in
 // float64 (lesson-shading.js) on the varyings the GPU interpolated there, on the 0..255 scale.
 //

@@ -1,4 +1,4 @@
-// The float64 reference renderer against the pages (issue 5, section 1), on the default scenes
+// The float64 reference renderer against the pages, on the default scenes
 // of research/accuracy/scenes.js, with the goals of the issue:
 // - phong and normalMapping: the page's shader output (its float colour target, rounded to bytes
 //   as the canvas stores them) within 1 LSB of the reference at every compared pixel and within
@@ -11,6 +11,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage } from '../../infra/open-page.js';
 import { measureScene } from '../../research/accuracy/run.js';
 import { ACCURACY_SCENES, GOALS } from '../../research/accuracy/scenes.js';
@@ -29,7 +30,7 @@ const CASES = [
 
 let lab;
 before(async () => {
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
 });
 after(async () => lab?.close());
 

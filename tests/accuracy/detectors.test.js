@@ -1,7 +1,7 @@
 // The sweep's detectors (research/accuracy/sweep.js) fire on pages that are broken on purpose, so
 // a clean sweep (sweep.test.js) means the pages are clean, not that the checks are blind.
 //
-// Strict math first (issue 5, section 2): SwiftShader returns |x|^y for pow(x < 0, y) and its
+// Strict math first: SwiftShader returns |x|^y for pow(x < 0, y) and its
 // clamp drops a NaN operand, so phong.html with an unclamped pow(dot(n, h), m) shows nothing
 // wrong on screen. With strictMath=1 (research/page/strict-math.js) that pow is NaN (GLSL ES 3.00 section
 // 8.2 leaves it undefined), the NaN survives to_sRGB's clamp, and the float colour target holds
@@ -9,6 +9,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { readPageTextures } from '../../research/accuracy/page-state.js';
 import { checkState } from '../../research/accuracy/sweep.js';
@@ -30,7 +31,7 @@ const MUTATIONS = {
 
 let lab;
 before(async () => {
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
 });
 after(async () => lab?.close());
 

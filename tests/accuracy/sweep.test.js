@@ -1,4 +1,4 @@
-// The extremes swept (issue 5, section 2): every page, every slider at its minimum, default and
+// The extremes swept: every page, every slider at its minimum, default and
 // maximum, under every geometric condition class below, each state checked in normal and in
 // strict math (research/page/strict-math.js) by research/accuracy/sweep.js: no NaN or Inf in the float
 // geometry pass or the float colour target, no object pixel black where the float64 reference
@@ -12,6 +12,7 @@
 import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage } from '../../infra/open-page.js';
 import { PARAMS } from '../../js/params.js';
 import { writeFixtures } from '../../research/accuracy/fixtures.js';
@@ -72,7 +73,7 @@ test('the sweep design: under every condition each slider of each page takes its
 let lab, fixtures;
 before(async () => {
   fixtures = writeFixtures(REPO_ROOT);
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
 });
 after(async () => lab?.close());
 

@@ -13,6 +13,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
@@ -31,7 +32,7 @@ const MESHES = [
 
 let lab;
 before(async () => {
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
   fs.mkdirSync(OUTPUT, { recursive: true });
 });
 after(async () => lab?.close());

@@ -13,6 +13,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import pngjs from 'pngjs';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
@@ -65,7 +66,7 @@ before(async () => {
     for (let i = 0; i < 64; i++) png.data.set([...rgb, 255], 4 * i);
     fs.writeFileSync(path.join(REPO_ROOT, mapPath(name)), pngjs.PNG.sync.write(png));
   }
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
 });
 after(async () => lab?.close());
 

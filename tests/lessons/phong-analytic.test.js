@@ -10,6 +10,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue, PARAMS } from '../../js/params.js';
@@ -22,7 +23,7 @@ import { compareOnMask, describeDiff, referenceImage, diffImage, rangeOnMask } f
 
 const OUTPUT = path.join(REPO_ROOT, 'tests/output/lessons/phong');
 const SIZE = [512, 512];
-// The viewer's camera (js/viewer.js) and the original course's lights (js/material.js, issue 2):
+// The viewer's camera (js/viewer.js) and the original course's lights (js/material.js):
 // written out here, not imported, so a change to either fails loudly instead of moving the target.
 const FOV = 70;
 const LIGHTS = [
@@ -54,7 +55,7 @@ const SCENES = [
 
 let lab;
 before(async () => {
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
   fs.mkdirSync(OUTPUT, { recursive: true });
 });
 after(async () => lab?.close());

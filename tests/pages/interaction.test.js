@@ -1,4 +1,4 @@
-// The page as a student uses it (issue 2): bad files leave the scene as it was, file:// explains
+// The page as a student uses it: bad files leave the scene as it was, file:// explains
 // itself, an idle page draws nothing, and the URL follows the controls.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

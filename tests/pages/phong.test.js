@@ -12,7 +12,10 @@ describeScenes('phong.html', [
   { name: 'cube', section: '§3 meshes', params: { mesh: 'cube', camera: '2.5,2,3.5' } },
   { name: 'torus', section: '§3 meshes', params: { mesh: 'torus', camera: '0,3,4' } },
   { name: 'bunny', section: '§3 meshes', params: { mesh: 'bunny', camera: '0,0.5,2.5' } },
-  { name: 'teapot', section: '§3 meshes', params: { mesh: 'teapot', camera: '1,1.5,2.5' } },
+  // One silhouette pixel (168, 230) is black among lit ones: its interpolated normal faces away
+  // from both lights, so the sum is exactly 0 (checked by writing isnan(I) / I == 0 as colours),
+  // not NaN. The back-face pass used to cover it before its polygon offset (js/material.js).
+  { name: 'teapot', section: '§3 meshes', params: { mesh: 'teapot', camera: '1,1.5,2.5' }, speckles: false },
   { name: 'plane-close', section: '§3 meshes', params: { mesh: 'plane', camera: '0.5,0.4,1.6', texture: EARTH } },
   { name: 'roughness-min', section: '§3 m = 65536', params: { roughness: -16 } },
   { name: 'roughness-max', section: '§3 m = 1', params: { roughness: 0 } },

@@ -1,4 +1,4 @@
-// The student's loop (issue 6): errors at the HTML line, reload without losing the scene, debug
+// The student's loop: errors at the HTML line, reload without losing the scene, debug
 // views, both languages, the screenshot button.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -8,6 +8,9 @@ import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { expectMatchesReference, decodePng } from '../harness/compare.js';
 import { strings } from '../../js/i18n.js';
+import { KEYS, FOLDERS } from '../../js/keys.js';
+import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 
 let lab;
 before(async () => {
@@ -82,37 +85,51 @@ test('each debug view matches its reference, without touching the lesson shader'
 });
 
 const PAGES = ['simpleTexture.html', 'phong.html', 'envMapping.html', 'normalMapping.html'];
+// What a control shows: a key's label and tooltip come from its row (js/keys.js, or the research
+// plugin's research/page/keys.js); buttons and folders from js/i18n.js and the folder tables.
+function expectedText(lang) {
+  const table = strings(lang);
+  const rows = { ...KEYS, ...RESEARCH_KEYS };
+  return {
+    name: (key) => rows[key]?.label[lang] ?? table[key],
+    tip: (key) => rows[key]?.tip[lang] ?? table[`tip_${key}`],
+    folders: new Set(Object.values({ ...FOLDERS, ...RESEARCH_FOLDERS }).map((f) => f[lang])),
+  };
+}
 for (const lang of ['es', 'en']) {
-  test(`lang=${lang}: every label and tooltip of the panel is in that language`, async () => {
-    const table = strings(lang);
-    const other = strings(lang === 'es' ? 'en' : 'es');
-    for (const pagePath of PAGES) {
-      const opened = await openPage(lab, pagePath, { ui: 1, lang });
-      try {
-        const controls = await opened.page.evaluate(() =>
-          [...document.querySelectorAll('.lil-gui .lil-controller')].map((c) => ({
-            key: c.dataset.key,
-            name: c.querySelector('.lil-name')?.textContent.trim(),
-            title: c.title,
-          })),
-        );
-        assert.ok(controls.length >= 8, `${pagePath}: only ${controls.length} controls found`);
-        for (const { key, name, title } of controls) {
-          assert.equal(name, table[key], `${pagePath}: label of ${key}`);
-          assert.equal(title, table[`tip_${key}`], `${pagePath}: tooltip of ${key}`);
-          if (table[key] !== other[key]) assert.notEqual(name, other[key]);
+  for (const plugins of [[], [RESEARCH_PLUGIN]]) {
+    test(`lang=${lang}${plugins.length ? ', research plugin loaded' : ''}: every label and tooltip of the panel is in that language`, async () => {
+      const want = expectedText(lang);
+      const other = expectedText(lang === 'es' ? 'en' : 'es');
+      for (const pagePath of PAGES) {
+        const opened = await openPage(lab, pagePath, { ui: 1, lang }, { plugins });
+        try {
+          const controls = await opened.page.evaluate(() =>
+            [...document.querySelectorAll('.lil-gui .lil-controller')].map((c) => ({
+              key: c.dataset.key,
+              name: c.querySelector('.lil-name')?.textContent.trim(),
+              title: c.title,
+            })),
+          );
+          assert.ok(controls.length >= 8, `${pagePath}: only ${controls.length} controls found`);
+          assert.equal(controls.some((c) => c.key in RESEARCH_KEYS), plugins.length > 0, `${pagePath}: research controls only with the plugin`);
+          for (const { key, name, title } of controls) {
+            assert.equal(name, want.name(key), `${pagePath}: label of ${key}`);
+            assert.equal(title, want.tip(key), `${pagePath}: tooltip of ${key}`);
+            if (want.name(key) !== other.name(key)) assert.notEqual(name, other.name(key));
+          }
+          const folders = await opened.page.evaluate(() =>
+            [...document.querySelectorAll('.lil-gui .lil-gui > .lil-title')].map((e) => e.textContent.trim()),
+          );
+          for (const folder of folders) assert.ok(want.folders.has(folder), `${pagePath}: folder '${folder}'`);
+          const task = await opened.page.locator('.lab-task:visible summary').innerText();
+          assert.equal(task, lang === 'es' ? 'Qué hacer' : 'What to do');
+        } finally {
+          await opened.close();
         }
-        const folders = await opened.page.evaluate(() =>
-          [...document.querySelectorAll('.lil-gui .lil-gui > .lil-title')].map((e) => e.textContent.trim()),
-        );
-        for (const folder of folders) assert.ok(Object.values(table).includes(folder), `${pagePath}: folder '${folder}'`);
-        const task = await opened.page.locator('.lab-task:visible summary').innerText();
-        assert.equal(task, lang === 'es' ? 'Qué hacer' : 'What to do');
-      } finally {
-        await opened.close();
       }
-    }
-  });
+    });
+  }
 }
 
 test('the screenshot button downloads the canvas as a PNG named after the page', async () => {

@@ -1,4 +1,4 @@
-// The accuracy / speed variants (issue 5, sections 3 and 4): each loads without errors and
+// The accuracy / speed variants: each loads without errors and
 // differs from (or matches) the lesson as it should; the error view is black for the lesson and
 // lights up for Gouraud; the stats readout shows with stats=1. No timing assertions: the bench
 // (npm run bench) measures, these tests only check behaviour.
@@ -6,15 +6,18 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { startLab } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 import { emulateFp16, roundHalf } from '../../research/page/fp16-emulation.js';
 import { withGamma22 } from '../../research/page/variant-shaders.js';
-import { parseParams, formatParams } from '../../js/params.js';
+import { createSchema } from '../../js/params.js';
+import { KEYS } from '../../js/keys.js';
+import { RESEARCH_KEYS } from '../../research/page/keys.js';
 
 let lab;
 before(async () => {
-  lab = await startLab();
+  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
 });
 after(async () => lab?.close());
 
@@ -140,7 +143,9 @@ test('fp16 emulation: half rounding, every lesson shader rewritten; gamma22 need
   }
   assert.throws(() => emulateFp16('void main() { gl_FragColor = vec4(1.0 +; }'), /fp16-emulation: line 1/);
   assert.throws(() => withGamma22('void main() {}'), /variant-shaders: srgb=gamma22 needs/);
-  const { state, problems } = parseParams('?shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1&sphereSegments=17');
+  const research = createSchema({ ...KEYS, ...RESEARCH_KEYS });
+  const { state, problems, unknown } = research.parse('?shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1&sphereSegments=17');
+  assert.deepEqual(unknown, []);
   assert.deepEqual(problems, ["params: sphereSegments must be one of 0, 16, 64, 256, got '17'; '17' ignored"]);
-  assert.equal(formatParams(state), 'shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1');
+  assert.equal(research.format(state), 'shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1');
 });

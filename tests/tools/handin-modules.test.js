@@ -1,4 +1,4 @@
-// The hand-in's pure modules (issue 4, section 2), shared by the hand-in page, its CLI and the
+// The hand-in's pure modules, shared by the hand-in page, its CLI and the
 // grader: shader tags, line diffs, the readme, the zip. No browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// The kit builder's pure parts (issue 4, section 1): stripping solution blocks, and the import
+// The kit builder's pure parts: stripping solution blocks, and the import
 // closure that decides which node_modules files the kit ships. No browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

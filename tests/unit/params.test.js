@@ -55,7 +55,7 @@ test('log2 sliders give 2^value to the shader; linear ones their value', () => {
 test('every English string has a Spanish one, and lang= wins over the browser', () => {
   const en = translator('en');
   const es = translator('es');
-  for (const key of ['mesh', 'badObj', 'fixLights', 'exposure', 'loadObj']) assert.notEqual(es(key), en(key), key);
+  for (const key of ['badObj', 'loadObj', 'notAnOption', 'noWebGL']) assert.notEqual(es(key), en(key), key);
   assert.equal(pickLanguage('es', ['en-US']), 'es');
   assert.equal(pickLanguage('', ['es-ES', 'en']), 'es');
   assert.equal(pickLanguage('', ['de-DE']), 'en');

@@ -1,0 +1,142 @@
+// Every state key of a lesson page, declared once: how the URL spells it (parse/format), its
+// default and range, the uniform it feeds, the handler that applies it (js/apply.js), the panel
+// folder it sits in and its labels. The order of the rows is the order keys are applied (the
+// mesh before the helpers drawn on it) and the order of the panel. URL parameters, the panel
+// and lab.set() all read this table (README, "Test API"); a plugin (js/plugins.js) adds rows of
+// its own. Pure: no DOM, so Node tests import it.
+//
+// Slider values are kept in slider units (log2 where `log2` is set), exactly as the URL carries
+// them; js/params.js's uniformValue() turns them into what the shader receives.
+
+export const bool = { parse: (s) => s === '1' || s === 'true', format: (v) => (v ? '1' : '0') };
+export const text = { parse: (s) => s, format: (v) => v };
+export const number = { parse: Number, format: (v) => String(Number(v.toPrecision(6))) };
+export const choice = (values) => ({ ...text, values });
+const vector = {
+  parse: (s) => s.split(',').map(Number),
+  format: (v) => v.map((x) => Number(x.toFixed(4))).join(','),
+};
+// lights=x,y,z,r,g,b;x,y,z,r,g,b — world positions and linear colours, replacing the course's
+// two lights (a light on the surface, inside the mesh: the accuracy sweeps use it).
+const lightList = {
+  parse: (s) =>
+    s.split(';').map((light) => {
+      const n = light.split(',').map(Number);
+      if (n.length !== 6 || !n.every(Number.isFinite)) throw new Error('params: lights must be x,y,z,r,g,b groups separated by ;');
+      return { position: n.slice(0, 3), color: n.slice(3) };
+    }),
+  format: (v) => v.map((l) => [...l.position, ...l.color].join(',')).join(';'),
+  check: (v) => v === null || (Array.isArray(v) && v.length > 0 && v.every((l) =>
+    [l.position, l.color].every((p) => Array.isArray(p) && p.length === 3 && p.every(Number.isFinite)))),
+  expected: 'a non-empty list of { position: [x, y, z], color: [r, g, b] }',
+};
+/** WxH in pixels, e.g. 512x512: the one parser of the size parameter (the tools import it). */
+export function parseSize(s) {
+  const m = /^(\d+)x(\d+)$/.exec(String(s));
+  if (!m) throw new Error(`params: size must be WIDTHxHEIGHT in pixels, e.g. 512x512, got '${s}'`);
+  return [Number(m[1]), Number(m[2])];
+}
+const size = {
+  parse: parseSize,
+  format: (v) => v.join('x'),
+  check: (v) => v === null || (Array.isArray(v) && v.length === 2 && v.every((n) => Number.isInteger(n) && n > 0 && n <= 8192)),
+  expected: 'WIDTHxHEIGHT in pixels, e.g. 512x512',
+};
+
+const label = (en, es) => ({ en, es });
+
+// Handbook of the columns: apply names a handler of js/apply.js ('start': read once when the
+// page starts; 'frame': read before every frame); folder: the panel folder (null: URL and
+// lab.set only). The handout's sections: exposure (2), roughness holding 1/m (3, footnote 3),
+// bumpiness (5).
+export const KEYS = {
+  lights: { ...lightList, default: null, apply: 'lights', folder: null },
+  mesh: {
+    ...text, default: 'sphere', apply: 'mesh', folder: 'model',
+    label: label('Mesh', 'Malla'),
+    tip: label('The OBJ mesh drawn with your shaders (fitted to a sphere of radius 1).', 'La malla OBJ que se dibuja con tus shaders (ajustada a una esfera de radio 1).'),
+  },
+  texture: {
+    ...text, default: 'none', uniform: 'diffuseTexture', apply: 'texture', folder: 'textures',
+    label: label('Diffuse texture', 'Textura difusa'),
+    tip: label('The image bound to uniform sampler2D diffuseTexture (stored in sRGB).', 'La imagen asignada a uniform sampler2D diffuseTexture (guardada en sRGB).'),
+  },
+  normalMap: {
+    ...text, default: 'none', uniform: 'normalMap', apply: 'texture', folder: 'textures',
+    label: label('Normal map', 'Mapa de normales'),
+    tip: label('The image bound to uniform sampler2D normalMap (tangent space, green down).', 'La imagen asignada a uniform sampler2D normalMap (espacio tangente, verde hacia abajo).'),
+  },
+  envMap: {
+    ...text, default: 'none', uniform: 'environmentMap', apply: 'texture', folder: 'textures',
+    label: label('Environment map', 'Mapa de entorno'),
+    tip: label('The cube map bound to uniform samplerCube environmentMap.', 'El cube map asignado a uniform samplerCube environmentMap.'),
+  },
+  showEnvironment: {
+    ...bool, default: false, apply: 'environment', folder: 'view',
+    label: label('Show environment', 'Mostrar entorno'),
+    tip: label('Draws the cube map behind the mesh, fixed to the camera like the reflection.', 'Dibuja el cube map detrás de la malla, fijo a la cámara como el reflejo.'),
+  },
+  axes: {
+    ...bool, default: true, apply: 'axes', folder: 'view',
+    label: label('Show axes', 'Mostrar ejes'),
+    tip: label('World axes: x red, y green, z blue, length 1.5.', 'Ejes del mundo: x rojo, y verde, z azul, longitud 1.5.'),
+  },
+  wireframe: {
+    ...bool, default: false, apply: 'material', folder: 'view',
+    label: label('Wireframe', 'Alambre (wireframe)'),
+    tip: label('Draws the triangles\' edges only.', 'Dibuja sólo las aristas de los triángulos.'),
+  },
+  debugView: {
+    ...text, default: 'none', apply: 'material', folder: 'view',
+    label: label('Debug view', 'Vista de depuración'),
+    tip: label('Shows a value as colour instead of your shader, which is left untouched.', 'Muestra un valor como color en lugar de tu shader, que no se modifica.'),
+  },
+  normals: {
+    ...bool, default: false, apply: 'helpers', folder: 'view',
+    label: label('Show normals', 'Mostrar normales'),
+    tip: label('Draws each vertex normal (attribute normal) as a yellow line.', 'Dibuja la normal de cada vértice (attribute normal) como una línea amarilla.'),
+  },
+  showTangents: {
+    ...bool, default: false, apply: 'helpers', folder: 'view',
+    label: label('Show tangents', 'Mostrar tangentes'),
+    tip: label('Draws each vertex tangent (attribute tangent) as a cyan line.', 'Dibuja la tangente de cada vértice (attribute tangent) como una línea cian.'),
+  },
+  normalLength: {
+    ...number, default: 0.3, min: 0.02, max: 0.5, apply: 'helpers', folder: 'view',
+    label: label('Normal length', 'Longitud de normales'),
+    tip: label('Length of the normal and tangent lines.', 'Longitud de las líneas de normales y tangentes.'),
+  },
+  fixLights: {
+    ...bool, default: false, apply: 'frame', folder: 'view',
+    label: label('Fix lights to camera', 'Fijar luces a la cámara'),
+    tip: label('Uses the lights\' world positions as view-space positions: the lights move with the camera.', 'Usa las posiciones de las luces en el mundo como posiciones en espacio de cámara: las luces se mueven con la cámara.'),
+  },
+  exposure: {
+    ...number, default: 14, min: 10, max: 18, log2: true, uniform: 'exposure', apply: 'uniform', folder: 'shading',
+    label: label('Exposure (log2)', 'Exposición (log2)'),
+    tip: label('uniform float exposure = 2^value: scales the light before to_sRGB.', 'uniform float exposure = 2^valor: escala la luz antes de to_sRGB.'),
+  },
+  roughness: {
+    ...number, default: -8, min: -16, max: 0, log2: true, uniform: 'roughness', apply: 'uniform', folder: 'shading',
+    label: label('Roughness (log2)', 'Rugosidad (log2)'),
+    tip: label('uniform float roughness = 2^value, which holds 1/m (m: Blinn-Phong exponent).', 'uniform float roughness = 2^valor, que contiene 1/m (m: exponente de Blinn-Phong).'),
+  },
+  bumpiness: {
+    ...number, default: 0, min: -4, max: 4, log2: true, uniform: 'bumpiness', apply: 'uniform', folder: 'shading',
+    label: label('Bumpiness (log2)', 'Relieve (log2)'),
+    tip: label('uniform float bumpiness = 2^value: multiplies the normal map\'s x and y.', 'uniform float bumpiness = 2^valor: multiplica x e y del mapa de normales.'),
+  },
+  camera: { ...vector, default: [0, 0, 5], length: 3, apply: 'camera', folder: null },
+  size: { ...size, default: null, apply: 'start', folder: null },
+  ui: { ...bool, default: true, apply: 'start', folder: null },
+  lang: { ...text, default: '', apply: 'start', folder: null },
+};
+
+// Panel folders in the order they appear, with their titles.
+export const FOLDERS = {
+  model: label('Model', 'Modelo'),
+  textures: label('Textures', 'Texturas'),
+  view: label('View', 'Vista'),
+  shading: label('Shading', 'Sombreado'),
+  tools: label('Tools', 'Herramientas'),
+};

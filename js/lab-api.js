@@ -1,0 +1,67 @@
+// window.lab, the test API (README, "Test API"): what the grader, the hand-in page, the
+// benchmarks and the tests drive a page through. It only grows: members are added, never
+// renamed or removed.
+
+import * as THREE from 'three';
+
+/**
+ * config: the page's startLab config; viewer, scene, shaders, control, messages: the page's
+ * parts (js/viewer.js, js/scene.js, js/shaders.js, js/state.js, js/messages.js); state: the
+ * page state; extend(plugin): js/lab.js's.
+ */
+export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend }) {
+  return {
+    /** Assets loaded and on the GPU, shaders compiled, first frame drawn (settles even when a shader fails). */
+    ready: null,
+    errors: messages.errors,
+    shaderErrors: shaders.errors,
+    warnings: shaders.warnings,
+    /** Same keys and values as the URL (strings or parsed values); settles after the frame. */
+    set: (params) => control.set(params),
+    /** Every key back to the page's defaults, then `params`; settles after the frame. */
+    reset: (params) => control.reset(params),
+    render: () => viewer.requestRender(),
+    snapshot: async () => viewer.snapshot(),
+    loadFile: (slot, file) => control.loadFile(slot, file),
+    reloadShaders: () => shaders.reload(),
+    /**
+     * Replaces the shaders with another file's ({ vertex, fragment } text), recompiles and
+     * draws; `html`, that file's text, gives the lines of shaderErrors. Resolves to whether
+     * they compiled.
+     */
+    setShaders: (sources, options) => shaders.set(sources, options),
+    /** Installs a plugin (js/plugins.js) into the running page; settles after its keys are applied. */
+    extend,
+    get debugViews() {
+      return scene.debugViews;
+    },
+    lesson: config.lesson,
+    get state() {
+      return structuredClone(state);
+    },
+    get meshInfo() {
+      return scene.meshInfo;
+    },
+    get frames() {
+      return viewer.frames;
+    },
+    uniforms: scene.material.uniforms,
+    renderer: viewer.renderer,
+    scene: viewer.scene,
+    camera: viewer.camera,
+    controls: viewer.controls,
+    mesh: scene.mesh,
+    material: scene.material,
+    THREE,
+  };
+}
+
+/**
+ * window.lab of a page whose WebGL 2 context could not be created: it exists, says why in
+ * `errors`, and `ready` rejects with that reason, so a tool waiting on it learns at once.
+ */
+export function labWithoutWebGL(config, reason) {
+  const ready = Promise.reject(new Error(reason));
+  ready.catch(() => {}); // a page nobody waits on logs no unhandled rejection
+  return { ready, errors: [reason], shaderErrors: [], warnings: [], webgl: false, lesson: config.lesson };
+}

@@ -1,0 +1,68 @@
+// The lesson's scene: the student's material on the mesh, the back-face pass, the lights put
+// in view space each frame, the environment background, and which material the mesh wears
+// (a debug view, the warning colour after a compile error, a plugin's stand-in, or the lesson's).
+
+import * as THREE from 'three';
+import { createMaterial, createBackFaces, updateLights, LIGHTS } from './material.js';
+import { createEnvironmentBackground } from './environment.js';
+import { createDebugViews, availableViews } from './debug-views.js';
+import { createLegend } from './page-tools.js';
+
+// Drawn instead of the lesson while its shaders do not compile.
+const WARNING_COLOR = 0xff5a1e;
+
+/**
+ * Builds the scene of one page in `viewer` (js/viewer.js). `sources`: { vertex, fragment };
+ * `uniforms`: the names the page lists; `state`: the page state (read each frame);
+ * `tangents`: whether the page asks for tangent attributes.
+ */
+export function createLessonScene({ viewer, sources, uniforms, state, tangents, t }) {
+  const material = createMaterial({ vertexShader: sources.vertex, fragmentShader: sources.fragment, uniforms });
+  const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
+  viewer.scene.add(mesh);
+  const syncBackFaces = createBackFaces(mesh);
+  viewer.onBeforeRender(() => syncBackFaces(viewer.camera));
+  viewer.onBeforeRender(() => updateLights(material.uniforms, viewer.camera, state.fixLights, state.lights ?? LIGHTS));
+
+  const environment = material.uniforms.environmentMap ? createEnvironmentBackground(viewer.camera) : null;
+  if (environment) viewer.scene.add(environment.object);
+  const debugViews = createDebugViews({ lightPositions: material.uniforms.lightPositions ?? { value: [] } });
+  const showLegend = createLegend(document.body, t);
+  const warning = new THREE.MeshBasicMaterial({
+    color: new THREE.Color().setHex(WARNING_COLOR, THREE.LinearSRGBColorSpace), // these bytes on screen
+    side: THREE.DoubleSide,
+  });
+  let failed = false;
+  let override = () => null;
+
+  const scene = {
+    material,
+    mesh,
+    environment,
+    meshInfo: null,
+    debugViews: availableViews({ tangents, lights: Boolean(material.uniforms.lightPositions) }),
+    /** A plugin's source of generated meshes: (state) => { geometry, info } | null (js/plugins.js). */
+    meshSource: null,
+    /** The material on the mesh, chosen again after anything that affects the choice. */
+    updateMaterial() {
+      mesh.material = debugViews(state.debugView) ?? (failed ? warning : override() ?? material);
+      mesh.material.wireframe = state.wireframe;
+      material.wireframe = state.wireframe;
+      showLegend(state.debugView);
+    },
+    /** While `on`, the mesh wears the warning colour (the shaders do not compile). */
+    setFailed(on) {
+      failed = on;
+      scene.updateMaterial();
+    },
+    get failed() {
+      return failed;
+    },
+    /** A plugin's stand-in for the lesson material: () => material | null. */
+    setOverride(fn) {
+      override = fn;
+      scene.updateMaterial();
+    },
+  };
+  return scene;
+}

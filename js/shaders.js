@@ -1,0 +1,107 @@
+// The student's shaders on the page: their sources, compiling them into the lesson material,
+// compile errors as data (lab.shaderErrors) and on screen at the HTML line, lint warnings, and
+// replacing the sources (Reload shaders, or a tool giving another file's shaders).
+
+import { shaderSource } from './material.js';
+
+/** The text of the page's two shader tags. */
+export const readSources = (ids) => ({ vertex: shaderSource(ids.vertex), fragment: shaderSource(ids.fragment) });
+import { captureShaderErrors, scriptTagLine } from './shader-errors.js';
+import { lintShaders } from './shader-lint.js';
+import { fetchShaderSources } from './shader-reload.js';
+
+/**
+ * ids: { vertex, fragment } script ids; sources: their text (readSources); scene: js/scene.js's; viewer, messages, t as elsewhere;
+ * pageName: the file name without .html (messages say which file to edit).
+ */
+export function createShaders({ ids, sources, scene, viewer, messages, t, pageName }) {
+  const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
+  const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
+  const warnings = []; // lint warnings, as shown: lab.warnings
+  const ownHtml = () => fetch(location.href, { cache: 'no-store' }).then((r) => r.text()).catch(() => '');
+  let html = ownHtml; // the HTML the sources came from, for their line numbers
+
+  const capture = captureShaderErrors(viewer.renderer, {
+    sources,
+    ids,
+    lineWord: t('line'),
+    html: () => html(),
+    report: (stage, text, entries = []) => {
+      errors.push(...entries.map((e) => ({ stage, line: e.htmlLine, message: e.message })));
+      messages.show(t('shaderError', { stage, file: `${pageName}.html` }), { kind: 'error', detail: text, group: 'shader' });
+      scene.setFailed(true);
+      viewer.requestRender();
+    },
+  });
+
+  /** Gives the lesson material the current sources, through the plugins' wrappers. */
+  function compile() {
+    const wrap = (stage) => wrappers.reduce((s, w) => w(s, stage), sources[stage]);
+    scene.material.vertexShader = wrap('vertex');
+    scene.material.fragmentShader = wrap('fragment');
+    scene.material.needsUpdate = true;
+  }
+
+  /** Shows the lint warnings of the current sources, at their HTML lines, in a quieter style. */
+  async function lint() {
+    const text = await html();
+    warnings.length = 0;
+    for (const w of lintShaders(sources)) {
+      const tagLine = scriptTagLine(text, ids[w.stage]);
+      const shown = t(`warn_${w.code}`, { ...w, file: `${pageName}.html`, line: tagLine ? tagLine + w.line - 1 : w.line });
+      warnings.push(shown);
+      messages.show(shown, { kind: 'warning', group: 'shader' });
+    }
+  }
+
+  /** Compiles and draws; settles once the frame is drawn and every error and warning is known. */
+  async function settle() {
+    await viewer.requestRender();
+    await Promise.all([capture.settled(), lint()]);
+    await viewer.requestRender();
+  }
+
+  /** Replaces the sources, recompiles, draws; resolves to whether they compiled. */
+  async function replace(fresh, fromHtml = ownHtml) {
+    messages.clear('shader');
+    errors.length = 0;
+    Object.assign(sources, fresh);
+    html = fromHtml;
+    compile();
+    scene.setFailed(false);
+    await settle();
+    return !scene.failed;
+  }
+
+  return {
+    sources,
+    errors,
+    warnings,
+    compile,
+    lint,
+    settled: () => capture.settled(),
+    /** A plugin's prelude around the student's text (strict math, say); recompiles. */
+    addWrapper(wrapper) {
+      wrappers.push(wrapper);
+      compile();
+    },
+    /** Reload shaders: reads the page's file again; keeps everything else as it is. */
+    async reload() {
+      let fresh;
+      try {
+        fresh = await fetchShaderSources(location.href, ids);
+      } catch (error) {
+        messages.show(t('reloadFailed', { reason: error.message }), { kind: 'error' });
+        return;
+      }
+      if (await replace(fresh)) messages.show(t('shadersReloaded'), { kind: 'notice', group: 'shader' });
+    },
+    /**
+     * Another file's shaders (the grader, the hand-in page): `html`, the text of that file, gives
+     * the line numbers of lab.shaderErrors and the warnings. Resolves to whether they compiled.
+     */
+    set({ vertex, fragment }, { html: text } = {}) {
+      return replace({ vertex, fragment }, text === undefined ? ownHtml : () => Promise.resolve(text));
+    },
+  };
+}

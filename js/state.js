@@ -1,0 +1,80 @@
+// Changing the page state: lab.set(), lab.reset(), a panel control and a dropped file all come
+// through here. Keys are applied in the order of their rows (js/keys.js); a key whose
+// application fails (a mesh that does not load, say) goes back to its previous value, so the
+// state, the panel and the address always describe what is on screen.
+
+/**
+ * schema: js/params.js's; state: the page state (mutated in place); pageDefaults: the page's;
+ * apply(key, file?): js/apply.js's; after(): redraws the panel; render(): a Promise of a frame.
+ */
+export function createStateControl({ schema, state, pageDefaults, apply, after, render }) {
+  const fromFile = new Set(); // keys holding a student's file: not expressible in the URL
+  let urlTimer = null;
+
+  function updateUrl() {
+    clearTimeout(urlTimer);
+    urlTimer = setTimeout(() => {
+      const shown = Object.fromEntries(Object.entries(state).filter(([k]) => !fromFile.has(k)));
+      const query = schema.format(shown, pageDefaults);
+      history.replaceState(null, '', query ? `?${query}` : location.pathname);
+    }, 100);
+  }
+
+  /** Applies one key with `value` (a File for `file`); restores the old value if it fails. */
+  async function commit(key, value, file) {
+    const previous = state[key];
+    state[key] = value;
+    const took = await apply(key, file);
+    // Only undo our own value: a newer change of the key may have landed meanwhile.
+    if (took === false && state[key] === value) state[key] = previous;
+    return took;
+  }
+
+  /** Applies `values` (key -> checked value) in row order, then draws once. */
+  async function applyAll(values) {
+    const keys = Object.keys(schema.rows).filter((k) => k in values);
+    const results = await Promise.all(keys.map((k) => {
+      fromFile.delete(k);
+      return commit(k, values[k]);
+    }));
+    after();
+    updateUrl();
+    await render();
+    return Object.fromEntries(keys.map((k, i) => [k, results[i] !== false]));
+  }
+
+  /** Checks every value first, so one bad key changes nothing. */
+  function checked(params) {
+    return Object.fromEntries(Object.entries(params).map(([key, raw]) => {
+      if (!schema.rows[key]) throw new Error(`lab.set: unknown key '${key}' (known: ${Object.keys(schema.rows).join(', ')})`);
+      return [key, schema.read(key, raw)];
+    }));
+  }
+
+  return {
+    fromFile,
+    updateUrl,
+    /** Same keys and values as the URL (strings or values); settles after the frame. */
+    set: (params) => applyAll(checked(params)),
+    /** Every key back to the page's defaults (start-only keys stay), then `params`. */
+    reset(params = {}) {
+      const wanted = { ...schema.defaults(pageDefaults), ...checked(params) };
+      const changed = {};
+      for (const [key, value] of Object.entries(wanted)) {
+        if (schema.rows[key].apply === 'start') continue;
+        const same = value === state[key] || (value !== null && state[key] !== null && schema.rows[key].format(value) === schema.rows[key].format(state[key]));
+        if (!same || fromFile.has(key)) changed[key] = value;
+      }
+      return applyAll(changed);
+    },
+    /** Applies the whole state as it is (the page's start, or a plugin's keys). */
+    applyKeys: (keys) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]]))),
+    /** A student's file into a slot (mesh, texture, normalMap), as a drop does. */
+    async loadFile(slot, file) {
+      if ((await commit(slot, file.name, file)) === true) fromFile.add(slot);
+      after();
+      updateUrl();
+      await render();
+    },
+  };
+}

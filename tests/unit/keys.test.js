@@ -1,0 +1,67 @@
+// The table of state keys (js/keys.js) and the research plugin's rows (research/page/keys.js):
+// every key is applied by some handler, every control a student sees is labelled in both
+// languages, and a plugin cannot declare a key twice or one without a handler.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { KEYS, FOLDERS, parseSize } from '../../js/keys.js';
+import { createSchema } from '../../js/params.js';
+import { HANDLER_NAMES, handlerName } from '../../js/apply.js';
+import { mergePlugin } from '../../js/plugins.js';
+import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
+
+test('every key of the shipped layer names a handler of js/apply.js', () => {
+  for (const [key, row] of Object.entries(KEYS)) {
+    assert.ok(HANDLER_NAMES.includes(row.apply), `${key}: apply ${JSON.stringify(row.apply)} is no handler`);
+    assert.equal(handlerName(key, row), row.apply);
+  }
+});
+
+test('a key without a handler is an error naming it, not a silent no-op', () => {
+  assert.throws(() => handlerName('glow', { default: 0 }), /keys: 'glow' has apply undefined; use one of/);
+  assert.throws(() => handlerName('glow', { apply: 'unifrom' }), /'glow' has apply "unifrom"/);
+});
+
+const LABELLED = [...Object.entries(KEYS), ...Object.entries(RESEARCH_KEYS)].filter(([, row]) => row.folder);
+for (const [key, row] of LABELLED) {
+  test(`panel key ${key}: a folder that exists, a label and a tooltip in Spanish and English`, () => {
+    assert.ok(row.folder in { ...FOLDERS, ...RESEARCH_FOLDERS }, `${key}: folder ${row.folder}`);
+    for (const lang of ['en', 'es']) {
+      assert.ok(row.label?.[lang]?.length > 0, `${key}: label.${lang}`);
+      assert.ok(row.tip?.[lang]?.length > 10, `${key}: tip.${lang}`);
+    }
+    for (const value of row.values ?? []) {
+      if (row.valueLabels) for (const lang of ['en', 'es']) assert.ok(row.valueLabels[value]?.[lang], `${key}=${value}: ${lang} label`);
+    }
+  });
+}
+
+test('the shipped schema has no research key; with the plugin merged it reads them from the URL', () => {
+  const search = '?shading=gouraud&strictMath=1&exposure=12';
+  const rows = { ...KEYS };
+  const shipped = createSchema(rows).parse(search);
+  assert.deepEqual(shipped.unknown, ['shading', 'strictMath']);
+  assert.ok(!Object.keys(RESEARCH_KEYS).some((k) => k in KEYS), 'no research key in js/keys.js');
+  const plugin = { name: 'research', keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([k, r]) => [k, { ...r, apply: () => true }])), install() {} };
+  const offered = mergePlugin(plugin, { rows, folders: { ...FOLDERS }, strings: {}, lesson: 'envMapping' });
+  assert.ok(!offered.includes('shading') && offered.includes('mipmaps'), 'envMapping offers mipmaps, not Gouraud');
+  const merged = createSchema(rows).parse(search);
+  assert.deepEqual(merged.unknown, []);
+  assert.equal(merged.state.shading, 'gouraud');
+  assert.equal(merged.state.strictMath, true);
+});
+
+const BAD_PLUGINS = [
+  ['no install', { name: 'x', keys: {} }, /exports default \{ name, keys, install/],
+  ['a key the page has', { name: 'x', keys: { exposure: { apply: () => true } }, install() {} }, /x declares 'exposure', which the page already has/],
+  ['a row without apply', { name: 'x', keys: { glow: { default: 0 } }, install() {} }, /x: key 'glow' needs an apply\(key\) function/],
+];
+for (const [name, plugin, message] of BAD_PLUGINS) {
+  test(`a plugin with ${name} is refused`, () => {
+    assert.throws(() => mergePlugin(plugin, { rows: { ...KEYS }, folders: {}, strings: {}, lesson: 'phong' }), message);
+  });
+}
+
+test('size is parsed once, as WIDTHxHEIGHT', () => {
+  assert.deepEqual(parseSize('512x256'), [512, 256]);
+  assert.throws(() => parseSize('512'), /size must be WIDTHxHEIGHT/);
+});
