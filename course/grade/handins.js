@@ -8,6 +8,7 @@ import { findShaderTags, replaceShaders, unsafeShaderText } from '../handin/shad
 import { outsideChanges, describeChanges } from '../handin/line-diff.js';
 import { parseReadme } from '../handin/readme.js';
 import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
+import { looksLikeBulk } from '../moodle/bulk.js';
 
 const MAX_DEPTH = 3; // Moodle's download nests each submission in a folder of its own
 
@@ -107,6 +108,9 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
       const prepared = preparePage(page, decode(await readEntry(entry)), kitPages[page]);
       if (prepared.warning) result.warnings.push(prepared.warning);
       result.pages[page] = prepared;
+    }
+    if (!anyPage && looksLikeBulk(files.map((e) => e.name))) {
+      throw new ArchiveError("Moodle's \"Download all submissions\" zip, not one hand-in: give it to npm run grade, which unpacks it (course/moodle/roundtrip.js)");
     }
     if (!anyPage) throw new ArchiveError(`no lesson pages in the zip (expected ${LESSONS.join(', ')})`);
     const readme = files.filter((e) => README_PATTERN.test(basename(e.name))).sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
