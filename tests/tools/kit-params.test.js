@@ -1,0 +1,123 @@
+// No URL parameter makes a kit page draw the answer. The starter kit is built (without its
+// self-check images) and served alone, as a student serves it; every lesson page is opened
+// under every parameter the README documents, on the default scene and on the teapot, and
+// compared with the solution's picture of the same scene (the solution page, lesson shader).
+// The research options (research/page/plugin.js) are not in the kit: the page says so and the
+// skeleton's magenta placeholder is what it draws.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { buildKit, KIT_NAME } from '../../course/kit/build.js';
+import { compareImages } from '../../course/handin/metric.js';
+import { startLab } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
+import { decodePng } from '../harness/compare.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-kit-params-'));
+const SIZE = '128x128';
+const MESHES = [{}, { mesh: 'teapot', camera: '0.8,1.0,2.0' }];
+// The research room's options, each alone (README, "Test API").
+const RESEARCH = {
+  phong: [{ shading: 'gouraud' }, { precision: 'mediump' }, { srgb: 'gamma22' }, { sphereSegments: 64 }, { mipmaps: 0 }, { errorView: 1 }, { stats: 1 }, { strictMath: 1 }],
+  envMapping: [{ mipmaps: 0 }, { stats: 1 }, { strictMath: 1 }, { shading: 'gouraud' }],
+  normalMapping: [{ precision: 'mediump' }, { srgb: 'gamma22' }, { mipmaps: 0 }, { errorView: 1 }, { stats: 1 }, { strictMath: 1 }, { shading: 'gouraud' }],
+};
+// The shipped options: every one the README documents, at the ends of the sliders.
+const SHIPPED = [
+  { axes: 0 }, { wireframe: 1 }, { normals: 1 }, { fixLights: 1 }, { showEnvironment: 1 }, { showTangents: 1 },
+  { exposure: 10 }, { exposure: 18 }, { roughness: -16 }, { roughness: 0 }, { bumpiness: -4 }, { bumpiness: 4 },
+  { normalLength: 0.5 }, { texture: 'data/textures/uvgrid.png' }, { texture: 'none' }, { normalMap: 'none' },
+  { lights: '3,3,3,1,1,1' }, { camera: '0,0,2' },
+  ...['normals', 'uvs', 'tangents', 'bitangents', 'lightVector'].map((debugView) => ({ debugView })),
+];
+const LESSONS = Object.keys(RESEARCH);
+let kit;
+let solution;
+
+before(async () => {
+  await buildKit({ root: ROOT, out: tmp });
+  kit = await startLab({ root: path.join(tmp, KIT_NAME) });
+  solution = await startLab({ root: ROOT });
+});
+after(async () => {
+  await Promise.all([kit?.close(), solution?.close()]);
+  fs.rmSync(tmp, { recursive: true, force: true });
+});
+
+async function render(session, page, params) {
+  const opened = await openPage(session, `${page}.html`, { size: SIZE, ...params }, { allowErrors: true });
+  try {
+    const png = await screenshot(opened.page);
+    const notices = await opened.page.evaluate(() => [...document.querySelectorAll('.lab-message')].map((m) => m.textContent));
+    return { image: decodePng(png), notices };
+  } finally {
+    await opened.close();
+  }
+}
+
+/** A page kept open: draw(params) resets the state to params and decodes a snapshot. */
+async function warm(session, page) {
+  const opened = await openPage(session, `${page}.html`, { size: SIZE });
+  return {
+    async draw(params) {
+      await opened.page.evaluate((p) => window.lab.reset(p), Object.fromEntries(Object.entries(params).map(([k, v]) => [k, String(v)])));
+      return decodePng(await screenshot(opened.page));
+    },
+    close: () => opened.close(),
+  };
+}
+
+// Share of the pixels the mesh covers (not the clear colour #707080) that are the placeholder's magenta.
+function magentaShare({ data }) {
+  let mesh = 0;
+  let magenta = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
+    if (Math.abs(r - 0x70) + Math.abs(g - 0x70) + Math.abs(b - 0x80) < 24) continue;
+    mesh++;
+    if (r > 200 && g < 60 && b > 200) magenta++;
+  }
+  return magenta / Math.max(1, mesh);
+}
+
+for (const lesson of LESSONS) {
+  test(`kit ${lesson}.html: no research option draws anything but the placeholder, and the page says it is not in the kit`, async () => {
+    for (const scene of MESHES) {
+      const answer = (await render(solution, lesson, { ...scene, axes: 0 })).image;
+      // The skeleton's own picture: the placeholder (anti-aliased edges and the back-face
+      // pass inside an open mesh are the rest).
+      const placeholder = (await render(kit, lesson, { ...scene, axes: 0 })).image;
+      assert.ok(magentaShare(placeholder) > 0.9, `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`);
+      assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
+      for (const option of RESEARCH[lesson]) {
+        const { image, notices } = await render(kit, lesson, { ...scene, axes: 0, ...option });
+        const [key] = Object.keys(option);
+        const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
+        assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholder.data)) === 0, `${what} draws something other than the placeholder`);
+        assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
+      }
+    }
+  });
+
+  test(`kit ${lesson}.html: no documented option of the page draws the solution's picture`, async () => {
+    // One page each, every scene through lab.reset() (the same state the URL would give).
+    const [answers, kitPage] = await Promise.all([warm(solution, lesson), warm(kit, lesson)]);
+    try {
+      for (const scene of MESHES) {
+        for (const option of SHIPPED) {
+          // The solution's picture of this scene: the solution page with its lesson shader.
+          const { debugView, ...lessonParams } = { ...scene, ...option };
+          const answer = await answers.draw(lessonParams);
+          const image = await kitPage.draw({ ...scene, ...option });
+          assert.ok(!compareImages(answer, image).pass, `${lesson} ${JSON.stringify({ ...scene, ...option })} draws the solution's picture`);
+        }
+      }
+    } finally {
+      await Promise.all([answers.close(), kitPage.close()]);
+    }
+  });
+}
