@@ -1,0 +1,168 @@
+// The second engine: every lesson page in Firefox ESR (headful on Xvfb, Mesa llvmpipe, over
+// WebDriver BiDi: infra/firefox.js) loads without errors and draws its default scene at 256x256,
+// and that render is compared with Chromium's (SwiftShader) by the grading metric
+// (course/handin/metric.js), as the grader would if a student's page were rendered in Firefox.
+// The off-shares are measurement for the metric's calibration: the limits below hold with a
+// margin of about 3x over what was measured (the numbers are beside each row); ENGINE_SCENES=1
+// also measures every public scene of course/scenes.json. Figures go to
+// tests/output/engines/firefox-vs-chromium.json.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import crypto from 'node:crypto';
+import fs from 'node:fs';
+import path from 'node:path';
+import pngjs from 'pngjs';
+import { engines } from '../../infra/engines.js';
+import { startFirefoxLab, openFirefoxPage, launchFirefox, running } from '../../infra/firefox.js';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
+import { compareImages } from '../../course/handin/metric.js';
+import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+
+const { PNG } = pngjs;
+const SIZE = '256x256';
+const OUT = path.join(REPO_ROOT, 'tests/output/engines');
+const here = engines();
+const noFirefox = !here.includes('firefox') && 'Firefox is not among the engines here (infra/engines.js; ENGINES=firefox to require it)';
+const noChromium = !here.includes('chromium') && 'ENGINES leaves Chromium out: no render to compare with';
+
+// Measured here (Firefox 153 ESR on llvmpipe vs Chromium on SwiftShader, 256x256): off-share
+// 0.020% / 0.003% / 0.166% / 0.041%, mean difference 0.067 / 0.007 / 0.175 / 0.063. Off pixels
+// are silhouette and axis-line pixels (MSAA coverage, line ends) plus, on envMapping and
+// normalMapping, texels of high-frequency textures (LOD and filtering: see the report).
+// envMapping's default scene fails the grading metric across engines (0.166% > 0.1%).
+const PAGES = [
+  { page: 'simpleTexture', maxOffShare: 0.0006, maxMeanDiff: 0.2 },
+  { page: 'phong', maxOffShare: 0.0002, maxMeanDiff: 0.05 },
+  { page: 'envMapping', maxOffShare: 0.005, maxMeanDiff: 0.5 },
+  { page: 'normalMapping', maxOffShare: 0.0015, maxMeanDiff: 0.2 },
+];
+const CLEAR = [0x70, 0x70, 0x80]; // js/viewer.js CLEAR_COLOR
+
+let firefox;
+let chromium;
+const figures = { engines: here, firefox: {}, chromium: {}, scenes: [] };
+
+before(async () => {
+  if (noFirefox) return;
+  firefox = await startFirefoxLab();
+  figures.firefox = { version: firefox.version, launchMs: firefox.launchMs };
+  if (!noChromium) {
+    chromium = await startLab();
+    figures.chromium = { version: chromium.browser.version() };
+  }
+});
+after(async () => {
+  await firefox?.close();
+  await chromium?.close();
+  if (firefox) {
+    fs.mkdirSync(OUT, { recursive: true });
+    fs.writeFileSync(path.join(OUT, 'firefox-vs-chromium.json'), `${JSON.stringify(figures, null, 2)}\n`);
+  }
+});
+
+// In the page: median of 15 draws of the scene straight through three.js, each finished by
+// reading one pixel back, so the time is the GPU's work. lab.render() would wait for the next
+// animation frame, and measure the display's 60 Hz instead. Reported, never asserted.
+function renderMs() {
+  const { renderer, scene, camera } = window.lab;
+  const gl = renderer.getContext();
+  const pixel = new Uint8Array(4);
+  const times = [];
+  for (let i = 0; i < 15; i++) {
+    const t0 = performance.now();
+    renderer.render(scene, camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    times.push(performance.now() - t0);
+  }
+  return times.sort((a, b) => a - b)[7];
+}
+
+function meshShare({ data }) {
+  let drawn = 0;
+  for (let i = 0; i < data.length; i += 4) {
+    if (Math.abs(data[i] - CLEAR[0]) + Math.abs(data[i + 1] - CLEAR[1]) + Math.abs(data[i + 2] - CLEAR[2]) > 6) drawn++;
+  }
+  return drawn / (data.length / 4);
+}
+
+async function renderFirefox(page, params) {
+  const opened = await openFirefoxPage(firefox, `${page}.html`, { size: SIZE, ...params });
+  try {
+    return { png: await opened.snapshot(), loadMs: opened.loadMs, renderMs: await opened.page.evaluate(renderMs) };
+  } finally {
+    await opened.close();
+  }
+}
+
+async function renderChromium(page, params) {
+  const started = Date.now();
+  const opened = await openPage(chromium, `${page}.html`, { size: SIZE, ...params });
+  try {
+    const loadMs = Date.now() - started;
+    return { png: await screenshot(opened.page), loadMs, renderMs: await opened.page.evaluate(renderMs) };
+  } finally {
+    await opened.close();
+  }
+}
+
+// Of the pixels, so two runs (or two scenes) can be told identical or not.
+const md5 = ({ data }) => crypto.createHash('md5').update(data).digest('hex');
+
+async function compareScene(t, page, scene, params) {
+  const ff = await renderFirefox(page, params);
+  const image = PNG.sync.read(ff.png);
+  const row = { page, scene, firefox: { loadMs: ff.loadMs, renderMs: ff.renderMs, md5: md5(image) } };
+  figures.scenes.push(row);
+  if (noChromium) return { image, row };
+  const cr = await renderChromium(page, params);
+  const reference = PNG.sync.read(cr.png);
+  const result = compareImages(reference, image);
+  Object.assign(row, { chromium: { loadMs: cr.loadMs, renderMs: cr.renderMs, md5: md5(reference) }, offShare: result.offShare, meanDiff: result.meanDiff, maxDiff: result.maxDiff, pass: result.pass });
+  t.diagnostic(`${page}/${scene}: off ${(100 * result.offShare).toFixed(3)}%, mean ${result.meanDiff.toFixed(3)}, max ${result.maxDiff}, ` +
+    `load Firefox ${ff.loadMs} ms / Chromium ${cr.loadMs} ms, frame ${ff.renderMs.toFixed(1)} / ${cr.renderMs.toFixed(1)} ms`);
+  fs.mkdirSync(OUT, { recursive: true });
+  fs.writeFileSync(path.join(OUT, `${page}-${scene}-firefox.png`), ff.png);
+  fs.writeFileSync(path.join(OUT, `${page}-${scene}-chromium.png`), cr.png);
+  return { image, row, result };
+}
+
+for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
+  test(`firefox: ${page} loads without errors, draws its default scene at ${SIZE}, close to Chromium's`, { skip: noFirefox }, async (t) => {
+    const { image, result } = await compareScene(t, page, 'default', {});
+    assert.deepEqual([image.width, image.height], [256, 256]);
+    // The default mesh covers about 7% of the canvas; a black or empty frame fails here.
+    assert.ok(meshShare(image) > 0.03, `only ${(100 * meshShare(image)).toFixed(2)}% of the pixels differ from the clear colour`);
+    if (!result) return t.skip(noChromium);
+    assert.ok(result.offShare <= maxOffShare, `${(100 * result.offShare).toFixed(3)}% of pixels off by more than 8 (limit ${100 * maxOffShare}%)`);
+    assert.ok(result.meanDiff <= maxMeanDiff, `mean difference ${result.meanDiff.toFixed(3)} (limit ${maxMeanDiff})`);
+  });
+}
+
+test('firefox: window.labPlugins is set before the page runs (research plugin reads mipmaps=0)', { skip: noFirefox }, async () => {
+  const opened = await openFirefoxPage(firefox, 'phong.html', { size: SIZE, mipmaps: '0' }, { plugins: [RESEARCH_PLUGIN] });
+  try {
+    assert.equal(await opened.page.evaluate(() => window.lab.state.mipmaps), false);
+  } finally {
+    await opened.close();
+  }
+});
+
+test('firefox: every public scene, measured (ENGINE_SCENES=1)', { skip: noFirefox || (!process.env.ENGINE_SCENES && 'set ENGINE_SCENES=1 to measure every public scene') }, async (t) => {
+  const { pages } = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'course/scenes.json'), 'utf8'));
+  for (const [page, scenes] of Object.entries(pages)) {
+    for (const { name, params } of scenes) {
+      const { image } = await compareScene(t, page, name, params);
+      assert.ok(meshShare(image) > 0.005, `${page}/${name}: nothing drawn`);
+    }
+  }
+});
+
+test('firefox: close() leaves no Xvfb or Firefox running, also when the launch fails', { skip: noFirefox }, async () => {
+  assert.equal(running().length, 2, 'the session runs one Xvfb and one Firefox');
+  await firefox.close();
+  assert.deepEqual(running(), []);
+  // A Firefox that cannot start: the Xvfb started for it is stopped before the error surfaces.
+  await assert.rejects(launchFirefox({ executablePath: '/bin/false', timeout: 20_000 }), /infra\/firefox\.js: could not launch \/bin\/false on Xvfb :\d+/);
+  assert.deepEqual(running(), []);
+});
