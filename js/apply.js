@@ -21,6 +21,9 @@ const HELPERS = {
   showTangents: { make: (mesh, size) => new VertexTangentsHelper(mesh, size, 0x00ffff), attribute: 'tangent' },
 };
 
+// What loading() gives when a newer change of the same key started while it loaded.
+const SUPERSEDED = Symbol('superseded');
+
 /** The names a row of js/keys.js may give as `apply`. */
 export const HANDLER_NAMES = ['lights', 'mesh', 'texture', 'environment', 'axes', 'material', 'helpers', 'uniform', 'camera', 'frame', 'start'];
 
@@ -54,16 +57,21 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     return true;
   }
 
-  /** Runs a load under a "Loading …" line; false with the key's message when it fails. */
-  async function loading(key, file, name, load, onError) {
+  /**
+   * Runs a load under a "Loading …" line: { value } when it loaded (value may be null: "none"),
+   * SUPERSEDED when a newer change of the key started meanwhile, false (with the key's message)
+   * when it failed.
+   */
+  async function loading(key, name, load, onError) {
     const token = {};
     latest[key] = token;
     const line = messages.show(t('loading', { file: name }), { kind: 'info' });
     try {
       const value = await load();
-      return latest[key] === token ? value : null;
+      return latest[key] === token ? { value } : SUPERSEDED;
     } catch (error) {
-      if (latest[key] === token) onError(error);
+      if (latest[key] !== token) return SUPERSEDED;
+      onError(error);
       return false;
     } finally {
       line.remove();
@@ -72,11 +80,11 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
 
   async function applyMesh(key, file) {
     const name = file?.name ?? state.mesh;
-    const loaded = await loading('mesh', file, name,
+    const loaded = await loading('mesh', name,
       async () => (!file && (await scene.meshSource?.(state))) || loadMesh(file ?? meshUrl(state.mesh), { tangents }),
       (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }));
-    if (!loaded) return loaded;
-    const { geometry, info } = loaded;
+    if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
+    const { geometry, info } = loaded.value;
     mesh.geometry.dispose();
     mesh.geometry = geometry;
     updateHelpers();
@@ -93,12 +101,13 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     const slot = TEXTURES[key];
     const value = state[key];
     const name = file?.name ?? value;
-    const texture = await loading(key, file, name,
+    const loaded = await loading(key, name,
       async () => (file || value !== 'none' ? slot.load(file ?? value) : slot.none()),
       () => messages.show(t(slot.error, { file: name }), { kind: 'error' }));
-    if (!texture) return texture;
+    if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
+    const texture = loaded.value; // null: no cube map
     // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.
-    viewer.renderer.initTexture(texture);
+    if (texture) viewer.renderer.initTexture(texture);
     uniform.value?.dispose();
     uniform.value = texture;
     if (key === 'envMap') scene.environment?.update(texture, state.showEnvironment);

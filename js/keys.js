@@ -86,11 +86,6 @@ export const KEYS = {
     label: label('Wireframe', 'Alambre (wireframe)'),
     tip: label('Draws the triangles\' edges only.', 'Dibuja sólo las aristas de los triángulos.'),
   },
-  debugView: {
-    ...text, default: 'none', apply: 'material', folder: 'view',
-    label: label('Debug view', 'Vista de depuración'),
-    tip: label('Shows a value as colour instead of your shader, which is left untouched.', 'Muestra un valor como color en lugar de tu shader, que no se modifica.'),
-  },
   normals: {
     ...bool, default: false, apply: 'helpers', folder: 'view',
     label: label('Show normals', 'Mostrar normales'),
@@ -110,6 +105,11 @@ export const KEYS = {
     ...bool, default: false, apply: 'frame', folder: 'view',
     label: label('Fix lights to camera', 'Fijar luces a la cámara'),
     tip: label('Uses the lights\' world positions as view-space positions: the lights move with the camera.', 'Usa las posiciones de las luces en el mundo como posiciones en espacio de cámara: las luces se mueven con la cámara.'),
+  },
+  debugView: {
+    ...text, default: 'none', apply: 'material', folder: 'view',
+    label: label('Debug view', 'Vista de depuración'),
+    tip: label('Shows a value as colour instead of your shader, which is left untouched.', 'Muestra un valor como color en lugar de tu shader, que no se modifica.'),
   },
   exposure: {
     ...number, default: 14, min: 10, max: 18, log2: true, uniform: 'exposure', apply: 'uniform', folder: 'shading',

@@ -7,9 +7,9 @@ import * as THREE from 'three';
 /**
  * config: the page's startLab config; viewer, scene, shaders, control, messages: the page's
  * parts (js/viewer.js, js/scene.js, js/shaders.js, js/state.js, js/messages.js); state: the
- * page state; extend(plugin): js/lab.js's.
+ * page state; extend(plugin): js/lab.js's; loadFile(slot, file): js/page-tools.js's.
  */
-export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend }) {
+export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile }) {
   return {
     /** Assets loaded and on the GPU, shaders compiled, first frame drawn (settles even when a shader fails). */
     ready: null,
@@ -22,7 +22,7 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     reset: (params) => control.reset(params),
     render: () => viewer.requestRender(),
     snapshot: async () => viewer.snapshot(),
-    loadFile: (slot, file) => control.loadFile(slot, file),
+    loadFile,
     reloadShaders: () => shaders.reload(),
     /**
      * Replaces the shaders with another file's ({ vertex, fragment } text), recompiles and

@@ -61,7 +61,7 @@ export function startLab(config) {
     if (!state.ui) return;
     panel = createPanel({
       rows, folders, keys: shown, state, lang, t, actions: tools.actions, debugViews: scene.debugViews,
-      onChange: (key) => control.set({ [key]: state[key] }),
+      onChange: (key, value) => control.set({ [key]: value }),
       onLoad: tools.pickFile,
     });
   }
@@ -80,7 +80,7 @@ export function startLab(config) {
     buildPanel();
   };
 
-  const lab = createLabApi({ config, viewer, scene, shaders, control, messages, state, extend });
+  const lab = createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile: tools.loadFile });
   lab.ready = (async () => {
     for (const plugin of await requestedPlugins()) await install(plugin);
     const { problems, unknown } = schema.parse(search, pageDefaults);

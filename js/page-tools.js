@@ -74,6 +74,8 @@ export function createPageTools({ viewer, scene, pageName, messages, t, reload, 
   bindKeys(actions);
   return {
     actions,
+    /** A file into a slot, as a drop does (no slot: the page says it cannot take the file). */
+    loadFile: onFile,
     pickFile: createFilePicker(onFile),
     /** Drops onto the page go to the slots among `controls` (mesh, texture, normalMap). */
     acceptDrops: (controls) => acceptDrops(document.body, controls.filter((k) => ['mesh', 'texture', 'normalMap'].includes(k)), onFile),

@@ -1,7 +1,8 @@
 // The control panel (lil-gui), derived from the rows of the state keys (js/keys.js): each page
 // shows the keys it lists, in their folders and in row order, with the row's label and tooltip.
-// Controllers are bound to the shared state object; `onChange(key)` applies a change, and
-// `refresh()` redraws the panel after the state changed elsewhere (URL, lab.set, a drop).
+// Controllers are bound to a copy of the state, so a change the page refuses (js/state.js) is
+// undone on the panel too: `onChange(key, value)` asks for a change, and `refresh()` copies the
+// state back and redraws the panel (after lab.set, a drop, a refused load).
 
 import GUI from 'lil-gui';
 import { MESHES, TEXTURES, NORMAL_MAPS, CUBE_MAPS, fileName } from './assets.js';
@@ -27,14 +28,15 @@ function addControl(folder, key, row, state, options) {
 
 /**
  * Builds the panel. rows: the page's schema rows; folders: folder name -> { en, es } title;
- * keys: the keys this page shows; lang, t: the language and translator; onChange(key) after a
- * control changed the state; onLoad(key) when a loader button is pressed; actions: the tools'
+ * keys: the keys this page shows; lang, t: the language and translator; onChange(key, value)
+ * when a control asks for a value; onLoad(key) when a loader button is pressed; actions: the tools'
  * functions; debugViews: the views the page offers. Every control has a tooltip.
  */
 export function createPanel({ rows, folders, keys, state, lang, t, onChange, onLoad, actions, debugViews }) {
   const gui = new GUI({ title: document.title });
-  const shown = new Set(keys);
-  if (debugViews.length > 1) shown.add('debugView');
+  const shown = { ...state };
+  const listed = new Set(keys);
+  if (debugViews.length > 1) listed.add('debugView');
   const label = (controller, name, title, tip) => {
     controller.name(title);
     controller.domElement.dataset.key = name;
@@ -42,7 +44,7 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
   };
 
   for (const [folderName, title] of Object.entries(folders)) {
-    const inFolder = Object.keys(rows).filter((k) => rows[k].folder === folderName && shown.has(k));
+    const inFolder = Object.keys(rows).filter((k) => rows[k].folder === folderName && listed.has(k));
     if (folderName === 'tools') inFolder.push(...ACTIONS);
     if (inFolder.length === 0) continue;
     const folder = gui.addFolder(title[lang] ?? title.en);
@@ -52,9 +54,9 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
         continue;
       }
       const row = rows[key];
-      const controller = addControl(folder, key, row, state, { t, lang, debugViews });
+      const controller = addControl(folder, key, row, shown, { t, lang, debugViews });
       label(controller, key, row.label[lang] ?? row.label.en, row.tip[lang] ?? row.tip.en);
-      controller.onChange(() => onChange(key));
+      controller.onChange((value) => onChange(key, value));
       const loader = LOADERS[key];
       if (loader) label(folder.add({ [loader]: () => onLoad(key) }, loader), loader, t(loader), t(`tip_${loader}`));
     }
@@ -62,7 +64,10 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
 
   return {
     gui,
-    refresh: () => gui.controllersRecursive().forEach((c) => c.updateDisplay()),
+    refresh() {
+      Object.assign(shown, state);
+      gui.controllersRecursive().forEach((c) => c.updateDisplay());
+    },
     destroy: () => gui.destroy(),
   };
 }

@@ -1,7 +1,7 @@
 // Changing the page state: lab.set(), lab.reset(), a panel control and a dropped file all come
 // through here. Keys are applied in the order of their rows (js/keys.js); a key whose
-// application fails (a mesh that does not load, say) goes back to its previous value, so the
-// state, the panel and the address always describe what is on screen.
+// application fails (a mesh that does not load, say) goes back to the value on screen, so the
+// state, the panel and the address always describe what is drawn.
 
 /**
  * schema: js/params.js's; state: the page state (mutated in place); pageDefaults: the page's;
@@ -20,23 +20,33 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
     }, 100);
   }
 
-  /** Applies one key with `value` (a File for `file`); restores the old value if it fails. */
-  async function commit(key, value, file) {
-    const previous = state[key];
-    state[key] = value;
+  const applied = {}; // key -> the last value that took: what the screen shows
+
+  /**
+   * Waits for `key`'s handler; if it refused the change, the key goes back to what the screen
+   * shows (the last value that took, else `previous`), and a student's file stays out of the URL.
+   */
+  async function settle(key, value, previous, wasFile, file) {
     const took = await apply(key, file);
+    if (took === true) applied[key] = value;
     // Only undo our own value: a newer change of the key may have landed meanwhile.
-    if (took === false && state[key] === value) state[key] = previous;
+    if (took === false && state[key] === value) {
+      state[key] = key in applied ? applied[key] : previous;
+      if (wasFile) fromFile.add(key);
+    }
     return took;
   }
 
-  /** Applies `values` (key -> checked value) in row order, then draws once. */
+  /**
+   * Applies `values` (key -> checked value): every value is in the state before any handler
+   * runs (a handler may read another key of the same change), the handlers start in row order,
+   * and one frame is drawn after them all.
+   */
   async function applyAll(values) {
     const keys = Object.keys(schema.rows).filter((k) => k in values);
-    const results = await Promise.all(keys.map((k) => {
-      fromFile.delete(k);
-      return commit(k, values[k]);
-    }));
+    const before = keys.map((k) => ({ previous: state[k], wasFile: fromFile.delete(k) }));
+    for (const k of keys) state[k] = values[k];
+    const results = await Promise.all(keys.map((k, i) => settle(k, values[k], before[i].previous, before[i].wasFile)));
     after();
     updateUrl();
     await render();
@@ -71,7 +81,10 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
     applyKeys: (keys) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]]))),
     /** A student's file into a slot (mesh, texture, normalMap), as a drop does. */
     async loadFile(slot, file) {
-      if ((await commit(slot, file.name, file)) === true) fromFile.add(slot);
+      const previous = state[slot];
+      const wasFile = fromFile.has(slot);
+      state[slot] = file.name;
+      if ((await settle(slot, file.name, previous, wasFile, file)) === true) fromFile.add(slot);
       after();
       updateUrl();
       await render();

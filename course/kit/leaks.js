@@ -1,50 +1,90 @@
 // What the starter kit must never ship: a solution marker, or GLSL that evaluates one of the
 // lessons' formulas (handout, sections 3–5), anywhere in the project's own files — the stripped
-// pages, js/, the hand-in page, the student README. Checked line by line so the build can say
-// where. three.js itself (node_modules) is a public library and carries its own shading code;
-// it is not the project's to police.
-
+// pages, js/, the hand-in page, the student README. three.js itself (node_modules) is a public
+// library with its own shading code; it is not the project's to police.
+//
 // A marker is looked for on every line of every text file. The formulas are looked for where
-// GLSL can be: the shader tags of a page (comments included: a formula written in a GLSL
-// comment gives the answer away just as well) and the code of a JavaScript module (shaders live
-// in its strings; its own comments may name reflect() without evaluating anything). The task
-// boxes of the pages say "r = reflect(v, n)" as the handout does: that is the exercise, not
-// its answer, and they are outside the shader tags.
+// GLSL can be: the shader tags of a page and the string literals of a JavaScript module
+// (comments inside the GLSL included: a formula written in a GLSL comment gives the answer away
+// just as well). The task boxes of the pages say "r = reflect(v, n)" as the handout does: that
+// is the exercise, not its answer, and it is outside the shader tags. GLSL is read a statement
+// at a time (up to `;`, `{` or `}`), so a formula split over lines is still one formula.
+
 const MARKER = { what: 'a solution marker', pattern: /\b(BEGIN|END) SOLUTION\b/ };
+const H = String.raw`(?:\bh\b|\bH\b|[hH]alf\w*|\w*[hH]alfway\w*|\w*[hH]alf[vV]\w*|normalize\s*\(\s*\w+\s*\+\s*\w+\s*\))`;
+
 export const LEAK_RULES = [
-  // Blinn-Phong's specular term (section 3): a power of n·h, however the variables are named.
   {
+    // Blinn-Phong's specular term (section 3): a power whose base is n·h, however it is spelled.
     what: 'the Blinn-Phong specular power of n·h',
-    pattern: /\bpow\s*\(\s*(max\s*\(\s*|clamp\s*\(\s*)?(dot\s*\(\s*\w+\s*,\s*(h|H|half\w*|halfway\w*|\w*[hH]alf\w*)\s*\)|dot\s*\(\s*(h|H|half\w*|halfway\w*)\s*,|n_?[dD]ot_?[hH]\b|NdotH\b|dotNH\b)/,
+    test: (code) => powBases(code).some((base) => (/\bdot\s*\(/.test(base) && new RegExp(H).test(base))
+      || /\b(n_?[dD]ot_?[hH]|[nN]o[hH]|dot_?[nN][hH]|n_?[hH]|NH|cosNH|cos_?[tT]heta_?[hH])\b/.test(base)),
   },
-  // The mirror direction (section 4): reflect() of any vector, which in these lessons can only be the view vector.
-  { what: 'reflect( of a view vector (the mirror direction)', pattern: /\breflect\s*\(/ },
-  // The tangent-space normal map decode (section 5): texel * 2 - 1, and the TBN matrix.
   {
+    // The mirror direction (section 4): reflect(), or the reflection written out, I - 2 (n·I) n.
+    what: 'reflect( of a view vector (the mirror direction)',
+    test: (code) => /(?<![.\w])reflect\s*\(/.test(code)
+      || /\b2(\.0*)?\s*\*\s*dot\s*\([^()]*\)\s*\*\s*\w+|\bdot\s*\([^()]*\)\s*\*\s*2(\.0*)?\s*\*\s*\w+/.test(code),
+  },
+  {
+    // The tangent-space normal-map decode (section 5): texel * 2 - 1 (or - 0.5, x 2), and the
+    // tangent frame applied to it, as a mat3(T, B, N) or written out T*x + B*y + N*z.
     what: 'a tangent-space normal-map decode',
-    pattern: /(\btexture(2D)?\s*\(\s*normalMap\b[^;]*\)[^;]*\*\s*2(\.0*)?\s*-\s*(vec3\s*\(\s*)?1(\.0*)?)|(\b2(\.0*)?\s*\*\s*texture(2D)?\s*\(\s*normalMap\b)|\bmat3\s*\(\s*\w*[tT]\w*\s*,\s*\w*[bB]\w*\s*,\s*\w*[nN]\w*\s*\)/,
+    test: (code) => {
+      const sample = /\btexture(2D)?\s*\(\s*normalMap\b/.test(code);
+      const bare = code.replace(/\bnormalize\s*\(\s*(\w+)\s*\)/g, '$1');
+      return (sample && (/\*\s*2(\.0*)?\b|\b2(\.0*)?\s*\*/.test(code) || /-\s*(vec[34]\s*\(\s*)?0?\.50*\b/.test(code)))
+        || /\bmat3\s*\(\s*\w*[tT]\w*\s*,\s*\w*[bB]\w*\s*,\s*\w*[nN]\w*\s*\)/.test(bare)
+        || /\b\w*[tT]\w*\s*\*\s*\w+\.[xr]\s*\+\s*\w*[bB]\w*\s*\*\s*\w+\.[yg]\s*\+\s*\w*[nN]\w*\s*\*\s*\w+\.[zb]\b/.test(bare);
+    },
   },
 ];
+
+/** The first arguments of every pow( in `code`, read to the comma at its own depth. */
+function powBases(code) {
+  const bases = [];
+  for (const m of code.matchAll(/\bpow\s*\(/g)) {
+    let depth = 0;
+    let i = m.index + m[0].length;
+    const start = i;
+    for (; i < code.length; i++) {
+      if (code[i] === '(') depth++;
+      else if (code[i] === ')') {
+        if (depth === 0) break;
+        depth--;
+      } else if (code[i] === ',' && depth === 0) break;
+    }
+    bases.push(code.slice(start, i));
+  }
+  return bases;
+}
 
 const TEXT = /\.(html|js|mjs|css|json|md|txt|glsl|vert|frag)$/;
 const SHADER_TAG = /<script[^>]*type=["']x-shader\/[^"']*["'][^>]*>([\s\S]*?)<\/script>/g;
 
-/** The lines of `text` that may hold GLSL, as [lineNumber, text] (1-based). */
-function glslLines(file, text) {
-  const lines = text.split('\n');
-  if (/\.html$/.test(file)) {
-    const keep = new Set();
-    for (const m of text.matchAll(SHADER_TAG)) {
-      const first = text.slice(0, m.index + m[0].indexOf('>') + 1).split('\n').length;
-      m[1].split('\n').forEach((_, i) => keep.add(first + i));
+/** The string literals of a JavaScript module, as [offset, text]: where its GLSL lives. */
+function stringLiterals(source) {
+  const found = [];
+  for (let i = 0; i < source.length; i++) {
+    const c = source[i];
+    const end = (at) => (at < 0 ? source.length : at);
+    if (c === '/' && source[i + 1] === '/') i = end(source.indexOf('\n', i));
+    else if (c === '/' && source[i + 1] === '*') i = end(source.indexOf('*/', i + 2)) + 1;
+    else if (c === '"' || c === "'" || c === '`') {
+      let j = i + 1;
+      while (j < source.length && source[j] !== c && !(c !== '`' && source[j] === '\n')) j += source[j] === '\\' ? 2 : 1;
+      found.push([i + 1, source.slice(i + 1, j)]);
+      i = j;
     }
-    return lines.map((l, i) => [i + 1, l]).filter(([n]) => keep.has(n));
   }
-  if (/\.(js|mjs|glsl|vert|frag)$/.test(file)) {
-    // Line comments of JavaScript only (a // inside a GLSL string's line is GLSL's own comment,
-    // and stays): a line whose first non-blank characters are // is the module's comment.
-    return lines.map((l, i) => [i + 1, l]).filter(([, l]) => !/^\s*(\/\/|\*|\/\*)/.test(l));
-  }
+  return found;
+}
+
+/** The GLSL-bearing regions of a file, as [offset, text]. */
+function regions(file, text) {
+  if (/\.html$/.test(file)) return [...text.matchAll(SHADER_TAG)].map((m) => [m.index + m[0].indexOf('>') + 1, m[1]]);
+  if (/\.(js|mjs)$/.test(file)) return stringLiterals(text);
+  if (/\.(glsl|vert|frag)$/.test(file)) return [[0, text]];
   return [];
 }
 
@@ -57,11 +97,19 @@ export function findLeaks(files) {
   for (const [file, content] of files) {
     if (file.startsWith('node_modules/') || !TEXT.test(file)) continue;
     const text = String(content);
+    const lineAt = (offset) => text.slice(0, offset).split('\n').length;
     text.split('\n').forEach((l, i) => {
       if (MARKER.pattern.test(l)) found.push({ file, line: i + 1, what: MARKER.what, text: l.trim() });
     });
-    for (const [line, l] of glslLines(file, text)) {
-      for (const { what, pattern } of LEAK_RULES) if (pattern.test(l)) found.push({ file, line, what, text: l.trim() });
+    for (const [offset, region] of regions(file, text)) {
+      for (const m of region.matchAll(/[^;{}]+/g)) {
+        const statement = m[0];
+        for (const { what, test } of LEAK_RULES) {
+          if (!test(statement)) continue;
+          const lead = statement.length - statement.trimStart().length;
+          found.push({ file, line: lineAt(offset + m.index + lead), what, text: statement.trim().split('\n')[0] });
+        }
+      }
     }
   }
   return found;

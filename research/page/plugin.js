@@ -43,8 +43,13 @@ function install(host) {
   }
   scene.setOverride(() => current?.variant?.material ?? null);
 
-  // The bundled sphere at another tessellation goes through the page's own mesh pipeline.
-  scene.meshSource = () => (state.mesh === 'sphere' && state.sphereSegments > 0 ? sphereMesh(state.sphereSegments, { tangents }) : null);
+  // The bundled sphere at another tessellation goes through the page's own mesh pipeline. What
+  // the mesh handler last asked for is kept, so a change of both keys loads the mesh once.
+  let meshFor = null; // the sphereSegments of the newest mesh load
+  scene.meshSource = () => {
+    meshFor = state.sphereSegments;
+    return state.mesh === 'sphere' && state.sphereSegments > 0 ? sphereMesh(state.sphereSegments, { tangents }) : null;
+  };
   // Strict math wraps the student's text when the key is on (the wrapper reads the state).
   shaders.addWrapper((source) => (state.strictMath ? withStrictMath(source) : source));
 
@@ -71,7 +76,7 @@ function install(host) {
     }
     if (key === 'strictMath') shaders.compile();
     if (key === 'sphereSegments') {
-      if (state.mesh !== 'sphere') return true;
+      if (state.mesh !== 'sphere' || meshFor === state.sphereSegments) return true;
       return host.reapply(['mesh']).then((took) => took.mesh);
     }
     if (SHADER_KEYS.includes(key)) rebuild();

@@ -35,13 +35,36 @@ const SPELLINGS = [
   ['vec3 t = texture2D(normalMap, vUv).rgb * 2.0 - 1.0;', 'a tangent-space normal-map decode'],
   ['vec3 t = 2.0 * texture(normalMap, vUv).xyz - vec3(1.0);', 'a tangent-space normal-map decode'],
   ['mat3 tbn = mat3(T, B, N);', 'a tangent-space normal-map decode'],
+  ['pow(max(0.0, dot(n, h)), m)', 'the Blinn-Phong specular power of n·h'],
+  ['pow(max(dot(vHalf, n),0.0),m)', 'the Blinn-Phong specular power of n·h'],
+  ['pow(dot(normalize(n), h), m)', 'the Blinn-Phong specular power of n·h'],
+  ['pow(max(dot(n, normalize(l+v)),0.0),m)', 'the Blinn-Phong specular power of n·h'],
+  ['float s = pow(nh, m);', 'the Blinn-Phong specular power of n·h'],
+  ['vec3 r = v - 2.0 * dot(n, v) * n;', 'reflect( of a view vector (the mirror direction)'],
+  ['vec3 t = texture2D(normalMap, vUv).rgb - 0.5;', 'a tangent-space normal-map decode'],
+  ['vec3 t = (texture(normalMap, vUv).xyz - 0.5) * 2.0;', 'a tangent-space normal-map decode'],
+  ['mat3 tbn = mat3(normalize(T), normalize(B), N);', 'a tangent-space normal-map decode'],
+  ['vec3 n = T * t.x + B * t.y + N * t.z;', 'a tangent-space normal-map decode'],
+  ['vec3 t = texture(normalMap, vUv).rgb\n    * 2.0 - 1.0;', 'a tangent-space normal-map decode'],
+  ['// spec = pow(max(dot(n, h), 0.0), m);', 'the Blinn-Phong specular power of n·h'],
 ];
 for (const [line, what] of SPELLINGS) {
   test(`GLSL "${line}" in a shader tag or a module is caught`, () => {
-    assert.ok(whats('x.html', `<script type="x-shader/x-fragment" id="f">\n${line}\n</script>`).has(what));
-    assert.ok(whats('js/x.js', `const s = \`\n${line}\n\`;`).has(what));
+    const glsl = line.replace(/\\n/g, '\n');
+    assert.ok(whats('x.html', `<script type="x-shader/x-fragment" id="f">\n${glsl}\n</script>`).has(what));
+    assert.ok(whats('js/x.js', `const s = \`\n${glsl}\n\`;`).has(what));
     assert.equal(whats('x.html', `<p>${line}</p>`).size, 0, 'prose outside the shader tags is the exercise, not an answer');
   });
+}
+
+const INNOCENT = [
+  ['js/x.js', 'const m = mirror.reflect(x); // reflect() of v, in a JavaScript comment'],
+  ['js/x.js', 'const s = `vec3 c = pow((c + 0.055) / 1.055, vec3(2.4));`;'],
+  ['js/x.js', 'const s = `mat3 m = mat3(rotation, scale, offset);`;'],
+  ['x.html', '<script type="x-shader/x-fragment" id="f">\nvec3 t = normalize(tangent - n * dot(n, tangent));\n</script>'],
+];
+for (const [file, text] of INNOCENT) {
+  test(`innocent code is not flagged: ${text.slice(0, 60)}`, () => assert.deepEqual([...whats(file, text)], []));
 }
 
 test('the stripped lesson pages hold no answer', () => {
