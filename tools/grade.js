@@ -8,6 +8,7 @@ import { parseArgs } from 'node:util';
 import { gradeForMoodle } from '../course/moodle/roundtrip.js';
 import { LANGS } from '../course/moodle/i18n.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
+import { progressReporter } from '../course/grade/progress.js';
 
 const USAGE = 'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
 
@@ -40,15 +41,14 @@ if (values.help || positionals.length === 0 || !(Number.isInteger(jobs) && jobs 
 
 const tty = process.stderr.isTTY;
 const started = Date.now();
-const progress = ({ done, total, file, total100 }) => {
-  const line = `grading: ${done}/${total} hand-ins${file ? `, last ${path.basename(file)}: ${total100}` : ''} (${((Date.now() - started) / 1000).toFixed(0)} s)`;
-  process.stderr.write(tty ? `\r\x1b[K${line}` : `${line}\n`);
-};
+const reporter = progressReporter({ tty, write: (text) => process.stderr.write(text) });
+const progress = (event) => reporter.update(event);
 
 try {
   const { rows, moodle } = await gradeForMoodle({ inputs: positionals, out: values.out, worksheet: values.worksheet ?? null, lang: values.lang, sceneFiles: values.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: progress });
   if (tty) process.stderr.write('\n');
-  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s: ${values.out}/grades.csv, ${values.out}/report.html, ${moodle.similarity}`);
+  const each = reporter.secondsPerHandin();
+  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${values.out}/grades.csv, ${values.out}/report.html, ${moodle.similarity}`);
   for (const note of moodle.notes) console.log(`note: ${note}`);
   if (moodle.worksheet) console.log(`worksheet: ${moodle.worksheet} (${moodle.filled} grades filled, ${moodle.kept} left as they were); feedback for Moodle: ${moodle.feedback}`);
   else console.log(`feedback pages: ${moodle.feedback} (give --worksheet for the zip Moodle uploads)`);

@@ -1,90 +1,30 @@
 // The grader (README "Grading"): hand-ins in, grades.csv + report.html + images out.
-// References are rendered first from the solution pages, then each hand-in's composed pages
-// with the same scenes, several hand-ins at a time over one browser (course/grade/browser-pool.js).
+// References are rendered first from the solution pages; then each hand-in's pages, several
+// hand-ins at a time, one per render worker (course/grade/render.js: a browser each, one warm
+// page per lesson); last the control, the solution's pages graded as one more hand-in through
+// the same path, which must score 100 on every scene or no grades are written.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { zipSync, strToU8 } from 'fflate';
 import { LESSONS, lessonKey } from '../handin/lessons.js';
-import { compareImages, diffImage } from '../handin/metric.js';
-import { decodePng, encodePng } from '../../tests/harness/compare.js';
 import { readKitPages } from '../kit/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
-import { listHandins, openHandin, shiftLines } from './handins.js';
+import { listHandins, openHandin } from './handins.js';
 import { startGradeServer } from './server.js';
-import { createBrowserPool } from './browser-pool.js';
-import { sceneUrl } from './render.js';
-import { renderReferences, renderThrough as render, runQueue } from './references.js';
-import { pageScore, totalScore, gradesCsv } from './score.js';
+import { createWorkers, lessonUrl, runWorkers } from './render.js';
+import { renderReferences } from './references.js';
+import { gradePage } from './page-grade.js';
+import { totalScore, gradesCsv } from './score.js';
 import { reportHtml } from './report.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
-// js/lab.js reports shader compile errors in window.lab.errors as text naming the shader and
-// its stage ("Error in the fragment shader of phong.html ..."), at HTML line numbers.
-const SHADER_ERROR = /shader/i;
-const STAGE = /\b(vertex|fragment)\b/i;
+const CONTROL_ID = 'control';
 
-function writePng(file, image) {
-  fs.mkdirSync(path.dirname(file), { recursive: true });
-  fs.writeFileSync(file, encodePng(image));
-}
-
-/** Grades one lesson page of a hand-in (already mounted at `base`); fills `result`. */
-async function gradePage({ pool, base, page, prepared, scenes, size, references, out, id }) {
-  const result = { problem: prepared.problem ?? '', compileErrors: [], otherErrors: [], lintWarnings: [], scenes: [], score: 0 };
-  let stop = prepared.problem ? `not graded: ${prepared.problem}` : '';
-  for (const scene of scenes) {
-    const entry = { name: scene.name, points: scene.points, note: scene.note, pass: false, result: '', offShare: null, meanDiff: null, images: {} };
-    entry.images.reference = references[scene.name].file;
-    result.scenes.push(entry);
-    if (stop) {
-      entry.result = stop;
-      continue;
-    }
-    const r = await render(pool, sceneUrl(base, page, size, scene.params), size);
-    if (r.timedOut) {
-      entry.result = 'timed out';
-      stop = 'skipped: an earlier scene of this page timed out';
-      continue;
-    }
-    const errors = r.errors.map((e) => shiftLines(e, prepared.lineDelta[STAGE.exec(e)?.[1].toLowerCase()] ?? 0));
-    result.compileErrors.push(...errors.filter((e) => SHADER_ERROR.test(e) && !result.compileErrors.includes(e)));
-    result.otherErrors.push(...errors.filter((e) => !SHADER_ERROR.test(e) && !result.otherErrors.includes(e)));
-    for (const w of r.warnings ?? []) {
-      const shifted = shiftLines(w, prepared.lineDelta[STAGE.exec(w)?.[1].toLowerCase()] ?? 0);
-      if (!result.lintWarnings.includes(shifted)) result.lintWarnings.push(shifted);
-    }
-    if (result.compileErrors.length) {
-      entry.result = 'shader does not compile';
-      stop = 'shader does not compile';
-      continue;
-    }
-    if (!r.png) {
-      entry.result = r.failure;
-      continue;
-    }
-    const actual = decodePng(r.png);
-    const reference = references[scene.name].image;
-    const comparison = compareImages(reference, actual);
-    const dir = path.join(out, 'images', id, lessonKey(page));
-    entry.images.student = path.join(dir, `${scene.name}.png`);
-    fs.mkdirSync(dir, { recursive: true });
-    fs.writeFileSync(entry.images.student, r.png);
-    if (comparison.diffs) {
-      entry.images.diff = path.join(dir, `${scene.name}.diff.png`);
-      writePng(entry.images.diff, diffImage(reference, comparison.diffs));
-    }
-    Object.assign(entry, { pass: comparison.pass, offShare: comparison.offShare, meanDiff: comparison.meanDiff });
-    entry.result = comparison.pass ? 'pass' : comparison.reason;
-  }
-  result.score = pageScore(result.scenes);
-  return result;
-}
-
-/** One hand-in, start to end; never throws (a crash becomes the row's reason). */
-async function gradeHandin(ctx, file, index) {
-  const id = `h${String(index + 1).padStart(3, '0')}`;
+/** One hand-in, start to end, on `worker`; never throws (a crash becomes the row's reason). */
+async function gradeHandin(ctx, worker, file, id) {
   const relative = path.relative(process.cwd(), file);
   const display = relative && !relative.startsWith('..') ? relative : file;
   const graded = { id, file: display, group: null, rejected: '', warnings: [], readme: null, pages: {}, total: 0, reason: '' };
@@ -94,22 +34,15 @@ async function gradeHandin(ctx, file, index) {
     if (handin.rejected) return graded;
     const dir = path.join(ctx.work, id);
     fs.mkdirSync(dir, { recursive: true });
-    const mounted = {};
-    for (const [page, prepared] of Object.entries(handin.pages)) {
-      if (!prepared.composed) continue;
-      mounted[page] = path.join(dir, page);
-      fs.writeFileSync(mounted[page], prepared.composed);
-    }
-    ctx.server.mount(id, mounted);
-    try {
-      for (const page of ctx.lessons) {
-        graded.pages[page] = await gradePage({
-          ...ctx, base: `${ctx.server.url}/${id}`, page, prepared: handin.pages[page],
-          scenes: ctx.scenes.pages[lessonKey(page)], references: ctx.references[page], id,
-        });
-      }
-    } finally {
-      ctx.server.unmount(id);
+    for (const page of ctx.lessons) {
+      const prepared = handin.pages[page];
+      // The composed page is loaded only where the kit page has no lab.setShaders (render.js).
+      const composedFile = path.join(dir, page);
+      if (prepared.composed) fs.writeFileSync(composedFile, prepared.composed);
+      graded.pages[page] = await gradePage({
+        worker, page, prepared, composedFile, id, out: ctx.out, kitUrl: lessonUrl(`${ctx.server.url}/kit`, page, ctx.scenes.size),
+        scenes: ctx.scenes.pages[lessonKey(page)], references: ctx.references[page],
+      });
     }
     graded.total = totalScore(Object.fromEntries(Object.entries(graded.pages).map(([p, r]) => [p, r.score])));
   } catch (err) {
@@ -119,56 +52,98 @@ async function gradeHandin(ctx, file, index) {
   return graded;
 }
 
+/** The control hand-in: the solution pages, zipped as a student's would be. */
+function writeControl(work, solution, lessons) {
+  const file = path.join(work, 'VID_practica03_Grupo00.zip');
+  fs.writeFileSync(file, zipSync(Object.fromEntries(lessons.map((p) => [p, strToU8(solution[p])]))));
+  return file;
+}
+
+/** Throws unless the control passed every scene: then a grade would say more about the grader. */
+function checkControl(control, lessons) {
+  const failed = control.rejected ? [control.rejected] : lessons.flatMap((page) => (control.pages[page]?.scenes ?? [])
+    .filter((s) => !s.pass).map((s) => `${page} ${s.name}: ${s.result}`));
+  if (failed.length) {
+    throw new Error(
+      `course/grade/grade.js: the control (the solution's own pages graded as a hand-in) fails ${failed.join('; ')}; ` +
+        'no grades written. A timeout means the machine was too busy (grade again, or raise --timeout); anything else is a grader bug',
+    );
+  }
+}
+
 function reasonOf(graded) {
   if (graded.rejected) return graded.rejected;
   const parts = [];
   for (const [page, r] of Object.entries(graded.pages)) {
     if (r.problem) parts.push(r.problem);
     else if (r.compileErrors.length) parts.push(`${page}: shader does not compile`);
-    const timedOut = r.scenes.filter((s) => s.result === 'timed out').map((s) => s.name);
-    if (timedOut.length) parts.push(`${page}: ${timedOut.join(', ')} timed out`);
+    const troubled = r.scenes.filter((s) => s.trouble);
+    if (troubled.length) parts.push(`${page}: ${troubled.map((s) => s.name).join(', ')} ${troubled[0].result}`);
   }
   return [...parts, ...graded.warnings].join('; ');
 }
 
 /**
- * grade({ inputs, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot }) -> { rows, graded, restarts }.
- * Writes out/grades.csv, out/report.html and out/images/; uses a temporary folder inside
- * workRoot (default: the system's) for the composed pages, and removes it.
+ * grade({ inputs, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot }) ->
+ * { rows, graded, control, restarts, renders, seconds }. Writes out/grades.csv, out/report.html
+ * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
+ * composed pages, and removes it. `timeoutMs` bounds a step that runs a student's shaders
+ * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
+ * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  */
 export async function grade({
   inputs, out = 'grading', sceneFiles = [DEFAULT_SCENES], jobs = os.availableParallelism(), timeoutMs = RENDER_TIMEOUT_MS,
   root = REPO_ROOT, onProgress = () => {}, launch, workRoot = os.tmpdir(),
 }) {
+  const started = Date.now();
   const scenes = loadScenes(sceneFiles);
-  const { kit } = readKitPages(root);
+  const { kit, solution } = readKitPages(root);
   const files = listHandins(inputs);
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
   const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-grade-'));
   const server = await startGradeServer({ root });
-  const pool = createBrowserPool({ timeoutMs, ...(launch ? { launch } : {}) });
+  const workers = createWorkers({ jobs: Math.min(jobs, files.length + 1), server, size: scenes.size, timeoutMs, launch });
   try {
-    const references = await renderReferences({ pool, server, root, scenes, lessons, dir: path.join(out, 'images', 'reference'), jobs });
+    const references = await renderReferences({ workers, server, root, scenes, lessons, dir: path.join(out, 'images', 'reference') });
+    // The pristine kit pages, whose shader text each worker swaps for a student's.
+    fs.mkdirSync(path.join(work, 'kit'));
+    server.mount('kit', Object.fromEntries(lessons.map((p) => {
+      fs.writeFileSync(path.join(work, 'kit', p), kit[p]);
+      return [p, path.join(work, 'kit', p)];
+    })));
+    // Each worker opens its kit pages now, so the start-up is over before the first hand-in.
+    await Promise.all(workers.map((w) => w.warm(lessons.map((p) => lessonUrl(`${server.url}/kit`, p, scenes.size)))));
     const graded = new Array(files.length);
     let done = 0;
-    onProgress({ done, total: files.length, file: null });
-    const ctx = { pool, server, kit, scenes, size: scenes.size, references, out, work, lessons };
-    await runQueue(files, jobs, async (file, i) => {
-      graded[i] = await gradeHandin(ctx, file, i);
+    let control = null;
+    onProgress({ done, total: files.length, file: null, elapsedMs: Date.now() - started });
+    const ctx = { server, kit, scenes, references, out, work, lessons };
+    // The control goes last, so it is drawn on pages that already graded others: a state one
+    // hand-in left behind would show in it.
+    const queue = [...files, writeControl(work, solution, lessons)];
+    await runWorkers(queue, workers, async (file, i, worker) => {
+      if (i === files.length) {
+        control = await gradeHandin(ctx, worker, file, CONTROL_ID);
+        return;
+      }
+      graded[i] = await gradeHandin(ctx, worker, file, `h${String(i + 1).padStart(3, '0')}`);
       graded[i].reason = reasonOf(graded[i]);
-      onProgress({ done: ++done, total: files.length, file: graded[i].file, total100: graded[i].total });
+      onProgress({ done: ++done, total: files.length, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
     });
+    checkControl(control, lessons);
     const rows = graded.map((g) => ({
       file: g.file, group: g.group, total: g.total, reason: g.reason,
       pages: Object.fromEntries(LESSONS.map((p) => [lessonKey(p), g.pages[p]?.score ?? 0])),
     }));
+    const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts: pool.restarts }));
-    return { rows, graded, restarts: pool.restarts };
+    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
+    const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
+    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000 };
   } finally {
-    await pool.close();
+    await Promise.all(workers.map((w) => w.close()));
     await server.close();
     fs.rmSync(work, { recursive: true, force: true });
   }

@@ -47,7 +47,11 @@ export function shiftLines(text, delta) {
     .replace(/^([ >]) (\d+) \|/gm, (_, mark, n) => `${mark} ${Number(n) + delta} |`);
 }
 
-/** One lesson page of a hand-in: { problem } or { composed, changes, lineDelta, warning }. */
+/**
+ * One lesson page of a hand-in: { problem } or { composed, changes, lineDelta, warning, shaders:
+ * { vertex, fragment } (the student's shader text), tagLines: { vertex, fragment } (the line of
+ * the student's file where each text begins), text (the student's file, to quote errors from) }.
+ */
 function preparePage(page, text, kitPage) {
   const tags = findShaderTags(text);
   const sources = {};
@@ -69,7 +73,9 @@ function preparePage(page, text, kitPage) {
   };
   const changes = outsideChanges(kitPage, text);
   const warning = changes.length ? `${page}: changes outside the shaders ignored (${describeChanges(changes)})` : '';
-  return { composed, changes, lineDelta, warning };
+  const shaders = { vertex: sources.vertexShader.text, fragment: sources.fragmentShader.text };
+  const tagLines = { vertex: sources.vertexShader.line, fragment: sources.fragmentShader.line };
+  return { composed, changes, lineDelta, warning, shaders, tagLines, text };
 }
 
 /**

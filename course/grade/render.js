@@ -1,55 +1,220 @@
-// Renders one scene of one page: a fresh browser context, the page at the scene's URL state,
-// `await lab.ready`, then `lab.snapshot()` (js/lab.js, the test API). What the page reported in
-// window.lab.errors (shader compile errors at their HTML line) comes back with the image.
+// A render worker: one browser (course/grade/browser-pool.js) with one warm page per lesson. A
+// page is loaded once; each scene is drawn on it through lab.reset() (every key back to the
+// page's defaults, then the scene's; js/state.js), and the next hand-in only swaps the shader
+// text of the pristine kit page through lab.setShaders() (js/shaders.js), so no student
+// JavaScript ever runs and nothing is reloaded. A page without lab.setShaders gets the composed
+// page loaded afresh once per hand-in instead.
+//
+// Time limits. A step that runs a student's shaders (setShaders, a scene) gets `timeoutMs`. A
+// step that times out, crashes or loses its WebGL context restarts the browser (a hung GPU
+// process dies with it) and is tried once more on the fresh browser, from a freshly opened page,
+// with RETRY_FACTOR times as much; only then does it count, as `trouble`, never as a plain
+// render. Opening a pristine page (the solution, or the kit with its own shaders) runs nothing
+// of the student's and cannot hang on it, so it gets at least PRISTINE_OPEN_MS: on a busy machine
+// a cold start (browser, three.js, meshes) was measured at 24 s.
+import { openLabPage, newLabContext, pageUrl, pngBytes, PageTimeout } from '../../infra/open-page.js';
+import { createBrowserSlot } from './browser-pool.js';
 
-const PNG_PREFIX = 'data:image/png;base64,';
+export const RETRY_FACTOR = 3;
+export const PRISTINE_OPEN_MS = 120_000;
 
-/** `${base}/${page}?size=WxH&ui=0&lang=en&...params`; the scene's params win over nothing else. */
-export function sceneUrl(base, page, size, params = {}) {
-  const query = new URLSearchParams({ size, ui: '0', lang: 'en' });
-  for (const [key, value] of Object.entries(params)) query.set(key, String(value));
-  return `${base}/${page}?${query}`;
+/** The URL of a lesson page as the grader opens it: the scene file's size, no panel, English. */
+export function lessonUrl(base, page, size) {
+  return pageUrl(base, page, { size, ui: '0', lang: 'en' });
 }
 
-function parseSize(size) {
-  const m = /^(\d+)x(\d+)$/.exec(size);
-  if (!m) throw new Error(`course/grade/render.js: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
-  return { width: Number(m[1]), height: Number(m[2]) };
+// The keys whose change makes the page load a file (a mesh to parse, an image to decode and
+// upload): scenes sharing them are drawn one after the other.
+const ASSET_KEYS = ['mesh', 'texture', 'normalMap', 'envMap'];
+
+/** Indices of `scenes` in drawing order: grouped by their assets, in file order otherwise. */
+export function drawingOrder(scenes) {
+  const groups = new Map();
+  scenes.forEach((scene, i) => {
+    const key = ASSET_KEYS.map((k) => scene.params?.[k] ?? '').join('\n');
+    if (!groups.has(key)) groups.set(key, []);
+    groups.get(key).push(i);
+  });
+  return [...groups.values()].flat();
 }
+
+/** What a step that failed twice says: the scene's result, and the row's reason. */
+export function troubleText(error) {
+  if (error instanceof PageTimeout) return 'timed out twice — check this hand-in by hand';
+  return `render failed twice (${String(error?.message ?? error).split('\n')[0]}) — check this hand-in by hand`;
+}
+
+/** The in-page report of one capture, without the PNG: what the grader keeps of a compile. */
+const report = (r) => ({
+  errors: r.errors, pageErrors: r.pageErrors, shaderErrors: r.shaderErrors, warnings: r.warnings, compiled: r.compiled,
+  failure: r.failure, contextLost: r.contextLost,
+});
 
 /**
- * The work for the browser pool (a fresh page in the pool's context): renders `url` and resolves to
- * { png: Buffer | null, errors: string[], warnings: string[], failure: string | null }. Page failures (the page never
- * defines window.lab, say) are reported in `failure`, not thrown; only browser trouble throws.
+ * createRenderWorker({ server, size, timeoutMs, launch, id, swapShaders }) -> { renderPage(job,
+ * scenes), stats, restarts, closePages(), close() }. `server` is the grade server
+ * (course/grade/server.js), `id` names this worker's mount there; `swapShaders: false` loads the
+ * composed page for every hand-in even where the page has lab.setShaders (the path for pages
+ * without it, which the tests take this way).
  */
-export function renderWork(url, size) {
-  parseSize(size);
-  return async ({ context }) => {
-    const page = await context.newPage();
+export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1', swapShaders = true }) {
+  const slot = createBrowserSlot(launch ? { launch } : {});
+  const long = timeoutMs * RETRY_FACTOR;
+  const pristine = Math.max(long, PRISTINE_OPEN_MS);
+  const pages = new Map(); // url -> { generation, opened }
+  const stats = { renders: 0, opens: 0, retries: 0 };
+  // One context per browser: its pages share the HTTP and code caches, so three.js and the
+  // meshes are fetched and compiled once per browser, not once per lesson page.
+  let context = null;
+
+  async function open(url, budget) {
+    const known = pages.get(url);
+    if (known && known.generation === slot.generation && !known.opened.page.isClosed()) return known.opened;
+    const browser = await slot.browser();
+    if (context?.generation !== slot.generation) context = { generation: slot.generation, made: await newLabContext(browser, size) };
+    const opened = await openLabPage(browser, url, { size, timeout: budget, consoleErrors: false, context: context.made });
+    pages.set(url, { generation: slot.generation, opened });
+    stats.opens++;
+    return opened;
+  }
+
+  async function drop(url) {
+    const known = pages.get(url);
+    pages.delete(url);
+    await known?.opened.close();
+  }
+
+  // Runs one step; a timeout, a crash or a lost context restarts the browser and fails the step.
+  async function attempt(step) {
     try {
-      const pageErrors = [];
-      page.on('pageerror', (err) => pageErrors.push(`page error: ${err.message}`));
-      page.on('response', (res) => {
-        if (res.status() >= 400) pageErrors.push(`HTTP ${res.status()}: ${new URL(res.url()).pathname}`);
-      });
-      await page.goto(url, { waitUntil: 'load' });
-      const defined = await page
-        .waitForFunction(() => window.lab !== undefined, null, { timeout: 20_000 })
-        .then(() => true, () => false);
-      if (!defined) {
-        return { png: null, errors: pageErrors, failure: `the page never started (window.lab undefined)${pageErrors.length ? `: ${pageErrors[0]}` : ''}` };
-      }
-      await page.evaluate(() => Promise.resolve(window.lab.ready).then(() => true, () => true));
-      const errors = await page.evaluate(() => (window.lab.errors ?? []).map(String));
-      // Lint warnings (a varying never written, an unused uniform), where js/lab.js offers them.
-      const warnings = await page.evaluate(() => (Array.isArray(window.lab.warnings) ? window.lab.warnings.map(String) : []));
-      const dataUrl = await page.evaluate(() => window.lab.snapshot());
-      if (typeof dataUrl !== 'string' || !dataUrl.startsWith(PNG_PREFIX)) {
-        return { png: null, errors, failure: 'lab.snapshot() did not return a PNG' };
-      }
-      return { png: Buffer.from(dataUrl.slice(PNG_PREFIX.length), 'base64'), errors: [...errors, ...pageErrors], warnings, failure: null };
-    } finally {
-      await page.close().catch(() => {});
+      const value = await step();
+      if (value?.contextLost) throw new Error('the WebGL context was lost');
+      return { ok: true, value };
+    } catch (error) {
+      pages.clear();
+      await slot.restart();
+      return { ok: false, error };
     }
+  }
+
+  // The three ways a page gets ready: the solution page as it is, the kit page with the student's
+  // shaders swapped in, or (no lab.setShaders) the composed page loaded afresh.
+  let swapSupported = swapShaders ? null : false; // else learnt from the first kit page opened
+  const flipped = new Set(); // pages whose next pass goes backwards
+  const preparers = {
+    async reference(job) {
+      return report((await open(job.url, pristine)).first);
+    },
+    async handin(job, budget) {
+      if (swapSupported !== false) {
+        const kit = await open(job.kitUrl, pristine);
+        swapSupported = kit.first.api.setShaders;
+        if (swapSupported) return report(await kit.capture({ shaders: { ...job.shaders, html: job.html }, snapshot: false }, budget));
+        await drop(job.kitUrl);
+      }
+      // Fallback: the composed page at this worker's own address, reloaded for every hand-in.
+      const url = lessonUrl(`${server.url}/${id}`, job.page, size);
+      await drop(url);
+      server.mount(id, { [job.page]: job.composedFile });
+      // A cold start and the student's shaders in one step: the start's time on top of theirs.
+      const r = report((await open(url, pristine + budget)).first);
+      // Its lines count in the composed page; the student's file has its tags elsewhere.
+      r.shaderErrors = r.shaderErrors.map((e) => ({ ...e, line: e.line + (job.lineDelta[e.stage] ?? 0) }));
+      return r;
+    },
   };
+  const pageOf = (job) => (job.kind === 'reference' ? job.url : swapSupported ? job.kitUrl : lessonUrl(`${server.url}/${id}`, job.page, size));
+
+  async function scene(job, params, budget) {
+    const r = await pages.get(pageOf(job)).opened.capture({ params }, budget);
+    stats.renders++;
+    return { ...report(r), png: r.png ? pngBytes(r.png) : null };
+  }
+
+  return {
+    stats,
+    get restarts() {
+      return slot.restarts;
+    },
+    /**
+     * Renders `scenes` ([{ name, params }]) of one page. job: { kind: 'reference', url } or
+     * { kind: 'handin', page, kitUrl, shaders: { vertex, fragment }, html (what shaderErrors count
+     * lines in), composedFile, lineDelta }. `stop(compile)` says whether to skip the scenes (the
+     * shaders do not compile). Resolves to { compile, scenes, trouble }: scenes[i] is scenes[i]'s
+     * { png, errors, pageErrors, failure, ... }, or { trouble } for the step that failed twice
+     * (the first scene when the page could not be got ready), or missing after it.
+     */
+    async renderPage(job, scenes, { stop = () => false } = {}) {
+      const prepare = preparers[job.kind];
+      const result = { compile: null, scenes: [], trouble: null };
+      let ready = await attempt(() => prepare(job, timeoutMs));
+      if (!ready.ok) {
+        stats.retries++;
+        ready = await attempt(() => prepare(job, long));
+      }
+      if (!ready.ok) {
+        result.trouble = troubleText(ready.error);
+        result.scenes[0] = { trouble: result.trouble };
+        return result;
+      }
+      result.compile = ready.value;
+      if (stop(ready.value)) return result;
+      // Scenes sharing a mesh and textures follow each other, and every other pass over a page
+      // goes backwards, so it starts where the last one ended: fewer files to load. The order
+      // changes no pixel (lab.reset restores every key; measured: all 18 public scenes drawn
+      // warm in either order match a fresh page byte for byte; tests/tools/grade.test.js checks
+      // the control's bytes against the references).
+      const order = drawingOrder(scenes);
+      if (flipped.has(pageOf(job))) order.reverse();
+      flipped.has(pageOf(job)) ? flipped.delete(pageOf(job)) : flipped.add(pageOf(job));
+      for (const i of order) {
+        const { params } = scenes[i];
+        let r = await attempt(() => scene(job, params, timeoutMs));
+        if (!r.ok) {
+          stats.retries++;
+          r = await attempt(async () => {
+            await prepare(job, long);
+            return scene(job, params, long);
+          });
+        }
+        if (!r.ok) {
+          result.trouble = troubleText(r.error);
+          result.scenes[i] = { trouble: result.trouble };
+          break;
+        }
+        result.scenes[i] = r.value;
+      }
+      return result;
+    },
+    /** Opens the pristine pages at `urls` ahead of use (a failure waits for the use, which retries). */
+    async warm(urls) {
+      for (const url of urls) await attempt(() => open(url, pristine));
+    },
+    /** Closes the pages (the references' once they are drawn); the browser stays. */
+    async closePages() {
+      const open = [...pages.values()];
+      pages.clear();
+      await Promise.all(open.map(({ opened }) => opened.close()));
+    },
+    async close() {
+      pages.clear();
+      await slot.close();
+    },
+  };
+}
+
+/** `jobs` render workers, each with a browser and a mount of its own (w1, w2, ...). */
+export function createWorkers({ jobs, ...options }) {
+  return Array.from({ length: Math.max(1, jobs) }, (_, i) => createRenderWorker({ ...options, id: `w${i + 1}` }));
+}
+
+/** Runs `work(item, index, worker)` over items, each worker taking the next item when it is free. */
+export async function runWorkers(items, workers, work) {
+  let next = 0;
+  await Promise.all(workers.map(async (worker) => {
+    while (next < items.length) {
+      const i = next++;
+      await work(items[i], i, worker);
+    }
+  }));
 }

@@ -6,7 +6,8 @@ import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from './readme.js';
 import { describeChanges } from './line-diff.js';
 import { compareImages, diffImage } from './metric.js';
-import { runPage, imagePixels, pixelsUrl } from './check.js';
+import { openFrame, imagePixels, pixelsUrl } from './check.js';
+import { parseSize, describeShaderError } from '../../infra/lab-capture.js';
 
 const KIT_ROOT = new URL('../../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -33,10 +34,14 @@ async function fetchPages() {
   return pages;
 }
 
-function pageUrl(page, size, params) {
-  const query = new URLSearchParams({ size, ui: '0', ...params });
+// The page as the grader opens it; each scene is then drawn on it through lab.reset (check.js).
+function pageUrl(page, size) {
+  const query = new URLSearchParams({ size, ui: '0' });
   return new URL(`${page}?${query}`, KIT_ROOT).href;
 }
+
+// Whether a page's shaders compiled: lab.shaderErrors, as data (infra/lab-capture.js).
+const compiles = (compiled) => !compiled.failure && compiled.shaderErrors.length === 0;
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
@@ -44,30 +49,27 @@ export function startHandin(doc = document) {
   const ready = Promise.all([loadJson(new URL('kit-manifest.json', HERE)), loadJson(new URL('../scenes.json', HERE))])
     .then(([manifest, scenes]) => Object.assign(state, { manifest, scenes }));
   const size = () => state.scenes?.size ?? DEFAULT_SIZE;
-  const dims = () => {
-    const [w, h] = size().split('x').map(Number);
-    return { width: w, height: h };
-  };
+  const dims = () => parseSize(size());
 
   function status(message) {
     $('#status').replaceChildren(...(message ? [both(message)] : []));
   }
 
-  /** Compiles one page (its first scene); records and shows its errors. */
+  /** Opens one page and draws its first scene; records its errors. Returns the open frame. */
   async function compile(page, text) {
     const first = state.scenes?.pages?.[lessonKey(page)]?.[0];
-    const result = await runPage($('#stage'), pageUrl(page, size(), first?.params ?? {}), dims());
+    const frame = openFrame($('#stage'), pageUrl(page, size()), dims());
+    const result = await frame.capture(first?.params ?? null);
     state.compiled[page] = { text, ...result, firstScene: first?.name ?? null };
-    return state.compiled[page];
+    return frame;
   }
 
   function showPage(page, compiled, changes) {
     const box = el('section', { className: 'page', id: `page-${lessonKey(page)}` }, el('h3', { textContent: page }));
-    const shaderErrors = compiled.errors.filter((e) => /shader/i.test(e));
     if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
-    else if (shaderErrors.length) {
+    else if (!compiles(compiled)) {
       box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
-      for (const e of shaderErrors) box.append(el('pre', { className: 'error', textContent: e }));
+      for (const e of compiled.shaderErrors) box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
     } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
     for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
     if (changes?.length) {
@@ -76,12 +78,12 @@ export function startHandin(doc = document) {
     return box;
   }
 
-  async function selfCheck(page, box) {
+  async function selfCheck(page, box, frame) {
     const table = el('div', { className: 'scenes' });
     box.append(el('p', { className: 'legend', textContent: 'Referencia · Reference — tu render · yours — diferencias en rojo · differences in red' }), table);
     for (const scene of state.scenes?.pages?.[lessonKey(page)] ?? []) {
       const compiled = state.compiled[page];
-      const result = scene.name === compiled.firstScene ? compiled : await runPage($('#stage'), pageUrl(page, size(), scene.params), dims());
+      const result = scene.name === compiled.firstScene ? compiled : await frame.capture(scene.params);
       const refUrl = new URL(`references/${lessonKey(page)}/${scene.name}.png`, HERE).href;
       const row = el('figure', { className: 'scene' });
       table.append(row);
@@ -115,10 +117,15 @@ export function startHandin(doc = document) {
         continue;
       }
       status({ es: `Comprobando ${page}…`, en: `Checking ${page}…` });
-      const compiled = await compile(page, pages[page]);
-      const box = showPage(page, compiled, changes[page]);
-      results.append(box);
-      if (full && !compiled.failure && !compiled.errors.some((e) => /shader/i.test(e))) await selfCheck(page, box);
+      const frame = await compile(page, pages[page]);
+      try {
+        const compiled = state.compiled[page];
+        const box = showPage(page, compiled, changes[page]);
+        results.append(box);
+        if (full && compiles(compiled)) await selfCheck(page, box, frame);
+      } finally {
+        frame.close();
+      }
     }
     status(null);
     return pages;
@@ -147,7 +154,7 @@ export function startHandin(doc = document) {
     if (stale) await check({ full: false });
     for (const page of LESSONS) {
       const c = state.compiled[page];
-      if (c && (c.failure || c.errors.some((e) => /shader/i.test(e)))) {
+      if (c && !compiles(c)) {
         found.push({ es: `${page}: el shader no compila; corrige los errores indicados arriba.`, en: `${page}: the shader does not compile; fix the errors listed above.` });
       }
     }

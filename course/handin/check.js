@@ -1,53 +1,47 @@
-// Browser side of the hand-in page: runs a lesson page in an iframe, as the student sees it,
-// and reads what js/lab.js exposes (window.lab.errors: shader errors at their HTML line;
-// lab.snapshot(): the frame as a PNG). The iframe stays visible while it renders because
-// browsers may not animate hidden frames, and lab.ready waits for a frame.
+// Browser side of the hand-in page: runs a lesson page in an iframe, as the student sees it, and
+// reads it through infra/lab-capture.js's captureLab, the same function the grader and the tests
+// run in their pages (lab.shaderErrors at the HTML line, lab.snapshot() for a scene). The page is
+// loaded once and each scene drawn on it through lab.reset, as the grader does. The iframe stays
+// visible while it renders because browsers may not animate hidden frames, and lab.ready waits
+// for a frame.
+import { captureLab } from '../../infra/lab-capture.js';
 
-const POLL_MS = 50;
-
-function until(test, timeoutMs, what) {
-  const started = performance.now();
-  return new Promise((resolve, reject) => {
-    const tick = () => {
-      let value;
-      try {
-        value = test();
-      } catch {
-        value = undefined;
-      }
-      if (value) resolve(value);
-      else if (performance.now() - started > timeoutMs) reject(new Error(what));
-      else setTimeout(tick, POLL_MS);
-    };
-    tick();
+function within(promise, ms, what) {
+  let timer;
+  const late = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(what)), ms);
   });
+  return Promise.race([promise, late]).finally(() => clearTimeout(timer));
 }
 
 /**
- * Opens `url` in an iframe inside `stage` and resolves to { errors, warnings, png (data URL) |
- * null, failure }. The frame is removed afterwards, so only one WebGL context lives at a time.
+ * Opens `url` in an iframe inside `stage`. Resolves to { capture(params), close() }: capture
+ * draws the scene `params` (null: the page as loaded) and resolves to captureLab's report, a
+ * failure included, never a rejection. close() removes the frame, so only one WebGL context
+ * lives at a time.
  */
-export async function runPage(stage, url, { timeoutMs = 60_000, width = 256, height = 256 } = {}) {
+export function openFrame(stage, url, { timeoutMs = 60_000, width = 256, height = 256 } = {}) {
   const frame = document.createElement('iframe');
   frame.width = String(width + 16);
   frame.height = String(height + 16);
   frame.src = url;
   stage.replaceChildren(frame);
-  try {
-    const lab = await until(() => frame.contentWindow?.lab, timeoutMs, 'the page did not start (window.lab missing)');
-    await Promise.race([
-      Promise.resolve(lab.ready).catch(() => {}),
-      new Promise((_, reject) => setTimeout(() => reject(new Error('the page did not finish loading')), timeoutMs)),
-    ]);
-    const errors = Array.from(lab.errors ?? [], String);
-    const warnings = Array.isArray(lab.warnings) ? lab.warnings.map(String) : [];
-    const png = await lab.snapshot();
-    return { errors, warnings, png, failure: null };
-  } catch (err) {
-    return { errors: [], warnings: [], png: null, failure: err.message };
-  } finally {
-    frame.remove();
-  }
+  let first = true;
+  return {
+    async capture(params = null) {
+      // The first capture also waits for the page to start (window.lab) within the time limit.
+      const request = { params, waitMs: first ? timeoutMs : 0 };
+      first = false;
+      try {
+        return await within(captureLab(request, frame.contentWindow), timeoutMs, 'the page did not finish drawing');
+      } catch (err) {
+        return { started: false, failure: err.message, errors: [], shaderErrors: [], warnings: [], png: null };
+      }
+    },
+    close() {
+      frame.remove();
+    },
+  };
 }
 
 /** Decodes an image URL (a PNG data URL, or a file) into { width, height, data (RGBA) }. */

@@ -1,17 +1,22 @@
-// The grader end to end (issue 4, section 3), in Chromium: the solution, the starter kit, wrong
+// The grader end to end, in Chromium: the solution, the starter kit, wrong
 // and equivalent variants of the solution, and a hostile corpus, all built here and graded in
-// ONE run (one browser, --jobs 2) on two scenes per page, so the browser work stays small.
+// ONE run (--jobs 2: two render workers, a browser each) on two scenes per page, so the browser
+// work stays small.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { zipSync, strToU8 } from 'fflate';
+import { strToU8 } from 'fflate';
 import { grade } from '../../course/grade/grade.js';
+import { openHandin } from '../../course/grade/handins.js';
+import { startGradeServer } from '../../course/grade/server.js';
+import { createRenderWorker } from '../../course/grade/render.js';
+import { progressReporter } from '../../course/grade/progress.js';
 import { CSV_COLUMNS } from '../../course/grade/score.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { formatReadme } from '../../course/handin/readme.js';
+import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 import { LIMITS } from '../../course/grade/archive.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -39,46 +44,13 @@ const SCENES = {
   },
 };
 
-// Each edit is [text in the solution, replacement]; a missing text fails the test loudly, so a
-// change to the lesson pages cannot silently turn a variant into the solution.
-const VARIANTS = [
-  { name: 'phong-no-inverse-square', page: 'phong.html', fails: ['default', 'side-light'], edits: [[' * lightColors[i] * nDotL / r2;', ' * lightColors[i] * nDotL;']] },
-  { name: 'phong-no-ndotl-on-specular', page: 'phong.html', fails: ['side-light'], edits: [['I += (cDiff + cSpec * pow(nDotH, m)) * lightColors[i] * nDotL / r2;', 'I += (cDiff * nDotL + cSpec * pow(nDotH, m)) * lightColors[i] / r2;']] },
-  {
-    name: 'phong-world-space', page: 'phong.html', fails: ['side-light'], edits: [
-      ['vPosition = viewPosition.xyz;', 'vPosition = (modelMatrix * vec4(position, 1.0)).xyz;'],
-      ['vNormal = normalMatrix * normal;', 'vNormal = mat3(modelMatrix) * normal;'],
-      ['vec3 v = normalize(-vPosition);', 'vec3 v = normalize(cameraPosition - vPosition);'],
-    ],
-  },
-  { name: 'env-v-reversed', page: 'envMapping.html', fails: ['default', 'above'], edits: [['vec3 v = normalize(vPosition);', 'vec3 v = normalize(-vPosition);']] },
-  { name: 'env-not-mirrored', page: 'envMapping.html', fails: ['default', 'above'], edits: [['textureCube(environmentMap, vec3(-r.x, r.y, r.z))', 'textureCube(environmentMap, r)']] },
-  { name: 'normal-no-green-flip', page: 'normalMapping.html', fails: ['bumpiness-max'], edits: [['nTangent.y = -nTangent.y;', '']] },
-  { name: 'normal-bumpiness-ignored', page: 'normalMapping.html', fails: ['bumpiness-max'], edits: [['nTangent.xy *= bumpiness;', '']] },
-  { name: 'normal-diffuse-decoded-twice', page: 'normalMapping.html', fails: ['default', 'bumpiness-max'], edits: [['from_sRGB(texture2D(diffuseTexture, vUv).rgb)', 'from_sRGB(from_sRGB(texture2D(diffuseTexture, vUv).rgb))']] },
-  // Correct rewrites: the metric must not punish a different way of writing the same maths.
-  {
-    name: 'ok-phong-normalize', page: 'phong.html', fails: [], edits: [
-      ['vec3 l = toLight * inversesqrt(r2);', 'vec3 l = normalize(toLight);'],
-      ['vec3 h = halfway2 > 1e-12 ? halfway * inversesqrt(halfway2) : n;', 'vec3 h = normalize(l + v);'],
-    ],
-  },
-  { name: 'ok-env-manual-reflect', page: 'envMapping.html', fails: [], edits: [['vec3 r = reflect(v, n);', 'vec3 r = v - 2.0 * dot(n, v) * n;']] },
-  { name: 'ok-normal-columns', page: 'normalMapping.html', fails: [], edits: [['normalize(tangentToView * nTangent)', 'normalize(nTangent.x * T + nTangent.y * B + nTangent.z * N)']] },
-];
-
 function edit(page, edits, name) {
-  let text = solution[page];
-  for (const [from, to] of edits) {
-    assert.ok(text.includes(from), `variant ${name}: "${from}" is no longer in ${page}; update this test`);
-    text = text.split(from).join(to);
-  }
-  return text;
+  return applyEdits(solution[page], edits, `${page}, variant ${name}`);
 }
 
 const swap = (page, from, to) => edit(page, [[from, to]], `corpus ${page}`);
-const readme = (group) => strToU8(formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' }));
-const zip = (files) => zipSync(Object.fromEntries(Object.entries(files).map(([k, v]) => [k, typeof v === 'string' ? strToU8(v) : v])));
+const readme = (group) => readmeFor(group);
+const zip = zipFiles;
 const pages3 = (pages) => ({ 'phong.html': pages['phong.html'], 'envMapping.html': pages['envMapping.html'], 'normalMapping.html': pages['normalMapping.html'] });
 const LOOP = 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);';
 const PROOF = 'zip-slip-proof.html';
@@ -117,7 +89,7 @@ before(async () => {
   for (const [name, { bytes }] of Object.entries(CORPUS)) fs.writeFileSync(path.join(dirs.inputs, name), bytes());
   const scenesFile = path.join(tmp, 'scenes.json');
   fs.writeFileSync(scenesFile, JSON.stringify(SCENES));
-  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 15_000, workRoot: dirs.work });
+  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 5_000, workRoot: dirs.work });
   const [header, ...lines] = fs.readFileSync(path.join(dirs.out, 'grades.csv'), 'utf8').trim().split('\n');
   assert.equal(header, CSV_COLUMNS.join(','));
   rows = result.rows;
@@ -156,20 +128,92 @@ for (const [name, expect] of Object.entries(CORPUS).filter(([, e]) => !e.variant
   });
 }
 
-test('an endless loop times out that scene only; the browser is restarted and grading goes on', () => {
-  const phong = byFile('VID_practica03_Grupo36.zip').pages['phong.html'];
-  assert.equal(phong.scenes[0].result, 'timed out');
-  assert.match(phong.scenes[1].result, /earlier scene of this page timed out/);
-  assert.ok(result.restarts >= 1, 'the hung browser was replaced');
+test('an endless loop times out twice, is flagged for a look by hand, and grading goes on', () => {
+  const graded = byFile('VID_practica03_Grupo36.zip');
+  const phong = graded.pages['phong.html'];
+  assert.equal(phong.scenes[0].result, 'timed out twice — check this hand-in by hand');
+  assert.equal(phong.scenes[0].trouble, true);
+  assert.match(phong.scenes[1].result, /earlier scene of this page timed out twice/);
+  assert.match(graded.reason, /phong\.html: default timed out twice — check this hand-in by hand/);
+  assert.equal(graded.pages['envMapping.html'].score, 100, 'the next page of the same hand-in is graded on a fresh browser');
+  assert.ok(result.restarts >= 2, `the hung browser was replaced after each timeout (restarts: ${result.restarts})`);
+});
+
+test('the solution graded as a hand-in draws the very bytes of the references; so does the control', () => {
+  for (const [who, graded] of [['Grupo01', byFile('VID_practica03_Grupo01.zip')], ['control', result.control]]) {
+    for (const [page, r] of Object.entries(graded.pages)) {
+      for (const s of r.scenes) {
+        assert.ok(s.images.student, `${who} ${page} ${s.name}: ${s.result}`);
+        assert.ok(fs.readFileSync(s.images.student).equals(fs.readFileSync(s.images.reference)), `${who} ${page} ${s.name} differs from its reference`);
+      }
+    }
+  }
 });
 
 test('compile errors are reported at the line of the student page', () => {
   const phong = byFile('VID_practica03_Grupo37.zip').pages['phong.html'];
   const studentLines = BROKEN().split('\n');
+  // The missing ';' is reported at the next token, the first code line after it (1-based lines).
+  const broken = studentLines.findIndex((l) => l.includes('float m = 1.0 / roughness') && !l.includes(';')) + 1;
+  const nextToken = studentLines.findIndex((l, i) => i >= broken && l.trim() && !l.trim().startsWith('//')) + 1;
+  assert.ok(broken > 0 && nextToken > broken);
+  assert.ok(phong.shaderErrors.length > 0, 'lab.shaderErrors reached the grader');
+  for (const e of phong.shaderErrors) {
+    assert.equal(e.stage, 'fragment');
+    assert.equal(e.line, nextToken, `${e.message}: the broken line is ${broken}`);
+  }
   const report = phong.compileErrors.join('\n');
   const quoted = [...report.matchAll(/^> (\d+) \| (.*)$/gm)];
   assert.ok(quoted.length > 0, report);
   for (const [, n, text] of quoted) assert.equal(studentLines[Number(n) - 1], text, `line ${n} of the student's page`);
+});
+
+test('a page without lab.setShaders: the composed page is drawn instead, with the same bytes and error lines', async () => {
+  const server = await startGradeServer({ root: ROOT });
+  const worker = createRenderWorker({ server, size: SCENES.size, timeoutMs: 20_000, swapShaders: false });
+  try {
+    const draw = async (name) => {
+      const prepared = (await openHandin(path.join(dirs.inputs, name), kit)).pages['phong.html'];
+      const composedFile = path.join(tmp, `${name}.phong.html`);
+      fs.writeFileSync(composedFile, prepared.composed);
+      const job = { kind: 'handin', page: 'phong.html', composedFile, lineDelta: prepared.lineDelta, shaders: prepared.shaders };
+      return worker.renderPage(job, SCENES.pages.phong, { stop: (c) => c.shaderErrors.length > 0 });
+    };
+    const solved = await draw('VID_practica03_Grupo01.zip');
+    for (const [i, scene] of SCENES.pages.phong.entries()) {
+      const reference = fs.readFileSync(path.join(dirs.out, 'images', 'reference', 'phong', `${scene.name}.png`));
+      assert.ok(solved.scenes[i].png?.equals(reference), `phong ${scene.name}: ${solved.scenes[i].failure ?? 'differs from the reference'}`);
+    }
+    const broken = await draw('VID_practica03_Grupo37.zip');
+    assert.deepEqual(broken.compile.shaderErrors, byFile('VID_practica03_Grupo37.zip').pages['phong.html'].shaderErrors);
+    assert.ok(worker.stats.opens >= 2, 'a page was loaded for each hand-in');
+  } finally {
+    await worker.close();
+    await server.close();
+  }
+});
+
+test('progress: done of total, the time left from the hand-ins so far, one line on a terminal', () => {
+  let clock = 0;
+  const lines = [];
+  for (const tty of [false, true]) {
+    const reporter = progressReporter({ tty, write: (text) => lines.push(text), now: () => clock });
+    clock = 100_000; // ms: the references took 100 s, which do not count
+    reporter.update({ done: 0, total: 4, file: null });
+    clock = 110_000;
+    reporter.update({ done: 1, total: 4, file: 'in/VID_practica03_Grupo07.zip', total100: 90 });
+    assert.equal(reporter.secondsPerHandin(), 10);
+    clock = 300_000;
+    reporter.update({ done: 2, total: 4, file: 'in/b.zip', total100: 50 });
+    reporter.update({ done: 4, total: 4, file: 'in/c.zip', total100: 100 });
+  }
+  assert.deepEqual(lines.slice(0, 4), [
+    'grading: 0/4 hand-ins\n',
+    'grading: 1/4 hand-ins, last VID_practica03_Grupo07.zip: 90, about 30 s left\n',
+    'grading: 2/4 hand-ins, last b.zip: 50, about 3 min 20 s left\n',
+    'grading: 4/4 hand-ins, last c.zip: 100\n',
+  ]);
+  assert.equal(lines[5], '\r\x1b[Kgrading: 1/4 hand-ins, last VID_practica03_Grupo07.zip: 90, about 30 s left');
 });
 
 test('nothing is written outside the output folder; the work folder is removed', () => {

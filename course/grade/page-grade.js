@@ -1,0 +1,88 @@
+// One lesson page of one hand-in: the student's shaders drawn by a render worker
+// (course/grade/render.js) for every scene, each image compared with the solution's
+// (course/handin/metric.js), the page's score, and what the page reported, as data:
+// lab.shaderErrors' { stage, line, message } at the student's own lines, never text matched.
+import fs from 'node:fs';
+import path from 'node:path';
+import { lessonKey } from '../handin/lessons.js';
+import { compareImages, diffImage } from '../handin/metric.js';
+import { decodePng, encodePng } from '../../tests/harness/compare.js';
+import { describeShaderError } from '../../infra/lab-capture.js';
+import { pageScore } from './score.js';
+
+/**
+ * An HTML text holding only the two shader tags, each tag's text beginning at the line where
+ * the student's begins (`tagLines`): lab.setShaders counts lab.shaderErrors' lines in it, so the
+ * errors come at the student's lines and the student's file itself never enters the page.
+ */
+export function lineMap({ vertex, fragment }) {
+  const lines = Array.from({ length: Math.max(vertex, fragment) }, () => '');
+  lines[vertex - 1] += '<script type="x-shader/x-vertex" id="vertexShader">';
+  lines[fragment - 1] += '<script type="x-shader/x-fragment" id="fragmentShader">';
+  return lines.join('\n');
+}
+
+/** Whether a compile report (render.js) says the shaders compiled and linked. */
+export const compiles = (c) => c.shaderErrors.length === 0 && c.compiled !== false;
+
+const addNew = (list, items) => {
+  for (const item of items) if (!list.includes(item)) list.push(item);
+};
+
+/**
+ * gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile }) ->
+ * { problem, compileErrors (text), shaderErrors, otherErrors, lintWarnings, scenes, score, trouble }.
+ * `prepared` is course/grade/handins.js's page; `trouble` says a step failed twice (an endless
+ * loop, a crash): that page wants a look by hand.
+ */
+export async function gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile }) {
+  const result = { problem: prepared.problem ?? '', compileErrors: [], shaderErrors: [], otherErrors: [], lintWarnings: [], scenes: [], score: 0, trouble: '' };
+  result.scenes = scenes.map((scene) => ({
+    name: scene.name, points: scene.points, note: scene.note, pass: false, result: '', trouble: false, offShare: null, meanDiff: null,
+    images: { reference: references[scene.name].file },
+  }));
+  if (prepared.problem) {
+    for (const entry of result.scenes) entry.result = `not graded: ${prepared.problem}`;
+    return result;
+  }
+  const job = {
+    kind: 'handin', page, kitUrl, shaders: prepared.shaders, html: lineMap(prepared.tagLines), composedFile, lineDelta: prepared.lineDelta,
+  };
+  const rendered = await worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure) });
+  const { compile } = rendered;
+  if (compile) {
+    result.shaderErrors = compile.shaderErrors;
+    result.compileErrors = compile.shaderErrors.map((e) => describeShaderError(e, prepared.text));
+    // A link error has no line (js/shaders.js reports none in shaderErrors): the page's text says what.
+    if (!compiles(compile) && !compile.shaderErrors.length) result.compileErrors.push(...compile.errors);
+    result.lintWarnings = [...compile.warnings];
+    addNew(result.otherErrors, [...compile.pageErrors, ...(compiles(compile) ? compile.errors : [])]);
+  }
+  result.trouble = rendered.trouble ?? (compile?.failure ? `not graded: ${compile.failure} — check this hand-in by hand` : '');
+  const verb = result.trouble.startsWith('timed out') ? 'timed out' : 'failed';
+  for (const [i, entry] of result.scenes.entries()) {
+    const got = rendered.scenes[i];
+    if (compile && !compiles(compile)) entry.result = 'shader does not compile';
+    else if (got?.trouble || (compile?.failure && i === 0)) Object.assign(entry, { result: got?.trouble ?? result.trouble, trouble: true });
+    else if (!got) entry.result = `skipped: an earlier scene of this page ${verb} twice`;
+    else if (!got.png) entry.result = got.failure ?? 'no image';
+    else compare(entry, got, references[entry.name].image, path.join(out, 'images', id, lessonKey(page)));
+    if (got?.pageErrors) addNew(result.otherErrors, got.pageErrors);
+  }
+  result.score = pageScore(result.scenes);
+  return result;
+}
+
+// The scene's images on disk and its verdict.
+function compare(entry, got, reference, dir) {
+  const comparison = compareImages(reference, decodePng(got.png));
+  entry.images.student = path.join(dir, `${entry.name}.png`);
+  fs.mkdirSync(dir, { recursive: true });
+  fs.writeFileSync(entry.images.student, got.png);
+  if (comparison.diffs) {
+    entry.images.diff = path.join(dir, `${entry.name}.diff.png`);
+    fs.writeFileSync(entry.images.diff, encodePng(diffImage(reference, comparison.diffs)));
+  }
+  Object.assign(entry, { pass: comparison.pass, offShare: comparison.offShare, meanDiff: comparison.meanDiff });
+  entry.result = comparison.pass ? 'pass' : comparison.reason;
+}

@@ -1,0 +1,108 @@
+// The in-page half of opening a lesson page: wait for window.lab, optionally give it other
+// shaders or another state, and collect what it reports (README "Test API"). One function for
+// every caller: Node passes captureLab to page.evaluate (infra/open-page.js: the tests and the
+// grader), the hand-in page calls it on an iframe's window (course/handin/check.js). The kit
+// ships whatever the hand-in page imports (course/kit/closure.js), so this module imports
+// nothing; and captureLab refers to nothing outside its own body, because page.evaluate sends
+// only the function's source to the page.
+
+export const PNG_PREFIX = 'data:image/png;base64,';
+
+/** 'WxH' -> { width, height }: the one parser of the `size` parameter outside js/ (js/keys.js's). */
+export function parseSize(size) {
+  const match = /^(\d+)x(\d+)$/.exec(String(size));
+  if (!match) throw new Error(`infra/lab-capture.js: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
+  return { width: Number(match[1]), height: Number(match[2]) };
+}
+
+/**
+ * captureLab(request, win = the page's global) -> {
+ *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message }], warnings,
+ *   png (data URL or null), compiled (what lab.setShaders said, else null), contextLost,
+ *   api: { reset, setShaders } }.
+ * request: { waitMs: how long window.lab may take to appear (default 20000),
+ *            shaders: { vertex, fragment, html } for lab.setShaders (html: the file they come
+ *              from, which gives the lines of shaderErrors), params: a scene's URL-style state
+ *              for lab.reset (every other key back to the page's defaults; lab.set where the
+ *              page has no reset), snapshot: false to skip the PNG }.
+ * Never rejects for the page's trouble: it is reported in `failure`. The caller bounds the time.
+ */
+export async function captureLab(request = {}, win = globalThis) {
+  const { waitMs = 20_000, shaders = null, params = null, snapshot = true } = request ?? {};
+  const result = { started: false, failure: null, errors: [], shaderErrors: [], warnings: [], png: null, compiled: null, contextLost: false, api: { reset: false, setShaders: false } };
+  const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+  const started = Date.now();
+  const find = () => {
+    try {
+      return win.lab; // a frame that navigated elsewhere throws on access
+    } catch {
+      return undefined;
+    }
+  };
+  let lab = find();
+  while (!lab) {
+    if (Date.now() - started > waitMs) {
+      result.failure = 'the page never started (window.lab undefined)';
+      return result;
+    }
+    await sleep(50);
+    lab = find();
+  }
+  result.started = true;
+  result.api = { reset: typeof lab.reset === 'function', setShaders: typeof lab.setShaders === 'function' };
+  const step = async (what, run) => {
+    if (result.failure) return;
+    try {
+      await run();
+    } catch (error) {
+      result.failure = `${what}: ${String(error?.message ?? error).split('\n')[0]}`;
+    }
+  };
+  // lab.ready rejects only when the page cannot render at all (no WebGL): that is the failure.
+  await step('the page did not start', () => lab.ready);
+  if (shaders) {
+    await step('lab.setShaders', async () => {
+      if (!result.api.setShaders) throw new Error('this page has no lab.setShaders; load the page with the shaders instead');
+      const compiled = await lab.setShaders({ vertex: shaders.vertex, fragment: shaders.fragment }, shaders.html === undefined ? undefined : { html: shaders.html });
+      if (typeof compiled === 'boolean') result.compiled = compiled;
+    });
+  }
+  if (params) await step(result.api.reset ? 'lab.reset' : 'lab.set', () => (result.api.reset ? lab.reset(params) : lab.set(params)));
+  result.errors = Array.from(lab.errors ?? [], String);
+  result.shaderErrors = Array.from(lab.shaderErrors ?? [], (e) => ({ stage: String(e.stage), line: Number(e.line), message: String(e.message) }));
+  result.warnings = Array.from(lab.warnings ?? [], String);
+  const lost = () => {
+    try {
+      return lab.renderer?.getContext?.()?.isContextLost?.() === true;
+    } catch {
+      return false;
+    }
+  };
+  result.contextLost = lost();
+  if (snapshot && !result.failure && !result.contextLost) {
+    await step('lab.snapshot', async () => {
+      const png = await lab.snapshot();
+      if (typeof png !== 'string' || !png.startsWith('data:image/png;base64,')) throw new Error('did not return a PNG data URL');
+      result.png = png;
+    });
+    // A context lost while drawing gives a blank image that looks like a render: never use it.
+    result.contextLost = lost();
+    if (result.contextLost) result.png = null;
+  }
+  return result;
+}
+
+/**
+ * One shader error ({ stage, line, message }) as text for a person: "fragment shader, line 57:
+ * message", then the lines around it quoted from `text` (the HTML file the line counts in).
+ */
+export function describeShaderError({ stage, line, message }, text = '') {
+  const lines = String(text).split('\n');
+  const head = `${stage} shader, line ${line}: ${message}`;
+  if (!(line >= 1 && line <= lines.length)) return head;
+  const quoted = [];
+  for (let n = Math.max(1, line - 1); n <= Math.min(lines.length, line + 1); n++) {
+    quoted.push(`${n === line ? '>' : ' '} ${n} | ${lines[n - 1].replace(/\r$/, '')}`);
+  }
+  return `${head}\n${quoted.join('\n')}`;
+}

@@ -1,0 +1,83 @@
+// A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
+// correct rewrites, course/grade/variants.js) and one with an endless loop are graded on the
+// public scenes while a busy process spins on every core, twice: every page of a correct
+// hand-in must score 100 both times, and the two grades.csv must be the same bytes. (Before the
+// render workers, a correct render queued beside an endless loop hung with it, was retried on a
+// cold browser under the same short limit, timed out and scored 0: normalMapping 66.7.)
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { grade } from '../../course/grade/grade.js';
+import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
+import { readKitPages } from '../../course/kit/pages.js';
+import { LESSONS } from '../../course/handin/lessons.js';
+import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-busy-'));
+const inputs = path.join(tmp, 'inputs');
+const { solution } = readKitPages(ROOT);
+
+// The solution, then one hand-in per correct rewrite (the rewritten page with the other two solved).
+const CORRECT = [{ name: 'solution', edits: {} }, ...VARIANTS.filter((v) => v.fails.length === 0).map((v) => ({ name: v.name, edits: { [v.page]: v.edits } }))];
+
+const LOOP = ['gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);'];
+const LOOPING = `VID_practica03_Grupo${50 + CORRECT.length}.zip`;
+const busy = [];
+const runs = [];
+
+before(async () => {
+  fs.mkdirSync(inputs);
+  CORRECT.forEach((c, i) => {
+    const pages = Object.fromEntries(LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]));
+    fs.writeFileSync(path.join(inputs, `VID_practica03_Grupo${String(50 + i)}.zip`), zipFiles({ ...pages, 'README.md': readmeFor(50 + i) }));
+  });
+  const looping = { ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'phong.html': applyEdits(solution['phong.html'], [LOOP], 'endless loop') };
+  fs.writeFileSync(path.join(inputs, LOOPING), zipFiles({ ...looping, 'README.md': readmeFor(50 + CORRECT.length) }));
+  // One spinning process per core, as another test run or a build would.
+  for (let i = 0; i < os.availableParallelism(); i++) busy.push(spawn(process.execPath, ['-e', 'for (;;) {}'], { stdio: 'ignore' }));
+  for (const run of ['first', 'second']) {
+    const out = path.join(tmp, run);
+    // A short limit, so the endless loop costs little; a correct render over it is tried again.
+    runs.push({ out, result: await grade({ inputs: [inputs], out, sceneFiles: [DEFAULT_SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) });
+  }
+});
+
+after(() => {
+  for (const child of busy) child.kill('SIGKILL');
+  fs.rmSync(tmp, { recursive: true, force: true });
+});
+
+test('the spinning processes ran through both gradings', () => {
+  assert.equal(busy.length, os.availableParallelism());
+  for (const child of busy) assert.equal(child.exitCode, null, 'a busy process ended early: the machine was not loaded');
+});
+
+for (const [i, c] of CORRECT.entries()) {
+  test(`a correct hand-in (${c.name}) scores 100 on every page in both gradings of a busy machine`, () => {
+    for (const { result } of runs) {
+      const row = result.rows[i];
+      assert.deepEqual(row.pages, { phong: 100, envMapping: 100, normalMapping: 100 }, `${row.file}: ${row.reason}`);
+      assert.equal(row.total, 100);
+      assert.equal(row.reason, '');
+    }
+  });
+}
+
+test('the endless loop is flagged for a look by hand, and its other pages score 100', () => {
+  for (const { result } of runs) {
+    const row = result.rows.find((r) => r.file.endsWith(LOOPING));
+    assert.match(row.reason, /phong\.html: default timed out twice — check this hand-in by hand/);
+    assert.deepEqual(row.pages, { phong: 0, envMapping: 100, normalMapping: 100 }, row.reason);
+  }
+});
+
+test('the same hand-ins graded twice give the same grades.csv, byte for byte', () => {
+  const [a, b] = runs.map(({ out }) => fs.readFileSync(path.join(out, 'grades.csv')));
+  assert.equal(a.toString(), b.toString());
+  assert.ok(a.equals(b));
+});
