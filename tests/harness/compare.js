@@ -1,25 +1,23 @@
-// Reference-image comparison for the rendering tests.
+// Reference-image comparison for the rendering tests. Two rules, chosen by the reference's record
+// (tests/harness/record.js, <name>.json beside <name>.png):
+// - exact, when this run has the browser version and WebGL renderer that made the reference:
+//   SwiftShader renders the same bytes on every launch, so any differing pixel is a change. A
+//   tolerance here would hide a stale reference: the old back-face rim (~0.06-0.11% of pixels)
+//   passed the former pixelmatch allowance of 0.1% for months.
+// - the grading metric (course/handin/metric.js compareImages, default limits), on any other
+//   browser or renderer, whose rasteriser may move anti-aliased edges by a pixel.
 // Synchronous on purpose: a forgotten `await` on an async assertion would let a failing test pass.
 import fs from 'node:fs';
 import path from 'node:path';
 import { AssertionError } from 'node:assert';
 import { fileURLToPath } from 'node:url';
-import pixelmatch from 'pixelmatch';
 import pngjs from 'pngjs';
+import { compareImages, diffImage } from '../../course/handin/metric.js';
+import { makeRecord, readRecord, writeRecord, staleness, sameMaker, describeMaker, checkMade } from './record.js';
 
 const { PNG } = pngjs;
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-
-// SwiftShader renders byte-identical images across launches, so the tolerances stay tight:
-// any visible change to a lesson's output should fail. pixelmatch 8 measures colour distance
-// in OKLab HyAB (0 = same, 1 = black vs white), not YIQ as older versions did.
-export const PIXEL_THRESHOLD = 0.05;
-// At most 0.1% of the pixels may differ; the default scales with the image size.
-export const MAX_DIFF_RATIO = 0.001;
-// What MAX_DIFF_RATIO allows at the standard 512x512 test size.
-export const MAX_DIFF_PIXELS = Math.floor(MAX_DIFF_RATIO * 512 * 512);
-
-const REBASELINE = 'rebaseline with: npm run references (or UPDATE=1 npm test)';
+const REBASELINE = 'rebaseline with: npm run references (or UPDATE=1 npm test), then look at the new images';
 
 /** Folders used for references and failure output; env REFERENCES_DIR / OUTPUT_DIR override the defaults. */
 export function harnessDirs(env = process.env) {
@@ -49,6 +47,21 @@ export function encodePng({ width, height, data }) {
   return PNG.sync.write(png);
 }
 
+/** Per pixel, the largest RGB channel difference (0..255), with no neighbourhood: { diffs, differing, maxDiff }. */
+export function exactDiffs(a, b) {
+  const diffs = new Uint8Array(a.width * a.height);
+  let differing = 0;
+  let maxDiff = 0;
+  for (let p = 0; p < diffs.length; p++) {
+    const i = p * 4;
+    const d = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]), Math.abs(a.data[i + 3] - b.data[i + 3]));
+    diffs[p] = d;
+    if (d) differing++;
+    if (d > maxDiff) maxDiff = d;
+  }
+  return { diffs, differing, maxDiff };
+}
+
 // Paths in messages are relative to the cwd (the repo root under npm test) so they can be pasted.
 function show(file) {
   const rel = path.relative(process.cwd(), file);
@@ -71,31 +84,30 @@ function failWith(message) {
 }
 
 /**
- * Compares a PNG with tests/references/<name>.png. With UPDATE=1 (or { update: true }) it writes the
- * reference instead; with UPDATE set to anything else non-empty, only a missing reference is written. On mismatch it writes tests/output/<name>.actual.png and .diff.png and throws.
- * @returns {{ diffPixels: number, maxDiffPixels: number, width: number, height: number, updated: boolean }}
+ * Compares a PNG with tests/references/<name>.png under the rule its record picks (see the top of
+ * this file). options.made: { browser, renderer } of this run (tests/harness/made-by.js);
+ * options.scene: { page, params, note? }, checked against the record and written into it.
+ * With UPDATE=1 (or { update: true }) it writes the reference and its record instead; with UPDATE
+ * set to anything else non-empty, only a missing reference is written. On a mismatch it writes
+ * tests/output/<name>.actual.png and .diff.png and throws, naming the rule that applied.
+ * @returns {{ rule: 'exact' | 'metric' | 'update', diffPixels: number, width: number, height: number, updated: boolean }}
  */
 export function expectMatchesReference(pngBuffer, name, options = {}) {
   checkName(name);
   const dirs = harnessDirs();
-  const {
-    threshold = PIXEL_THRESHOLD,
-    referencesDir = dirs.referencesDir,
-    outputDir = dirs.outputDir,
-    update = process.env.UPDATE === '1',
-  } = options;
+  const { made, scene = null, referencesDir = dirs.referencesDir, outputDir = dirs.outputDir, update = process.env.UPDATE === '1' } = options;
+  checkMade(made);
   // Any other non-empty UPDATE (e.g. UPDATE=missing) only creates references that do not exist yet.
   const envUpdate = process.env.UPDATE;
   const createMissing = options.createMissing ??
     ('update' in options ? update : Boolean(update || (envUpdate && envUpdate !== '0')));
   const refFile = path.join(referencesDir, `${name}.png`);
+  const recordFile = path.join(referencesDir, `${name}.json`);
   const actualFile = path.join(outputDir, `${name}.actual.png`);
   const diffFile = path.join(outputDir, `${name}.diff.png`);
   const actual = decodePng(pngBuffer);
   const { width, height } = actual;
-  const maxDiffPixels = options.maxDiffPixels ?? Math.floor(MAX_DIFF_RATIO * width * height);
-  const exists = fs.existsSync(refFile);
-  const reference = exists ? decodePng(fs.readFileSync(refFile)) : null;
+  const reference = fs.existsSync(refFile) ? decodePng(fs.readFileSync(refFile)) : null;
   const sameSize = reference && reference.width === width && reference.height === height;
 
   // Stale failure output from an earlier run would mislead whoever looks in tests/output.
@@ -103,15 +115,19 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
   fs.rmSync(diffFile, { force: true });
 
   if (update || (!reference && createMissing)) {
-    // Keep an identical reference untouched so rebaselining does not churn files in git.
-    const unchanged = sameSize && pixelmatch(actual.data, reference.data, null, width, height, { threshold: 0 }) === 0;
+    // Keep identical pixels untouched so rebaselining does not churn files in git; the record is
+    // rewritten when what made it or the scene changed.
+    const unchanged = sameSize && exactDiffs(actual, reference).differing === 0;
     if (!unchanged) writeFile(refFile, encodePng(actual));
-    console.log(`${unchanged ? 'reference unchanged' : 'updated reference'} ${show(refFile)}`);
-    return { diffPixels: 0, maxDiffPixels, width, height, updated: !unchanged };
+    const recorded = writeRecord(recordFile, makeRecord(made, scene, actual));
+    if (envUpdate) console.log(`${unchanged ? 'reference unchanged' : 'updated reference'} ${show(refFile)}${recorded ? ' (record written)' : ''}`);
+    return { rule: 'update', diffPixels: 0, width, height, updated: !unchanged || recorded };
   }
-  if (!reference) {
-    failWith(`reference ${show(refFile)} missing: run npm run references (or UPDATE=1 npm test) to create it`);
-  }
+  if (!reference) failWith(`reference ${show(refFile)} missing: run npm run references (or UPDATE=1 npm test) to create it`);
+  const record = readRecord(recordFile);
+  if (!record) failWith(`reference ${show(refFile)} has no record ${show(recordFile)} of the browser that made it\n${REBASELINE}`);
+  const stale = staleness(record, scene, reference);
+  if (stale) failWith(`reference ${show(refFile)} is stale: ${stale}\n${REBASELINE}`);
   if (!sameSize) {
     writeFile(actualFile, pngBuffer);
     failWith(
@@ -119,16 +135,27 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
         `(${show(refFile)}); actual image: ${show(actualFile)}\n${REBASELINE}`,
     );
   }
-  const diff = new PNG({ width, height });
-  const diffPixels = pixelmatch(actual.data, reference.data, diff.data, width, height, { threshold, includeAA: true });
-  if (diffPixels > maxDiffPixels) {
+  const files = `\n  reference: ${show(refFile)}\n  actual:    ${show(actualFile)}\n  diff:      ${show(diffFile)}\n${REBASELINE}`;
+  const failed = (diffs, threshold, message) => {
     writeFile(actualFile, pngBuffer);
-    writeFile(diffFile, PNG.sync.write(diff));
-    const pct = ((100 * diffPixels) / (width * height)).toFixed(2);
-    failWith(
-      `"${name}" differs from its reference: ${diffPixels} pixels (${pct}%) differ, at most ${maxDiffPixels} allowed ` +
-        `(threshold ${threshold})\n  reference: ${show(refFile)}\n  actual:    ${show(actualFile)}\n  diff:      ${show(diffFile)}\n${REBASELINE}`,
-    );
+    writeFile(diffFile, encodePng(diffImage(reference, diffs, threshold)));
+    failWith(message + files);
+  };
+  if (sameMaker(record, made)) {
+    const { diffs, differing, maxDiff } = exactDiffs(actual, reference);
+    if (differing) {
+      const pct = ((100 * differing) / (width * height)).toFixed(3);
+      failed(diffs, 0,
+        `"${name}" differs from its reference under the exact rule (made by ${describeMaker(record)}, as this run is; ` +
+          `SwiftShader is deterministic, so every pixel must match): ${differing} pixels (${pct}%) differ, by up to ${maxDiff}/255`);
+    }
+    return { rule: 'exact', diffPixels: 0, width, height, updated: false };
   }
-  return { diffPixels, maxDiffPixels, width, height, updated: false };
+  const graded = compareImages(reference, actual);
+  if (!graded.pass) {
+    failed(graded.diffs, undefined,
+      `"${name}" differs from its reference under the grading-metric rule (course/handin/metric.js, default limits; ` +
+        `reference made by ${describeMaker(record)}, this run ${describeMaker(made)}): ${graded.reason}`);
+  }
+  return { rule: 'metric', diffPixels: Math.round(graded.offShare * width * height), width, height, updated: false };
 }

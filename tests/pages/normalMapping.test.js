@@ -2,8 +2,8 @@
 import { describeScenes } from '../harness/scenes.js';
 
 describeScenes('normalMapping.html', [
-  { name: 'default', section: '§5 Figure 3 right', params: {} },
-  { name: 'no-diffuse-normals', section: '§5 Figure 3 left', params: { texture: 'none', normals: 1, normalLength: 0.05 } },
+  { name: 'default', section: '§5 Figure 3 right', params: {}, coldCheck: true },
+  { name: 'no-diffuse-normals', section: '§5 Figure 3 left', params: { texture: 'none', normals: 1, normalLength: 0.05 }, coldCheck: true },
   { name: 'above-left', section: '§5 camera', params: { camera: '-3,2.5,3' } },
   { name: 'behind', section: '§5 camera', params: { camera: '2,-1,-4.5' } },
   { name: 'fix-lights', section: '§5 lights in view space', params: { camera: '-3,2.5,3', fixLights: 1 } },

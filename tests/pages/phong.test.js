@@ -4,7 +4,7 @@ import { describeScenes } from '../harness/scenes.js';
 const EARTH = 'data/textures/earthmap1k.jpg';
 
 describeScenes('phong.html', [
-  { name: 'default', section: '§3 Figure 1 left', params: {} },
+  { name: 'default', section: '§3 Figure 1 left', params: {}, coldCheck: true },
   { name: 'earth', section: '§3 Figure 1 right', params: { texture: EARTH } },
   { name: 'earth-above-left', section: '§3 camera', params: { texture: EARTH, camera: '-3,2.5,3' } },
   { name: 'earth-below-behind', section: '§3 camera', params: { texture: EARTH, camera: '2,-3,-3.5' } },
@@ -21,5 +21,5 @@ describeScenes('phong.html', [
   { name: 'roughness-max', section: '§3 m = 1', params: { roughness: 0 } },
   { name: 'exposure-min', section: '§3 exposure 2^10', params: { exposure: 10 } },
   { name: 'exposure-max', section: '§3 exposure 2^18', params: { exposure: 18, roughness: 0 } },
-  { name: 'inside-back-faces', section: '§3 back faces', params: { mesh: 'cube', camera: '0,0,0.3' } },
+  { name: 'inside-back-faces', section: '§3 back faces', params: { mesh: 'cube', camera: '0,0,0.3' }, coldCheck: true },
 ]);

@@ -7,6 +7,7 @@ import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { expectMatchesReference, decodePng } from '../harness/compare.js';
+import { madeBy } from '../harness/made-by.js';
 import { strings } from '../../js/i18n.js';
 import { KEYS, FOLDERS } from '../../js/keys.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
@@ -58,7 +59,10 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
     await page.evaluate(() => window.lab.render());
     assert.equal(await page.evaluate(() => window.lab.uniforms.diffuseTexture.value.name), 'my-grid.png');
     assert.deepEqual(await page.evaluate(() => window.lab.state.camera), camera.split(',').map(Number));
-    expectMatchesReference(await screenshot(page), 'phong/reloaded-grid');
+    expectMatchesReference(await screenshot(page), 'phong/reloaded-grid', {
+      made: await madeBy(lab, page),
+      scene: { page: 'phong.html', params: { camera }, note: 'a copy of phong.html opened with a shader error, uvgrid.png loaded as my-grid.png, then fixed with Reload shaders (R)' },
+    });
   } finally {
     await opened.close();
     await fs.rm(copy, { force: true });
@@ -72,9 +76,11 @@ test('each debug view matches its reference, without touching the lesson shader'
     const views = await page.evaluate(() => window.lab.debugViews);
     assert.deepEqual(views, ['none', 'normals', 'uvs', 'tangents', 'bitangents', 'lightVector']);
     const lesson = await page.evaluate(() => window.lab.material.fragmentShader);
+    const made = await madeBy(lab, page);
     for (const view of views.slice(1)) {
       await page.evaluate((v) => window.lab.set({ debugView: v }), view);
-      expectMatchesReference(await screenshot(page), `normalMapping/debug-${view}`);
+      const scene = { page: 'normalMapping.html', params: { camera: '2,1.5,4', debugView: view } };
+      expectMatchesReference(await screenshot(page), `normalMapping/debug-${view}`, { made, scene });
     }
     await page.evaluate(() => window.lab.set({ debugView: 'none' }));
     assert.equal(await page.evaluate(() => window.lab.mesh.material === window.lab.material), true);
