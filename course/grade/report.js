@@ -17,6 +17,7 @@ table { border-collapse: collapse; margin: .4rem 0; background: #fff; }
 th, td { border: 1px solid #ccc; padding: .25rem .5rem; text-align: left; vertical-align: top; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .pass { color: #176a2c; font-weight: 600; } .fail { color: #a1161b; font-weight: 600; }
+.trouble { color: #8a5a00; font-weight: 600; background: #fff6d5; }
 .warn { background: #fff6d5; border-left: 4px solid #d6a300; padding: .3rem .6rem; margin: .2rem 0; }
 .rejected { background: #fde2e2; border-left: 4px solid #a1161b; padding: .3rem .6rem; }
 pre { background: #272822; color: #f8f8f2; padding: .6rem; overflow-x: auto; font-size: 12px; }
@@ -39,7 +40,7 @@ const num = (x) => (x === null || x === undefined ? '' : x.toFixed(2));
 function pageSection(page, r, out) {
   const rows = r.scenes
     .map((s) => `<tr><td>${esc(s.name)}<div class="note">${esc(s.note)}</div></td><td class="num">${s.points}</td>
-<td class="${s.pass ? 'pass' : 'fail'}">${esc(s.pass ? 'pass' : s.result || 'fail')}</td>
+<td class="${s.pass ? 'pass' : s.trouble ? 'trouble' : 'fail'}">${esc(s.pass ? 'pass' : s.result || 'fail')}</td>
 <td class="num">${pct(s.offShare)}</td><td class="num">${num(s.meanDiff)}</td>
 <td><div class="images">${image(s.images.reference, out, 'reference')}${image(s.images.student, out, 'student')}${image(s.images.diff, out, 'difference')}</div></td></tr>`)
     .join('\n');
@@ -83,7 +84,8 @@ ${lessons.map((p) => `<td class="num">${g.pages[p]?.score ?? 0}</td>`).join('')}
 <h1>Práctica 03 — grading report</h1>
 <p class="note">${graded.length} hand-ins, ${count} scenes at ${esc(scenes.size)}. A scene passes when at most ${(100 * MAX_OFF_SHARE).toFixed(1)}%
 of its pixels differ from the reference by more than ${PIXEL_THRESHOLD}/255 (after forgiving one-pixel shifts) and the mean difference is at
-most ${MAX_MEAN_DIFF}/255; a page scores the share of its points passed.${restarts ? ` The browser was restarted ${restarts} time(s) after renders timed out.` : ''}</p>
+most ${MAX_MEAN_DIFF}/255; a page scores the share of its points passed. A scene marked "check this hand-in by hand" timed out or
+crashed twice, the second time on a fresh browser with three times the time limit.${restarts ? ` Browsers were restarted ${restarts} time(s).` : ''}</p>
 <table><tr><th>file</th><th>group</th><th>total</th>${keys.map((k) => `<th>${esc(k)}</th>`).join('')}<th>reason</th></tr>
 ${summary}</table>
 ${sections}

@@ -3,8 +3,8 @@
 // /proc/PID/stat, in clock ticks). Wall-clock time on a shared machine says as much about the
 // other work on it as about the grader; CPU time says what the grading itself costs. Linux only.
 // The renderers are not children Node waits for (Chromium's zygote forks them), so getrusage's
-// children total misses them: hence the sampling. What a process spends after its last sample
-// (at most `everyMs`) is missed.
+// children total misses them: hence the sampling, once a second (reading /proc costs about 5 ms
+// of CPU a time). What a process spends after its last sample (at most `everyMs`) is missed.
 import fs from 'node:fs';
 
 const TICKS_PER_SECOND = 100; // USER_HZ, 100 on Linux (sysconf(_SC_CLK_TCK))
@@ -20,7 +20,7 @@ function readStat(pid) {
 }
 
 /** Starts sampling; read() is the CPU seconds the tree spent since the start, stop() too, and stops. */
-export function sampleTreeCpu({ root = process.pid, everyMs = 250 } = {}) {
+export function sampleTreeCpu({ root = process.pid, everyMs = 1000 } = {}) {
   const seen = new Map(); // pid -> { first, last } ticks
   const sample = () => {
     const stats = new Map();
