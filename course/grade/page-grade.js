@@ -6,7 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { lessonKey } from '../handin/lessons.js';
 import { compareImages, diffImage } from '../handin/metric.js';
-import { decodePng, encodePng } from '../../tests/harness/compare.js';
+import { decodePng, encodePng } from '../../infra/png.js';
 import { describeShaderError } from '../../infra/lab-capture.js';
 import { pageScore } from './score.js';
 

@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, lessonKey } from '../handin/lessons.js';
-import { decodePng } from '../../tests/harness/compare.js';
+import { decodePng } from '../../infra/png.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { startGradeServer } from './server.js';
 import { loadScenes } from './scenes.js';

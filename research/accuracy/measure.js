@@ -18,7 +18,7 @@ import { LESSON_QUANTITIES, LESSON_DERIVATIVES } from '../reference/lesson-shadi
 import { compareOnMask, rgbValues } from '../reference/image-diff.js';
 import { lambda2D } from '../reference/mipmap.js';
 import { vec3At } from '../reference/float-pass.js';
-import { decodePng } from '../../tests/harness/compare.js';
+import { decodePng } from '../../infra/png.js';
 import { readPageState, readPageTextures, sceneFromState } from './page-state.js';
 
 const PNG_PREFIX = 'data:image/png;base64,';

@@ -7,7 +7,7 @@ import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../plugin.js';
 import { openPage } from '../../infra/open-page.js';
-import { decodePng, encodePng } from '../../tests/harness/compare.js';
+import { decodePng, encodePng } from '../../infra/png.js';
 import { compareOnMask, rgbValues } from '../reference/image-diff.js';
 import { decodeFloat32 } from '../reference/float-pass.js';
 import { measurePage, floatToImage } from './measure.js';

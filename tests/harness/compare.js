@@ -11,11 +11,10 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { AssertionError } from 'node:assert';
 import { fileURLToPath } from 'node:url';
-import pngjs from 'pngjs';
+import { decodePng, encodePng } from '../../infra/png.js';
 import { compareImages, diffImage } from '../../course/handin/metric.js';
 import { makeRecord, readRecord, writeRecord, staleness, sameMaker, describeMaker, checkMade } from './record.js';
 
-const { PNG } = pngjs;
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const REBASELINE = 'rebaseline with: npm run references (or UPDATE=1 npm test), then look at the new images';
 
@@ -27,25 +26,8 @@ export function harnessDirs(env = process.env) {
   };
 }
 
-/** @returns {{ width: number, height: number, data: Buffer }} RGBA, 4 bytes per pixel. */
-export function decodePng(buf) {
-  try {
-    const { width, height, data } = PNG.sync.read(buf);
-    return { width, height, data };
-  } catch (err) {
-    throw new Error(`tests/harness/compare.js: not a valid PNG (${err.message}); pass the Buffer from screenshot(page)`);
-  }
-}
-
-/** Encodes RGBA pixels ({ width, height, data }) as a PNG Buffer. */
-export function encodePng({ width, height, data }) {
-  if (!data || data.length !== width * height * 4) {
-    throw new Error(`tests/harness/compare.js: encodePng needs ${width}x${height}x4 = ${width * height * 4} bytes of RGBA data, got ${data?.length}`);
-  }
-  const png = new PNG({ width, height });
-  Buffer.from(data.buffer, data.byteOffset, data.length).copy(png.data);
-  return PNG.sync.write(png);
-}
+// PNG encode and decode live in infra/ (the grader and the accuracy tools use them too).
+export { decodePng, encodePng };
 
 /** Per pixel, the largest RGB channel difference (0..255), with no neighbourhood: { diffs, differing, maxDiff }. */
 export function exactDiffs(a, b) {

@@ -1,4 +1,4 @@
-// The starter kit and the hand-in page (issue 4, sections 1 and 2), in Chromium: the kit is
+// The starter kit and the hand-in page, in Chromium: the kit is
 // built once into a temporary folder, served by a plain static server (as python3 -m
 // http.server would), its pages load without errors and show the placeholder, and a student
 // who solved the lab fills the hand-in page, downloads the zip, and it grades 100.

@@ -1,0 +1,25 @@
+// PNG encode and decode (pngjs) for every room: the tests' references, the grader's images,
+// the accuracy tools' heatmaps.
+import pngjs from 'pngjs';
+
+const { PNG } = pngjs;
+
+/** @returns {{ width: number, height: number, data: Buffer }} RGBA, 4 bytes per pixel. */
+export function decodePng(buf) {
+  try {
+    const { width, height, data } = PNG.sync.read(buf);
+    return { width, height, data };
+  } catch (err) {
+    throw new Error(`infra/png.js: not a valid PNG (${err.message}); pass the Buffer of a PNG file or of lab.snapshot()`);
+  }
+}
+
+/** Encodes RGBA pixels ({ width, height, data }) as a PNG Buffer. */
+export function encodePng({ width, height, data }) {
+  if (!data || data.length !== width * height * 4) {
+    throw new Error(`infra/png.js: encodePng needs ${width}x${height}x4 = ${width * height * 4} bytes of RGBA data, got ${data?.length}`);
+  }
+  const png = new PNG({ width, height });
+  Buffer.from(data.buffer, data.byteOffset, data.length).copy(png.data);
+  return PNG.sync.write(png);
+}
