@@ -16,6 +16,7 @@ import { compareImages, diffImage } from '../../course/handin/metric.js';
 import { makeRecord, readRecord, writeRecord, staleness, sameMaker, describeMaker, checkMade } from './record.js';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const warned = new Set();
 const REBASELINE = 'rebaseline with: npm run references (or UPDATE=1 npm test), then look at the new images';
 
 /** Folders used for references and failure output; env REFERENCES_DIR / OUTPUT_DIR override the defaults. */
@@ -132,6 +133,14 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
           `SwiftShader is deterministic, so every pixel must match): ${differing} pixels (${pct}%) differ, by up to ${maxDiff}/255`);
     }
     return { rule: 'exact', diffPixels: 0, width, height, updated: false };
+  }
+  // Said once per maker pair: the metric cannot see a change as small as the old rim (0.06% of
+  // pixels passes its 0.1%), so a run on a new browser should rebaseline to compare exactly again.
+  const pair = `${describeMaker(record)} -> ${describeMaker(made)}`;
+  if (!warned.has(pair)) {
+    warned.add(pair);
+    console.log(`tests/harness/compare.js: references made by ${describeMaker(record)}, this run ${describeMaker(made)}: ` +
+      `compared with the grading metric, which passes changes under 0.1% of the pixels; to compare exactly again, ${REBASELINE}`);
   }
   const graded = compareImages(reference, actual);
   if (!graded.pass) {
