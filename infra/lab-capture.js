@@ -67,10 +67,9 @@ export async function captureLab(request = {}, win = globalThis) {
       if (typeof compiled === 'boolean') result.compiled = compiled;
     });
   }
-  if (params) await step(result.api.reset ? 'lab.reset' : 'lab.set', () => (result.api.reset ? lab.reset(params) : lab.set(params)));
-  result.errors = Array.from(lab.errors ?? [], String);
-  result.shaderErrors = Array.from(lab.shaderErrors ?? [], (e) => ({ stage: String(e.stage), line: Number(e.line), message: String(e.message) }));
-  result.warnings = Array.from(lab.warnings ?? [], String);
+  // The snapshot below draws the frame: reset need not draw one first (older pages ignore the option).
+  const options = { draw: !snapshot };
+  if (params) await step(result.api.reset ? 'lab.reset' : 'lab.set', () => (result.api.reset ? lab.reset(params, options) : lab.set(params, options)));
   const lost = () => {
     try {
       return lab.renderer?.getContext?.()?.isContextLost?.() === true;
@@ -88,15 +87,24 @@ export async function captureLab(request = {}, win = globalThis) {
     // A context lost while drawing gives a blank image that looks like a render: never use it.
     result.contextLost = lost();
     if (result.contextLost) result.png = null;
+    // The frame may have compiled a program (a scene's own variant of the lesson's): its errors
+    // are reported once the page has the HTML text for their lines, a task later.
+    await sleep(0);
   }
+  // Read after the frame, which is where three.js compiles and reports.
+  result.errors = Array.from(lab.errors ?? [], String);
+  result.shaderErrors = Array.from(lab.shaderErrors ?? [], (e) => ({ stage: String(e.stage), line: e.line === null || e.line === undefined ? null : Number(e.line), message: String(e.message) }));
+  result.warnings = Array.from(lab.warnings ?? [], String);
   return result;
 }
 
 /**
  * One shader error ({ stage, line, message }) as text for a person: "fragment shader, line 57:
- * message", then the lines around it quoted from `text` (the HTML file the line counts in).
+ * message", then the lines around it quoted from `text` (the HTML file the line counts in). A
+ * link error (stage 'link', line null) belongs to no line: "link: message".
  */
 export function describeShaderError({ stage, line, message }, text = '') {
+  if (line === null) return `${stage}: ${message}`;
   const lines = String(text).split('\n');
   const head = `${stage} shader, line ${line}: ${message}`;
   if (!(line >= 1 && line <= lines.length)) return head;

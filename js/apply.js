@@ -7,7 +7,7 @@ import { VertexNormalsHelper } from 'three/addons/helpers/VertexNormalsHelper.js
 import { VertexTangentsHelper } from 'three/addons/helpers/VertexTangentsHelper.js';
 import { uniformValue } from './params.js';
 import { LIGHTS, setLightCount } from './material.js';
-import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap } from './assets.js';
+import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap, release } from './assets.js';
 
 // Texture keys: what loads them, what stands in for "none", the message when a load fails.
 const TEXTURES = {
@@ -85,7 +85,7 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
       (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }));
     if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
     const { geometry, info } = loaded.value;
-    mesh.geometry.dispose();
+    release(mesh.geometry);
     mesh.geometry = geometry;
     updateHelpers();
     scene.meshInfo = info;
@@ -108,7 +108,7 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     const texture = loaded.value; // null: no cube map
     // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.
     if (texture) viewer.renderer.initTexture(texture);
-    uniform.value?.dispose();
+    release(uniform.value);
     uniform.value = texture;
     if (key === 'envMap') scene.environment?.update(texture, state.showEnvironment);
     return true;

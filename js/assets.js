@@ -11,6 +11,31 @@ export const NORMAL_MAPS = ['data/textures/earthNormalMap_1k.png', 'data/texture
 export const CUBE_MAPS = ['data/textures/Interior'];
 const CUBE_FACES = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'];
 
+// Bundled files are loaded once per page and kept: lab.reset() walks scene after scene (the
+// grader's render workers, the page tests), and parsing the bunny and teapot again, or decoding
+// the 1k earth texture again, was half the CPU time of grading a hand-in (course/grade/README.md).
+// A student's dropped file is never kept: dropping a new version of it must show the new one.
+const kept = new Map(); // 'kind url options' -> Promise of the asset
+const shared = new WeakSet(); // assets handed out from `kept`: release() leaves them alone
+
+function keep(key, load) {
+  if (!kept.has(key)) {
+    const promise = load().then((asset) => {
+      shared.add(asset.geometry ?? asset);
+      return asset;
+    });
+    // A failed load is forgotten, so fixing the file and choosing it again tries again.
+    promise.catch(() => kept.delete(key));
+    kept.set(key, promise);
+  }
+  return kept.get(key);
+}
+
+/** Frees a geometry or texture taken off the mesh, unless it is a kept bundled asset. */
+export function release(asset) {
+  if (asset && !shared.has(asset)) asset.dispose();
+}
+
 /** A bundled mesh name ('sphere') or a path ('data/meshes/x.obj') to a URL. */
 export function meshUrl(mesh) {
   return MESHES.includes(mesh) ? `data/meshes/${mesh}.obj` : mesh;
@@ -21,7 +46,7 @@ export function fileName(path) {
   return decodeURIComponent(String(path).split(/[\\/]/).pop());
 }
 
-/** A 1×1 texture of one colour: the stand-in when no file is chosen. */
+/** A 1×1 texture of one colour. */
 export function solidTexture([r, g, b], name = 'none') {
   const texture = new THREE.DataTexture(new Uint8Array([r, g, b, 255]), 1, 1);
   texture.colorSpace = THREE.NoColorSpace;
@@ -30,10 +55,11 @@ export function solidTexture([r, g, b], name = 'none') {
   return texture;
 }
 
+// The stand-ins when no file is chosen, kept like the bundled files.
 // Handout section 2: with no texture chosen the mesh shows a light grey (#cccccc).
-export const defaultDiffuse = () => solidTexture([204, 204, 204]);
+export const defaultDiffuse = () => keep('solid diffuse', async () => solidTexture([204, 204, 204]));
 // A flat tangent-space normal (0, 0, 1) encoded as 0.5 + n / 2.
-export const flatNormalMap = () => solidTexture([128, 128, 255]);
+export const flatNormalMap = () => keep('solid normal', async () => solidTexture([128, 128, 255]));
 
 async function readText(source) {
   if (source instanceof Blob) return source.text();
@@ -42,8 +68,7 @@ async function readText(source) {
   return response.text();
 }
 
-/** Loads an OBJ from a URL or a File; rejects with a message naming the file. */
-export async function loadMesh(source, options) {
+async function parseMesh(source, options) {
   const name = source instanceof Blob ? source.name : fileName(source);
   const text = await readText(source);
   const { geometry, info } = meshFromObj(text, options);
@@ -51,8 +76,22 @@ export async function loadMesh(source, options) {
   return { geometry, info: { ...info, name } };
 }
 
-/** Loads an image texture from a URL or a File; its `name` is the file name. */
+/**
+ * Loads an OBJ from a URL (kept: the same geometry every time) or a File; rejects with a
+ * message naming the file. options: js/mesh.js's meshFromObj options.
+ */
+export async function loadMesh(source, options = {}) {
+  if (source instanceof Blob) return parseMesh(source, options);
+  const { geometry, info } = await keep(`mesh ${source} ${JSON.stringify(options)}`, () => parseMesh(source, options));
+  return { geometry, info: { ...info } };
+}
+
+/** Loads an image texture from a URL (kept) or a File; its `name` is the file name. */
 export function loadTexture(source) {
+  return source instanceof Blob ? decodeTexture(source) : keep(`texture ${source}`, () => decodeTexture(source));
+}
+
+function decodeTexture(source) {
   const isFile = source instanceof Blob;
   const url = isFile ? URL.createObjectURL(source) : source;
   const name = isFile ? source.name : fileName(source);
@@ -76,8 +115,12 @@ export function loadTexture(source) {
   });
 }
 
-/** Loads a six-face cube map from a folder holding posx.jpg … negz.jpg. */
+/** Loads a six-face cube map (kept) from a folder holding posx.jpg … negz.jpg. */
 export function loadCubeMap(folder) {
+  return keep(`cube ${folder}`, () => decodeCubeMap(folder));
+}
+
+function decodeCubeMap(folder) {
   return new Promise((resolve, reject) => {
     new THREE.CubeTextureLoader().setPath(`${folder.replace(/\/$/, '')}/`).load(
       CUBE_FACES.map((face) => `${face}.jpg`),

@@ -16,10 +16,13 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     errors: messages.errors,
     shaderErrors: shaders.errors,
     warnings: shaders.warnings,
-    /** Same keys and values as the URL (strings or parsed values); settles after the frame. */
-    set: (params) => control.set(params),
-    /** Every key back to the page's defaults, then `params`; settles after the frame. */
-    reset: (params) => control.reset(params),
+    /**
+     * Same keys and values as the URL (strings or parsed values); settles after the frame, or,
+     * with { draw: false }, once applied (for a snapshot() right after, which draws).
+     */
+    set: (params, options) => control.set(params, options),
+    /** Every key back to the page's defaults, then `params`; settles as set() does. */
+    reset: (params, options) => control.reset(params, options),
     render: () => viewer.requestRender(),
     snapshot: async () => viewer.snapshot(),
     loadFile,

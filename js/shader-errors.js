@@ -50,7 +50,8 @@ export function mapToPage(entries, { prefixLines, tagLine, studentSource }) {
 /**
  * Installs renderer.debug.onShaderError. `sources` gives the student's text per stage,
  * `html()` a Promise of the page's own HTML text (for the tag lines); `report(kind, text, entries)`
- * receives one formatted report per failing stage, and its entries (with `htmlLine`).
+ * receives one formatted report per failing stage ('vertex', 'fragment', or 'link' when both
+ * compiled), and its entries (with `htmlLine`, null for a link error).
  */
 export function captureShaderErrors(renderer, { sources, ids, html, report, lineWord = 'line' }) {
   const pending = [];
@@ -63,7 +64,10 @@ export function captureShaderErrors(renderer, { sources, ids, html, report, line
     // Three's own console message has the full prefixed source; keep the gist in the console.
     console.error('three.js shader error', gl.getProgramInfoLog(program));
     if (failed.length === 0) {
-      report('link', gl.getProgramInfoLog(program).trim());
+      // Both stages compiled, so the program failed to link (a varying read in the fragment
+      // shader that the vertex shader never declares, say): its log lines name no source line.
+      const log = gl.getProgramInfoLog(program).trim();
+      report('link', log, parseInfoLog(log).map((e) => ({ ...e, line: null, htmlLine: null })));
       return;
     }
     for (const [stage, shader, studentSource, id] of failed) {

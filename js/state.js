@@ -40,16 +40,17 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
   /**
    * Applies `values` (key -> checked value): every value is in the state before any handler
    * runs (a handler may read another key of the same change), the handlers start in row order,
-   * and one frame is drawn after them all.
+   * and one frame is drawn after them all, unless `draw` is false: then the caller draws (a
+   * tool's lab.snapshot() right after), and the frame nobody would see is not drawn first.
    */
-  async function applyAll(values) {
+  async function applyAll(values, { draw = true } = {}) {
     const keys = Object.keys(schema.rows).filter((k) => k in values);
     const before = keys.map((k) => ({ previous: state[k], wasFile: fromFile.delete(k) }));
     for (const k of keys) state[k] = values[k];
     const results = await Promise.all(keys.map((k, i) => settle(k, values[k], before[i].previous, before[i].wasFile)));
     after();
     updateUrl();
-    await render();
+    if (draw) await render();
     return Object.fromEntries(keys.map((k, i) => [k, results[i] !== false]));
   }
 
@@ -64,10 +65,10 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
   return {
     fromFile,
     updateUrl,
-    /** Same keys and values as the URL (strings or values); settles after the frame. */
-    set: (params) => applyAll(checked(params)),
-    /** Every key back to the page's defaults (start-only keys stay), then `params`. */
-    reset(params = {}) {
+    /** Same keys and values as the URL (strings or values); settles after the frame. options: { draw }. */
+    set: (params, options) => applyAll(checked(params), options),
+    /** Every key back to the page's defaults (start-only keys stay), then `params`. options: { draw }. */
+    reset(params = {}, options = {}) {
       const wanted = { ...schema.defaults(pageDefaults), ...checked(params) };
       const changed = {};
       for (const [key, value] of Object.entries(wanted)) {
@@ -75,7 +76,7 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
         const same = value === state[key] || (value !== null && state[key] !== null && schema.rows[key].format(value) === schema.rows[key].format(state[key]));
         if (!same || fromFile.has(key)) changed[key] = value;
       }
-      return applyAll(changed);
+      return applyAll(changed, options);
     },
     /** Applies the whole state as it is (the page's start, or a plugin's keys). */
     applyKeys: (keys) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]]))),

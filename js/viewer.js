@@ -47,7 +47,8 @@ export function createViewer(container, { size = null } = {}) {
     const drawn = new Promise((resolve) => waiters.push(resolve));
     if (!pending) {
       pending = true;
-      requestAnimationFrame(draw);
+      // A frame drawn meanwhile (snapshot) already answered this request.
+      requestAnimationFrame(() => pending && draw());
     }
     return drawn;
   }

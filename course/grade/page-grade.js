@@ -53,7 +53,7 @@ export async function gradePage({ worker, page, prepared, scenes, references, ou
   if (compile) {
     result.shaderErrors = compile.shaderErrors;
     result.compileErrors = compile.shaderErrors.map((e) => describeShaderError(e, prepared.text));
-    // A link error has no line (js/shaders.js reports none in shaderErrors): the page's text says what.
+    // A page that says it did not compile yet lists no shader error: its messages say what.
     if (!compiles(compile) && !compile.shaderErrors.length) result.compileErrors.push(...compile.errors);
     result.lintWarnings = [...compile.warnings];
     addNew(result.otherErrors, [...compile.pageErrors, ...(compiles(compile) ? compile.errors : [])]);

@@ -7,6 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, lessonKey } from '../handin/lessons.js';
 import { decodePng } from '../../infra/png.js';
+import { describeShaderError } from '../../infra/lab-capture.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { startGradeServer } from './server.js';
 import { loadScenes } from './scenes.js';
@@ -17,7 +18,7 @@ const REFERENCE_TIMEOUT_MS = 60_000;
 function problemOf(rendered, scenes) {
   if (rendered.trouble) return rendered.trouble;
   const { compile } = rendered;
-  const reported = [...compile.shaderErrors.map((e) => `${e.stage} shader, line ${e.line}: ${e.message}`), ...compile.errors, ...compile.pageErrors];
+  const reported = [...compile.shaderErrors.map((e) => describeShaderError(e)), ...compile.errors, ...compile.pageErrors];
   if (compile.failure || reported.length) return compile.failure ?? reported.join('; ');
   for (const [i, scene] of scenes.entries()) {
     const r = rendered.scenes[i];

@@ -67,14 +67,26 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
   // meshes are fetched and compiled once per browser, not once per lesson page.
   let context = null;
 
+  // The page in front of the context's window. Only the front page gets animation frames at
+  // the display rate; the others get about one a second (measured: lab.render() took 1017 ms on
+  // a page behind, 16 ms in front), and every scene waits for a frame (js/viewer.js).
+  let front = null;
+  async function toFront(opened) {
+    if (front === opened) return opened;
+    await opened.page.bringToFront();
+    front = opened;
+    return opened;
+  }
+
   async function open(url, budget) {
     const known = pages.get(url);
-    if (known && known.generation === slot.generation && !known.opened.page.isClosed()) return known.opened;
+    if (known && known.generation === slot.generation && !known.opened.page.isClosed()) return toFront(known.opened);
     const browser = await slot.browser();
     if (context?.generation !== slot.generation) context = { generation: slot.generation, made: await newLabContext(browser, size) };
     const opened = await openLabPage(browser, url, { size, timeout: budget, consoleErrors: false, context: context.made });
     pages.set(url, { generation: slot.generation, opened });
     stats.opens++;
+    front = opened; // a new tab opens in front
     return opened;
   }
 
@@ -119,14 +131,14 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       // A cold start and the student's shaders in one step: the start's time on top of theirs.
       const r = report((await open(url, pristine + budget)).first);
       // Its lines count in the composed page; the student's file has its tags elsewhere.
-      r.shaderErrors = r.shaderErrors.map((e) => ({ ...e, line: e.line + (job.lineDelta[e.stage] ?? 0) }));
+      r.shaderErrors = r.shaderErrors.map((e) => ({ ...e, line: e.line === null ? null : e.line + (job.lineDelta[e.stage] ?? 0) }));
       return r;
     },
   };
   const pageOf = (job) => (job.kind === 'reference' ? job.url : swapSupported ? job.kitUrl : lessonUrl(`${server.url}/${id}`, job.page, size));
 
   async function scene(job, params, budget) {
-    const r = await pages.get(pageOf(job)).opened.capture({ params }, budget);
+    const r = await (await toFront(pages.get(pageOf(job)).opened)).capture({ params }, budget);
     stats.renders++;
     return { ...report(r), png: r.png ? pngBytes(r.png) : null };
   }

@@ -96,9 +96,12 @@ export function diffImage(reference, diffs, pixelThreshold = PIXEL_THRESHOLD) {
     const i = p * 4;
     const grey = Math.round((0.299 * data[i] + 0.587 * data[i + 1] + 0.114 * data[i + 2]) * 0.35);
     const d = diffs ? diffs[p] : 255;
-    if (d > pixelThreshold) out.set([128 + Math.min(127, d), 0, 0, 255], i);
-    else if (d > 0) out.set([grey + 40, grey + 40, grey, 255], i);
-    else out.set([grey, grey, grey, 255], i);
+    const off = d > pixelThreshold;
+    const lift = !off && d > 0 ? 40 : 0;
+    out[i] = off ? 128 + Math.min(127, d) : grey + lift;
+    out[i + 1] = off ? 0 : grey + lift;
+    out[i + 2] = off ? 0 : grey;
+    out[i + 3] = 255;
   }
   return { width, height, data: out };
 }

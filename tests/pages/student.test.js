@@ -69,6 +69,32 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
   }
 });
 
+test('a link error (both stages compile, the program does not link) reaches lab.shaderErrors without a line', async () => {
+  const opened = await openPage(lab, 'phong.html', { lang: 'en' });
+  const { page } = opened;
+  try {
+    const result = await page.evaluate(async () => {
+      const read = (type) => document.querySelector(`script[type="x-shader/${type}"]`).textContent;
+      // A varying the fragment shader reads and the vertex shader never declares: each stage
+      // compiles on its own; only linking the two finds the missing output.
+      const fragment = read('x-fragment').replace(/void\s+main\s*\(\s*\)\s*\{/, 'varying vec3 vNeverWritten;\nvoid main() {\n  if (vNeverWritten.x > 2.0) discard;');
+      const compiled = await window.lab.setShaders({ vertex: read('x-vertex'), fragment });
+      return { compiled, shaderErrors: window.lab.shaderErrors.map((e) => ({ ...e })), errors: [...window.lab.errors] };
+    });
+    assert.equal(result.compiled, false);
+    assert.ok(result.shaderErrors.length > 0, `no shader error for a link failure; page errors: ${result.errors}`);
+    for (const e of result.shaderErrors) {
+      assert.equal(e.stage, 'link');
+      assert.equal(e.line, null);
+    }
+    assert.match(result.shaderErrors.map((e) => e.message).join('\n'), /vNeverWritten/);
+    // Back to the page's own shaders: the list empties.
+    assert.equal(await page.evaluate(() => window.lab.reloadShaders().then(() => window.lab.shaderErrors.length)), 0);
+  } finally {
+    await opened.close();
+  }
+});
+
 test('each debug view matches its reference, without touching the lesson shader', async () => {
   const opened = await openPage(lab, 'normalMapping.html', { camera: '2,1.5,4' });
   const { page } = opened;

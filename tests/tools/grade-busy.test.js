@@ -1,5 +1,5 @@
 // A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
-// correct rewrites, course/grade/variants.js) and one with an endless loop are graded on the
+// correct rewrites, course/grade/variants.js) and one with an endless loop are graded on four
 // public scenes while a busy process spins on every core, twice: every page of a correct
 // hand-in must score 100 both times, and the two grades.csv must be the same bytes. (Before the
 // render workers, a correct render queued beside an endless loop hung with it, was retried on a
@@ -27,11 +27,20 @@ const CORRECT = [{ name: 'solution', edits: {} }, ...VARIANTS.filter((v) => v.fa
 
 const LOOP = ['gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);'];
 const LOOPING = `VID_practica03_Grupo${50 + CORRECT.length}.zip`;
+// Of the public scenes, the default of each page and the one that scored 66.7 under load
+// (normalMapping bumpiness-max): what is under test is the load, not the scenes, which
+// tests/tools/grade.test.js grades in full. Fewer renders keep the spinning short.
+const BUSY_SCENES = { phong: ['default'], envMapping: ['default'], normalMapping: ['default', 'bumpiness-max'] };
+const SCENES = path.join(tmp, 'busy-scenes.json');
 const busy = [];
 const runs = [];
 
 before(async () => {
   fs.mkdirSync(inputs);
+  const all = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8'));
+  const pages = Object.fromEntries(Object.entries(BUSY_SCENES).map(([page, names]) => [page, all.pages[page].filter((s) => names.includes(s.name))]));
+  assert.deepEqual(Object.values(pages).map((l) => l.length), Object.values(BUSY_SCENES).map((l) => l.length), 'a scene named here is missing from course/scenes.json');
+  fs.writeFileSync(SCENES, JSON.stringify({ ...all, pages }));
   CORRECT.forEach((c, i) => {
     const pages = Object.fromEntries(LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]));
     fs.writeFileSync(path.join(inputs, `VID_practica03_Grupo${String(50 + i)}.zip`), zipFiles({ ...pages, 'README.md': readmeFor(50 + i) }));
@@ -43,7 +52,7 @@ before(async () => {
   for (const run of ['first', 'second']) {
     const out = path.join(tmp, run);
     // A short limit, so the endless loop costs little; a correct render over it is tried again.
-    runs.push({ out, result: await grade({ inputs: [inputs], out, sceneFiles: [DEFAULT_SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) });
+    runs.push({ out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) });
   }
 });
 

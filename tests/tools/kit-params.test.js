@@ -86,6 +86,7 @@ function magentaShare({ data }) {
 
 for (const lesson of LESSONS) {
   test(`kit ${lesson}.html: no research option draws anything but the placeholder, and the page says it is not in the kit`, async () => {
+    const placeholders = [];
     for (const scene of MESHES) {
       const answer = (await render(solution, lesson, { ...scene, axes: 0 })).image;
       // The skeleton's own picture: the placeholder (anti-aliased edges and the back-face
@@ -93,13 +94,18 @@ for (const lesson of LESSONS) {
       const placeholder = (await render(kit, lesson, { ...scene, axes: 0 })).image;
       assert.ok(magentaShare(placeholder) > 0.9, `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`);
       assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
-      for (const option of RESEARCH[lesson]) {
-        const { image, notices } = await render(kit, lesson, { ...scene, axes: 0, ...option });
-        const [key] = Object.keys(option);
-        const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
-        assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholder.data)) === 0, `${what} draws something other than the placeholder`);
-        assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
-      }
+      placeholders.push(placeholder);
+    }
+    // Each option alone, in a page of its own (a kit page reads them only from its address), on
+    // the meshes in turn: the kit has no code for any of them, so which mesh it is drawn on
+    // changes nothing but the picture it must equal.
+    for (const [i, option] of RESEARCH[lesson].entries()) {
+      const scene = MESHES[i % MESHES.length];
+      const { image, notices } = await render(kit, lesson, { ...scene, axes: 0, ...option });
+      const [key] = Object.keys(option);
+      const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
+      assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
+      assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
     }
   });
 
