@@ -19,6 +19,7 @@ export function parseSize(size) {
  * captureLab(request, win = the page's global) -> {
  *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message }], warnings,
  *   png (data URL or null), compiled (what lab.setShaders said, else null), contextLost,
+ *   renderer (the WebGL context's unmasked RENDERER string, or null),
  *   api: { reset, setShaders } }.
  * request: { waitMs: how long window.lab may take to appear (default 20000),
  *            shaders: { vertex, fragment, html } for lab.setShaders (html: the file they come
@@ -29,7 +30,7 @@ export function parseSize(size) {
  */
 export async function captureLab(request = {}, win = globalThis) {
   const { waitMs = 20_000, shaders = null, params = null, snapshot = true } = request ?? {};
-  const result = { started: false, failure: null, errors: [], shaderErrors: [], warnings: [], png: null, compiled: null, contextLost: false, api: { reset: false, setShaders: false } };
+  const result = { started: false, failure: null, errors: [], shaderErrors: [], warnings: [], png: null, compiled: null, contextLost: false, renderer: null, api: { reset: false, setShaders: false } };
   const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
   const started = Date.now();
   const find = () => {
@@ -50,6 +51,14 @@ export async function captureLab(request = {}, win = globalThis) {
   }
   result.started = true;
   result.api = { reset: typeof lab.reset === 'function', setShaders: typeof lab.setShaders === 'function' };
+  try {
+    // Which rasteriser draws: the self-check's limits depend on it (course/handin/metric.js limitsFor).
+    const gl = lab.renderer?.getContext?.();
+    const info = gl?.getExtension('WEBGL_debug_renderer_info');
+    result.renderer = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : null;
+  } catch {
+    result.renderer = null;
+  }
   const step = async (what, run) => {
     if (result.failure) return;
     try {

@@ -28,10 +28,14 @@ function problemOf(rendered, scenes) {
   return '';
 }
 
+/** The record beside the references of what drew them: { renderer } (course/handin/app.js reads it). */
+export const MADE_BY = 'made-by.json';
+
 /**
  * Renders every scene of `lessons` from the solution pages, mounted as /ref/ on `server`, into
- * `dir`/<page>/<scene>.png. Returns { 'phong.html': { sceneName: { file, image, png } } }. Throws
- * if the solution itself fails a scene: grading against a broken reference would be meaningless.
+ * `dir`/<page>/<scene>.png, and `dir`/made-by.json. Returns { 'phong.html': { sceneName: { file,
+ * image, png } } }. Throws if the solution itself fails a scene: grading against a broken
+ * reference would be meaningless.
  */
 export async function renderReferences({ workers, server, root, scenes, lessons, dir }) {
   server.mount('ref', Object.fromEntries(lessons.map((p) => [p, path.join(root, p)])));
@@ -44,6 +48,8 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
       if (problem) {
         throw new Error(`course/grade/references.js: the solution's ${page} fails: ${problem}; fix the solution page or the scene file`);
       }
+      fs.mkdirSync(dir, { recursive: true });
+      fs.writeFileSync(path.join(dir, MADE_BY), `${JSON.stringify({ renderer: rendered.compile.renderer })}\n`);
       for (const [i, scene] of list.entries()) {
         const { png } = rendered.scenes[i];
         const file = path.join(dir, lessonKey(page), `${scene.name}.png`);

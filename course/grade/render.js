@@ -47,7 +47,7 @@ export function troubleText(error) {
 /** The in-page report of one capture, without the PNG: what the grader keeps of a compile. */
 const report = (r) => ({
   errors: r.errors, pageErrors: r.pageErrors, shaderErrors: r.shaderErrors, warnings: r.warnings, compiled: r.compiled,
-  failure: r.failure, contextLost: r.contextLost,
+  failure: r.failure, contextLost: r.contextLost, renderer: r.renderer,
 });
 
 /**

@@ -5,7 +5,7 @@ import { LESSONS, lessonKey } from './lessons.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from './readme.js';
 import { describeChanges } from './line-diff.js';
-import { compareImages, diffImage } from './metric.js';
+import { compareImages, diffImage, limitsFor } from './metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
 import { parseSize, describeShaderError } from '../../infra/lab-capture.js';
 
@@ -45,9 +45,10 @@ const compiles = (compiled) => !compiled.failure && compiled.shaderErrors.length
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
-  const state = { manifest: null, scenes: null, compiled: {} };
-  const ready = Promise.all([loadJson(new URL('kit-manifest.json', HERE)), loadJson(new URL('../scenes.json', HERE))])
-    .then(([manifest, scenes]) => Object.assign(state, { manifest, scenes }));
+  const state = { manifest: null, scenes: null, madeBy: null, compiled: {} };
+  // made-by.json says which renderer drew the references (course/grade/references.js).
+  const ready = Promise.all(['kit-manifest.json', '../scenes.json', 'references/made-by.json'].map((f) => loadJson(new URL(f, HERE))))
+    .then(([manifest, scenes, madeBy]) => Object.assign(state, { manifest, scenes, madeBy }));
   const size = () => state.scenes?.size ?? DEFAULT_SIZE;
   const dims = () => parseSize(size());
 
@@ -91,12 +92,17 @@ export function startHandin(doc = document) {
       try {
         if (!result.png) throw new Error(result.failure ?? 'no image');
         const [reference, mine] = await Promise.all([imagePixels(refUrl), imagePixels(result.png)]);
-        const cmp = compareImages(reference, mine);
+        // The references' own renderer is held to the grader's limits; any other (the student's
+        // GPU, another browser) to the limits calibrated across renderers (metric.js).
+        const renderer = result.renderer ?? compiled.renderer;
+        const other = !(state.madeBy?.renderer && renderer === state.madeBy.renderer);
+        const cmp = compareImages(reference, mine, limitsFor(state.madeBy?.renderer, renderer));
         row.append(el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }), el('img', { src: result.png, alt: 'yours', title: 'Tu render · Yours' }));
         if (cmp.diffs) row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
+        const limit = other ? '; otro renderizador que las referencias, límite calibrado · a renderer other than the references\', calibrated limit' : '';
         verdict = cmp.pass
-          ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%)`
-          : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels`;
+          ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%${limit})`
+          : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels${limit}`;
         row.classList.add(cmp.pass ? 'good' : 'bad');
       } catch (err) {
         verdict = `sin imagen de referencia o sin render · no reference image or no render (${err.message})`;

@@ -21,6 +21,20 @@ export const MAX_OFF_SHARE = 0.001;
 // ...and the mean difference over all its pixels is at most this (0..255).
 export const MAX_MEAN_DIFF = 0.5;
 
+// Those limits hold where the render and the reference come from one renderer (the grader draws
+// both). A student's browser is another renderer: its texture filtering picks other mip levels
+// and weights (the OpenGL ES 3.0 spec leaves level-of-detail approximate, section 3.8.10), and
+// the lessons' mirror and bump maps magnify that. Calibrated on Firefox ESR 153 (llvmpipe)
+// against Chromium 156 (SwiftShader) references with npm run calibrate (course/grade/README.md,
+// "Calibration"): correct pages up to 0.63% off and mean 0.54, wrong variants from 4.4% and 1.7
+// in the scenes meant to catch them. These limits sit between, about 2x from each side.
+export const OTHER_RENDERER_LIMITS = { maxOffShare: 0.015, maxMeanDiff: 1.0 };
+
+/** The limits for a render by `renderer` against references made by `referenceRenderer` (WebGL RENDERER strings). */
+export function limitsFor(referenceRenderer, renderer) {
+  return referenceRenderer && renderer === referenceRenderer ? {} : OTHER_RENDERER_LIMITS;
+}
+
 /** Channel-wise max difference between pixel i of a and pixel j of b (RGB only). */
 function pixelDiff(a, i, b, j) {
   return Math.max(Math.abs(a[i] - b[j]), Math.abs(a[i + 1] - b[j + 1]), Math.abs(a[i + 2] - b[j + 2]));

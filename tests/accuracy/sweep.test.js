@@ -8,7 +8,8 @@
 // the three rows give slider k the level (row + c + k) mod 3 of [min, default, max]. So in every
 // condition each slider takes each of its three values once, and the combinations of sliders
 // rotate from one condition to the next. Lit conditions only apply to the pages with lights.
-// 256x256 keeps the whole sweep (132 states, two math modes each) at about 80 s on 2 cores.
+// 128x128 keeps the whole sweep (132 states, two math modes each) at about 75 s on 2 cores (256x256
+// took 2.5 to 7 minutes: each state moves eight float targets of the whole canvas to Node).
 import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
@@ -19,7 +20,7 @@ import { writeFixtures } from '../../research/accuracy/fixtures.js';
 import { readPageTextures } from '../../research/accuracy/page-state.js';
 import { checkState } from '../../research/accuracy/sweep.js';
 
-const SIZE = '256x256';
+const SIZE = '128x128';
 // The pages' sliders (their startLab `controls` with a numeric range, js/params.js).
 const SLIDERS = {
   simpleTexture: ['exposure', 'normalLength'],

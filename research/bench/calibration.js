@@ -1,0 +1,141 @@
+// Calibrating the grading metric (course/handin/metric.js) on every browser engine: the solution,
+// its correct rewrites and every wrong variant (course/grade/variants.js), drawn on the public
+// scenes (course/scenes.json) in each engine and compared with the references a student's
+// self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
+// largest off-share of a correct page and below the smallest off-share of a wrong variant in the
+// scenes meant to catch it; the table says both, per engine, and the margin of the limit.
+// npm run calibrate (tools/calibrate.js); the figures go in course/grade/README.md.
+import fs from 'node:fs';
+import path from 'node:path';
+import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { openPage } from '../../infra/open-page.js';
+import { startFirefoxLab, openFirefoxPage } from '../../infra/firefox.js';
+import { captureLab, parseSize, PNG_PREFIX } from '../../infra/lab-capture.js';
+import { decodePng } from '../../infra/png.js';
+import { compareImages, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../course/handin/metric.js';
+import { shaderSources } from '../../course/handin/shader-tags.js';
+import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
+import { VARIANTS, applyEdits } from '../../course/grade/variants.js';
+
+const SESSIONS = {
+  chromium: { start: () => startLab(), open: (s, page, params) => openPage(s, page, params) },
+  firefox: { start: () => startFirefoxLab(), open: (s, page, params) => openFirefoxPage(s, page, params) },
+};
+
+/** The candidates of one lesson page: the solution, then its variants, each with its HTML. */
+export function candidates(page, root = REPO_ROOT) {
+  const solution = fs.readFileSync(path.join(root, page), 'utf8');
+  return [
+    { name: 'solution', correct: true, fails: [], html: solution },
+    ...VARIANTS.filter((v) => v.page === page).map((v) => ({ name: v.name, correct: v.fails.length === 0, fails: v.fails, html: applyEdits(solution, v.edits, `${page}, ${v.name}`) })),
+  ];
+}
+
+/** Draws every candidate on every scene of `page` in an open page; resolves to { renderer, drawn: [{ candidate, scene, image }] }. */
+async function drawAll(opened, page, scenes, root) {
+  const drawn = [];
+  let renderer = null;
+  for (const candidate of candidates(page, root)) {
+    const sources = shaderSources(candidate.html);
+    const shaders = { vertex: sources.vertexShader, fragment: sources.fragmentShader, html: candidate.html };
+    const compiled = await opened.page.evaluate(captureLab, { shaders, snapshot: false });
+    if (compiled.failure || compiled.shaderErrors.length) {
+      throw new Error(`research/bench/calibration.js: ${page} ${candidate.name} does not compile: ${compiled.failure ?? compiled.shaderErrors[0].message}`);
+    }
+    renderer = compiled.renderer;
+    for (const scene of scenes) {
+      const r = await opened.page.evaluate(captureLab, { params: scene.params });
+      if (!r.png) throw new Error(`research/bench/calibration.js: ${page} ${candidate.name} ${scene.name}: ${r.failure ?? 'no image'}`);
+      drawn.push({ candidate, scene, image: decodePng(Buffer.from(r.png.slice(PNG_PREFIX.length), 'base64')) });
+    }
+  }
+  return { renderer, drawn };
+}
+
+/**
+ * calibrate({ engines, sceneFile, root, onEngine }) -> { size, versions, renderers, rows }: one
+ * row per engine, page, candidate and scene: { engine, page, scene, candidate, correct, meant (a
+ * wrong variant's scene meant to catch it), offShare, meanDiff, limits, pass }. References:
+ * Chromium's render of the solution, as the kit's self-check has them; `limits` are the ones the
+ * self-check applies to that engine's renderer (metric.js limitsFor), `pass` the verdict under them.
+ */
+export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SCENES, root = REPO_ROOT, onEngine = () => {} } = {}) {
+  const scenes = loadScenes([sceneFile]);
+  parseSize(scenes.size);
+  const params = { size: scenes.size, ui: '0', lang: 'en' };
+  const order = ['chromium', ...engines.filter((e) => e !== 'chromium')];
+  const references = {};
+  const rows = [];
+  const versions = {};
+  const renderers = {};
+  for (const engine of order) {
+    const how = SESSIONS[engine];
+    if (!how) throw new Error(`research/bench/calibration.js: unknown engine "${engine}" (known: ${Object.keys(SESSIONS).join(', ')})`);
+    const session = await how.start();
+    try {
+      versions[engine] = session.version ?? session.browser?.version?.() ?? '';
+      for (const [key, list] of Object.entries(scenes.pages)) {
+        const page = `${key}.html`;
+        const opened = await how.open(session, page, params);
+        try {
+          const { renderer, drawn } = await drawAll(opened, page, list, root);
+          renderers[engine] = renderer;
+          const limits = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limitsFor(renderers.chromium, renderer) };
+          for (const { candidate, scene, image } of drawn) {
+            const id = `${key}/${scene.name}`;
+            if (engine === 'chromium' && candidate.name === 'solution') references[id] = image;
+            if (!engines.includes(engine)) continue;
+            const c = compareImages(references[id], image, limits);
+            rows.push({ engine, page: key, scene: scene.name, candidate: candidate.name, correct: candidate.correct, meant: candidate.fails.includes(scene.name), offShare: c.offShare, meanDiff: c.meanDiff, limits, pass: c.pass });
+          }
+        } finally {
+          await opened.close();
+        }
+      }
+    } finally {
+      await session.close();
+    }
+    onEngine(engine);
+  }
+  return { size: scenes.size, versions, renderers, rows };
+}
+
+const percent = (x) => `${(100 * x).toFixed(3)}%`;
+const worst = (list, pick, by) => list.reduce((a, b) => (a === null || by(pick(b), pick(a)) ? b : a), null);
+
+/** Per engine: the worst correct page and the best-hidden wrong variant, against the limits. */
+export function calibrationSummary(rows) {
+  return [...new Set(rows.map((r) => r.engine))].map((engine) => {
+    const mine = rows.filter((r) => r.engine === engine);
+    const correct = mine.filter((r) => r.correct);
+    const wrong = mine.filter((r) => !r.correct && r.meant);
+    const maxCorrect = worst(correct, (r) => r.offShare, (a, b) => a > b);
+    const minWrong = worst(wrong, (r) => r.offShare, (a, b) => a < b);
+    const maxCorrectMean = worst(correct, (r) => r.meanDiff, (a, b) => a > b);
+    const minWrongMean = worst(wrong, (r) => r.meanDiff, (a, b) => a < b);
+    return {
+      engine, limits: mine[0].limits, maxCorrect, minWrong, maxCorrectMean, minWrongMean,
+      correctFailing: correct.filter((r) => !r.pass),
+      wrongPassing: wrong.filter((r) => r.pass),
+    };
+  });
+}
+
+/** The markdown table of calibrationSummary, then the failing rows. */
+export function calibrationTable(rows) {
+  const summary = calibrationSummary(rows);
+  const name = (r) => `${r.page}/${r.scene} ${r.candidate}`;
+  const lines = [
+    `| engine | largest off-share, correct | smallest off-share, wrong (scenes meant to catch it) | limit | margin below / above | largest mean diff, correct | smallest mean diff, wrong | limit |`,
+    '|---|---|---|---:|---|---|---|---:|',
+    ...summary.map(({ limits, ...s }) => `| ${s.engine} | ${percent(s.maxCorrect.offShare)} (${name(s.maxCorrect)}) | ${percent(s.minWrong.offShare)} (${name(s.minWrong)}) | ${percent(limits.maxOffShare)} | ` +
+      `${s.maxCorrect.offShare ? `${(limits.maxOffShare / s.maxCorrect.offShare).toFixed(1)}×` : '∞'} / ${(s.minWrong.offShare / limits.maxOffShare).toFixed(1)}× | ` +
+      `${s.maxCorrectMean.meanDiff.toFixed(3)} (${name(s.maxCorrectMean)}) | ${s.minWrongMean.meanDiff.toFixed(3)} (${name(s.minWrongMean)}) | ${limits.maxMeanDiff} |`),
+  ];
+  for (const s of summary) {
+    for (const r of s.correctFailing) lines.push(`- ${s.engine}: correct ${name(r)} FAILS: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
+    for (const r of s.wrongPassing) lines.push(`- ${s.engine}: wrong ${name(r)} PASSES: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
+  }
+  return lines.join('\n');
+}
+

@@ -1,0 +1,38 @@
+// The grading metric, calibrated on every engine here (research/bench/calibration.js, the same
+// run as npm run calibrate): in each engine the solution and its correct rewrites pass every
+// public scene against the Chromium references the self-check ships, and every wrong variant
+// fails each scene meant to catch it, under the limits the self-check applies to that renderer
+// (course/handin/metric.js limitsFor: the grader's own on the references' renderer, the
+// calibrated cross-renderer ones elsewhere). The table goes to tests/output/engines/calibration.md.
+import { test, before } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { engines } from '../../infra/engines.js';
+import { REPO_ROOT } from '../../infra/browser.js';
+import { calibrate, calibrationSummary, calibrationTable } from '../../research/bench/calibration.js';
+import { MAX_OFF_SHARE, OTHER_RENDERER_LIMITS } from '../../course/handin/metric.js';
+
+const here = engines();
+let result;
+
+before(async () => {
+  result = await calibrate({ engines: here });
+  const out = path.join(REPO_ROOT, 'tests/output/engines');
+  fs.mkdirSync(out, { recursive: true });
+  fs.writeFileSync(path.join(out, 'calibration.md'), `${Object.entries(result.versions).map(([e, v]) => `${e} ${v} (${result.renderers[e]})`).join('; ')}\n\n${calibrationTable(result.rows)}\n`);
+});
+
+for (const engine of here) {
+  test(`${engine}: correct pages pass every public scene, wrong variants fail the scenes meant to catch them`, (t) => {
+    const [summary] = calibrationSummary(result.rows.filter((r) => r.engine === engine));
+    t.diagnostic(calibrationTable(result.rows.filter((r) => r.engine === engine)));
+    const name = (r) => `${r.page}/${r.scene} ${r.candidate}: ${(100 * r.offShare).toFixed(3)}% off, mean ${r.meanDiff.toFixed(3)}`;
+    assert.deepEqual(summary.correctFailing.map(name), [], 'correct pages that fail');
+    assert.deepEqual(summary.wrongPassing.map(name), [], 'wrong variants that pass');
+    // Chromium draws the references itself, so it is held to the grader's limits.
+    const sameRenderer = result.renderers[engine] === result.renderers.chromium;
+    assert.equal(summary.limits.maxOffShare, sameRenderer ? MAX_OFF_SHARE : OTHER_RENDERER_LIMITS.maxOffShare);
+    assert.ok(result.rows.some((r) => r.engine === engine && !r.correct && r.meant), 'no wrong variant was drawn');
+  });
+}
