@@ -1,6 +1,6 @@
 // The bench inside a lesson page: builds the rows (lesson, variants,
 // baselines, probes, proposals) as materials and geometries on the page's own mesh, times them
-// frame by frame in turn, and reads back each row's picture. Imported by tools/bench.js with
+// frame by frame in turn, and reads back each row's picture. Imported by research/bench/run.js with
 // page.evaluate(() => import('/research/bench/in-page.js')); state lives in this module.
 //
 // Timing: rows alternate frame by frame in one page (same mesh, lights, camera), rotating which

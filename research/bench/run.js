@@ -1,0 +1,161 @@
+// npm run bench (tools/bench.js): the accuracy / speed trade of each lesson, measured. Drives the
+// lesson pages in headless Chromium (SwiftShader, as the tests do); timing and captures happen in
+// the page (in-page.js), errors are computed here. Writes results.json, RESULTS.md and the results
+// section of README.md; the error view's heatmaps go to screenshots/.
+
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { RESEARCH_PLUGIN } from '../plugin.js';
+import { openPage } from '../../infra/open-page.js';
+import { compareOnMask, rgbValues, erode } from '../reference/image-diff.js';
+import { meshFromObj } from '../../js/mesh.js';
+import { sphereMesh } from '../page/variants.js';
+import { LIGHTS } from '../../js/material.js';
+import { PAGES, rowsFor } from './rows.js';
+import { BASELINES } from './baselines.js';
+import { analyticSphere, sphereDeviation } from './analytic-sphere.js';
+import { markdown, spliceReadme } from './report.js';
+import { measureLoads } from './loads.js';
+import { errorViewScreenshots } from './screenshots.js';
+
+const SIZES = [512, 1024];
+const ERROR_SIZE = 1024;
+const CLEAR = [0x70, 0x70, 0x80];
+
+const median = (list) => [...list].sort((a, b) => a - b)[Math.floor(list.length / 2)];
+const quartiles = (list) => {
+  const s = [...list].sort((a, b) => a - b);
+  return [s[Math.floor(s.length / 4)], s[Math.floor((3 * s.length) / 4)]].map((x) => Math.round(10 * x) / 10);
+};
+const summary = (d) => ({ max: d.maxLsb, mean: d.meanLsb, count: d.count });
+
+/** The float64 reference of the lesson as the page now shows it, or null with the reason. */
+async function float64Reference(page) {
+  try {
+    const { measurePage } = await import('../accuracy/measure.js');
+    const m = await measurePage(page, { root: REPO_ROOT });
+    const mask = new Uint8Array(m.reference.mask.length);
+    for (let i = 0; i < mask.length; i++) mask[i] = m.reference.mask[i] && !Number.isNaN(m.reference.values[3 * i]) ? 1 : 0;
+    return { values: m.reference.values, mask, note: `lesson row vs it: max ${m.canvas.maxLsb}, mean ${m.canvas.meanLsb.toFixed(3)} LSB on ${m.canvas.count} pixels` };
+  } catch (error) {
+    return { values: null, mask: null, note: `unavailable (${error.message.split('\n')[0]}); error columns use the lesson's own output only` };
+  }
+}
+
+// Pixels that are not the clear colour, eroded: the mask when no float64 reference is available.
+function notBackground({ width, height, data }) {
+  const mask = new Uint8Array(width * height);
+  for (let i = 0; i < mask.length; i++) mask[i] = CLEAR.some((c, k) => data[4 * i + k] !== c) ? 1 : 0;
+  return erode(mask, width, height, 1);
+}
+
+function geometryOf(row) {
+  if (row.id === 'lesson') return meshFromObj(fs.readFileSync(path.join(REPO_ROOT, 'data/meshes/sphere.obj'), 'utf8')).geometry;
+  return row.kind === 'sphere' ? sphereMesh(row.segments).geometry : null;
+}
+
+async function benchPage(lab, lesson, { frames, log }) {
+  const rows = new Map();
+  let reference = null;
+  let analytic = null;
+  let backFaces = null;
+  for (const size of SIZES) {
+    log(`${lesson} at ${size}²…`);
+    const opened = await openPage(lab, `${lesson}.html`, { size: `${size}x${size}` });
+    const { page } = opened;
+    try {
+      if (size === ERROR_SIZE) reference = await float64Reference(page);
+      const fragment = await page.evaluate(() => window.lab.material.fragmentShader);
+      const specs = rowsFor(lesson, fragment);
+      const { rows: built, pageBackFaces } = await page.evaluate(async (s) => (await import('/research/bench/in-page.js')).setup(window.lab, s), specs);
+      backFaces = pageBackFaces;
+      for (const spec of specs) {
+        const failed = built.find((b) => b.id === spec.id)?.error;
+        if (!rows.has(spec.id)) rows.set(spec.id, { ...spec, ms: {}, ratio: {}, failed });
+        if (failed) rows.get(spec.id).failed = failed;
+      }
+      const ids = built.filter((b) => !b.error).map((b) => b.id);
+      const times = await page.evaluate(async ({ ids, frames }) => (await import('/research/bench/in-page.js')).time({ ids, frames }), { ids, frames });
+      // Ratio: median over rounds of (row / baseline) in the same round, so load that comes and
+      // goes (this machine is shared) cancels between frames drawn moments apart.
+      const base = times[specs[0].id];
+      for (const id of ids) {
+        const row = rows.get(id);
+        row.ms[size] = median(times[id]);
+        row.quartiles = { ...row.quartiles, [size]: quartiles(times[id]) };
+        row.ratio[size] = median(times[id].map((t, k) => t / base[k]));
+        row.frames = times[id].length;
+      }
+      if (size !== ERROR_SIZE) continue;
+
+      const grab = async (id) => {
+        const { width, height, data } = await page.evaluate(async (i) => (await import('/research/bench/in-page.js')).capture(i), id);
+        return { width, height, data: new Uint8Array(Buffer.from(data, 'base64')) };
+      };
+      const lessonImage = await grab('lesson');
+      const mask = reference.mask ?? notBackground(lessonImage);
+      const lessonValues = rgbValues(lessonImage);
+      if (lesson === 'phong') {
+        const state = await page.evaluate(() => ({ exposure: window.lab.uniforms.exposure.value, roughness: window.lab.uniforms.roughness.value, camera: window.lab.state.camera }));
+        analytic = analyticSphere({ width: size, height: size, camera: { position: state.camera, fov: 70 }, lights: LIGHTS, exposure: state.exposure, roughness: state.roughness });
+      }
+      for (const id of ids) {
+        const image = id === 'lesson' ? lessonImage : await grab(id);
+        const row = rows.get(id);
+        row.error = {
+          vsLesson: summary(compareOnMask(image, lessonValues, mask)),
+          vsFloat64: reference.values ? summary(compareOnMask(image, reference.values, reference.mask)) : null,
+          vsAnalytic: analytic ? summary(compareOnMask(image, analytic.values, analytic.mask)) : null,
+        };
+        const geometry = lesson === 'phong' ? geometryOf(row) : null;
+        if (geometry) row.geometry = sphereDeviation(geometry, { height: ERROR_SIZE });
+      }
+    } finally {
+      await opened.close();
+    }
+  }
+  return {
+    lesson,
+    baseline: BASELINES[lesson][0].label,
+    pageBackFaces: backFaces,
+    referenceNote: reference?.note,
+    rows: [...rows.values()].map(({ id, label, group, kind, ms, quartiles: q, ratio, frames: n, error, geometry, failed }) =>
+      ({ id, label, group, kind, ms, quartiles: q, ratio, frames: n, error, geometry, failed })),
+  };
+}
+
+/**
+ * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (research/bench/rows.js
+ * PAGES), writes `out`/results.json, RESULTS.md and the results section of `out`/README.md, and
+ * resolves to the markdown of the tables.
+ */
+export async function runBench({ frames = 31, pages = PAGES, out = path.join(REPO_ROOT, 'research/bench'), loads = true, screenshots = true, log = () => {} } = {}) {
+  const lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  const meta = { date: new Date().toISOString().slice(0, 16).replace('T', ' '), cpus: os.cpus().length, loadBefore: os.loadavg(), frames, browser: `Chromium ${lab.browser.version()}` };
+  const results = { meta, pages: [], loads: [] };
+  try {
+    for (const lesson of pages) results.pages.push(await benchPage(lab, lesson, { frames, log }));
+    if (loads) {
+      log('page loads…');
+      results.loads = await measureLoads(lab);
+    }
+    if (screenshots) {
+      log('error view screenshots…');
+      results.screenshots = await errorViewScreenshots(lab, path.join(out, 'screenshots'));
+    }
+  } finally {
+    await lab.close();
+  }
+  meta.loadAfter = os.loadavg();
+  const text = markdown(results);
+  fs.mkdirSync(out, { recursive: true });
+  fs.writeFileSync(path.join(out, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
+  fs.writeFileSync(path.join(out, 'RESULTS.md'), text);
+  const readme = path.join(out, 'README.md');
+  if (fs.existsSync(readme)) fs.writeFileSync(readme, spliceReadme(fs.readFileSync(readme, 'utf8'), text));
+  log(`wrote ${path.relative(process.cwd(), path.join(out, 'RESULTS.md'))} and results.json`);
+  return text;
+}
+
