@@ -1,6 +1,6 @@
 // A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
 // correct rewrites, course/grade/variants.js) and one with an endless loop are graded on four
-// public scenes while a busy process spins on every core, twice: every page of a correct
+// public scenes while a busy process spins on every core, twice at once: every page of a correct
 // hand-in must score 100 both times, and the two grades.csv must be the same bytes. (Before the
 // render workers, a correct render queued beside an endless loop hung with it, was retried on a
 // cold browser under the same short limit, timed out and scored 0: normalMapping 66.7.)
@@ -49,11 +49,13 @@ before(async () => {
   fs.writeFileSync(path.join(inputs, LOOPING), zipFiles({ ...looping, 'README.md': readmeFor(50 + CORRECT.length) }));
   // One spinning process per core, as another test run or a build would.
   for (let i = 0; i < os.availableParallelism(); i++) busy.push(spawn(process.execPath, ['-e', 'for (;;) {}'], { stdio: 'ignore' }));
-  for (const run of ['first', 'second']) {
+  // Both gradings at once: each loads the machine for the other too, and their waits on the
+  // endless loop overlap. A short limit, so the loop costs little; a correct render over it is
+  // tried again.
+  runs.push(...await Promise.all(['first', 'second'].map(async (run) => {
     const out = path.join(tmp, run);
-    // A short limit, so the endless loop costs little; a correct render over it is tried again.
-    runs.push({ out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) });
-  }
+    return { out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) };
+  })));
 });
 
 after(() => {
