@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { compareImages } from '../../course/handin/metric.js';
 import { startLab } from '../../infra/browser.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { openPage, pageUrl, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -51,12 +51,34 @@ after(async () => {
 async function render(session, page, params) {
   const opened = await openPage(session, `${page}.html`, { size: SIZE, ...params }, { allowErrors: true });
   try {
-    const png = await screenshot(opened.page);
-    const notices = await opened.page.evaluate(() => [...document.querySelectorAll('.lab-message')].map((m) => m.textContent));
-    return { image: decodePng(png), notices };
+    return await drawn(opened.page);
   } finally {
     await opened.close();
   }
+}
+
+async function drawn(page) {
+  const png = await screenshot(page);
+  const notices = await page.evaluate(() => [...document.querySelectorAll('.lab-message')].map((m) => m.textContent));
+  return { image: decodePng(png), notices };
+}
+
+/**
+ * One tab that loads the page afresh at each address: a start from the URL like a new page's,
+ * without a new browser context (the context's cache keeps three.js compiled: 0.9 s a load
+ * instead of 2.4 s). load(params) resolves as render() does.
+ */
+async function reloading(session, page) {
+  const opened = await openPage(session, `${page}.html`, { size: SIZE }, { allowErrors: true });
+  return {
+    async load(params) {
+      await opened.page.goto(pageUrl(session.baseUrl, `${page}.html`, { size: SIZE, ...params }));
+      await opened.page.waitForFunction(() => window.lab !== undefined);
+      await opened.page.evaluate(() => window.lab.ready);
+      return drawn(opened.page);
+    },
+    close: () => opened.close(),
+  };
 }
 
 /** A page kept open: draw(params) resets the state to params and decodes a snapshot. */
@@ -96,16 +118,21 @@ for (const lesson of LESSONS) {
       assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
       placeholders.push(placeholder);
     }
-    // Each option alone, in a page of its own (a kit page reads them only from its address), on
-    // the meshes in turn: the kit has no code for any of them, so which mesh it is drawn on
+    // Each option alone, the page loaded afresh from an address naming it (a kit page reads them
+    // only from its address), on the meshes in turn: the kit has no code for any of them, so which mesh it is drawn on
     // changes nothing but the picture it must equal.
-    for (const [i, option] of RESEARCH[lesson].entries()) {
-      const scene = MESHES[i % MESHES.length];
-      const { image, notices } = await render(kit, lesson, { ...scene, axes: 0, ...option });
-      const [key] = Object.keys(option);
-      const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
-      assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
-      assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
+    const tab = await reloading(kit, lesson);
+    try {
+      for (const [i, option] of RESEARCH[lesson].entries()) {
+        const scene = MESHES[i % MESHES.length];
+        const { image, notices } = await tab.load({ ...scene, axes: 0, ...option });
+        const [key] = Object.keys(option);
+        const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
+        assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
+        assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
+      }
+    } finally {
+      await tab.close();
     }
   });
 
