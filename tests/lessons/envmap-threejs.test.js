@@ -7,14 +7,15 @@
 // nothing else contributes: black diffuse and specular, no emissive, no lights in the scene,
 // combine = AddOperation with reflectivity 1 (outgoing light = the envMap texel), no tone
 // mapping and a linear output colour space (js/viewer.js), the same CubeTexture. Both are
-// rendered in the same page, so only the shaders differ.
+// rendered in the same page, so only the shaders differ: in every engine here (infra/engines.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
-import { openPage } from '../../infra/open-page.js';
+import { engines } from '../../infra/engines.js';
+import { startEngine, openEnginePage } from '../../infra/engine-session.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { compareOnMask, describeDiff, rgbValues, erode, diffImage } from '../../research/reference/image-diff.js';
@@ -30,12 +31,18 @@ const MESHES = [
   { mesh: 'teapot', minCompared: 4_000 },
 ];
 
+const ENGINES = engines();
 let lab;
+const others = {}; // engine -> session, for the engines after Chromium
 before(async () => {
   lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
   fs.mkdirSync(OUTPUT, { recursive: true });
 });
-after(async () => lab?.close());
+after(async () => {
+  await lab?.close();
+  for (const session of Object.values(others)) await session.close();
+});
 
 /**
  * In the page: the lesson's snapshot, a coverage snapshot (white where the nearest surface is
@@ -108,11 +115,11 @@ async function compareWithThree(page, name) {
 
 const EXPECTED_SETUP = { emissive: 0, envMapRotation: [0, 0, 0], toneMapping: true, linearOutput: true, lights: 0, cubeTexture: true, camera: [0, 0, 5] };
 
-for (const { mesh, minCompared } of MESHES) {
-  test(`§4 environment mapping: ${mesh} at the default camera matches three.js's MeshPhongMaterial reflection within ${MAX_LSB} LSB`, async (t) => {
-    const opened = await openPage(lab, PAGE, { mesh, axes: 0 });
+for (const engine of ENGINES) for (const { mesh, minCompared } of MESHES) {
+  test(`${engine === 'chromium' ? '' : `${engine}: `}§4 environment mapping: ${mesh} at the default camera matches three.js's MeshPhongMaterial reflection within ${MAX_LSB} LSB`, async (t) => {
+    const opened = await openEnginePage(engine === 'chromium' ? lab : others[engine], PAGE, { mesh, axes: 0 });
     try {
-      const { setup, diff } = await compareWithThree(opened.page, mesh);
+      const { setup, diff } = await compareWithThree(opened.page, engine === 'chromium' ? mesh : `${mesh}-${engine}`);
       assert.deepEqual(setup, EXPECTED_SETUP, "nothing but the environment may reach three's output, and the view rotation must be the identity");
       t.diagnostic(describeDiff(diff));
 

@@ -4,14 +4,17 @@
 // lights" on (their world positions taken as view-space ones) and no texture (c_diff is the
 // #cccccc stand-in, from_sRGB(204/255)). The plane is flat, so every pixel's exact surface
 // point is the intersection of its centre ray with the plane: no interpolation in the
-// reference, which isolates what the lesson shader computes per fragment.
+// reference, which isolates what the lesson shader computes per fragment. In every engine here
+// (infra/engines.js): the formula is the handout's whatever the browser, and Firefox's llvmpipe
+// computes in fp32 as SwiftShader does.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { REPO_ROOT } from '../../infra/browser.js';
+import { engines } from '../../infra/engines.js';
+import { startEngine, openEnginePage } from '../../infra/engine-session.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue, PARAMS } from '../../js/params.js';
 import { blinnPhong } from '../../research/reference/blinn-phong.js';
@@ -21,7 +24,8 @@ import { orderConvexPolygon } from '../../research/reference/intersect.js';
 import { renderFlatPolygon } from '../../research/reference/flat-polygon.js';
 import { compareOnMask, describeDiff, referenceImage, diffImage, rangeOnMask } from '../../research/reference/image-diff.js';
 
-const OUTPUT = path.join(REPO_ROOT, 'tests/output/lessons/phong');
+const ENGINES = engines();
+const outputOf = (engine) => path.join(REPO_ROOT, `tests/output/lessons/phong${engine === 'chromium' ? '' : `-${engine}`}`);
 const SIZE = [512, 512];
 // The viewer's camera (js/viewer.js) and the original course's lights (js/material.js):
 // written out here, not imported, so a change to either fails loudly instead of moving the target.
@@ -53,12 +57,16 @@ const SCENES = [
   { id: 'camera-highlight', name: 'camera -0.8,-0.8,1.5 (the m = 256 highlight on the plane)', params: { camera: '-0.8,-0.8,1.5' } },
 ];
 
-let lab;
+const sessions = {};
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  fs.mkdirSync(OUTPUT, { recursive: true });
+  for (const engine of ENGINES) {
+    sessions[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
+    fs.mkdirSync(outputOf(engine), { recursive: true });
+  }
 });
-after(async () => lab?.close());
+after(async () => {
+  for (const session of Object.values(sessions)) await session.close();
+});
 
 /** What the page actually set up: geometry, camera and uniforms, as plain JSON. */
 function readScene(page) {
@@ -83,13 +91,14 @@ const triples = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => flat
 const closeTo = (actual, expected, eps, what) =>
   assert.ok(actual.every((x, i) => Math.abs(x - expected[i]) <= eps), `${what}: page has [${actual}], the model expects [${expected}]`);
 
-for (const { id, name, params } of SCENES) {
-  test(`§3 phong: ${name}: every covered pixel within ${MAX_LSB} LSB of the float64 Blinn-Phong formula`, async (t) => {
+for (const engine of ENGINES) for (const { id, name, params } of SCENES) {
+  test(`${engine === 'chromium' ? '' : `${engine}: `}§3 phong: ${name}: every covered pixel within ${MAX_LSB} LSB of the float64 Blinn-Phong formula`, async (t) => {
+    const OUTPUT = outputOf(engine);
     const state = { exposure: PARAMS.exposure.default, roughness: PARAMS.roughness.default, camera: PARAMS.camera.default.join(','), ...params };
-    const opened = await openPage(lab, 'phong.html', { ...BASE, ...params });
+    const opened = await openEnginePage(sessions[engine], 'phong.html', { ...BASE, ...params });
     try {
       const scene = await readScene(opened.page);
-      const png = await screenshot(opened.page);
+      const png = await opened.snapshot();
       const actual = decodePng(png);
 
       // The model of the scene; each line checks that the page set up the same thing.
