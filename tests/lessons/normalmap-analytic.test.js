@@ -14,8 +14,10 @@ import path from 'node:path';
 import pngjs from 'pngjs';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
+import { engines } from '../../infra/engines.js';
+import { startEngine, openEnginePage } from '../../infra/engine-session.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue } from '../../js/params.js';
 import { blinnPhong } from '../../research/reference/blinn-phong.js';
@@ -58,7 +60,11 @@ const mapPath = (name) => `${OUTPUT_REL}/maps/${name}.png`;
 const BASE = { mesh: 'plane', fixLights: 1, texture: 'none', axes: 0, size: SIZE.join('x'), normalMap: mapPath('tilted') };
 const BUMPINESS = [-4, 0, 2];
 
+const ENGINES = engines();
 let lab;
+const others = {}; // engine -> session, for the engines after Chromium
+const sessionOf = (engine) => (engine === 'chromium' ? lab : others[engine]);
+const prefix = (engine) => (engine === 'chromium' ? '' : `${engine}: `);
 before(async () => {
   fs.mkdirSync(path.join(OUTPUT, 'maps'), { recursive: true });
   for (const [name, rgb] of Object.entries(MAPS)) {
@@ -67,8 +73,12 @@ before(async () => {
     fs.writeFileSync(path.join(REPO_ROOT, mapPath(name)), pngjs.PNG.sync.write(png));
   }
   lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
 });
-after(async () => lab?.close());
+after(async () => {
+  await lab?.close();
+  for (const session of Object.values(others)) await session.close();
+});
 
 const triples = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => flat.slice(3 * i, 3 * i + 3));
 /** The plane's distinct corners in view space, in boundary order (the page's fitted data). */
@@ -153,13 +163,13 @@ function save(name, { png, image, reference }) {
   fs.writeFileSync(path.join(OUTPUT, `${name}.diff.png`), encodePng(diffImage(image, reference.values, reference.mask)));
 }
 
-for (const b of BUMPINESS) {
-  test(`§5 normal mapping: one tilted DirectX normal, bumpiness ${b}: every covered pixel within ${MAX_LSB} LSB of the float64 reference`, async (t) => {
-    const opened = await openPage(lab, PAGE, { ...BASE, bumpiness: b });
+for (const engine of ENGINES) for (const b of BUMPINESS) {
+  test(`${prefix(engine)}§5 normal mapping: one tilted DirectX normal, bumpiness ${b}: every covered pixel within ${MAX_LSB} LSB of the float64 reference`, async (t) => {
+    const opened = await openEnginePage(sessionOf(engine), PAGE, { ...BASE, bumpiness: b });
     try {
       const result = await compareAnalytic(opened.page, 'tilted', b);
       const { diff } = result;
-      save(`tilted-b${b}`, result);
+      save(`tilted-b${b}${engine === 'chromium' ? '' : `-${engine}`}`, result);
       const range = rangeOnMask(result.reference.values, result.reference.mask);
       t.diagnostic(`view-space normal [${result.n.map((x) => x.toFixed(4))}]; ${describeDiff(diff)}`);
       t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)}, ${(100 * range.saturated).toFixed(1)}% saturated`);
@@ -171,15 +181,15 @@ for (const b of BUMPINESS) {
   });
 }
 
-test('§5 normal mapping: a map tilted up (DirectX green < 128) is brighter under the upper light than one tilted down, on every pixel', async (t) => {
+for (const engine of ENGINES) test(`${prefix(engine)}§5 normal mapping: a map tilted up (DirectX green < 128) is brighter under the upper light than one tilted down, on every pixel`, async (t) => {
   // The map stores -y (§5), so "up" (+v, +y on the plane) has green below 128. The course's
   // first light sits up and to the right of the camera (fixLights: view space (50, 50, 100)).
   assert.ok(MAPS.up[1] < 128 && MAPS.down[1] > 128, `up ${MAPS.up}, down ${MAPS.down}`);
-  const opened = await openPage(lab, PAGE, BASE);
+  const opened = await openEnginePage(sessionOf(engine), PAGE, BASE);
   try {
     const r = await compareUpDown(opened.page);
-    fs.writeFileSync(path.join(OUTPUT, 'up.page.png'), r.up.png);
-    fs.writeFileSync(path.join(OUTPUT, 'down.page.png'), r.down.png);
+    fs.writeFileSync(path.join(OUTPUT, `up${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.up.png);
+    fs.writeFileSync(path.join(OUTPUT, `down${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.down.png);
     t.diagnostic(`${r.count} pixels: up brighter on ${r.brighter}; mean up ${r.meanUp.toFixed(1)}, down ${r.meanDown.toFixed(1)}`);
     assert.ok(r.count >= MIN_COMPARED, `only ${r.count} pixels compared`);
     assert.equal(r.brighter, r.count, 'the up-tilted normal must face the upper light more on every pixel');
