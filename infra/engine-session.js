@@ -15,10 +15,14 @@ export function startEngine(engine, options = {}) {
 
 /**
  * Opens `pagePath` with URL `params` in a session of startEngine and waits for lab.ready, as
- * openPage does. Resolves { page, errors(), snapshot() -> PNG Buffer, close() }.
+ * openPage does. Resolves { page, errors(), snapshot() -> PNG Buffer, reset(params), close() }:
+ * reset(params) is lab.reset with the values as the URL would carry them (every key back to the
+ * page's default, then these), so one page stands for a page opened at that address.
  */
 export async function openEnginePage(session, pagePath, params = {}, options = {}) {
-  if (session.engine === 'firefox') return openFirefoxPage(session, pagePath, params, options);
-  const opened = await openPage(session, pagePath, params, options);
-  return { ...opened, snapshot: () => screenshot(opened.page) };
+  const opened = session.engine === 'firefox'
+    ? await openFirefoxPage(session, pagePath, params, options)
+    : await openPage(session, pagePath, params, options).then((o) => ({ ...o, snapshot: () => screenshot(o.page) }));
+  const reset = (next) => opened.page.evaluate((p) => window.lab.reset(p), Object.fromEntries(Object.entries(next).map(([k, v]) => [k, String(v)])));
+  return { ...opened, reset };
 }

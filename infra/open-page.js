@@ -1,6 +1,6 @@
-// The Node half of opening a lesson page, for the tests and the grader: a fresh browser context
-// and page, the page's own trouble collected (page errors, console errors, failed or >= 400
-// requests), `plugins` named before the page's scripts run, every step under a time limit; the
+// The Node half of opening a lesson page, for the tests and the grader: a fresh page (in a browser
+// context the caller gives, or one shared per browser and viewport), the page's own trouble
+// collected (page errors, console errors, failed or >= 400 requests), `plugins` named before the page's scripts run, every step under a time limit; the
 // in-page half (wait for window.lab and its ready, collect errors, shader errors, warnings and a
 // snapshot) is infra/lab-capture.js's captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
@@ -123,6 +123,25 @@ function describe(request) {
   return 'await window.lab.ready';
 }
 
+// One browser context per browser and viewport, shared by the pages openPage opens: a page of
+// its own (a fresh JavaScript realm and WebGL context) that finds three.js and the meshes in the
+// context's cache. Measured on an idle 2-core machine: 2.1 core-seconds an open instead of 4.8
+// in a context of its own. The lessons keep no storage, so nothing else carries from one page to the next.
+const sharedContexts = new WeakMap(); // browser -> Map(viewport key -> Promise<BrowserContext>)
+
+function sharedContext(browser, size) {
+  if (!sharedContexts.has(browser)) sharedContexts.set(browser, new Map());
+  const byViewport = sharedContexts.get(browser);
+  const { width, height } = viewportFor(size);
+  const key = `${width}x${height}`;
+  if (!byViewport.has(key)) {
+    const made = newLabContext(browser, size);
+    made.catch(() => byViewport.delete(key));
+    byViewport.set(key, made);
+  }
+  return byViewport.get(key);
+}
+
 /**
  * Opens `path` from the lab's server and waits for `await window.lab.ready`.
  * Throws if the page logged errors (page errors, console errors, failed or >= 400 requests,
@@ -133,7 +152,8 @@ export async function openPage(lab, pagePath, params = {}, { allowErrors = false
   const url = pageUrl(lab.baseUrl, pagePath, params);
   let opened;
   try {
-    opened = await openLabPage(lab.browser, url, { size: params.size, plugins, timeout });
+    const context = await sharedContext(lab.browser, params.size);
+    opened = await openLabPage(lab.browser, url, { size: params.size, plugins, timeout, context });
   } catch (err) {
     throw new Error(`infra/open-page.js: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`);
   }

@@ -197,7 +197,9 @@ lab.ready = new Promise((resolve) => requestAnimationFrame(() => {
   });
 
   test('openPage names the missing window.lab; screenshot falls back to the canvas', async () => {
-    await assert.rejects(openPage(lab, 'nolab.html', {}, { timeout: 1500 }), /window\.lab to be defined/);
+    // The limit covers the load too: 5 s, so a busy machine's slow load of this tiny page still
+    // ends in the wait for window.lab, the step under test, rather than in the load.
+    await assert.rejects(openPage(lab, 'nolab.html', {}, { timeout: 5000 }), /window\.lab to be defined/);
     const context = await lab.browser.newContext({ deviceScaleFactor: 1 });
     try {
       const page = await context.newPage();

@@ -75,7 +75,12 @@ before(async () => {
   lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
   for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
 });
+// One page per engine at BASE for the checks below: each one sets the map and the bumpiness it
+// draws (render()), the only keys they change.
+const pages = {};
+const pageOf = async (engine) => (pages[engine] ??= await openEnginePage(sessionOf(engine), PAGE, BASE));
 after(async () => {
+  for (const opened of Object.values(pages)) await opened.close();
   await lab?.close();
   for (const session of Object.values(others)) await session.close();
 });
@@ -165,19 +170,15 @@ function save(name, { png, image, reference }) {
 
 for (const engine of ENGINES) for (const b of BUMPINESS) {
   test(`${prefix(engine)}§5 normal mapping: one tilted DirectX normal, bumpiness ${b}: every covered pixel within ${MAX_LSB} LSB of the float64 reference`, async (t) => {
-    const opened = await openEnginePage(sessionOf(engine), PAGE, { ...BASE, bumpiness: b });
-    try {
-      const result = await compareAnalytic(opened.page, 'tilted', b);
-      const { diff } = result;
-      save(`tilted-b${b}${engine === 'chromium' ? '' : `-${engine}`}`, result);
-      const range = rangeOnMask(result.reference.values, result.reference.mask);
-      t.diagnostic(`view-space normal [${result.n.map((x) => x.toFixed(4))}]; ${describeDiff(diff)}`);
-      t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)}, ${(100 * range.saturated).toFixed(1)}% saturated`);
-      assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED})`);
-      assert.ok(diff.maxLsb <= MAX_LSB, `${PAGE} differs from the §5 reference by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} (images in ${OUTPUT_REL}/tilted-b${b}.*.png)`);
-    } finally {
-      await opened.close();
-    }
+    const opened = await pageOf(engine);
+    const result = await compareAnalytic(opened.page, 'tilted', b);
+    const { diff } = result;
+    save(`tilted-b${b}${engine === 'chromium' ? '' : `-${engine}`}`, result);
+    const range = rangeOnMask(result.reference.values, result.reference.mask);
+    t.diagnostic(`view-space normal [${result.n.map((x) => x.toFixed(4))}]; ${describeDiff(diff)}`);
+    t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)}, ${(100 * range.saturated).toFixed(1)}% saturated`);
+    assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED})`);
+    assert.ok(diff.maxLsb <= MAX_LSB, `${PAGE} differs from the §5 reference by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} (images in ${OUTPUT_REL}/tilted-b${b}.*.png)`);
   });
 }
 
@@ -185,17 +186,13 @@ for (const engine of ENGINES) test(`${prefix(engine)}§5 normal mapping: a map t
   // The map stores -y (§5), so "up" (+v, +y on the plane) has green below 128. The course's
   // first light sits up and to the right of the camera (fixLights: view space (50, 50, 100)).
   assert.ok(MAPS.up[1] < 128 && MAPS.down[1] > 128, `up ${MAPS.up}, down ${MAPS.down}`);
-  const opened = await openEnginePage(sessionOf(engine), PAGE, BASE);
-  try {
-    const r = await compareUpDown(opened.page);
-    fs.writeFileSync(path.join(OUTPUT, `up${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.up.png);
-    fs.writeFileSync(path.join(OUTPUT, `down${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.down.png);
-    t.diagnostic(`${r.count} pixels: up brighter on ${r.brighter}; mean up ${r.meanUp.toFixed(1)}, down ${r.meanDown.toFixed(1)}`);
-    assert.ok(r.count >= MIN_COMPARED, `only ${r.count} pixels compared`);
-    assert.equal(r.brighter, r.count, 'the up-tilted normal must face the upper light more on every pixel');
-  } finally {
-    await opened.close();
-  }
+  const opened = await pageOf(engine);
+  const r = await compareUpDown(opened.page);
+  fs.writeFileSync(path.join(OUTPUT, `up${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.up.png);
+  fs.writeFileSync(path.join(OUTPUT, `down${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.down.png);
+  t.diagnostic(`${r.count} pixels: up brighter on ${r.brighter}; mean up ${r.meanUp.toFixed(1)}, down ${r.meanDown.toFixed(1)}`);
+  assert.ok(r.count >= MIN_COMPARED, `only ${r.count} pixels compared`);
+  assert.equal(r.brighter, r.count, 'the up-tilted normal must face the upper light more on every pixel');
 });
 
 // Each mutation removes one §5 rule from the lesson's solution; the checks above must notice.

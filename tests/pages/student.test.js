@@ -134,7 +134,8 @@ for (const lang of ['es', 'en']) {
       const want = expectedText(lang);
       const other = expectedText(lang === 'es' ? 'en' : 'es');
       for (const pagePath of PAGES) {
-        const opened = await openPage(lab, pagePath, { ui: 1, lang }, { plugins });
+        // A small canvas: what is read here is the panel, which does not depend on it.
+        const opened = await openPage(lab, pagePath, { ui: 1, lang, size: '128x128' }, { plugins });
         try {
           const controls = await opened.page.evaluate(() =>
             [...document.querySelectorAll('.lil-gui .lil-controller')].map((c) => ({

@@ -47,14 +47,22 @@ before(async () => {
   });
   const looping = { ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'phong.html': applyEdits(solution['phong.html'], [LOOP], 'endless loop') };
   fs.writeFileSync(path.join(inputs, LOOPING), zipFiles({ ...looping, 'README.md': readmeFor(50 + CORRECT.length) }));
-  // One spinning process per core, as another test run or a build would.
-  for (let i = 0; i < os.availableParallelism(); i++) busy.push(spawn(process.execPath, ['-e', 'for (;;) {}'], { stdio: 'ignore' }));
+  // One spinning process per core, as another test run or a build would, from the moment the
+  // first grading has its pages warm (onProgress with done 0) to the end: every hand-in, the
+  // endless loop's and the control's included, is drawn on a loaded machine. The start-up
+  // (pristine pages, PRISTINE_OPEN_MS in course/grade/render.js) runs none of a student's
+  // shaders and under load only made this test slower.
+  const spin = () => {
+    if (busy.length) return;
+    for (let i = 0; i < os.availableParallelism(); i++) busy.push(spawn(process.execPath, ['-e', 'for (;;) {}'], { stdio: 'ignore' }));
+  };
   // Both gradings at once: each loads the machine for the other too, and their waits on the
   // endless loop overlap. A short limit, so the loop costs little; a correct render over it is
   // tried again.
   runs.push(...await Promise.all(['first', 'second'].map(async (run) => {
     const out = path.join(tmp, run);
-    return { out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 5_000, workRoot: tmp }) };
+    const onProgress = ({ done }) => done === 0 && spin();
+    return { out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 3_000, workRoot: tmp, onProgress }) };
   })));
 });
 

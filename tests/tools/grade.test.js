@@ -89,7 +89,7 @@ before(async () => {
   for (const [name, { bytes }] of Object.entries(CORPUS)) fs.writeFileSync(path.join(dirs.inputs, name), bytes());
   const scenesFile = path.join(tmp, 'scenes.json');
   fs.writeFileSync(scenesFile, JSON.stringify(SCENES));
-  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 5_000, workRoot: dirs.work });
+  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 3_000, workRoot: dirs.work });
   const [header, ...lines] = fs.readFileSync(path.join(dirs.out, 'grades.csv'), 'utf8').trim().split('\n');
   assert.equal(header, CSV_COLUMNS.join(','));
   rows = result.rows;

@@ -44,18 +44,10 @@ before(async () => {
   solution = await startLab({ root: ROOT });
 });
 after(async () => {
+  for (const opened of pages.values()) await opened.then((p) => Promise.all(Object.values(p).map((x) => x.close()))).catch(() => {});
   await Promise.all([kit?.close(), solution?.close()]);
   fs.rmSync(tmp, { recursive: true, force: true });
 });
-
-async function render(session, page, params) {
-  const opened = await openPage(session, `${page}.html`, { size: SIZE, ...params }, { allowErrors: true });
-  try {
-    return await drawn(opened.page);
-  } finally {
-    await opened.close();
-  }
-}
 
 async function drawn(page) {
   const png = await screenshot(page);
@@ -65,8 +57,7 @@ async function drawn(page) {
 
 /**
  * One tab that loads the page afresh at each address: a start from the URL like a new page's,
- * without a new browser context (the context's cache keeps three.js compiled: 0.9 s a load
- * instead of 2.4 s). load(params) resolves as render() does.
+ * without a new page (0.9 s a load instead of 2.4 s). load(params) resolves to { image, notices }.
  */
 async function reloading(session, page) {
   const opened = await openPage(session, `${page}.html`, { size: SIZE }, { allowErrors: true });
@@ -93,6 +84,17 @@ async function warm(session, page) {
   };
 }
 
+// Per lesson, opened by the first test that needs them and kept for the file: the solution page
+// and the kit page, warm, and a kit tab that loads an address afresh.
+const pages = new Map();
+function pagesOf(lesson) {
+  if (!pages.has(lesson)) {
+    pages.set(lesson, Promise.all([warm(solution, lesson), warm(kit, lesson), reloading(kit, lesson)])
+      .then(([answers, kitPage, tab]) => ({ answers, kitPage, tab })));
+  }
+  return pages.get(lesson);
+}
+
 // Share of the pixels the mesh covers (not the clear colour #707080) that are the placeholder's magenta.
 function magentaShare({ data }) {
   let mesh = 0;
@@ -108,49 +110,41 @@ function magentaShare({ data }) {
 
 for (const lesson of LESSONS) {
   test(`kit ${lesson}.html: no research option draws anything but the placeholder, and the page says it is not in the kit`, async () => {
+    const { answers, tab } = await pagesOf(lesson);
     const placeholders = [];
     for (const scene of MESHES) {
-      const answer = (await render(solution, lesson, { ...scene, axes: 0 })).image;
-      // The skeleton's own picture: the placeholder (anti-aliased edges and the back-face
-      // pass inside an open mesh are the rest).
-      const placeholder = (await render(kit, lesson, { ...scene, axes: 0 })).image;
+      const answer = await answers.draw({ ...scene, axes: 0 });
+      // The skeleton's own picture, loaded from its address: the placeholder (anti-aliased
+      // edges and the back-face pass inside an open mesh are the rest).
+      const placeholder = (await tab.load({ ...scene, axes: 0 })).image;
       assert.ok(magentaShare(placeholder) > 0.9, `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`);
       assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
       placeholders.push(placeholder);
     }
     // Each option alone, the page loaded afresh from an address naming it (a kit page reads them
-    // only from its address), on the meshes in turn: the kit has no code for any of them, so which mesh it is drawn on
-    // changes nothing but the picture it must equal.
-    const tab = await reloading(kit, lesson);
-    try {
-      for (const [i, option] of RESEARCH[lesson].entries()) {
-        const scene = MESHES[i % MESHES.length];
-        const { image, notices } = await tab.load({ ...scene, axes: 0, ...option });
-        const [key] = Object.keys(option);
-        const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
-        assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
-        assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
-      }
-    } finally {
-      await tab.close();
+    // only from its address), on the meshes in turn: the kit has no code for any of them, so which
+    // mesh it is drawn on changes nothing but the picture it must equal.
+    for (const [i, option] of RESEARCH[lesson].entries()) {
+      const scene = MESHES[i % MESHES.length];
+      const { image, notices } = await tab.load({ ...scene, axes: 0, ...option });
+      const [key] = Object.keys(option);
+      const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
+      assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
+      assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
     }
   });
 
   test(`kit ${lesson}.html: no documented option of the page draws the solution's picture`, async () => {
     // One page each, every scene through lab.reset() (the same state the URL would give).
-    const [answers, kitPage] = await Promise.all([warm(solution, lesson), warm(kit, lesson)]);
-    try {
-      for (const scene of MESHES) {
-        for (const option of SHIPPED) {
-          // The solution's picture of this scene: the solution page with its lesson shader.
-          const { debugView, ...lessonParams } = { ...scene, ...option };
-          const answer = await answers.draw(lessonParams);
-          const image = await kitPage.draw({ ...scene, ...option });
-          assert.ok(!compareImages(answer, image).pass, `${lesson} ${JSON.stringify({ ...scene, ...option })} draws the solution's picture`);
-        }
+    const { answers, kitPage } = await pagesOf(lesson);
+    for (const scene of MESHES) {
+      for (const option of SHIPPED) {
+        // The solution's picture of this scene: the solution page with its lesson shader.
+        const { debugView, ...lessonParams } = { ...scene, ...option };
+        const answer = await answers.draw(lessonParams);
+        const image = await kitPage.draw({ ...scene, ...option });
+        assert.ok(!compareImages(answer, image).pass, `${lesson} ${JSON.stringify({ ...scene, ...option })} draws the solution's picture`);
       }
-    } finally {
-      await Promise.all([answers.close(), kitPage.close()]);
     }
   });
 }

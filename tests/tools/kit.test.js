@@ -163,7 +163,8 @@ test('a solved kit: the self-check matches the references, the zip downloads and
   const scenes = path.join(tmp, 'scenes.json');
   const one = (name, params = {}) => [{ name, points: 1, params }];
   fs.writeFileSync(scenes, JSON.stringify({ size: '256x256', pages: { phong: one('default'), envMapping: one('default'), normalMapping: one('default') } }));
-  const { rows } = await grade({ inputs: [zipFile], out: path.join(tmp, 'grading'), sceneFiles: [scenes], jobs: 2 });
+  // One hand-in: one render worker (a second would only open pages of its own).
+  const { rows } = await grade({ inputs: [zipFile], out: path.join(tmp, 'grading'), sceneFiles: [scenes], jobs: 1 });
   assert.equal(rows[0].total, 100, rows[0].reason);
   assert.equal(rows[0].group, 7);
 });

@@ -196,7 +196,7 @@ describe('the round trip in Chromium', () => {
       fs.writeFileSync(bulkFile, spec.bulk);
       fs.writeFileSync(sheetFile, spec.sheet.bytes);
       const out = path.join(dir, 'grading');
-      const result = await gradeForMoodle({ inputs: [bulkFile], out, worksheet: sheetFile, lang, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 20_000, workRoot: tmp });
+      const result = await gradeForMoodle({ inputs: [bulkFile], out, worksheet: sheetFile, lang, sceneFiles: [scenesFile], jobs: 1, timeoutMs: 20_000, workRoot: tmp });
       runs[lang] = { result, out, spec, written: fs.readFileSync(path.join(out, 'worksheet.csv')) };
     }
   });
