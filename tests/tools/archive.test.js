@@ -1,7 +1,7 @@
 // Reading hand-in zips safely (course/grade/archive.js) and turning them into hand-ins
 // (course/grade/handins.js): zips written at test time by every writer students and course
 // platforms use (tests/fixtures/zip-writers.js), checked against what unzip(1) extracts, and
-// hostile ones. The last test grades two hand-ins in Chromium; the rest needs no browser.
+// hostile ones, in Node alone (tests/tools/grade.test.js grades the writestr and write zips).
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -11,7 +11,6 @@ import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
 import { listZip, readEntry, unsafeName, looksLikeZip, crc32, entryKind, entryName, isFinderMetadata, ArchiveError, LIMITS } from '../../course/grade/archive.js';
 import { openHandin, listHandins, shiftLines } from '../../course/grade/handins.js';
-import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { formatReadme } from '../../course/handin/readme.js';
 import { WRITERS, pythonZip, bulkDownload, zipWithSymlink, zipEncrypted, unzipFiles } from '../fixtures/zip-writers.js';
@@ -283,22 +282,4 @@ test('listHandins walks folders (Moodle nests them) and skips dotfiles', () => {
 
 test('shiftLines moves HTML line numbers of an error report', () => {
   assert.equal(shiftLines('line 57: bad\n> 57 | x\n  58 | y', 2), 'line 59: bad\n> 59 | x\n  60 | y');
-});
-
-// The bug this reader was rewritten for: the solution pages zipped with Python's writestr were
-// "empty zip", total 0, while the same pages zipped with write() scored 100. One hand-in each,
-// one scene per page, in Chromium.
-test('grading: a Python writestr zip of the solution gets the grade of the write() one', async () => {
-  const dir = path.join(tmp, 'grade');
-  const flat = Object.fromEntries(PAGES.map((p) => [p, strToU8(solution[p])]));
-  const writestr = WRITERS.find((w) => w.name.includes('writestr(name'));
-  const write_ = WRITERS.find((w) => w.name.includes('ZipFile.write'));
-  write('grade/inputs/writestr/VID_practica03_Grupo07.zip', writestr.make(flat));
-  write('grade/inputs/write/VID_practica03_Grupo07.zip', write_.make(flat));
-  const scenes = { size: '128x128', pages: Object.fromEntries(PAGES.map((p) => [p.replace('.html', ''), [{ name: 'default', points: 1, params: {} }]])) };
-  write('grade/scenes.json', JSON.stringify(scenes));
-  const { rows } = await grade({ inputs: [path.join(dir, 'inputs')], out: path.join(dir, 'out'), sceneFiles: [path.join(dir, 'scenes.json')], jobs: 1, workRoot: dir });
-  const byWriter = Object.fromEntries(rows.map((r) => [path.basename(path.dirname(r.file)), { total: r.total, pages: r.pages }]));
-  assert.deepEqual(byWriter.writestr, byWriter.write);
-  assert.equal(byWriter.write.total, 100, JSON.stringify(rows));
 });

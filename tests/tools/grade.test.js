@@ -18,6 +18,7 @@ import { CSV_COLUMNS } from '../../course/grade/score.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 import { LIMITS } from '../../course/grade/archive.js';
+import { WRITERS } from '../fixtures/zip-writers.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-test-'));
@@ -75,6 +76,18 @@ const CORPUS = {
   'VID_practica03_Grupo39.zip': { bytes: () => zip({ 'phong.html': '<html><body>sin shaders</body></html>', 'envMapping.html': solution['envMapping.html'], 'README.md': readme(39) }), pages: { phong: 0, envMapping: 100 }, reason: /phong\.html: no shader script tags/ },
   'entrega grupo 38.zip': { bytes: () => zip({ 'envMapping.html': solution['envMapping.html'], 'README.md': readme(38) }), group: 38, pages: { envMapping: 100 }, reason: /is not VID_practica03_GrupoNN\.zip/ },
 };
+// The bug the zip reader was rewritten for: the solution pages zipped with Python's writestr
+// (mode 0o600, no file-type bits) were "empty zip", total 0, while the same pages zipped with
+// write() (mode 0o100644) scored 100. Graded here, with the corpus, rather than in a grading of
+// their own (tests/tools/archive.test.js reads every writer's zip).
+const WRITTEN = {
+  writestr: ['VID_practica03_Grupo40.zip', WRITERS.find((w) => w.name.includes('writestr(name')), 40],
+  write: ['VID_practica03_Grupo41.zip', WRITERS.find((w) => w.name.includes('ZipFile.write')), 41],
+};
+for (const [name, writer, group] of Object.values(WRITTEN)) {
+  const files = { ...pages3(solution), 'README.md': readme(group) };
+  CORPUS[name] = { bytes: () => writer.make(Object.fromEntries(Object.entries(files).map(([p, text]) => [p, strToU8(text)]))), total: 100 };
+}
 VARIANTS.forEach((v, i) => {
   const group = 10 + i;
   CORPUS[`VID_practica03_Grupo${group}.zip`] = { bytes: () => zip({ [v.page]: edit(v.page, v.edits, v.name), 'README.md': readme(group) }), variant: v };
@@ -96,6 +109,13 @@ before(async () => {
   assert.equal(lines.length, Object.keys(CORPUS).length, 'grades.csv has one row per hand-in');
 });
 after(() => fs.rmSync(tmp, { recursive: true, force: true }));
+
+test('grading: a Python writestr zip of the solution gets the grade of the write() one', () => {
+  const [writestr, write] = [WRITTEN.writestr, WRITTEN.write].map(([name]) => rowOf(name));
+  assert.deepEqual({ total: writestr.total, pages: writestr.pages }, { total: write.total, pages: write.pages });
+  assert.equal(write.total, 100, JSON.stringify(write));
+  assert.equal(writestr.reason, '');
+});
 
 test('the solution graded as a hand-in scores 100', () => {
   assert.equal(rowOf('Grupo01.zip').total, 100, JSON.stringify(rowOf('Grupo01.zip')));
