@@ -25,13 +25,13 @@ export const CHROMIUM_ARGS = [
 
 const LAUNCH_TIMEOUT_MS = 60_000;
 
-/** Launches headless Chromium (CHROMIUM_PATH or /usr/bin/chromium). @returns {Promise<import('playwright-core').Browser>} */
+/** Launches headless Chromium (tools/ensure-chromium.js findChromium: CHROMIUM_PATH, else Debian's headless shell, else /usr/bin/chromium). @returns {Promise<import('playwright-core').Browser>} */
 export async function launchBrowser({ executablePath = findChromium(), args = CHROMIUM_ARGS } = {}) {
   if (!executablePath) {
     throw new Error(
       `infra/browser.js: Chromium not found at ${chromiumCandidate()}; ` +
         'run `node tools/ensure-chromium.js` (npm test does this first), ' +
-        '`sudo apt-get install chromium`, or set CHROMIUM_PATH',
+        '`sudo apt-get install chromium-headless-shell`, or set CHROMIUM_PATH',
     );
   }
   try {
@@ -39,7 +39,7 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
   } catch (err) {
     throw new Error(
       `infra/browser.js: could not launch ${executablePath}: ${err.message}\n` +
-        `Check that \`${executablePath} --headless --no-sandbox --version\` works; reinstall with apt-get install chromium.`,
+        `Check that \`${executablePath} --headless --no-sandbox --version\` works; reinstall it with apt-get (chromium-headless-shell or chromium).`,
     );
   }
 }

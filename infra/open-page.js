@@ -126,8 +126,10 @@ function describe(request) {
 
 // One browser context per browser and viewport, shared by the pages openPage opens: a page of
 // its own (a fresh JavaScript realm and WebGL context) that finds three.js and the meshes in the
-// context's cache. Measured on an idle 2-core machine: 2.1 core-seconds an open instead of 4.8
-// in a context of its own. The lessons keep no storage, so nothing else carries from one page to the next.
+// context's cache. Measured on an idle 2-core machine: with Debian's full chromium, 3.5
+// CPU-seconds an open instead of 4.3 in a context of its own; with the headless shell the tests
+// run (tools/ensure-chromium.js), 1.5 either way. The lessons keep no storage, so nothing else
+// carries from one page to the next.
 const sharedContexts = new WeakMap(); // browser -> Map(viewport key -> Promise<BrowserContext>)
 
 function sharedContext(browser, size) {

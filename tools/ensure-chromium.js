@@ -2,14 +2,22 @@
 // First step of `npm test`: the browser tests drive the system Chromium through playwright-core
 // (which cannot download its own browser here), so make sure one is installed before they run.
 // Also exports findChromium() for infra/browser.js, so both agree on which binary is used.
+//
+// Debian's chromium-headless-shell first: the same Chromium build (version, ANGLE, SwiftShader)
+// without the desktop browser around it, so it renders the same bytes (every reference of
+// tests/references matches exactly in both) at a third of the cost. Measured on an idle 2-core
+// machine: a launch 1.1 CPU-seconds instead of 2.6, a lesson page opened 1.5 instead of 4.6 (the
+// full browser also starts a WebUI renderer and runs its UI in the browser process). It is the
+// build playwright itself runs for headless Chromium (chromium-headless-shell).
 import fs from 'node:fs';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 
+export const HEADLESS_SHELL_PATH = '/usr/bin/chromium-headless-shell';
 export const DEFAULT_CHROMIUM_PATH = '/usr/bin/chromium';
 const INSTALL_HINT =
-  'install it with: sudo apt-get install chromium   (or set CHROMIUM_PATH to a Chromium/Chrome binary)';
+  'install it with: sudo apt-get install chromium-headless-shell   (or chromium; or set CHROMIUM_PATH to a Chromium/Chrome binary)';
 
 function isExecutable(file) {
   try {
@@ -20,15 +28,19 @@ function isExecutable(file) {
   }
 }
 
-/** The path Chromium is looked for at: CHROMIUM_PATH if set, else /usr/bin/chromium. */
-export function chromiumCandidate(env = process.env) {
-  return env.CHROMIUM_PATH || DEFAULT_CHROMIUM_PATH;
+/** Where Chromium is looked for, in order: CHROMIUM_PATH alone if set, else the headless shell, then the full browser. */
+export function chromiumCandidates(env = process.env) {
+  return env.CHROMIUM_PATH ? [env.CHROMIUM_PATH] : [HEADLESS_SHELL_PATH, DEFAULT_CHROMIUM_PATH];
 }
 
-/** Path of an executable Chromium, or null when there is none. */
-export function findChromium(env = process.env) {
-  const candidate = chromiumCandidate(env);
-  return isExecutable(candidate) ? candidate : null;
+/** The first candidate, for messages saying where Chromium was looked for. */
+export function chromiumCandidate(env = process.env) {
+  return chromiumCandidates(env).join(' or ');
+}
+
+/** Path of the first executable candidate, or null when there is none. */
+export function findChromium(env = process.env, executable = isExecutable) {
+  return chromiumCandidates(env).find((file) => executable(file)) ?? null;
 }
 
 function onPath(command) {
@@ -50,27 +62,32 @@ function fail(message) {
 }
 
 function main() {
-  const found = findChromium();
-  if (found) {
-    console.log(`ensure-chromium: using ${found}`);
-    return;
-  }
   if (process.env.CHROMIUM_PATH) {
     // An explicit path is the user's choice: installing the Debian package would not fix it.
-    fail(`CHROMIUM_PATH=${process.env.CHROMIUM_PATH} is not an executable file; fix it or unset it to use ${DEFAULT_CHROMIUM_PATH}`);
+    if (!findChromium()) fail(`CHROMIUM_PATH=${process.env.CHROMIUM_PATH} is not an executable file; fix it or unset it to use ${chromiumCandidate({})}`);
+    console.log(`ensure-chromium: using ${process.env.CHROMIUM_PATH}`);
+    return;
   }
-  const isRoot = process.getuid?.() === 0;
-  if (!isRoot || !onPath('apt-get')) {
-    fail(`Chromium not found at ${DEFAULT_CHROMIUM_PATH}; ${INSTALL_HINT}`);
+  if (isExecutable(HEADLESS_SHELL_PATH)) {
+    console.log(`ensure-chromium: using ${HEADLESS_SHELL_PATH}`);
+    return;
   }
-  console.log(`ensure-chromium: Chromium not found at ${DEFAULT_CHROMIUM_PATH}, installing it with apt-get`);
+  const canInstall = process.getuid?.() === 0 && onPath('apt-get');
   // The lock timeout lets this wait for an apt run already in progress instead of failing on its lock.
-  const ok = run('apt-get', ['update']) &&
-    run('apt-get', ['install', '-y', '-o', 'DPkg::Lock::Timeout=600', 'chromium']);
-  if (!ok) fail(`apt-get could not install chromium; ${INSTALL_HINT}`);
-  const installed = findChromium();
-  if (!installed) fail(`apt-get finished but ${DEFAULT_CHROMIUM_PATH} is still missing; ${INSTALL_HINT}`);
-  console.log(`ensure-chromium: installed ${installed}`);
+  const installed = canInstall &&
+    run('apt-get', ['update']) &&
+    run('apt-get', ['install', '-y', '-o', 'DPkg::Lock::Timeout=600', 'chromium-headless-shell']) &&
+    isExecutable(HEADLESS_SHELL_PATH);
+  if (installed) {
+    console.log(`ensure-chromium: installed ${HEADLESS_SHELL_PATH}`);
+    return;
+  }
+  if (isExecutable(DEFAULT_CHROMIUM_PATH)) {
+    // The full browser renders the same bytes; only the suite takes longer.
+    console.log(`ensure-chromium: using ${DEFAULT_CHROMIUM_PATH} (${HEADLESS_SHELL_PATH} would run the browser tests about twice as fast: ${INSTALL_HINT})`);
+    return;
+  }
+  fail(`Chromium not found at ${chromiumCandidate()}; ${INSTALL_HINT}`);
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
