@@ -6,6 +6,9 @@
 //
 // The state's line helpers (normals, tangents) are hidden while the colour is drawn: they are
 // three's, not the lesson's, and their lines would cover the pixels checked.
+//
+// The geometry arrives packed to the covered pixels (research/page/covered-pixels.js, decoded
+// to the same bits): at 128x128 the sweep took 85 CPU-seconds with whole targets, 69 packed.
 
 import { decodePass, coverageMask, nonFinite } from '../reference/float-pass.js';
 import { renderReference } from '../reference/page-reference.js';
@@ -28,7 +31,7 @@ function readPasses(page, quantities) {
     const strictBefore = lab.state.strictMath;
     try {
       hidden.forEach((o) => { o.visible = false; });
-      const first = await lab.geometryPass({ quantities: q });
+      const first = await lab.geometryPass({ quantities: q, covered: true });
       await lab.set({ strictMath: !strictBefore });
       const second = await lab.geometryPass({ quantities: ['color'] });
       const [loose, strict] = strictBefore ? [second, first] : [first, second];

@@ -24,6 +24,8 @@
 // with rows top to bottom (the order of PNG snapshots; WebGL reads bottom to top), so
 // page.evaluate hands a few MB to Node as strings instead of millions of numbers.
 
+import { packCovered } from './covered-pixels.js';
+
 const VARYINGS = {
   position: { value: 'viewPosition.xyz' },
   normal: { value: 'normalMatrix * normal', attribute: 'normal' },
@@ -79,22 +81,24 @@ function toBase64(bytes) {
   return btoa(text);
 }
 
-/** Reads an RGBA float target top row first, as base64 of its Float32Array bytes. */
+/** Reads an RGBA float target top row first, as a Float32Array. */
 function readTarget(renderer, target, width, height) {
   const raw = new Float32Array(width * height * 4);
   renderer.readRenderTargetPixels(target, 0, 0, width, height, raw);
   const rows = new Float32Array(raw.length);
   const stride = width * 4;
   for (let y = 0; y < height; y++) rows.set(raw.subarray((height - 1 - y) * stride, (height - y) * stride), y * stride);
-  return toBase64(new Uint8Array(rows.buffer));
+  return rows;
 }
 
 /**
  * lab: window.lab of a lesson page. quantities: any of QUANTITIES; by default every geometry
- * quantity the mesh has (tangent and bitangent only on pages that compute them).
- * @returns {Promise<{width: number, height: number, quantities: string[], data: Object<string, string>}>}
+ * quantity the mesh has (tangent and bitangent only on pages that compute them). `covered`:
+ * the geometry quantities only at the pixels the mesh covers (covered-pixels.js), which
+ * research/reference/float-pass.js's decodePass expands to the same full buffers.
+ * @returns {Promise<{width: number, height: number, quantities: string[], data: Object<string, string>, coverage?: string, packed?: string[]}>}
  */
-export async function geometryPass(lab, { quantities } = {}) {
+export async function geometryPass(lab, { quantities, covered = false } = {}) {
   const { THREE, renderer, scene, camera, mesh } = lab;
   const attributes = mesh.geometry.attributes;
   const attribute = (q) => VARYINGS[parse(q).varying]?.attribute;
@@ -130,7 +134,7 @@ export async function geometryPass(lab, { quantities } = {}) {
     material: mesh.material,
     children: mesh.children.map((child) => child.visible),
   };
-  const data = {};
+  const buffers = {};
   try {
     renderer.setRenderTarget(target);
     for (const q of wanted) {
@@ -148,7 +152,7 @@ export async function geometryPass(lab, { quantities } = {}) {
         mesh.material = saved.material;
         mesh.children.forEach((child, i) => { child.visible = saved.children[i]; });
       }
-      data[q] = readTarget(renderer, target, width, height);
+      buffers[q] = readTarget(renderer, target, width, height);
     }
   } finally {
     mesh.material = saved.material;
@@ -157,7 +161,10 @@ export async function geometryPass(lab, { quantities } = {}) {
     renderer.setClearColor(saved.clearColor, saved.clearAlpha);
     target.dispose();
   }
-  return { width, height, quantities: wanted, data };
+  const packing = covered ? packCovered(buffers, width * height) : { buffers, packed: [] };
+  const data = Object.fromEntries(Object.entries(packing.buffers).map(([q, b]) => [q, toBase64(new Uint8Array(b.buffer))]));
+  const result = { width, height, quantities: wanted, data };
+  return packing.coverage ? { ...result, coverage: toBase64(packing.coverage), packed: packing.packed } : result;
 }
 
 /**

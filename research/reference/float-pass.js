@@ -14,11 +14,25 @@ export function decodeFloat32(base64) {
   return out;
 }
 
-/** A pass result from the page -> { width, height, buffers: { name: Float32Array } }. */
-export function decodePass({ width, height, data }) {
+// A quantity sent only at the covered pixels (research/page/covered-pixels.js) back to the
+// whole canvas: the clear value (0, 0, 0, 0) everywhere else, as the page read it.
+function expand(compact, coverage) {
+  const full = new Float32Array(coverage.length * 4);
+  for (let i = 0, k = 0; i < coverage.length; i++) if (coverage[i]) full.set(compact.subarray(4 * k, 4 * ++k), 4 * i);
+  return full;
+}
+
+/**
+ * A pass result from the page -> { width, height, buffers: { name: Float32Array } }, the
+ * `packed` quantities expanded over `coverage` (geometryPass's `covered` option).
+ */
+export function decodePass({ width, height, data, coverage = null, packed = [] }) {
+  const mask = coverage ? new Uint8Array(Buffer.from(coverage, 'base64')) : null;
+  if (packed.length && mask?.length !== width * height) throw new Error(`reference/float-pass: the coverage holds ${mask?.length ?? 0} pixels, expected ${width}x${height}`);
   const buffers = {};
   for (const [name, base64] of Object.entries(data)) {
     buffers[name] = decodeFloat32(base64);
+    if (packed.includes(name)) buffers[name] = expand(buffers[name], mask);
     if (buffers[name].length !== width * height * 4) {
       throw new Error(`reference/float-pass: '${name}' holds ${buffers[name].length / 4} pixels, expected ${width}x${height}`);
     }

@@ -159,9 +159,17 @@ test('geometry-pass.js: the float colour target is the canvas wherever no edge i
   }
 });
 
-test('geometry-pass.js: unknown quantities and missing attributes are refused by name', async () => {
+test('geometry-pass.js: unknown quantities and missing attributes are refused by name; `covered` decodes to the same bits as the whole pass', async () => {
   const opened = await openPage(lab, 'phong.html', PLANE);
   try {
+    const quantities = ['position', 'normal', 'uv', 'uv.dx', 'uv.dy', 'color'];
+    const [whole, covered] = await opened.page.evaluate((q) => Promise.all([false, true].map((c) => window.lab.geometryPass({ quantities: q, covered: c }))), quantities);
+    assert.deepEqual(covered.packed, quantities.slice(0, -1), 'every geometry quantity packed, the colour whole');
+    const sent = (r) => Object.values(r.data).reduce((n, b) => n + b.length, 0);
+    assert.ok(sent(covered) < 0.6 * sent(whole), `covered sends ${sent(covered)} base64 characters, the whole pass ${sent(whole)}`);
+    const [a, b] = [decodePass(whole), decodePass(covered)];
+    for (const q of quantities) assert.ok(Buffer.from(a.buffers[q].buffer).equals(Buffer.from(b.buffers[q].buffer)), `${q}: covered decodes to other bits`);
+
     const ask = (q) => opened.page.evaluate((quantities) => window.lab.geometryPass({ quantities }).then(() => 'ok', (e) => e.message), q);
     assert.match(await ask(['depth']), /^geometry-pass: unknown quantity 'depth'/);
     assert.match(await ask(['tangent']), /^geometry-pass: the mesh has no 'tangent' attribute/);
