@@ -75,7 +75,8 @@ export function minifiedShare(pass, mask, image) {
 export async function measurePage(page, { root, texels = 'page', filter = 'mipmap', lod = 'swiftshader' }) {
   const lesson = await page.evaluate(() => window.lab.lesson);
   const result = await page.evaluate(async (quantities) => {
-    const pass = await window.lab.geometryPass({ quantities });
+    // Packed to the covered pixels (research/page/covered-pixels.js): decodePass gives the same bits.
+    const pass = await window.lab.geometryPass({ quantities, covered: true });
     return { pass, snapshot: await window.lab.snapshot() };
   }, passQuantities(lesson, { filter }));
   const pageState = await readPageState(page);
