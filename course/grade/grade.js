@@ -9,7 +9,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
 import { LESSONS, lessonKey } from '../handin/lessons.js';
-import { readKitPages } from '../kit/pages.js';
+import { readKitPages, onlyShadersDiffer } from '../kit/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { listHandins, openHandin } from './handins.js';
 import { startGradeServer } from './server.js';
@@ -40,7 +40,7 @@ async function gradeHandin(ctx, worker, file, id) {
       const composedFile = path.join(dir, page);
       if (prepared.composed) fs.writeFileSync(composedFile, prepared.composed);
       graded.pages[page] = await gradePage({
-        worker, page, prepared, composedFile, id, out: ctx.out, kitUrl: lessonUrl(`${ctx.server.url}/kit`, page, ctx.scenes.size),
+        worker, page, prepared, composedFile, id, out: ctx.out, kitUrl: lessonUrl(`${ctx.server.url}/${ctx.mounts[page]}`, page, ctx.scenes.size),
         scenes: ctx.scenes.pages[lessonKey(page)], references: ctx.references[page],
       });
     }
@@ -106,20 +106,29 @@ export async function grade({
   const server = await startGradeServer({ root });
   const workers = createWorkers({ jobs: Math.min(jobs, files.length + 1), server, size: scenes.size, timeoutMs, launch });
   try {
-    const references = await renderReferences({ workers, server, root, scenes, lessons, dir: path.join(out, 'images', 'reference') });
-    // The pristine kit pages, whose shader text each worker swaps for a student's.
-    fs.mkdirSync(path.join(work, 'kit'));
-    server.mount('kit', Object.fromEntries(lessons.map((p) => {
-      fs.writeFileSync(path.join(work, 'kit', p), kit[p]);
-      return [p, path.join(work, 'kit', p)];
-    })));
-    // Each worker opens its kit pages now, so the start-up is over before the first hand-in.
-    await Promise.all(workers.map((w) => w.warm(lessons.map((p) => lessonUrl(`${server.url}/kit`, p, scenes.size)))));
+    // The pages a hand-in's shaders are swapped into: where the solution page is the kit page
+    // with the solution's shaders, the reference page, still open in its worker ('ref': the
+    // same text once a student's shaders are in, and three page loads fewer a worker); else the
+    // kit page ('kit'). The control, drawn last through the same swap, still checks them
+    // against the references the solution pages drew when loaded.
+    const mounts = Object.fromEntries(lessons.map((p) => [p, onlyShadersDiffer(kit[p], solution[p]) ? 'ref' : 'kit']));
+    const keep = lessons.some((p) => mounts[p] === 'ref');
+    const references = await renderReferences({ workers, server, root, scenes, lessons, dir: path.join(out, 'images', 'reference'), keep });
+    const kitPages = lessons.filter((p) => mounts[p] === 'kit');
+    if (kitPages.length) {
+      fs.mkdirSync(path.join(work, 'kit'));
+      server.mount('kit', Object.fromEntries(kitPages.map((p) => {
+        fs.writeFileSync(path.join(work, 'kit', p), kit[p]);
+        return [p, path.join(work, 'kit', p)];
+      })));
+    }
+    // Each worker opens the pages it lacks now, so the start-up is over before the first hand-in.
+    await Promise.all(workers.map((w) => w.warm(lessons.map((p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size)))));
     const graded = new Array(files.length);
     let done = 0;
     let control = null;
     onProgress({ done, total: files.length, file: null, elapsedMs: Date.now() - started });
-    const ctx = { server, kit, scenes, references, out, work, lessons };
+    const ctx = { server, kit, scenes, references, out, work, lessons, mounts };
     // The control goes last, so it is drawn on pages that already graded others: a state one
     // hand-in left behind would show in it.
     const queue = [...files, writeControl(work, solution, lessons)];

@@ -35,9 +35,10 @@ export const MADE_BY = 'made-by.json';
  * Renders every scene of `lessons` from the solution pages, mounted as /ref/ on `server`, into
  * `dir`/<page>/<scene>.png, and `dir`/made-by.json. Returns { 'phong.html': { sceneName: { file,
  * image, png } } }. Throws if the solution itself fails a scene: grading against a broken
- * reference would be meaningless.
+ * reference would be meaningless. `keep`: the /ref/ mount and the workers' pages stay, for the
+ * hand-ins (course/grade/grade.js handinMount); else both go once the references are drawn.
  */
-export async function renderReferences({ workers, server, root, scenes, lessons, dir }) {
+export async function renderReferences({ workers, server, root, scenes, lessons, dir, keep = false }) {
   server.mount('ref', Object.fromEntries(lessons.map((p) => [p, path.join(root, p)])));
   const references = Object.fromEntries(lessons.map((p) => [p, {}]));
   try {
@@ -59,8 +60,10 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
       }
     });
   } finally {
-    server.unmount('ref');
-    await Promise.all(workers.map((w) => w.closePages()));
+    if (!keep) {
+      server.unmount('ref');
+      await Promise.all(workers.map((w) => w.closePages()));
+    }
   }
   return references;
 }

@@ -1,7 +1,8 @@
 // A render worker: one browser (course/grade/browser-pool.js) with one warm page per lesson. A
 // page is loaded once; each scene is drawn on it through lab.reset() (every key back to the
 // page's defaults, then the scene's; js/state.js), and the next hand-in only swaps the shader
-// text of the pristine kit page through lab.setShaders() (js/shaders.js), so no student
+// text of the pristine page (the reference page where it is the kit page but for its shaders,
+// course/grade/grade.js; else the kit page) through lab.setShaders() (js/shaders.js), so no student
 // JavaScript ever runs and nothing is reloaded. A page without lab.setShaders gets the composed
 // page loaded afresh once per hand-in instead.
 //

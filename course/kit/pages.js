@@ -5,6 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { PAGES } from '../handin/lessons.js';
 import { stripSolutions } from './markers.js';
+import { replaceShaders, shaderSources } from '../handin/shader-tags.js';
 
 /**
  * { solution: { page: text }, kit: { page: text }, blocks: { page: n } } for every page.
@@ -28,4 +29,17 @@ export function readKitPages(root) {
     blocks[page] = stripped.blocks;
   }
   return { solution, kit, blocks };
+}
+
+/**
+ * Whether `solutionPage` is `kitPage` with the solution's shader text put in its shader tags:
+ * true when every solution block lies inside a shader (course/kit/markers.js deletes blocks
+ * wherever they are). The grader then swaps hand-ins' shaders into the solution page itself.
+ */
+export function onlyShadersDiffer(kitPage, solutionPage) {
+  try {
+    return replaceShaders(kitPage, shaderSources(solutionPage)) === solutionPage;
+  } catch {
+    return false; // the kit page has a shader tag the solution page lacks
+  }
 }

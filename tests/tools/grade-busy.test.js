@@ -25,7 +25,11 @@ const { solution } = readKitPages(ROOT);
 // The solution, then one hand-in per correct rewrite (the rewritten page with the other two solved).
 const CORRECT = [{ name: 'solution', edits: {} }, ...VARIANTS.filter((v) => v.fails.length === 0).map((v) => ({ name: v.name, edits: { [v.page]: v.edits } }))];
 
-const LOOP = ['gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);'];
+// The endless loop goes in the middle lesson, envMapping: phong is drawn before it on the same
+// browser, and normalMapping (the page that scored 66.7) after it, on the browser started to
+// replace the hung one, cold and under load. Looping in phong also drew envMapping there, for
+// 12 more CPU-seconds of the file's 110 and nothing the normalMapping page does not show.
+const LOOP = ['gl_FragColor = vec4(color, 1.0);', 'float x = 1.0; while (x > 0.0) { x += 1.0; color += vec3(1e-6); }\n  gl_FragColor = vec4(color, 1.0);'];
 const LOOPING = `VID_practica03_Grupo${50 + CORRECT.length}.zip`;
 // Of the public scenes, the default of each page and the one that scored 66.7 under load
 // (normalMapping bumpiness-max): what is under test is the load, not the scenes, which
@@ -45,7 +49,7 @@ before(async () => {
     const pages = Object.fromEntries(LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]));
     fs.writeFileSync(path.join(inputs, `VID_practica03_Grupo${String(50 + i)}.zip`), zipFiles({ ...pages, 'README.md': readmeFor(50 + i) }));
   });
-  const looping = { ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'phong.html': applyEdits(solution['phong.html'], [LOOP], 'endless loop') };
+  const looping = { ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'envMapping.html': applyEdits(solution['envMapping.html'], [LOOP], 'endless loop') };
   fs.writeFileSync(path.join(inputs, LOOPING), zipFiles({ ...looping, 'README.md': readmeFor(50 + CORRECT.length) }));
   // One spinning process per core, as another test run or a build would, from the moment the
   // first grading has its pages warm (onProgress with done 0) to the end: every hand-in, the
@@ -90,8 +94,8 @@ for (const [i, c] of CORRECT.entries()) {
 test('the endless loop is flagged for a look by hand, and its other pages score 100', () => {
   for (const { result } of runs) {
     const row = result.rows.find((r) => r.file.endsWith(LOOPING));
-    assert.match(row.reason, /phong\.html: default timed out twice — check this hand-in by hand/);
-    assert.deepEqual(row.pages, { phong: 0, envMapping: 100, normalMapping: 100 }, row.reason);
+    assert.match(row.reason, /envMapping\.html: default timed out twice — check this hand-in by hand/);
+    assert.deepEqual(row.pages, { phong: 100, envMapping: 0, normalMapping: 100 }, row.reason);
   }
 });
 

@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { stripSolutions, MarkerError } from '../../course/kit/markers.js';
 import { importSpecifiers, importClosure, browserResolver, nodeResolver, importMapOf, inlineModules } from '../../course/kit/closure.js';
 import { reachedFiles, kitFiles, buildKit } from '../../course/kit/build.js';
-import { readKitPages } from '../../course/kit/pages.js';
+import { readKitPages, onlyShadersDiffer } from '../../course/kit/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -54,6 +54,25 @@ test('the repository pages strip cleanly and keep their TODO and placeholder', (
     assert.match(kit[page], /vec3\(1\.0, 0\.0, 1\.0\)/, `${page} kit should paint the magenta placeholder`);
   }
   assert.equal(blocks['simpleTexture.html'], 0, 'simpleTexture.html ships complete');
+});
+
+// Where the grader swaps hand-ins' shaders (course/grade/grade.js): into the solution page when
+// it is the kit page but for the shader text, else into the kit page.
+const TAG = (stage, id, text) => `<script type="x-shader/x-${stage}" id="${id}">${text}</script>`;
+const SWAP_CASES = [
+  { name: 'solution blocks inside the shaders only', solution: `<p>a</p>\n${TAG('vertex', 'vertexShader', 'v;\n// BEGIN SOLUTION\nx;\n// END SOLUTION\n')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go()</script>`, expect: true },
+  { name: 'a solution block in the page script', solution: `${TAG('vertex', 'vertexShader', 'v;')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go();\n// BEGIN SOLUTION\nanswer();\n// END SOLUTION\n</script>`, expect: false },
+  { name: 'a solution block around a whole shader tag', solution: `${TAG('vertex', 'vertexShader', 'v;')}\n// BEGIN SOLUTION\n${TAG('fragment', 'fragmentShader', 'f;')}\n// END SOLUTION\n<script>go()</script>`, expect: false },
+];
+for (const { name, solution, expect } of SWAP_CASES) {
+  test(`onlyShadersDiffer: ${name} -> ${expect}`, () => {
+    assert.equal(onlyShadersDiffer(stripSolutions(solution, 'p.html').text, solution), expect);
+  });
+}
+
+test('onlyShadersDiffer holds for every repository page, so the grader draws hand-ins on the reference pages', () => {
+  const { kit, solution } = readKitPages(ROOT);
+  for (const page of Object.keys(kit)) assert.ok(onlyShadersDiffer(kit[page], solution[page]), page);
 });
 
 const SPECIFIERS = [
