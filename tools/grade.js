@@ -5,7 +5,6 @@
 import os from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { gradeForMoodle } from '../course/moodle/roundtrip.js';
 import { LANGS } from '../course/moodle/i18n.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 import { progressReporter } from '../course/grade/progress.js';
@@ -45,6 +44,9 @@ const reporter = progressReporter({ tty, write: (text) => process.stderr.write(t
 const progress = (event) => reporter.update(event);
 
 try {
+  // Loaded once the arguments are good: the grader brings in Playwright (about a second), which a
+  // usage message does not need.
+  const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
   const { rows, moodle } = await gradeForMoodle({ inputs: positionals, out: values.out, worksheet: values.worksheet ?? null, lang: values.lang, sceneFiles: values.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: progress });
   if (tty) process.stderr.write('\n');
   const each = reporter.secondsPerHandin();

@@ -4,7 +4,6 @@
 import path from 'node:path';
 import { parseArgs } from 'node:util';
 import { buildKit, REPO_ROOT } from '../course/kit/build.js';
-import { renderReferenceSet } from '../course/grade/references.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 
 const USAGE = 'usage: npm run kit [-- --out DIR] [--no-references]   (default DIR: dist)';
@@ -29,6 +28,9 @@ if (values.help) {
 
 try {
   const started = Date.now();
+  // Loaded once the arguments are good: the reference renderer brings in Playwright (about a
+  // second), which a usage message does not need.
+  const { renderReferenceSet } = await import('../course/grade/references.js');
   // The self-check images need Chromium; --no-references builds a kit whose hand-in page then
   // says the references are missing (for machines without a browser).
   const renderReferences = values['no-references']

@@ -57,18 +57,24 @@ async function drawn(page) {
 
 /**
  * One tab that loads the page afresh at each address: a start from the URL like a new page's,
- * without a new page (0.9 s a load instead of 2.4 s). load(params) resolves to { image, notices }.
+ * without a new page (0.9 s a load instead of 2.4 s); the tab itself is opened at the first
+ * address. load(params) resolves to { image, notices }.
  */
-async function reloading(session, page) {
-  const opened = await openPage(session, `${page}.html`, { size: SIZE }, { allowErrors: true });
+function reloading(session, page) {
+  let opened = null;
   return {
     async load(params) {
-      await opened.page.goto(pageUrl(session.baseUrl, `${page}.html`, { size: SIZE, ...params }));
-      await opened.page.waitForFunction(() => window.lab !== undefined);
-      await opened.page.evaluate(() => window.lab.ready);
+      const query = { size: SIZE, ...params };
+      if (!opened) {
+        opened = await openPage(session, `${page}.html`, query, { allowErrors: true });
+      } else {
+        await opened.page.goto(pageUrl(session.baseUrl, `${page}.html`, query));
+        await opened.page.waitForFunction(() => window.lab !== undefined);
+        await opened.page.evaluate(() => window.lab.ready);
+      }
       return drawn(opened.page);
     },
-    close: () => opened.close(),
+    close: () => opened?.close(),
   };
 }
 
@@ -89,8 +95,8 @@ async function warm(session, page) {
 const pages = new Map();
 function pagesOf(lesson) {
   if (!pages.has(lesson)) {
-    pages.set(lesson, Promise.all([warm(solution, lesson), warm(kit, lesson), reloading(kit, lesson)])
-      .then(([answers, kitPage, tab]) => ({ answers, kitPage, tab })));
+    pages.set(lesson, Promise.all([warm(solution, lesson), warm(kit, lesson)])
+      .then(([answers, kitPage]) => ({ answers, kitPage, tab: reloading(kit, lesson) })));
   }
   return pages.get(lesson);
 }
@@ -110,13 +116,15 @@ function magentaShare({ data }) {
 
 for (const lesson of LESSONS) {
   test(`kit ${lesson}.html: no research option draws anything but the placeholder, and the page says it is not in the kit`, async () => {
-    const { answers, tab } = await pagesOf(lesson);
+    const { answers, kitPage, tab } = await pagesOf(lesson);
     const placeholders = [];
     for (const scene of MESHES) {
       const answer = await answers.draw({ ...scene, axes: 0 });
-      // The skeleton's own picture, loaded from its address: the placeholder (anti-aliased
-      // edges and the back-face pass inside an open mesh are the rest).
-      const placeholder = (await tab.load({ ...scene, axes: 0 })).image;
+      // The skeleton's own picture: the placeholder (anti-aliased edges and the back-face pass
+      // inside an open mesh are the rest). Drawn on the kit page kept open, through lab.reset,
+      // which gives the bytes a page loaded at that address draws (tests/harness/scenes.js's
+      // coldCheck proves it on the pages), and here each option's fresh load below must equal it.
+      const placeholder = await kitPage.draw({ ...scene, axes: 0 });
       assert.ok(magentaShare(placeholder) > 0.9, `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`);
       assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
       placeholders.push(placeholder);
