@@ -26,7 +26,8 @@ let firefox;
 
 before(async () => {
   if (noFirefox) return;
-  await buildKit({ root: REPO_ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir }) });
+  // One render worker, as tests/tools/kit.test.js builds its kit.
+  await buildKit({ root: REPO_ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }) });
   const { solution } = readKitPages(REPO_ROOT);
   for (const page of LESSONS) {
     const file = path.join(kitDir, page);

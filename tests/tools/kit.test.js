@@ -28,7 +28,9 @@ let lab;
 let built;
 
 before(async () => {
-  built = await buildKit({ root: ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir }) });
+  // One render worker (npm run kit uses two, for the wall clock): the suite is CPU-bound, and a
+  // second browser is a launch more for the same three pages.
+  built = await buildKit({ root: ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }) });
   lab = await startLab({ root: kitDir });
 });
 after(async () => {
