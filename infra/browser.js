@@ -49,14 +49,16 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
 }
 
 /**
- * Starts the static server on `root` (default: repo root) at a free port and launches Chromium.
+ * Starts the static server on `root` (default: repo root) at a free port and launches Chromium,
+ * or serves `root` to the `browser` of another session (its close() then leaves that browser
+ * open): a second root for the same file costs a server, not a launch.
  * @returns {Promise<{ server, browser, baseUrl: string, close(): Promise<void> }>}
  */
-export async function startLab({ root = REPO_ROOT, plugins = [], ...launchOptions } = {}) {
+export async function startLab({ root = REPO_ROOT, plugins = [], browser: shared = null, ...launchOptions } = {}) {
   const server = await startServer({ root, port: 0 });
-  let browser;
+  let browser = shared;
   try {
-    browser = await launchBrowser(launchOptions);
+    browser ??= await launchBrowser(launchOptions);
   } catch (err) {
     await server.close();
     throw err;
@@ -71,7 +73,7 @@ export async function startLab({ root = REPO_ROOT, plugins = [], ...launchOption
     // Idempotent, so an after() hook and a failing test can both call it.
     close() {
       closing ??= (async () => {
-        await browser.close().catch(() => {});
+        if (!shared) await browser.close().catch(() => {});
         await server.close();
       })();
       return closing;

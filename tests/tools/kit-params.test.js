@@ -41,11 +41,12 @@ let solution;
 before(async () => {
   await buildKit({ root: ROOT, out: tmp });
   kit = await startLab({ root: path.join(tmp, KIT_NAME) });
-  solution = await startLab({ root: ROOT });
+  solution = await startLab({ root: ROOT, browser: kit.browser });
 });
 after(async () => {
   for (const opened of pages.values()) await opened.then((p) => Promise.all(Object.values(p).map((x) => x.close()))).catch(() => {});
-  await Promise.all([kit?.close(), solution?.close()]);
+  await solution?.close();
+  await kit?.close();
   fs.rmSync(tmp, { recursive: true, force: true });
 });
 

@@ -72,7 +72,7 @@ for (const page of LESSON_PAGES) {
 }
 
 test('kit simpleTexture.html renders like the repository one', async () => {
-  const repo = await startLab({ root: ROOT });
+  const repo = await startLab({ root: ROOT, browser: lab.browser });
   try {
     const shots = [];
     for (const where of [lab, repo]) {
