@@ -36,7 +36,7 @@ export const MADE_BY = 'made-by.json';
  * `dir`/<page>/<scene>.png, and `dir`/made-by.json. Returns { 'phong.html': { sceneName: { file,
  * image, png } } }. Throws if the solution itself fails a scene: grading against a broken
  * reference would be meaningless. `keep`: the /ref/ mount and the workers' pages stay, for the
- * hand-ins (course/grade/grade.js handinMount); else both go once the references are drawn.
+ * hand-ins (course/grade/grade.js, where onlyShadersDiffer allows); else both go once drawn.
  */
 export async function renderReferences({ workers, server, root, scenes, lessons, dir, keep = false }) {
   server.mount('ref', Object.fromEntries(lessons.map((p) => [p, path.join(root, p)])));
