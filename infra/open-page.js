@@ -2,11 +2,11 @@
 // context the caller gives, or one shared per browser and viewport), the page's own trouble
 // collected (page errors, console errors, failed or >= 400 requests), `plugins` named before the
 // page's scripts run, every step under a time limit; the in-page half (wait for window.lab and
-// its ready, collect errors, shader errors, warnings and a snapshot) is infra/lab-capture.js's
+// its ready, collect errors, shader errors, warnings and a snapshot) is handin/capture.js's
 // captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
 // texture fails the test instead of rendering a black image.
-import { captureLab, parseSize, PNG_PREFIX } from './lab-capture.js';
+import { captureLab, parseSize, PNG_PREFIX } from '../handin/capture.js';
 
 export { parseSize };
 

@@ -67,8 +67,8 @@ export function createPageTools({ viewer, scene, pageName, messages, t, reload, 
   const actions = {
     reloadShaders: reload,
     screenshot: () => downloadScreenshot(viewer, pageName),
-    // The hand-in page (course/handin/index.html) checks the pages and builds the zip.
-    handin: () => window.open('course/handin/index.html', '_blank'),
+    // The hand-in page (handin/index.html) checks the pages and builds the zip.
+    handin: () => window.open('handin/index.html', '_blank'),
     frameMesh: () => setCamera(framingPosition(viewer.camera, scene.mesh.geometry.boundingSphere?.radius ?? 1)),
   };
   bindKeys(actions);

@@ -53,7 +53,7 @@ describe('compare.js', () => {
     ['identical, another browser version', OTHER, (img) => img, 'metric'],
     ['2x2 pixels white (0.04%), another browser version', OTHER, (img) => paintBlock(img, 50, 50, 2, [255, 255, 255, 255]), 'metric'],
     ['an 8x8 block (0.64%), another browser version', OTHER, (img) => paintBlock(img, 10, 10, 8, [250, 250, 250, 255]),
-      /grading-metric rule \(course\/handin\/metric\.js, default limits; reference made by chromium 157\.0\.3\.4 on .*, this run chromium 156\.0\.1\.2 on .*\): 0\.64% of pixels off by more than 8/],
+      /grading-metric rule \(default limits; reference made by chromium 157\.0\.3\.4 on .*, this run chromium 156\.0\.1\.2 on .*\): 0\.64% of pixels off by more than 8/],
     ['a uniform 10/255 shift, another renderer', { ...THIS, renderer: 'ANGLE (NVIDIA)' }, (img) => image(100, 100, [30, 50, 210, 255]), /grading-metric rule.*100\.00% of pixels off/],
   ];
   for (const [what, maker, change, expected] of RULES) {

@@ -3,10 +3,11 @@
 // ONLY the text of the student's shader tags), so no student JavaScript ever runs.
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS, SHADER_IDS, HANDIN_PATTERN, README_PATTERN } from '../handin/lessons.js';
-import { findShaderTags, replaceShaders, unsafeShaderText } from '../handin/shader-tags.js';
-import { outsideChanges, describeChanges } from '../handin/line-diff.js';
-import { parseReadme } from '../handin/readme.js';
+import { LESSONS, SHADER_IDS } from '../../js/lessons.js';
+import { HANDIN_PATTERN, README_PATTERN } from '../../handin/naming.js';
+import { findShaderTags, replaceShaders, unsafeShaderText } from '../../handin/shader-tags.js';
+import { outsideChanges, describeChanges } from '../../handin/line-diff.js';
+import { parseReadme } from '../../handin/readme.js';
 import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
 import { looksLikeBulk } from '../moodle/bulk.js';
 

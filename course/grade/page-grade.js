@@ -1,13 +1,13 @@
 // One lesson page of one hand-in: the student's shaders drawn by a render worker
 // (course/grade/render.js) for every scene, each image compared with the solution's
-// (course/handin/metric.js), the page's score, and what the page reported, as data:
+// (handin/metric.js), the page's score, and what the page reported, as data:
 // lab.shaderErrors' { stage, line, message } at the student's own lines, never text matched.
 import fs from 'node:fs';
 import path from 'node:path';
-import { lessonKey } from '../handin/lessons.js';
-import { compareImages, diffImage } from '../handin/metric.js';
+import { lessonKey } from '../../js/lessons.js';
+import { compareImages, diffImage } from '../../handin/metric.js';
 import { decodePng, encodePng } from '../../infra/png.js';
-import { describeShaderError } from '../../infra/lab-capture.js';
+import { describeShaderError } from '../../handin/capture.js';
 import { pageScore } from './score.js';
 
 /**

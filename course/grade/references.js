@@ -5,9 +5,9 @@
 // hand-in page's self-check.
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS, lessonKey } from '../handin/lessons.js';
+import { LESSONS, lessonKey } from '../../js/lessons.js';
 import { decodePng } from '../../infra/png.js';
-import { describeShaderError } from '../../infra/lab-capture.js';
+import { describeShaderError } from '../../handin/capture.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { startGradeServer } from './server.js';
 import { loadScenes } from './scenes.js';
@@ -28,7 +28,7 @@ function problemOf(rendered, scenes) {
   return '';
 }
 
-/** The record beside the references of what drew them: { renderer } (course/handin/app.js reads it). */
+/** The record beside the references of what drew them: { renderer } (handin/app.js reads it). */
 export const MADE_BY = 'made-by.json';
 
 /**

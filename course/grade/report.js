@@ -3,8 +3,8 @@
 // compile errors at their HTML lines, and per scene the reference, the student's render and
 // the difference side by side. Everything from a hand-in is escaped: it is hostile input.
 import path from 'node:path';
-import { lessonKey } from '../handin/lessons.js';
-import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../handin/metric.js';
+import { lessonKey } from '../../js/lessons.js';
+import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 
 const esc = (value) =>
   String(value ?? '').replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);

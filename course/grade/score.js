@@ -2,7 +2,7 @@
 // render passes the image comparison, nothing otherwise; a page scores the share of its points
 // passed (so partial credit is proportional to the scenes a solution gets right), and the
 // total is the mean of the lesson pages, each page weighing the same.
-import { LESSONS, lessonKey } from '../handin/lessons.js';
+import { LESSONS, lessonKey } from '../../js/lessons.js';
 
 const round1 = (x) => Math.round(x * 10) / 10;
 

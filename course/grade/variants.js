@@ -3,7 +3,7 @@
 // must fail, and correct ones that must pass every scene. tests/tools/grade.test.js checks them;
 // research/bench/grading.js builds a class of hand-ins from them.
 import { zipSync, strToU8 } from 'fflate';
-import { formatReadme } from '../handin/readme.js';
+import { formatReadme } from '../../handin/readme.js';
 
 // Each edit is [text in the solution, replacement]; a missing text is an error (applyEdits), so
 // a change to the lesson pages cannot silently turn a variant into the solution.
@@ -43,7 +43,7 @@ export function applyEdits(text, edits, what) {
   return out;
 }
 
-/** The readme a hand-in of group `group` carries (course/handin/readme.js's format). */
+/** The readme a hand-in of group `group` carries (handin/readme.js's format). */
 export const readmeFor = (group) => formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' });
 
 /** Zip bytes of { name: text | bytes }, as the hand-in page builds them. */

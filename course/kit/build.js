@@ -6,8 +6,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync } from 'fflate';
-import { PAGES, LESSONS } from '../handin/lessons.js';
-import { blankShaders } from '../handin/shader-tags.js';
+import { PAGES, LESSONS } from '../../js/lessons.js';
+import { blankShaders } from '../../handin/shader-tags.js';
 import { readKitPages } from './pages.js';
 import { importClosure, importMapOf, inlineModules, browserResolver, nodeResolver } from './closure.js';
 import { studentReadme } from './student-readme.js';
@@ -15,11 +15,10 @@ import { refuseLeaks } from './leaks.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const KIT_NAME = 'practica03-kit';
-const HANDIN_PAGE = 'course/handin/index.html';
-// Shipped whole: the lab's own code and data, and the hand-in page's non-module files.
-const FOLDERS = ['js', 'data'];
-const HANDIN_ASSETS = ['course/handin/index.html', 'course/handin/handin.css'];
-const PUBLIC_SCENES = 'course/scenes.json';
+const HANDIN_PAGE = 'handin/index.html';
+// The student's tree: the lesson pages (blanked) and these folders, copied whole. Nothing in them
+// imports outside them (the dependency rules of .dependency-cruiser.cjs).
+export const SHIPPED_FOLDERS = ['js', 'data', 'handin'];
 
 function walk(root, rel) {
   const dir = path.join(root, rel);
@@ -30,7 +29,7 @@ function walk(root, rel) {
   });
 }
 
-/** Relative paths (posix) of the node_modules and course/handin files the kit's pages reach. */
+/** Relative paths (posix) of the node_modules files the kit's pages reach. */
 export function reachedFiles(root, kitPages) {
   const rel = (f) => path.relative(root, f).split(path.sep).join('/');
   const pageMap = importMapOf(kitPages['phong.html']);
@@ -48,7 +47,7 @@ export function reachedFiles(root, kitPages) {
     browserResolver(importMapOf(handinHtml), handinDir),
   );
   // The hand-in CLI runs under Node, which finds fflate through its package.json.
-  const cli = importClosure([{ file: path.join(root, 'tools/handin.js') }], nodeResolver(root));
+  const cli = importClosure([{ file: path.join(root, 'handin/cli.js') }], nodeResolver(root));
   const files = new Set([...lab, ...handin, ...cli].map(rel));
   // Each package's licence and package.json travel with its files (MIT asks for the notice;
   // Node needs package.json to resolve the CLI's import of fflate).
@@ -57,7 +56,7 @@ export function reachedFiles(root, kitPages) {
       if (name === 'package.json' || /^licen[cs]e/i.test(name)) files.add(`node_modules/${pkg}/${name}`);
     }
   }
-  return [...files].filter((f) => !f.startsWith('js/')).sort();
+  return [...files].filter((f) => f.startsWith('node_modules/')).sort();
 }
 
 /** The kit manifest: per lesson page, the kit's text with the shaders blanked. */
@@ -77,11 +76,11 @@ export function kitFiles(root = REPO_ROOT) {
   const { kit } = readKitPages(root);
   const files = new Map();
   for (const page of PAGES) files.set(page, kit[page]);
-  for (const folder of FOLDERS) for (const f of walk(root, folder)) files.set(f, fs.readFileSync(path.join(root, f)));
-  for (const f of [...reachedFiles(root, kit), ...HANDIN_ASSETS, PUBLIC_SCENES]) files.set(f, fs.readFileSync(path.join(root, f)));
-  files.set('course/handin/kit-manifest.json', `${JSON.stringify(kitManifest(kit), null, 2)}\n`);
+  for (const folder of SHIPPED_FOLDERS) for (const f of walk(root, folder)) files.set(f, fs.readFileSync(path.join(root, f)));
+  for (const f of reachedFiles(root, kit)) files.set(f, fs.readFileSync(path.join(root, f)));
+  files.set('handin/kit-manifest.json', `${JSON.stringify(kitManifest(kit), null, 2)}\n`);
   files.set('README.md', studentReadme({ lessons: LESSONS }));
-  files.set('package.json', `${JSON.stringify({ name: KIT_NAME, private: true, type: 'module', scripts: { handin: 'node tools/handin.js' } }, null, 2)}\n`);
+  files.set('package.json', `${JSON.stringify({ name: KIT_NAME, private: true, type: 'module', scripts: { handin: 'node handin/cli.js' } }, null, 2)}\n`);
   refuseLeaks(files);
   return files;
 }
@@ -102,7 +101,7 @@ export async function buildKit({ root = REPO_ROOT, out = path.join(root, 'dist')
       fs.mkdirSync(path.dirname(path.join(tmp, name)), { recursive: true });
       fs.writeFileSync(path.join(tmp, name), content);
     }
-    if (renderReferences) await renderReferences(path.join(tmp, 'course/handin/references'));
+    if (renderReferences) await renderReferences(path.join(tmp, 'handin/references'));
     const entries = {};
     for (const name of walk(tmp, '.').map((f) => path.posix.normalize(f)).sort()) {
       entries[`${KIT_NAME}/${name}`] = new Uint8Array(fs.readFileSync(path.join(tmp, name)));

@@ -25,9 +25,9 @@ Cada \`// TODO\` indica qué falta; mientras tanto el objeto se pinta de magenta
 al corregir solo se usa el texto de los shaders.
 
 ### Cómo entregar
-Con el servidor en marcha, abre <http://localhost:8000/course/handin/index.html>. La página
+Con el servidor en marcha, abre <http://localhost:8000/handin/index.html>. La página
 compila tus shaders (y te dice en qué línea del HTML hay un error), los compara con las imágenes
-de referencia de \`course/handin/references/\` (solo orientativo), te pide el grupo, los autores con
+de referencia de \`handin/references/\` (solo orientativo), te pide el grupo, los autores con
 sus horas, las decisiones de diseño y las fuentes consultadas, y descarga
 \`VID_practica03_GrupoXX.zip\` con las páginas y el readme. Sube ese zip a Moodle.
 
@@ -51,7 +51,7 @@ Only the shader code (the \`<script type="x-shader/...">\` tags) of the pages li
 is the complete example. Do not change the JavaScript: grading uses only the shaders' text.
 
 ### Handing in
-With the server running, open <http://localhost:8000/course/handin/index.html>. It compiles your
+With the server running, open <http://localhost:8000/handin/index.html>. It compiles your
 shaders (showing the HTML line of any error), compares them with the reference images (a
 self-check only), asks for the group, the authors and their hours, design decisions and sources,
 and downloads \`VID_practica03_GrupoXX.zip\`. Upload that zip to Moodle. With Node:

@@ -7,7 +7,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { zipSync } from 'fflate';
-import { HANDIN_PATTERN } from '../handin/lessons.js';
+import { HANDIN_PATTERN } from '../../handin/naming.js';
 import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
 import { parseSubmissionSegment, cleanFilename } from './names.js';
 

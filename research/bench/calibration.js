@@ -1,6 +1,6 @@
-// Calibrating the grading metric (course/handin/metric.js) on every browser engine: the solution,
+// Calibrating the grading metric (handin/metric.js) on every browser engine: the solution,
 // its correct rewrites and every wrong variant (course/grade/variants.js), drawn on the public
-// scenes (course/scenes.json) in each engine and compared with the references a student's
+// scenes (handin/scenes.json) in each engine and compared with the references a student's
 // self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
 // scenes meant to catch it; the table says both, per engine, and the margin of the limit.
@@ -10,10 +10,10 @@ import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { openPage } from '../../infra/open-page.js';
 import { startFirefoxLab, openFirefoxPage } from '../../infra/firefox.js';
-import { captureLab, parseSize, PNG_PREFIX } from '../../infra/lab-capture.js';
+import { captureLab, parseSize, PNG_PREFIX } from '../../handin/capture.js';
 import { decodePng } from '../../infra/png.js';
-import { compareImages, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../course/handin/metric.js';
-import { shaderSources } from '../../course/handin/shader-tags.js';
+import { compareImages, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
+import { shaderSources } from '../../handin/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { VARIANTS, applyEdits } from '../../course/grade/variants.js';
 

@@ -9,7 +9,7 @@ import path from 'node:path';
 import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../course/handin/lessons.js';
+import { LESSONS } from '../../js/lessons.js';
 import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 import { sampleTreeCpu } from './process-cpu.js';
 

@@ -1,7 +1,7 @@
 // The self-check where students are: the kit built with its Chromium references, its lesson pages
 // solved, and the hand-in page's full check run in Firefox (infra/firefox.js). Every public
 // scene must match: Firefox is another renderer than the references', so the page holds it to
-// the calibrated cross-renderer limits (course/handin/metric.js; tests/engines/calibration.test.js
+// the calibrated cross-renderer limits (handin/metric.js; tests/engines/calibration.test.js
 // shows the wrong variants still fail under them), and says so in each verdict.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -15,8 +15,8 @@ import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { renderReferenceSet, MADE_BY } from '../../course/grade/references.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../course/handin/lessons.js';
-import { replaceShaders, shaderSources } from '../../course/handin/shader-tags.js';
+import { LESSONS } from '../../js/lessons.js';
+import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
 
 const noFirefox = !engines().includes('firefox') && 'Firefox is not among the engines here (infra/engines.js)';
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-firefox-handin-'));
@@ -41,11 +41,11 @@ after(async () => {
 });
 
 test('firefox: a solved kit passes every public scene of the self-check', { skip: noFirefox }, async () => {
-  const madeBy = JSON.parse(fs.readFileSync(path.join(kitDir, 'course/handin/references', MADE_BY), 'utf8'));
+  const madeBy = JSON.parse(fs.readFileSync(path.join(kitDir, 'handin/references', MADE_BY), 'utf8'));
   assert.match(madeBy.renderer, /SwiftShader/, 'the references record the renderer that drew them');
   const { page, close } = await firefox.newPage();
   try {
-    await page.goto(`${firefox.baseUrl}/course/handin/index.html`);
+    await page.goto(`${firefox.baseUrl}/handin/index.html`);
     await page.waitForFunction(() => window.handin !== undefined);
     await page.evaluate(() => window.handin.ready);
     await page.click('#check');

@@ -1,7 +1,7 @@
 // The page tests' scenes (tests/pages/scenes/) in the second engine: each drawn in Firefox
 // (infra/firefox.js) on a warm page through lab.reset, as in Chromium, checked for NaN speckles
 // and compared with the committed reference, which Chromium made. Another renderer than the
-// reference's is held to the limits calibrated across renderers (course/handin/metric.js
+// reference's is held to the limits calibrated across renderers (handin/metric.js
 // OTHER_RENDERER_LIMITS; tests/engines/calibration.test.js), never to the exact rule. The Firefox
 // renders and their difference images go to tests/output/engines/scenes/.
 import { test, before, after } from 'node:test';
@@ -12,7 +12,7 @@ import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
 import { startFirefoxLab, openFirefoxPage } from '../../infra/firefox.js';
 import { decodePng, encodePng } from '../../infra/png.js';
-import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../course/handin/metric.js';
+import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../handin/metric.js';
 import { findSpeckles } from '../harness/speckles.js';
 import { urlValues } from '../harness/scenes.js';
 import { SCENES as simpleTexture } from '../pages/scenes/simpleTexture.js';

@@ -12,7 +12,7 @@ import { zipSync, strToU8 } from 'fflate';
 import { listZip, readEntry, unsafeName, looksLikeZip, crc32, entryKind, entryName, isFinderMetadata, ArchiveError, LIMITS } from '../../course/grade/archive.js';
 import { openHandin, listHandins, shiftLines } from '../../course/grade/handins.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { formatReadme } from '../../course/handin/readme.js';
+import { formatReadme } from '../../handin/readme.js';
 import { WRITERS, pythonZip, bulkDownload, zipWithSymlink, zipEncrypted, unzipFiles } from '../fixtures/zip-writers.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');

@@ -9,7 +9,7 @@ import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import { validateScenes, loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { formatReadme } from '../../course/handin/readme.js';
+import { formatReadme } from '../../handin/readme.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-cli-'));
@@ -27,10 +27,10 @@ const CLI_CASES = [
   { name: 'grade of a file that does not exist', script: 'tools/grade.js', args: [path.join(tmp, 'nope.zip'), '--out', path.join(tmp, 'g')], code: 1, stderr: /nope\.zip does not exist/ },
   { name: 'grade with a bad scene file', script: 'tools/grade.js', args: [tmp, '--scenes', README, '--out', path.join(tmp, 'g')], code: 1, stderr: /cannot read scene file/ },
   { name: 'kit with an unknown option', script: 'tools/kit.js', args: ['--frobnicate'], code: 2, stderr: /usage: npm run kit/ },
-  { name: 'handin without --group', script: 'tools/handin.js', args: ['--readme', README], code: 2, stderr: /--group and --readme are required/ },
-  { name: 'handin with a missing readme file', script: 'tools/handin.js', args: ['--group', '5', '--readme', path.join(tmp, 'none.md')], code: 2, stderr: /cannot read the readme/ },
-  { name: 'handin with an empty readme', script: 'tools/handin.js', args: ['--group', '5', '--readme', path.join(tmp, 'empty.md'), '--out', tmp], code: 1, stderr: /no zip written[\s\S]*At least one author[\s\S]*al menos un autor/ },
-  { name: 'handin of the repository pages', script: 'tools/handin.js', args: ['--group', '5', '--readme', README, '--out', tmp], code: 0, stdout: /VID_practica03_Grupo05\.zip/ },
+  { name: 'handin without --group', script: 'handin/cli.js', args: ['--readme', README], code: 2, stderr: /--group and --readme are required/ },
+  { name: 'handin with a missing readme file', script: 'handin/cli.js', args: ['--group', '5', '--readme', path.join(tmp, 'none.md')], code: 2, stderr: /cannot read the readme/ },
+  { name: 'handin with an empty readme', script: 'handin/cli.js', args: ['--group', '5', '--readme', path.join(tmp, 'empty.md'), '--out', tmp], code: 1, stderr: /no zip written[\s\S]*At least one author[\s\S]*al menos un autor/ },
+  { name: 'handin of the repository pages', script: 'handin/cli.js', args: ['--group', '5', '--readme', README, '--out', tmp], code: 0, stdout: /VID_practica03_Grupo05\.zip/ },
 ];
 
 for (const { name, script, args, code, stderr, stdout } of CLI_CASES) {

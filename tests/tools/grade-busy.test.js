@@ -14,7 +14,7 @@ import { fileURLToPath } from 'node:url';
 import { grade } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../course/handin/lessons.js';
+import { LESSONS } from '../../js/lessons.js';
 import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -43,7 +43,7 @@ before(async () => {
   fs.mkdirSync(inputs);
   const all = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8'));
   const pages = Object.fromEntries(Object.entries(BUSY_SCENES).map(([page, names]) => [page, all.pages[page].filter((s) => names.includes(s.name))]));
-  assert.deepEqual(Object.values(pages).map((l) => l.length), Object.values(BUSY_SCENES).map((l) => l.length), 'a scene named here is missing from course/scenes.json');
+  assert.deepEqual(Object.values(pages).map((l) => l.length), Object.values(BUSY_SCENES).map((l) => l.length), 'a scene named here is missing from handin/scenes.json');
   fs.writeFileSync(SCENES, JSON.stringify({ ...all, pages }));
   CORRECT.forEach((c, i) => {
     const pages = Object.fromEntries(LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]));

@@ -3,11 +3,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { unzipSync, strFromU8 } from 'fflate';
-import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../course/handin/shader-tags.js';
-import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../course/handin/line-diff.js';
-import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../course/handin/readme.js';
-import { buildHandin } from '../../course/handin/bundle.js';
-import { handinFileName, parseGroup } from '../../course/handin/lessons.js';
+import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../handin/shader-tags.js';
+import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../handin/line-diff.js';
+import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../handin/readme.js';
+import { buildHandin } from '../../handin/bundle.js';
+import { handinFileName, parseGroup } from '../../handin/naming.js';
 
 const PAGE = [
   '<html><body>', // 1

@@ -113,12 +113,11 @@ test('the closure of the lesson pages reaches three.core.js and the addons js/ i
     'node_modules/fflate/esm/browser.js',
     'node_modules/fflate/esm/index.mjs',
     'node_modules/three/LICENSE',
-    'course/handin/bundle.js',
   ]) {
     assert.ok(files.includes(expected), `the kit should ship ${expected}`);
   }
   assert.ok(!files.includes('node_modules/three/build/three.webgpu.js'), 'the kit should not ship three.webgpu.js');
-  assert.ok(!files.some((f) => f.startsWith('course/grade/') || f.startsWith('course/kit/')), 'no grader or kit builder code in the kit');
+  assert.deepEqual(files.filter((f) => !f.startsWith('node_modules/')), [], 'only node_modules files are computed: the project files are the shipped tree');
 });
 
 test('importClosure follows inline modules and reports a missing file by name', () => {
@@ -140,7 +139,7 @@ test('importClosure follows inline modules and reports a missing file by name', 
 
 test('nodeResolver finds fflate through its package exports and skips built-ins', () => {
   const resolve = nodeResolver(ROOT);
-  assert.equal(resolve('fflate', path.join(ROOT, 'course/handin/bundle.js')), path.join(ROOT, 'node_modules/fflate/esm/index.mjs'));
+  assert.equal(resolve('fflate', path.join(ROOT, 'handin/bundle.js')), path.join(ROOT, 'node_modules/fflate/esm/index.mjs'));
   assert.equal(resolve('node:fs', 'x'), null);
   assert.equal(resolve('module', 'x'), null);
 });
@@ -150,9 +149,9 @@ test('kitFiles: no file of the kit holds a solution marker, and the pages are th
   for (const [name, content] of files) {
     if (/\.(html|js|json|md|css)$/.test(name)) assert.doesNotMatch(String(content), /BEGIN SOLUTION/, name);
   }
-  assert.ok(files.has('course/handin/kit-manifest.json'));
+  assert.ok(files.has('handin/kit-manifest.json'));
   assert.ok(files.has('README.md') && /python3 -m http\.server 8000/.test(files.get('README.md')));
-  const manifest = JSON.parse(files.get('course/handin/kit-manifest.json'));
+  const manifest = JSON.parse(files.get('handin/kit-manifest.json'));
   assert.deepEqual(Object.keys(manifest.pages), ['phong.html', 'envMapping.html', 'normalMapping.html']);
   assert.doesNotMatch(manifest.pages['phong.html'].blanked, /gl_FragColor/, 'the manifest stores pages with their shaders blanked');
 });

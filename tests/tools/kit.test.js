@@ -14,7 +14,7 @@ import { renderReferenceSet } from '../../course/grade/references.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { replaceShaders, shaderSources } from '../../course/handin/shader-tags.js';
+import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
 import { startLab } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
@@ -48,9 +48,12 @@ test('the kit folder and zip hold the same files, and none holds solution marker
   for (const [name, bytes] of Object.entries(entries)) {
     if (/\.(html|js|mjs|json|md|css)$/.test(name)) assert.doesNotMatch(strFromU8(bytes), /BEGIN SOLUTION|END SOLUTION/, name);
   }
-  for (const needed of ['README.md', 'simpleTexture.html', 'js/lab.js', 'data/meshes/sphere.obj', 'course/handin/index.html', 'course/handin/kit-manifest.json', 'course/handin/references/phong/default.png', 'node_modules/fflate/esm/browser.js']) {
+  for (const needed of ['README.md', 'simpleTexture.html', 'js/lab.js', 'data/meshes/sphere.obj', 'handin/index.html', 'handin/kit-manifest.json', 'handin/references/phong/default.png', 'node_modules/fflate/esm/browser.js']) {
     assert.ok(files.includes(needed), `the kit has ${needed}`);
   }
+  // The student's tree is the repository's shipped tree: no course/, infra/ or tools/ in it.
+  const top = [...new Set(files.map((f) => f.split('/')[0]))].sort();
+  assert.deepEqual(top, ['README.md', 'data', 'envMapping.html', 'handin', 'js', 'node_modules', 'normalMapping.html', 'package.json', 'phong.html', 'simpleTexture.html']);
   assert.equal(fs.readFileSync(path.join(kitDir, 'simpleTexture.html'), 'utf8'), fs.readFileSync(path.join(ROOT, 'simpleTexture.html'), 'utf8'), 'simpleTexture.html is complete');
 });
 
@@ -89,7 +92,7 @@ test('kit simpleTexture.html renders like the repository one', async () => {
 async function openHandinPage() {
   const context = await lab.browser.newContext({ viewport: { width: 1200, height: 900 }, acceptDownloads: true });
   const page = await context.newPage();
-  await page.goto(`${lab.baseUrl}/course/handin/index.html`);
+  await page.goto(`${lab.baseUrl}/handin/index.html`);
   await page.waitForFunction(() => window.handin !== undefined);
   await page.evaluate(() => window.handin.ready);
   return { page, close: () => context.close() };

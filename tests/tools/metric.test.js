@@ -1,7 +1,7 @@
-// The grading metric (course/handin/metric.js, README "Grading metric") on synthetic images.
+// The grading metric (handin/metric.js, README "Grading metric") on synthetic images.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { compareImages, diffImage, PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../course/handin/metric.js';
+import { compareImages, diffImage, PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 
 const BG = [112, 112, 128];
 

@@ -2,7 +2,8 @@
 // VID_practica03_GrupoNN.zip. The same module serves the hand-in page (browser, through the
 // import map) and the hand-in CLI (Node), so both refuse and warn in the same words.
 import { zipSync, strToU8 } from 'fflate';
-import { LESSONS, SHADER_IDS, README_NAME, handinFileName, parseGroup } from './lessons.js';
+import { LESSONS, SHADER_IDS } from '../js/lessons.js';
+import { README_NAME, handinFileName, parseGroup } from './naming.js';
 import { findShaderTags } from './shader-tags.js';
 import { outsideChanges, describeChanges } from './line-diff.js';
 import { readmeTextProblems, parseReadme } from './readme.js';
@@ -56,8 +57,8 @@ export function checkHandin({ group, pages, readme, manifest = null }) {
   }
   if (!manifest) {
     warnings.push({
-      es: 'No se encuentra course/handin/kit-manifest.json: no se comprueban los cambios fuera de los shaders.',
-      en: 'course/handin/kit-manifest.json not found: changes outside the shaders are not checked.',
+      es: 'No se encuentra handin/kit-manifest.json: no se comprueban los cambios fuera de los shaders.',
+      en: 'handin/kit-manifest.json not found: changes outside the shaders are not checked.',
     });
   }
   const readmeGroup = parseReadme(readme).group;

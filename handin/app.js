@@ -1,15 +1,15 @@
-// The hand-in page (course/handin/index.html): checks the student's pages where they are served
+// The hand-in page (handin/index.html): checks the student's pages where they are served
 // (python3 -m http.server in the kit), asks for the readme's fields and downloads the zip.
 // Everything runs in the browser; the checks and the zip are the same modules the CLI uses.
-import { LESSONS, lessonKey } from './lessons.js';
+import { LESSONS, lessonKey } from '../js/lessons.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from './readme.js';
 import { describeChanges } from './line-diff.js';
 import { compareImages, diffImage, limitsFor } from './metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
-import { parseSize, describeShaderError } from '../../infra/lab-capture.js';
+import { parseSize, describeShaderError } from './capture.js';
 
-const KIT_ROOT = new URL('../../', import.meta.url);
+const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
 const DEFAULT_SIZE = '256x256';
 
@@ -40,14 +40,14 @@ function pageUrl(page, size) {
   return new URL(`${page}?${query}`, KIT_ROOT).href;
 }
 
-// Whether a page's shaders compiled: lab.shaderErrors, as data (infra/lab-capture.js).
+// Whether a page's shaders compiled: lab.shaderErrors, as data (handin/capture.js).
 const compiles = (compiled) => !compiled.failure && compiled.shaderErrors.length === 0;
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
   const state = { manifest: null, scenes: null, madeBy: null, compiled: {} };
   // made-by.json says which renderer drew the references (course/grade/references.js).
-  const ready = Promise.all(['kit-manifest.json', '../scenes.json', 'references/made-by.json'].map((f) => loadJson(new URL(f, HERE))))
+  const ready = Promise.all(['kit-manifest.json', 'scenes.json', 'references/made-by.json'].map((f) => loadJson(new URL(f, HERE))))
     .then(([manifest, scenes, madeBy]) => Object.assign(state, { manifest, scenes, madeBy }));
   const size = () => state.scenes?.size ?? DEFAULT_SIZE;
   const dims = () => parseSize(size());

@@ -1,13 +1,13 @@
 #!/usr/bin/env node
 // npm run handin -- --group NN --readme FILE [--dir KIT] [--out DIR]
-// The hand-in page's zip from the command line (same module, course/handin/bundle.js). It does
-// not compile the shaders (that needs a browser): open course/handin/index.html for that check.
+// The hand-in page's zip from the command line (same module, handin/bundle.js). It does
+// not compile the shaders (that needs a browser): open handin/index.html for that check.
 // Exit codes: 0 zip written, 1 refused (what to fix is printed), 2 bad arguments.
 import fs from 'node:fs';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { LESSONS } from '../course/handin/lessons.js';
-import { buildHandin } from '../course/handin/bundle.js';
+import { LESSONS } from '../js/lessons.js';
+import { buildHandin } from './bundle.js';
 
 const USAGE = 'usage: npm run handin -- --group NN --readme FILE [--dir KIT_FOLDER] [--out DIR]';
 const say = ({ es, en }) => `  - ${en}\n    ${es}`;
@@ -18,11 +18,11 @@ try {
     options: { group: { type: 'string' }, readme: { type: 'string' }, dir: { type: 'string', default: '.' }, out: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
   }));
 } catch (err) {
-  console.error(`tools/handin.js: ${err.message}\n${USAGE}`);
+  console.error(`handin/cli.js: ${err.message}\n${USAGE}`);
   process.exit(2);
 }
 if (values.help || !values.group || !values.readme) {
-  console.error(values.help ? USAGE : `tools/handin.js: --group and --readme are required\n${USAGE}`);
+  console.error(values.help ? USAGE : `handin/cli.js: --group and --readme are required\n${USAGE}`);
   process.exit(values.help ? 0 : 2);
 }
 
@@ -31,7 +31,7 @@ let readme;
 try {
   readme = fs.readFileSync(values.readme, 'utf8');
 } catch (err) {
-  console.error(`tools/handin.js: cannot read the readme ${values.readme}: ${err.code ?? err.message}\n${USAGE}`);
+  console.error(`handin/cli.js: cannot read the readme ${values.readme}: ${err.code ?? err.message}\n${USAGE}`);
   process.exit(2);
 }
 const pages = {};
@@ -39,15 +39,15 @@ for (const name of LESSONS) {
   const file = path.join(dir, name);
   if (fs.existsSync(file)) pages[name] = fs.readFileSync(file, 'utf8');
 }
-const manifestFile = path.join(dir, 'course/handin/kit-manifest.json');
+const manifestFile = path.join(dir, 'handin/kit-manifest.json');
 const manifest = fs.existsSync(manifestFile) ? JSON.parse(fs.readFileSync(manifestFile, 'utf8')) : null;
 
 const { fileName, bytes, problems, warnings } = buildHandin({ group: values.group, pages, readme, manifest });
-if (warnings.length) console.error(`tools/handin.js: warnings:\n${warnings.map(say).join('\n')}`);
+if (warnings.length) console.error(`handin/cli.js: warnings:\n${warnings.map(say).join('\n')}`);
 if (problems.length) {
-  console.error(`tools/handin.js: no zip written; fix these first:\n${problems.map(say).join('\n')}`);
+  console.error(`handin/cli.js: no zip written; fix these first:\n${problems.map(say).join('\n')}`);
   process.exit(1);
 }
 const outFile = path.join(path.resolve(values.out ?? dir), fileName);
 fs.writeFileSync(outFile, bytes);
-console.log(`wrote ${outFile} (${LESSONS.join(', ')}, README.md). Shaders were not compiled here: open course/handin/index.html to check them.`);
+console.log(`wrote ${outFile} (${LESSONS.join(', ')}, README.md). Shaders were not compiled here: open handin/index.html to check them.`);

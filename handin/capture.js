@@ -1,7 +1,7 @@
 // The in-page half of opening a lesson page: wait for window.lab, optionally give it other
 // shaders or another state, and collect what it reports (README "Test API"). One function for
 // every caller: Node passes captureLab to page.evaluate (infra/open-page.js: the tests and the
-// grader), the hand-in page calls it on an iframe's window (course/handin/check.js). The kit
+// grader), the hand-in page calls it on an iframe's window (handin/check.js). The kit
 // ships whatever the hand-in page imports (course/kit/closure.js), so this module imports
 // nothing; and captureLab refers to nothing outside its own body, because page.evaluate sends
 // only the function's source to the page.
@@ -11,7 +11,7 @@ export const PNG_PREFIX = 'data:image/png;base64,';
 /** 'WxH' -> { width, height }: the one parser of the `size` parameter outside js/ (js/keys.js's). */
 export function parseSize(size) {
   const match = /^(\d+)x(\d+)$/.exec(String(size));
-  if (!match) throw new Error(`infra/lab-capture.js: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
+  if (!match) throw new Error(`handin/capture.js: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
   return { width: Number(match[1]), height: Number(match[2]) };
 }
 
@@ -52,7 +52,7 @@ export async function captureLab(request = {}, win = globalThis) {
   result.started = true;
   result.api = { reset: typeof lab.reset === 'function', setShaders: typeof lab.setShaders === 'function' };
   try {
-    // Which rasteriser draws: the self-check's limits depend on it (course/handin/metric.js limitsFor).
+    // Which rasteriser draws: the self-check's limits depend on it (handin/metric.js limitsFor).
     const gl = lab.renderer?.getContext?.();
     const info = gl?.getExtension('WEBGL_debug_renderer_info');
     result.renderer = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : null;
