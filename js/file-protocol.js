@@ -3,11 +3,11 @@
 // to do instead of leaving a blank canvas.
 (function () {
   if (location.protocol !== 'file:') return;
-  var page = location.pathname.split('/').pop() || 'simpleTexture.html';
-  var command = 'python3 -m http.server 8000';
-  var url = 'http://localhost:8000/' + page;
+  const page = location.pathname.split('/').pop() || 'simpleTexture.html';
+  const command = 'python3 -m http.server 8000';
+  const url = 'http://localhost:8000/' + page;
   function show() {
-    var box = document.createElement('div');
+    const box = document.createElement('div');
     box.id = 'file-protocol-banner';
     box.className = 'lab-banner';
     box.innerHTML =
@@ -16,7 +16,7 @@
       '<p>The browser blocks modules and textures on <code>file://</code>. In the lab folder, run:</p>' +
       '<pre></pre><p>→ <a></a></p>';
     box.querySelector('pre').textContent = command;
-    var link = box.querySelector('a');
+    const link = box.querySelector('a');
     link.textContent = url;
     link.href = url;
     document.body.appendChild(box);

@@ -4,10 +4,10 @@
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startServer } from '../infra/static-server.js';
+import { PAGES } from '../js/lessons.js';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const DEFAULT_PORT = 8000;
-export const PAGES = ['simpleTexture.html', 'phong.html', 'envMapping.html', 'normalMapping.html'];
 
 function usageError(message) {
   console.error(`tools/serve.js: ${message}`);

@@ -7,8 +7,8 @@
 // The state's line helpers (normals, tangents) are hidden while the colour is drawn: they are
 // three's, not the lesson's, and their lines would cover the pixels checked.
 //
-// The geometry arrives packed to the covered pixels (research/page/covered-pixels.js, decoded
-// to the same bits): at 128x128 the sweep took 85 CPU-seconds with whole targets, 69 packed.
+// The geometry arrives packed to the covered pixels (covered-pixels.js in the research plugin,
+// decoded to the same bits): most of a target is background, and sending it is most of a pass.
 
 import { decodePass, coverageMask, nonFinite } from '../reference/float-pass.js';
 import { renderReference } from '../reference/page-reference.js';

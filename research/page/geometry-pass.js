@@ -209,9 +209,3 @@ export function textureTexels(lab, uniform, { level = 0 } = {}) {
     gl.deleteFramebuffer(framebuffer);
   }
 }
-
-/** The page's frame in float: base64 of width * height * 4 Float32 values (RGBA, top row first). */
-export async function floatColor(lab) {
-  const { width, height, data } = await geometryPass(lab, { quantities: ['color'] });
-  return { width, height, data: data.color };
-}

@@ -36,4 +36,3 @@ export function unorm8(byte) {
 /** Per-channel helpers for [r, g, b] arrays. */
 export const srgbEncode3 = (rgb) => rgb.map(srgbEncode);
 export const srgbDecode3 = (rgb) => rgb.map(srgbDecode);
-export const quantize8x3 = (rgb) => rgb.map(quantize8);

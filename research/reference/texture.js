@@ -28,7 +28,7 @@ export function decodeImage(bytes, name = 'image') {
       return { width, height, data };
     }
   } catch (error) {
-    throw new Error(`reference/texture: cannot decode ${name}: ${error.message}`);
+    throw new Error(`reference/texture: cannot decode ${name}: ${error.message}`, { cause: error });
   }
   throw new Error(`reference/texture: ${name} is neither PNG nor JPEG`);
 }

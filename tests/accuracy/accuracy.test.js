@@ -1,5 +1,5 @@
 // The float64 reference renderer against the pages, on the default scenes
-// of research/accuracy/scenes.js, with the goals of the issue:
+// of research/accuracy/scenes.js, with the accuracy goals (README, "Accuracy and speed"):
 // - phong and normalMapping: the page's shader output (its float colour target, rounded to bytes
 //   as the canvas stores them) within 1 LSB of the reference at every compared pixel and within
 //   0.1 LSB on average;

@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { findLeaks, refuseLeaks } from '../../course/kit/leaks.js';
 import { kitFiles } from '../../course/kit/build.js';
 import { readKitPages } from '../../course/kit/pages.js';
+import { LESSONS } from '../../js/lessons.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const read = (f) => fs.readFileSync(path.join(ROOT, f), 'utf8');
@@ -69,7 +70,7 @@ for (const [file, text] of INNOCENT) {
 
 test('the stripped lesson pages hold no answer', () => {
   const { kit } = readKitPages(ROOT);
-  for (const page of ['phong.html', 'envMapping.html', 'normalMapping.html']) assert.deepEqual(findLeaks(new Map([[page, kit[page]]])), [], page);
+  for (const page of LESSONS) assert.deepEqual(findLeaks(new Map([[page, kit[page]]])), [], page);
 });
 
 test('the kit as built ships no answer, and a formula slipped into js/ stops the build at its line', () => {

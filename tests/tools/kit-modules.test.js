@@ -10,6 +10,7 @@ import { stripSolutions, MarkerError } from '../../course/kit/markers.js';
 import { importSpecifiers, importClosure, browserResolver, nodeResolver, importMapOf, inlineModules } from '../../course/kit/closure.js';
 import { reachedFiles, kitFiles, buildKit } from '../../course/kit/build.js';
 import { readKitPages, onlyShadersDiffer } from '../../course/kit/pages.js';
+import { PAGES, LESSONS } from '../../js/lessons.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
@@ -47,7 +48,7 @@ for (const { name, input, line, message } of BAD_MARKERS) {
 
 test('the repository pages strip cleanly and keep their TODO and placeholder', () => {
   const { kit, blocks } = readKitPages(ROOT);
-  for (const page of ['phong.html', 'envMapping.html', 'normalMapping.html']) {
+  for (const page of LESSONS) {
     assert.ok(blocks[page] >= 2, `${page} should have a vertex and a fragment solution block`);
     assert.doesNotMatch(kit[page], /SOLUTION/);
     assert.match(kit[page], /TODO/);
@@ -162,7 +163,7 @@ test('buildKit with a bad marker fails naming the file and line, and leaves the 
     const root = path.join(tmp, 'root');
     const out = path.join(tmp, 'dist');
     fs.mkdirSync(root);
-    for (const page of ['simpleTexture.html', 'phong.html', 'envMapping.html', 'normalMapping.html']) {
+    for (const page of PAGES) {
       fs.writeFileSync(path.join(root, page), fs.readFileSync(path.join(ROOT, page), 'utf8'));
     }
     const phong = fs.readFileSync(path.join(root, 'phong.html'), 'utf8').split('\n');

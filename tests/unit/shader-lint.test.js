@@ -3,6 +3,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { lintShaders, stripComments } from '../../js/shader-lint.js';
 import { parseInfoLog, scriptTagLine, mapToPage } from '../../js/shader-errors.js';
+import { PAGES, lessonKey } from '../../js/lessons.js';
 
 const VS = 'varying vec3 vNormal;\nvarying vec2 vUv;\nvoid main() {\n  vUv = uv;\n  gl_Position = vec4(position, 1.0);\n}';
 
@@ -41,7 +42,7 @@ test('stripComments keeps line breaks, so positions still map to lines', () => {
 });
 
 test('the four lesson pages have no lint warning', () => {
-  for (const page of ['simpleTexture', 'phong', 'envMapping', 'normalMapping']) {
+  for (const page of PAGES.map(lessonKey)) {
     const html = fs.readFileSync(new URL(`../../${page}.html`, import.meta.url), 'utf8');
     const tag = (id) => new RegExp(`<script[^>]*id="${id}"[^>]*>([\\s\\S]*?)</script>`).exec(html)[1];
     assert.deepEqual(lintShaders({ vertex: tag('vertexShader'), fragment: tag('fragmentShader') }), [], page);
