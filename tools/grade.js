@@ -1,62 +1,62 @@
 #!/usr/bin/env node
 // npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
-// HANDINS may include Moodle's "Download all submissions" zip (course/moodle/roundtrip.js).
+// With --worksheet, or a zip that may hold several hand-ins among HANDINS (Moodle's "Download all
+// submissions"), through the Moodle adapter (course/moodle/roundtrip.js); else straight to the grader.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
 import os from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { LANGS } from '../course/moodle/i18n.js';
+import { LANGS } from '../course/feedback/i18n.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 import { progressReporter } from '../course/grade/progress.js';
 
 const USAGE = 'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
-
+const OPTIONS = { out: { type: 'string', default: 'grading' }, scenes: { type: 'string', multiple: true }, jobs: { type: 'string', default: String(os.availableParallelism()) }, timeout: { type: 'string', default: '30' }, worksheet: { type: 'string' }, lang: { type: 'string', default: 'es' }, help: { type: 'boolean', short: 'h' } };
+const fail = (message, code) => {
+  console.error(message.startsWith('tools/') ? message : `tools/grade.js: ${message}`);
+  process.exit(code);
+};
 let args;
 try {
-  args = parseArgs({
-    allowPositionals: true,
-    options: {
-      out: { type: 'string', default: 'grading' },
-      scenes: { type: 'string', multiple: true },
-      jobs: { type: 'string', default: String(os.availableParallelism()) },
-      timeout: { type: 'string', default: '30' },
-      worksheet: { type: 'string' },
-      lang: { type: 'string', default: 'es' },
-      help: { type: 'boolean', short: 'h' },
-    },
-  });
+  args = parseArgs({ allowPositionals: true, options: OPTIONS });
 } catch (err) {
-  console.error(`tools/grade.js: ${err.message}\n${USAGE}`);
-  process.exit(2);
+  fail(`${err.message}\n${USAGE}`, 2);
 }
-const { values, positionals } = args;
-const jobs = Number(values.jobs);
-const timeout = Number(values.timeout);
-const sameFile = values.worksheet && path.resolve(values.worksheet) === path.resolve(values.out, 'worksheet.csv');
-if (values.help || positionals.length === 0 || !(Number.isInteger(jobs) && jobs >= 1) || !(timeout > 0) || !LANGS.includes(values.lang) || sameFile) {
-  console.error(values.help ? USAGE : `tools/grade.js: give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out\n${USAGE}`);
-  process.exit(values.help ? 0 : 2);
+const { values: v, positionals } = args;
+const [jobs, timeout, out] = [Number(v.jobs), Number(v.timeout), path.resolve(v.out)];
+if (v.help) {
+  console.error(USAGE);
+  process.exit(0);
 }
-
-const tty = process.stderr.isTTY;
+if (positionals.length === 0 || !(Number.isInteger(jobs) && jobs >= 1) || !(timeout > 0) || !LANGS.includes(v.lang) || (v.worksheet && path.resolve(v.worksheet) === path.join(out, 'worksheet.csv'))) {
+  fail(`give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out\n${USAGE}`, 2);
+}
 const started = Date.now();
-const reporter = progressReporter({ tty, write: (text) => process.stderr.write(text) });
-const progress = (event) => reporter.update(event);
-
+const reporter = progressReporter({ tty: process.stderr.isTTY, write: (text) => process.stderr.write(text) });
+const options = { out, sceneFiles: v.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: (event) => reporter.update(event) };
 try {
-  // Loaded once the arguments are good: the grader brings in Playwright (about a second), which a
-  // usage message does not need.
-  const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
-  const { rows, moodle } = await gradeForMoodle({ inputs: positionals, out: values.out, worksheet: values.worksheet ?? null, lang: values.lang, sceneFiles: values.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: progress });
-  if (tty) process.stderr.write('\n');
+  // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
+  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map((m) => import(m)));
+  const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
+  let rows;
+  let moodle;
+  if (v.worksheet || opened.handins.some((h) => h.bundle)) {
+    const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
+    ({ rows, moodle } = await gradeForMoodle({ inputs: positionals, opened, worksheet: v.worksheet ?? null, lang: v.lang, ...options }));
+  } else {
+    const result = await grade({ opened, ...options });
+    const name = (g) => path.basename(g.file);
+    rows = result.rows;
+    moodle = { similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }), feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }), notes: [], unmatched: [] };
+  }
+  if (process.stderr.isTTY) process.stderr.write('\n');
   const each = reporter.secondsPerHandin();
-  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${values.out}/grades.csv, ${values.out}/report.html, ${moodle.similarity}`);
+  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${v.out}/grades.csv, ${v.out}/report.html, ${moodle.similarity}`);
   for (const note of moodle.notes) console.log(`note: ${note}`);
   if (moodle.worksheet) console.log(`worksheet: ${moodle.worksheet} (${moodle.filled} grades filled, ${moodle.kept} left as they were); feedback for Moodle: ${moodle.feedback}`);
   else console.log(`feedback pages: ${moodle.feedback} (give --worksheet for the zip Moodle uploads)`);
   for (const file of moodle.unmatched) console.log(`not on the worksheet: ${file}`);
 } catch (err) {
-  if (tty) process.stderr.write('\n');
-  console.error(err.message.startsWith('tools/') ? err.message : `tools/grade.js: ${err.message}`);
-  process.exit(1);
+  if (process.stderr.isTTY) process.stderr.write('\n');
+  fail(err.message, 1);
 }

@@ -14,8 +14,17 @@ export const LIMITS = {
   maxTotalBytes: 16 * 1024 * 1024, // all entries, uncompressed
 };
 
-/** A reason to refuse the whole archive; `message` is what the grades row says. */
-export class ArchiveError extends Error {}
+/**
+ * A reason to refuse the whole archive; `message` is what the grades row says, `limit` whether
+ * it was a size or count over the limits given (a bigger archive, such as a course platform's
+ * download of every hand-in, may still be read under limits of its own).
+ */
+export class ArchiveError extends Error {
+  constructor(message, { limit = false } = {}) {
+    super(message);
+    this.limit = limit;
+  }
+}
 
 const EOCD = 0x06054b50;
 const LOCAL = 0x04034b50;
@@ -120,6 +129,7 @@ export function isFinderMetadata(name) {
 }
 
 const refuse = (message) => new ArchiveError(message);
+const overLimit = (message) => new ArchiveError(message, { limit: true });
 // yauzl's own check, as a second opinion; it calls every backslash invalid, so it sees "/" instead.
 const yauzlUnsafe = (name) => {
   const why = yauzl.validateFileName(name.replaceAll('\\', '/'));
@@ -134,7 +144,7 @@ const yauzlUnsafe = (name) => {
  */
 export async function listZip(bytes, limits = LIMITS) {
   if (bytes.length > limits.maxArchiveBytes) {
-    throw refuse(`archive is ${bytes.length} bytes, more than the ${limits.maxArchiveBytes} allowed`);
+    throw overLimit(`archive is ${bytes.length} bytes, more than the ${limits.maxArchiveBytes} allowed`);
   }
   let zipfile;
   try {
@@ -145,7 +155,7 @@ export async function listZip(bytes, limits = LIMITS) {
     throw refuse(`corrupt zip (${err.message})`);
   }
   const count = zipfile.entryCount;
-  if (count > limits.maxEntries) throw refuse(`archive has ${count} entries, more than the ${limits.maxEntries} allowed (zip bomb?)`);
+  if (count > limits.maxEntries) throw overLimit(`archive has ${count} entries, more than the ${limits.maxEntries} allowed (zip bomb?)`);
   const entries = [];
   const skipped = [];
   const ignored = [];
@@ -171,10 +181,10 @@ export async function listZip(bytes, limits = LIMITS) {
       }
       const size = raw.uncompressedSize;
       if (size > limits.maxEntryBytes) {
-        throw refuse(`entry ${JSON.stringify(name)} unpacks to ${size} bytes, more than the ${limits.maxEntryBytes} allowed (zip bomb?)`);
+        throw overLimit(`entry ${JSON.stringify(name)} unpacks to ${size} bytes, more than the ${limits.maxEntryBytes} allowed (zip bomb?)`);
       }
       total += size;
-      if (total > limits.maxTotalBytes) throw refuse(`entries unpack to more than the ${limits.maxTotalBytes} bytes allowed in total (zip bomb?)`);
+      if (total > limits.maxTotalBytes) throw overLimit(`entries unpack to more than the ${limits.maxTotalBytes} bytes allowed in total (zip bomb?)`);
       if (isFinderMetadata(name)) {
         ignored.push(name);
         continue;

@@ -9,9 +9,9 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
 import { LESSONS, lessonKey } from '../../js/lessons.js';
-import { readKitPages, onlyShadersDiffer } from '../kit/pages.js';
+import { onlyShadersDiffer } from '../kit/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
-import { listHandins, openHandin } from './handins.js';
+import { openHandin, openInputs, studentSources } from './handins.js';
 import { startGradeServer } from './server.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { renderReferences } from './references.js';
@@ -23,15 +23,19 @@ export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url
 export const RENDER_TIMEOUT_MS = 30_000;
 const CONTROL_ID = 'control';
 
-/** One hand-in, start to end, on `worker`; never throws (a crash becomes the row's reason). */
-async function gradeHandin(ctx, worker, file, id) {
-  const relative = path.relative(process.cwd(), file);
-  const display = relative && !relative.startsWith('..') ? relative : file;
+/**
+ * One opened hand-in (course/grade/handins.js), start to end, on `worker`; never throws (a crash
+ * becomes the row's reason). `sources`, the student's shaders, are kept for course/similarity/.
+ */
+async function gradeHandin(ctx, worker, handin, id) {
+  const relative = path.relative(process.cwd(), handin.file);
+  const display = relative && !relative.startsWith('..') ? relative : handin.file;
   const graded = { id, file: display, group: null, rejected: '', warnings: [], readme: null, pages: {}, total: 0, reason: '' };
   try {
-    const handin = await openHandin(file, ctx.kit);
+    if (handin.crashed) throw new Error(handin.crashed);
     Object.assign(graded, { group: handin.group, rejected: handin.rejected, warnings: handin.warnings, readme: handin.readme });
     if (handin.rejected) return graded;
+    graded.sources = studentSources(handin);
     const dir = path.join(ctx.work, id);
     fs.mkdirSync(dir, { recursive: true });
     for (const page of ctx.lessons) {
@@ -84,27 +88,28 @@ function reasonOf(graded) {
 }
 
 /**
- * grade({ inputs, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot }) ->
- * { rows, graded, control, restarts, renders, seconds }. Writes out/grades.csv, out/report.html
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot })
+ * -> { rows, graded, control, restarts, renders, seconds, kit }. `opened` is openInputs()'s
+ * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
+ * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
  * composed pages, and removes it. `timeoutMs` bounds a step that runs a student's shaders
  * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  */
 export async function grade({
-  inputs, out = 'grading', sceneFiles = [DEFAULT_SCENES], jobs = os.availableParallelism(), timeoutMs = RENDER_TIMEOUT_MS,
+  inputs, opened, out = 'grading', sceneFiles = [DEFAULT_SCENES], jobs = os.availableParallelism(), timeoutMs = RENDER_TIMEOUT_MS,
   root = REPO_ROOT, onProgress = () => {}, launch, workRoot = os.tmpdir(),
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
-  const { kit, solution } = readKitPages(root);
-  const files = listHandins(inputs);
+  const { pages: { kit, solution }, handins } = opened ?? (await openInputs(inputs, root));
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
   const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-grade-'));
   const server = await startGradeServer({ root });
-  const workers = createWorkers({ jobs: Math.min(jobs, files.length + 1), server, size: scenes.size, timeoutMs, launch });
+  const workers = createWorkers({ jobs: Math.min(jobs, handins.length + 1), server, size: scenes.size, timeoutMs, launch });
   try {
     // The pages a hand-in's shaders are swapped into: where the solution page is the kit page
     // with the solution's shaders, the reference page, still open in its worker ('ref': the
@@ -124,22 +129,22 @@ export async function grade({
     }
     // Each worker opens the pages it lacks now, so the start-up is over before the first hand-in.
     await Promise.all(workers.map((w) => w.warm(lessons.map((p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size)))));
-    const graded = new Array(files.length);
+    const graded = new Array(handins.length);
     let done = 0;
     let control = null;
-    onProgress({ done, total: files.length, file: null, elapsedMs: Date.now() - started });
+    onProgress({ done, total: handins.length, file: null, elapsedMs: Date.now() - started });
     const ctx = { server, kit, scenes, references, out, work, lessons, mounts };
     // The control goes last, so it is drawn on pages that already graded others: a state one
     // hand-in left behind would show in it.
-    const queue = [...files, writeControl(work, solution, lessons)];
-    await runWorkers(queue, workers, async (file, i, worker) => {
-      if (i === files.length) {
-        control = await gradeHandin(ctx, worker, file, CONTROL_ID);
+    const queue = [...handins, await openHandin(writeControl(work, solution, lessons), kit)];
+    await runWorkers(queue, workers, async (handin, i, worker) => {
+      if (i === handins.length) {
+        control = await gradeHandin(ctx, worker, handin, CONTROL_ID);
         return;
       }
-      graded[i] = await gradeHandin(ctx, worker, file, `h${String(i + 1).padStart(3, '0')}`);
+      graded[i] = await gradeHandin(ctx, worker, handin, `h${String(i + 1).padStart(3, '0')}`);
       graded[i].reason = reasonOf(graded[i]);
-      onProgress({ done: ++done, total: files.length, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
+      onProgress({ done: ++done, total: handins.length, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
     });
     checkControl(control, lessons);
     const rows = graded.map((g) => ({
@@ -150,7 +155,7 @@ export async function grade({
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
     fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000 };
+    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

@@ -1,6 +1,8 @@
 // From the files given to the grader to hand-ins ready to render: which files, what each zip
 // holds, which entry is which lesson page, and the composed pages (the pristine kit page with
-// ONLY the text of the student's shader tags), so no student JavaScript ever runs.
+// ONLY the text of the student's shader tags), so no student JavaScript ever runs. Each file is
+// listed, read and opened here once per grading; what the rest of a grading needs of it (the
+// composed pages, the student's shaders at their lines) is kept on the hand-in.
 import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, SHADER_IDS } from '../../js/lessons.js';
@@ -8,8 +10,8 @@ import { HANDIN_PATTERN, README_PATTERN } from '../../handin/naming.js';
 import { findShaderTags, replaceShaders, unsafeShaderText } from '../../handin/shader-tags.js';
 import { outsideChanges, describeChanges } from '../../handin/line-diff.js';
 import { parseReadme } from '../../handin/readme.js';
+import { readKitPages } from '../kit/pages.js';
 import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
-import { looksLikeBulk } from '../moodle/bulk.js';
 
 const MAX_DEPTH = 3; // Moodle's download nests each submission in a folder of its own
 
@@ -40,12 +42,11 @@ function decode(bytes) {
   return new TextDecoder('utf-8').decode(bytes).replace(/^\uFEFF/, '');
 }
 
-/** Shifts the HTML line numbers in a shader error text by `delta` ("line 57:", "> 57 |"). */
-export function shiftLines(text, delta) {
-  if (!delta) return text;
-  return text
-    .replace(/\bline (\d+):/g, (_, n) => `line ${Number(n) + delta}:`)
-    .replace(/^([ >]) (\d+) \|/gm, (_, mark, n) => `${mark} ${Number(n) + delta} |`);
+// Whether a zip's files look like several hand-ins rather than one (a course platform's download
+// of every submission): zips inside it, or files only in two or more top-level folders.
+function severalHandins(names) {
+  const tops = new Set(names.filter((n) => n.includes('/')).map((n) => n.split('/')[0]));
+  return names.some((n) => /\.zip$/i.test(n)) || (tops.size >= 2 && names.every((n) => n.includes('/')));
 }
 
 /**
@@ -82,22 +83,35 @@ function preparePage(page, text, kitPage) {
 /**
  * Opens one hand-in file. Returns { file, group, rejected (reason or ''), warnings, pages:
  * { 'phong.html': { problem } | { composed, lineDelta, changes } }, readme: { text, fields } | null }.
- * Never rejects for a bad hand-in: a refusal is a `rejected` reason for the grades row.
+ * Never rejects for a bad hand-in: a refusal is a `rejected` reason for the grades row. A zip
+ * that may hold several hand-ins (over the limits, no lesson page, zips or several folders in
+ * it) also gets `bundle` (not enumerable): { bytes, listing } as read here (null where the limits
+ * stopped), so an adapter that unpacks such downloads (course/moodle/) need not read it again.
  */
 export async function openHandin(file, kitPages, limits = LIMITS) {
   const result = { file, group: null, rejected: '', warnings: [], pages: {}, readme: null };
+  const bundle = (bytes, listing) => Object.defineProperty(result, 'bundle', { value: { bytes, listing }, configurable: true });
   const nameMatch = HANDIN_PATTERN.exec(path.basename(file));
   if (nameMatch) result.group = Number(nameMatch[1]);
   else result.warnings.push(`file name ${path.basename(file)} is not VID_practica03_GrupoNN.zip`);
   try {
     const size = fs.statSync(file).size;
-    if (size > limits.maxArchiveBytes) throw new ArchiveError(`file is ${size} bytes, more than the ${limits.maxArchiveBytes} allowed`);
+    if (size > limits.maxArchiveBytes) {
+      bundle(null, null);
+      throw new ArchiveError(`file is ${size} bytes, more than the ${limits.maxArchiveBytes} allowed`, { limit: true });
+    }
     const bytes = new Uint8Array(fs.readFileSync(file));
     if (!looksLikeZip(bytes)) throw new ArchiveError('not a zip file');
     // listZip leaves out directories and macOS Finder metadata (__MACOSX/, ._*, .DS_Store).
-    const { entries: files, skipped } = await listZip(bytes, limits);
+    const listing = await listZip(bytes, limits).catch((err) => {
+      if (err instanceof ArchiveError && err.limit) bundle(bytes, null);
+      throw err;
+    });
+    const { entries: files, skipped } = listing;
     for (const s of skipped) result.warnings.push(`${s.name} skipped: ${s.why}`);
     if (files.length === 0) throw new ArchiveError('empty zip (no files in it)');
+    const several = severalHandins(files.map((e) => e.name));
+    if (several) bundle(bytes, listing);
     let anyPage = false;
     for (const page of LESSONS) {
       const candidates = files.filter((e) => basename(e.name).toLowerCase() === page.toLowerCase());
@@ -116,8 +130,9 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
       if (prepared.warning) result.warnings.push(prepared.warning);
       result.pages[page] = prepared;
     }
-    if (!anyPage && looksLikeBulk(files.map((e) => e.name))) {
-      throw new ArchiveError("Moodle's \"Download all submissions\" zip, not one hand-in: give it to npm run grade, which unpacks it (course/moodle/roundtrip.js)");
+    if (!anyPage) bundle(bytes, listing);
+    if (!anyPage && several) {
+      throw new ArchiveError('several hand-ins in one zip, not one hand-in: npm run grade unpacks Moodle\'s "Download all submissions" zip; unzip any other and grade the hand-ins inside');
     }
     if (!anyPage) throw new ArchiveError(`no lesson pages in the zip (expected ${LESSONS.join(', ')})`);
     const readme = files.filter((e) => README_PATTERN.test(basename(e.name))).sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
@@ -135,4 +150,36 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
     result.rejected = err.message;
   }
   return result;
+}
+
+/** Opens each of `files` once, in order; an opening that crashes (a grader bug) is kept as the hand-in's `crashed`. */
+export async function openHandins(files, kitPages) {
+  const handins = [];
+  for (const file of files) {
+    handins.push(await openHandin(file, kitPages).catch((err) => ({ file, group: null, rejected: '', warnings: [], pages: {}, readme: null, crashed: err.message.split('\n')[0] })));
+  }
+  return handins;
+}
+
+/** The kit pages of `root`, read once, and every hand-in `inputs` names, opened once: { pages, handins }. */
+export async function openInputs(inputs, root) {
+  const pages = readKitPages(root);
+  return { pages, handins: await openHandins(listHandins(inputs), pages.kit) };
+}
+
+/**
+ * The student's shaders of each lesson page that composed, at the lines of their own file:
+ * { page: { vertexShader: { text, firstLine }, fragmentShader: ... } } (course/similarity/ compares them).
+ */
+export function studentSources(handin) {
+  const sources = {};
+  for (const page of LESSONS) {
+    const prepared = handin.pages[page];
+    if (!prepared?.composed) continue;
+    sources[page] = {
+      vertexShader: { text: prepared.shaders.vertex, firstLine: prepared.tagLines.vertex },
+      fragmentShader: { text: prepared.shaders.fragment, firstLine: prepared.tagLines.fragment },
+    };
+  }
+  return sources;
 }

@@ -6,8 +6,10 @@ import path from 'node:path';
 import { lessonKey } from '../../js/lessons.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 
-const esc = (value) =>
+/** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */
+export const escapeHtml = (value) =>
   String(value ?? '').replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
+const esc = escapeHtml;
 
 const CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5rem; color: #222; background: #fafafa; }

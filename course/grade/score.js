@@ -2,6 +2,7 @@
 // render passes the image comparison, nothing otherwise; a page scores the share of its points
 // passed (so partial credit is proportional to the scenes a solution gets right), and the
 // total is the mean of the lesson pages, each page weighing the same.
+import { stringify } from 'csv-stringify/sync';
 import { LESSONS, lessonKey } from '../../js/lessons.js';
 
 const round1 = (x) => Math.round(x * 10) / 10;
@@ -22,20 +23,14 @@ export function totalScore(pageScores) {
 /** The CSV columns, in order: file, group, total, one per lesson page, reason. */
 export const CSV_COLUMNS = ['file', 'group', 'total', ...LESSONS.map(lessonKey), 'reason'];
 
-// A cell a spreadsheet would run as a formula (=, +, -, @, tab, CR) gets a leading quote:
-// file names and reasons come from students, and grades.csv is opened in spreadsheets.
-function cell(value) {
-  let text = value === null || value === undefined ? '' : String(value);
-  if (/^[=+\-@\t\r]/.test(text)) text = `'${text}`;
-  return /[",\n\r]/.test(text) ? `"${text.replace(/"/g, '""')}"` : text;
-}
-
-/** grades.csv text: a header and one row per hand-in, rows as { file, group, total, pages, reason }. */
+/**
+ * grades.csv text: a header and one row per hand-in, rows as { file, group, total, pages, reason },
+ * by csv-stringify. File names and reasons come from students and grades.csv is opened in
+ * spreadsheets, so a cell one would run as a formula gets a leading quote (`escape_formulas`,
+ * after OWASP's "CSV Injection").
+ */
 export function gradesCsv(rows) {
-  const lines = [CSV_COLUMNS.join(',')];
-  for (const row of rows) {
-    const values = [row.file, row.group ?? '', row.total, ...LESSONS.map((p) => row.pages[lessonKey(p)] ?? 0), row.reason];
-    lines.push(values.map(cell).join(','));
-  }
-  return `${lines.join('\n')}\n`;
+  const records = rows.map((row) => [row.file, row.group ?? '', row.total, ...LESSONS.map((p) => row.pages[lessonKey(p)] ?? 0), row.reason]);
+  // quote_record_delimiter: a cell holding a lone CR is quoted too (spreadsheets end a row there).
+  return stringify([CSV_COLUMNS, ...records], { record_delimiter: 'unix', quote_record_delimiter: true, escape_formulas: true });
 }

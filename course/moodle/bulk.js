@@ -23,22 +23,25 @@ const MAX_DEPTH = 3;
 const LOOSE_NAME = 'loose-files.zip';
 
 /**
- * Reads `file` as a bulk download. Null when it is not one (not a zip, or its entries are not
- * in Moodle's submission folders); a zip that is corrupt or over the limits is then graded as
- * a hand-in and refused with the reason. Else { file, submissions: [{ prefix, name, id, plugin,
- * files: [{ path, entry }], notes }], skipped: [{ name, why }] }, sorted by prefix.
+ * Reads `file` as a bulk download, from what the grader's opening of it as a hand-in already
+ * read (course/grade/handins.js openHandin()'s `bundle`: its bytes, and its listing unless the
+ * hand-in limits stopped it; the hand-in limits are the tighter, so that listing holds here too).
+ * Null when it is not one (not a zip, or its entries are not in Moodle's submission folders); a
+ * zip that is corrupt or over the limits is then graded as the hand-in it was opened as, refused
+ * with the reason. Else { file, submissions: [{ prefix, name, id, plugin, files: [{ path, entry }],
+ * notes }], skipped: [{ name, why }] }, sorted by prefix.
  */
-export async function readBulk(file) {
-  const size = fs.statSync(file).size;
-  if (size > BULK_LIMITS.maxArchiveBytes) return null;
-  const bytes = new Uint8Array(fs.readFileSync(file));
-  if (!looksLikeZip(bytes)) return null;
-  let listing;
-  try {
-    listing = await listZip(bytes, BULK_LIMITS);
-  } catch (err) {
-    if (err instanceof ArchiveError) return null;
-    throw err;
+export async function readBulk(file, { bytes = null, listing = null } = {}) {
+  if (!listing) {
+    if (!bytes && fs.statSync(file).size > BULK_LIMITS.maxArchiveBytes) return null;
+    bytes ??= new Uint8Array(fs.readFileSync(file));
+    if (!looksLikeZip(bytes)) return null;
+    try {
+      listing = await listZip(bytes, BULK_LIMITS);
+    } catch (err) {
+      if (err instanceof ArchiveError) return null;
+      throw err;
+    }
   }
   const bySegment = new Map();
   const skipped = listing.skipped.map((s) => ({ ...s }));
@@ -67,15 +70,6 @@ export async function readBulk(file) {
   if (bySegment.size === 0 || foreign > bySegment.size) return null;
   const submissions = [...bySegment.values()].sort((a, b) => a.prefix.localeCompare(b.prefix));
   return { file, submissions, skipped };
-}
-
-/**
- * True when most entry names sit in Moodle's submission folders: a bulk download handed to
- * something that expects one hand-in (course/grade/handins.js says so instead of "no pages").
- */
-export function looksLikeBulk(names) {
-  const moodle = names.filter((name) => parseSubmissionSegment(name.split('/')[0]) !== null).length;
-  return moodle > 0 && moodle >= names.length - moodle;
 }
 
 const isZipName = (name) => /\.zip$/i.test(name);

@@ -7,9 +7,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { zipSync, strToU8 } from 'fflate';
+import { FEEDBACK_NAMES } from '../feedback/write.js';
 import { feedbackFolder } from './names.js';
-
-export const FEEDBACK_NAMES = { es: 'practica03-retroalimentacion.html', en: 'practica03-feedback.html' };
 
 /**
  * Writes `items` ([{ fullname, participantId, html, name? }]) under `dir` (emptied first) and

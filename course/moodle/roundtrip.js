@@ -1,118 +1,36 @@
-// The instructor's Moodle round trip around the grader (course/grade/grade.js): Moodle's
-// "Download all submissions" zip in, unpacked into grading/moodle/submissions/ and graded like
-// any hand-ins; out, the grading worksheet filled (grading/worksheet.csv), the feedback pages
-// for "Upload multiple feedback files in a zip" (grading/feedback.zip and grading/feedback/),
-// and grading/similarity.html. The worksheet is read before grading starts, so a wrong one
-// fails in a second, not after the renders.
+// The instructor's Moodle round trip at the edge of the grader (course/grade/grade.js). Before
+// grading: the worksheet read (so a wrong one fails in a second, not after the renders) and
+// Moodle's "Download all submissions" zips turned into hand-ins with their submissions
+// (course/moodle/submissions.js). After, from the grader's results: grading/similarity.html with
+// each hand-in named by its people, the grading worksheet filled (grading/worksheet.csv), and the
+// feedback pages for "Upload multiple feedback files in a zip" (grading/feedback.zip and
+// grading/feedback/). Nothing is opened again: the grader returns what it opened.
 import fs from 'node:fs';
 import path from 'node:path';
 import { grade as runGrader, REPO_ROOT } from '../grade/grade.js';
-import { listHandins, openHandin } from '../grade/handins.js';
-import { readKitPages } from '../kit/pages.js';
-import { LESSONS } from '../../js/lessons.js';
-import { findShaderTags } from '../../handin/shader-tags.js';
-import { readBulk, unpackBulk } from './bulk.js';
+import { openInputs } from '../grade/handins.js';
+import { strings } from '../feedback/i18n.js';
+import { feedbackHtml } from '../feedback/page.js';
+import { writeFeedbackPages } from '../feedback/write.js';
+import { writeSimilarity } from '../similarity/write.js';
+import { expandBulks } from './submissions.js';
 import { readWorksheet, writeWorksheet, gradeCell } from './worksheet.js';
 import { matchParticipants } from './match.js';
 import { commentHtml, severalHtml } from './comment.js';
-import { feedbackHtml } from './feedback.js';
-import { writeFeedbackFiles, FEEDBACK_NAMES } from './feedback-files.js';
-import { compareHandins } from './similarity.js';
-import { similarityHtml } from './similarity-report.js';
-import { strings } from './i18n.js';
+import { writeFeedbackFiles } from './feedback-files.js';
 
-/** The inputs with each bulk download among them replaced by its unpacked hand-ins. */
-async function expandBulks(inputs, dir) {
-  const files = [];
-  const origins = new Map(); // hand-in file -> { submission, notes, bulk }
-  const notes = [];
-  fs.rmSync(dir, { recursive: true, force: true });
-  for (const file of listHandins(inputs)) {
-    const bulk = await readBulk(file);
-    if (!bulk) {
-      files.push(file);
-      continue;
-    }
-    const target = path.join(dir, path.basename(file).replace(/\.zip$/i, '').replace(/[^\w.-]+/g, '_'));
-    for (const s of bulk.skipped) notes.push(`${path.basename(file)}: ${s.name} skipped: ${s.why}`);
-    for (const item of await unpackBulk(bulk, target)) {
-      notes.push(...item.notes);
-      if (!item.file) continue;
-      files.push(item.file);
-      origins.set(path.resolve(item.file), { submission: item.submission, bulk: file });
-    }
+function readSheet(worksheet) {
+  let bytes;
+  try {
+    bytes = fs.readFileSync(worksheet);
+  } catch (err) {
+    throw new Error(`course/moodle/roundtrip.js: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`);
   }
-  return { files, origins, notes };
+  return readWorksheet(bytes);
 }
 
-/** The student's shaders of each lesson page, at the lines of their own file, for similarity.js. */
-async function studentSources(file, kit) {
-  const handin = await openHandin(file, kit);
-  if (handin.rejected) return null;
-  const sources = {};
-  for (const page of LESSONS) {
-    const prepared = handin.pages[page];
-    if (!prepared?.composed) continue;
-    sources[page] = Object.fromEntries(findShaderTags(prepared.composed).filter((t) => t.id)
-      .map((t) => [t.id, { text: t.text, firstLine: t.line + (prepared.lineDelta[t.stage] ?? 0) }]));
-  }
-  return sources;
-}
-
-const kitSources = (kit) => Object.fromEntries(LESSONS.map((page) => [page, Object.fromEntries(findShaderTags(kit[page]).filter((t) => t.id).map((t) => [t.id, { text: t.text, firstLine: t.line }]))]));
-
-/**
- * gradeForMoodle({ inputs, out, worksheet, lang, ...grade() options }) -> grade()'s result plus
- * `moodle`: { worksheet, feedback, similarity (paths written), filled, kept, unmatched, notes }.
- */
-export async function gradeForMoodle({ inputs, out = 'grading', worksheet = null, lang = 'es', root = REPO_ROOT, grade = runGrader, ...options }) {
-  strings(lang);
-  out = path.resolve(out);
-  const sheetOut = path.join(out, 'worksheet.csv');
-  if (worksheet && path.resolve(worksheet) === sheetOut) {
-    throw new Error(`course/moodle/roundtrip.js: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`);
-  }
-  let sheet = null;
-  if (worksheet) {
-    let bytes;
-    try {
-      bytes = fs.readFileSync(worksheet);
-    } catch (err) {
-      throw new Error(`course/moodle/roundtrip.js: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`);
-    }
-    sheet = readWorksheet(bytes);
-  }
-  fs.mkdirSync(out, { recursive: true });
-  const { files, origins, notes } = await expandBulks(inputs, path.join(out, 'moodle', 'submissions'));
-  const result = await grade({ ...options, inputs: files, out, root });
-  const { kit } = readKitPages(root);
-  const handins = result.graded.map((graded) => ({ graded, file: path.resolve(graded.file), ...(origins.get(path.resolve(graded.file)) ?? { submission: null }) }));
-
-  // Similarity: every hand-in that opened, labelled by its people when the worksheet knows them.
-  const match = sheet ? matchParticipants(handins, sheet) : null;
-  const peopleOf = new Map();
-  for (const [, list] of match?.byParticipant ?? []) for (const h of list) peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
-  const label = (h) => (peopleOf.get(h.graded) ?? (h.submission ? [h.submission.name] : [path.basename(h.file)])).join(', ');
-  const compared = [];
-  for (const h of handins) {
-    if (h.graded.rejected) continue;
-    const sources = await studentSources(h.file, kit);
-    if (sources) compared.push({ id: h.graded.id, label: label(h), sources });
-  }
-  const similarityFile = path.join(out, 'similarity.html');
-  fs.writeFileSync(similarityFile, similarityHtml(compareHandins(compared, kitSources(kit)), compared.length));
-
-  const moodle = { similarity: similarityFile, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };
-  const feedbackDir = path.join(out, 'feedback');
-  if (!sheet) {
-    // Without the worksheet a folder's number may be a group's, not a participant's: no upload zip.
-    fs.rmSync(feedbackDir, { recursive: true, force: true });
-    fs.mkdirSync(feedbackDir, { recursive: true });
-    for (const h of handins) fs.writeFileSync(path.join(feedbackDir, `${h.graded.id}-${FEEDBACK_NAMES[lang]}`), feedbackHtml({ graded: h.graded, people: [label(h)], lang }));
-    moodle.feedback = feedbackDir;
-    return { ...result, moodle };
-  }
-
+/** The worksheet filled from the matched hand-ins, and the feedback zip; returns what moodle reports. */
+function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
   const fills = new Map();
   const pages = [];
   const maxGrade = sheet.columns.maxGrade;
@@ -128,15 +46,49 @@ export async function gradeForMoodle({ inputs, out = 'grading', worksheet = null
     }
     for (const h of list) pages.push({ fullname: h.person.fullname, participantId: row.participantId, html: feedbackHtml({ graded: h.graded, people: peopleOf.get(h.graded) ?? [], lang }) });
   }
+  const sheetOut = path.join(out, 'worksheet.csv');
   fs.writeFileSync(sheetOut, writeWorksheet(sheet, fills));
   const zipFile = path.join(out, 'feedback.zip');
-  writeFeedbackFiles(pages, { dir: feedbackDir, zipFile, lang });
-  Object.assign(moodle, {
-    worksheet: sheetOut,
-    feedback: zipFile,
-    filled: [...fills.values()].filter((f) => f.grade !== null).length,
-    kept: sheet.rows.filter((r) => r.participantId !== null).length - [...fills.values()].filter((f) => f.grade !== null).length,
+  writeFeedbackFiles(pages, { dir: path.join(out, 'feedback'), zipFile, lang });
+  const filled = [...fills.values()].filter((f) => f.grade !== null).length;
+  return {
+    worksheet: sheetOut, feedback: zipFile, filled, kept: sheet.rows.filter((r) => r.participantId !== null).length - filled,
     unmatched: match.unmatched.map((h) => h.graded.file),
-  });
-  return { ...result, moodle };
+  };
+}
+
+/**
+ * gradeForMoodle({ inputs | opened, out, worksheet, lang, ...grade() options }) -> grade()'s
+ * result plus `moodle`: { worksheet, feedback, similarity (paths written), filled, kept,
+ * unmatched, notes }. `opened`: course/grade/handins.js openInputs()'s, when the caller opened
+ * the inputs already (tools/grade.js does, to see whether any is a bulk download).
+ */
+export async function gradeForMoodle({ inputs, opened = null, out = 'grading', worksheet = null, lang = 'es', root = REPO_ROOT, grade = runGrader, ...options }) {
+  strings(lang);
+  out = path.resolve(out);
+  if (worksheet && path.resolve(worksheet) === path.join(out, 'worksheet.csv')) {
+    throw new Error(`course/moodle/roundtrip.js: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`);
+  }
+  const sheet = worksheet ? readSheet(worksheet) : null;
+  opened ??= await openInputs(inputs, root);
+  fs.mkdirSync(out, { recursive: true });
+  const { handins, submissions, notes } = await expandBulks(opened.handins, path.join(out, 'moodle', 'submissions'), opened.pages.kit);
+  const result = await grade({ ...options, opened: { pages: opened.pages, handins }, out, root });
+  const graded = result.graded.map((g, i) => ({ graded: g, file: path.resolve(g.file), submission: submissions[i] }));
+
+  // Each hand-in labelled by its people when the worksheet knows them, else by its folder or file.
+  const match = sheet ? matchParticipants(graded, sheet) : null;
+  const peopleOf = new Map();
+  for (const [, list] of match?.byParticipant ?? []) for (const h of list) peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
+  const byGraded = new Map(graded.map((h) => [h.graded, h]));
+  const label = (g) => (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
+  const similarity = writeSimilarity({ out, graded: result.graded, kit: result.kit, label });
+
+  const moodle = { similarity, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };
+  if (!sheet) {
+    // Without the worksheet a folder's number may be a group's, not a participant's: no upload zip.
+    moodle.feedback = writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang, people: (g) => [label(g)] });
+    return { ...result, moodle };
+  }
+  return { ...result, moodle: { ...moodle, ...fillWorksheet({ sheet, match, peopleOf, out, lang }) } };
 }

@@ -10,7 +10,8 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
 import { listZip, readEntry, unsafeName, looksLikeZip, crc32, entryKind, entryName, isFinderMetadata, ArchiveError, LIMITS } from '../../course/grade/archive.js';
-import { openHandin, listHandins, shiftLines } from '../../course/grade/handins.js';
+import { openHandin, listHandins, studentSources } from '../../course/grade/handins.js';
+import { lineMap } from '../../course/grade/page-grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { formatReadme } from '../../handin/readme.js';
 import { WRITERS, pythonZip, bulkDownload, zipWithSymlink, zipEncrypted, unzipFiles } from '../fixtures/zip-writers.js';
@@ -280,6 +281,27 @@ test('listHandins walks folders (Moodle nests them) and skips dotfiles', () => {
   assert.throws(() => listHandins([path.join(tmp, 'nope')]), /does not exist/);
 });
 
-test('shiftLines moves HTML line numbers of an error report', () => {
-  assert.equal(shiftLines('line 57: bad\n> 57 | x\n  58 | y', 2), 'line 59: bad\n> 59 | x\n  60 | y');
-});
+// Errors are reported at the lines of the student's own file, wherever its shaders sit: openHandin
+// gives each tag's line there (tagLines, and lineDelta from the composed page's), and lineMap puts
+// the tags at those lines in the text lab.setShaders counts shaderErrors' lines in.
+const SHIFTS = [
+  { name: 'the kit\'s own layout', edit: (t) => t, delta: { vertex: 0, fragment: 0 } },
+  { name: 'three lines added above the shaders', edit: (t) => t.replace('<body>', '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->'), delta: { vertex: 3, fragment: 3 } },
+  { name: 'a vertex shader two lines longer (the composed page grows with it)', edit: (t) => t.replace('void main() {', 'void main() {\n  // one\n  // two'), delta: { vertex: 0, fragment: 0 } },
+  { name: 'two lines added between the shaders', edit: (t) => t.replace('<script type="x-shader/x-fragment"', '<!-- one -->\n<!-- two -->\n<script type="x-shader/x-fragment"'), delta: { vertex: 0, fragment: 2 } },
+];
+for (const { name, edit, delta } of SHIFTS) {
+  test(`openHandin: shader tags at the student's lines, ${name}`, async () => {
+    const text = edit(solution['phong.html']);
+    const handin = await openHandin(write(`shift/${name.replace(/\W+/g, '-')}/VID_practica03_Grupo08.zip`, zip({ 'phong.html': text, 'README.md': README })), kit);
+    const page = handin.pages['phong.html'];
+    assert.deepEqual(page.lineDelta, delta);
+    const lines = text.split('\n');
+    for (const [stage, type] of [['vertex', 'x-vertex'], ['fragment', 'x-fragment']]) {
+      const line = page.tagLines[stage];
+      assert.match(lines[line - 1], new RegExp(`type="x-shader/${type}"`), `${stage} tag at line ${line} of the student's file`);
+      assert.match(lineMap(page.tagLines).split('\n')[line - 1], new RegExp(`type="x-shader/${type}"`), `lineMap: ${stage} tag at line ${line}`);
+      assert.deepEqual(studentSources(handin)['phong.html'][`${stage}Shader`], { text: page.shaders[stage], firstLine: line });
+    }
+  });
+}

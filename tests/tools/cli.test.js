@@ -1,5 +1,5 @@
-// The three CLIs' arguments and exit codes, and the scene files they read. No browser: the
-// runs that need one are in kit.test.js and grade.test.js.
+// The three CLIs' arguments and exit codes, the scene files they read and the grades.csv the
+// grader writes. No browser: the runs that need one are in kit.test.js and grade.test.js.
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -9,6 +9,7 @@ import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import { validateScenes, loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
+import { gradesCsv, CSV_COLUMNS } from '../../course/grade/score.js';
 import { formatReadme } from '../../handin/readme.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -80,3 +81,22 @@ test('a hidden scene file adds scenes; clashing names and sizes are refused', ()
   fs.writeFileSync(hidden, JSON.stringify({ size: '64x64', pages: { phong: [scene({ name: 'x' })] } }));
   assert.throws(() => loadScenes([DEFAULT_SCENES, hidden]), /use one size/);
 });
+
+// [what, row, its line in grades.csv]: cells a spreadsheet would run as a formula get a leading
+// quote, cells with a comma, a quote or a line break are quoted, an unknown group is empty.
+const pages = (phong, envMapping, normalMapping) => ({ phong, envMapping, normalMapping });
+const CSV_ROWS = [
+  ['a plain row', { file: 'in/VID_practica03_Grupo01.zip', group: 1, total: 100, pages: pages(100, 100, 100), reason: '' }, 'in/VID_practica03_Grupo01.zip,1,100,100,100,100,'],
+  ['no group, a page missing', { file: 'entrega grupo 38.zip', group: null, total: 33.3, pages: { envMapping: 100 }, reason: 'file name entrega grupo 38.zip is not VID_practica03_GrupoNN.zip' }, 'entrega grupo 38.zip,,33.3,0,100,0,file name entrega grupo 38.zip is not VID_practica03_GrupoNN.zip'],
+  ['a reason with commas and quotes', { file: 'a.zip', group: 2, total: 0, pages: pages(0, 0, 0), reason: 'unsafe entry name "../x", archive refused' }, 'a.zip,2,0,0,0,0,"unsafe entry name ""../x"", archive refused"'],
+  ['a formula for a file name', { file: '=HYPERLINK("http://x")', group: 3, total: 0, pages: pages(0, 0, 0), reason: '' }, `"'=HYPERLINK(""http://x"")",3,0,0,0,0,`],
+  ['+, -, @ and a tab in front', { file: '+1.zip', group: 4, total: 0, pages: pages(0, 0, 0), reason: '-1; @SUM(A1)' }, "'+1.zip,4,0,0,0,0,'-1; @SUM(A1)"],
+  ['a tab and a carriage return in front', { file: '\tx.zip', group: 5, total: 0, pages: pages(0, 0, 0), reason: '\rx' }, "'\tx.zip,5,0,0,0,0,\"'\rx\""],
+  ['line breaks inside', { file: 'b.zip', group: 6, total: 50, pages: pages(50, 50, 50), reason: 'one\ntwo\rthree' }, 'b.zip,6,50,50,50,50,"one\ntwo\rthree"'],
+];
+for (const [what, row, line] of CSV_ROWS) {
+  test(`grades.csv: ${what}`, () => {
+    assert.equal(gradesCsv([row]), `${CSV_COLUMNS.join(',')}\n${line}\n`);
+  });
+}
+test('grades.csv without hand-ins is its header', () => assert.equal(gradesCsv([]), 'file,group,total,phong,envMapping,normalMapping,reason\n'));

@@ -1,7 +1,8 @@
-// The Moodle round trip (course/moodle/): Moodle's names, the worksheet and the comments on
-// their own; the similarity report on twenty independent hand-ins and a renamed copy (no
-// browser); then, in Chromium, two "Download all submissions" zips built from Moodle's naming
-// (individual with an English worksheet, groups with a Spanish one) graded end to end.
+// The Moodle round trip (course/moodle/): Moodle's names, the worksheet and the comments
+// (course/feedback/summary.js) on their own; the similarity report (course/similarity/) on twenty
+// independent hand-ins and a renamed copy (no browser); then, in Chromium, two "Download all
+// submissions" zips built from Moodle's naming (individual with an English worksheet, groups
+// with a Spanish one) graded end to end, each zip and kit page read once.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -13,12 +14,13 @@ import { zipSync, unzipSync, strToU8 } from 'fflate';
 import { parse } from 'csv-parse/sync';
 import { readKitPages } from '../../course/kit/pages.js';
 import { shaderSources } from '../../handin/shader-tags.js';
+import { PAGES } from '../../js/lessons.js';
 import { formatReadme } from '../../handin/readme.js';
 import { parseSubmissionSegment, feedbackFolder } from '../../course/moodle/names.js';
 import { readWorksheet, gradeCell, participantIdOf, WorksheetError } from '../../course/moodle/worksheet.js';
 import { targetsOf, worksheetPeople } from '../../course/moodle/match.js';
-import { commentLines } from '../../course/moodle/comment.js';
-import { compareHandins } from '../../course/moodle/similarity.js';
+import { commentLines } from '../../course/feedback/summary.js';
+import { compareHandins } from '../../course/similarity/compare.js';
 import { gradeForMoodle } from '../../course/moodle/roundtrip.js';
 import { submissionFolder, bulkZip, worksheetCsv } from '../fixtures/moodle-bulk.js';
 import { independentVariants, renamedCopy } from '../fixtures/moodle-variants.js';
@@ -196,8 +198,33 @@ describe('the round trip in Chromium', () => {
       fs.writeFileSync(bulkFile, spec.bulk);
       fs.writeFileSync(sheetFile, spec.sheet.bytes);
       const out = path.join(dir, 'grading');
-      const result = await gradeForMoodle({ inputs: [bulkFile], out, worksheet: sheetFile, lang, sceneFiles: [scenesFile], jobs: 1, timeoutMs: 20_000, workRoot: tmp });
-      runs[lang] = { result, out, spec, written: fs.readFileSync(path.join(out, 'worksheet.csv')) };
+      // Every file the round trip reads, counted (modules that import node:fs share this object).
+      const reads = new Map();
+      const { readFileSync } = fs;
+      fs.readFileSync = (file, ...rest) => {
+        if (typeof file === 'string') reads.set(path.resolve(file), (reads.get(path.resolve(file)) ?? 0) + 1);
+        return readFileSync(file, ...rest);
+      };
+      let result;
+      try {
+        result = await gradeForMoodle({ inputs: [bulkFile], out, worksheet: sheetFile, lang, sceneFiles: [scenesFile], jobs: 1, timeoutMs: 20_000, workRoot: tmp });
+      } finally {
+        fs.readFileSync = readFileSync;
+      }
+      runs[lang] = { result, out, spec, reads, bulkFile, sheetFile, written: fs.readFileSync(path.join(out, 'worksheet.csv')) };
+    }
+  });
+
+  test('nothing is read twice: the bulk download, each hand-in in it, the control, the worksheet and the kit pages once', () => {
+    for (const lang of ['en', 'es']) {
+      const { reads, bulkFile, sheetFile, result } = runs[lang];
+      const zips = [...reads].filter(([file]) => /\.zip$/i.test(file));
+      const handins = zips.filter(([file]) => file.includes(`${path.sep}submissions${path.sep}`));
+      assert.equal(handins.length, result.rows.length, `${lang}: every hand-in read (${zips.map(([f]) => path.basename(f))})`);
+      assert.deepEqual(zips.filter(([, n]) => n !== 1), [], `${lang}: zips read more than once`);
+      assert.equal(reads.get(path.resolve(bulkFile)), 1, `${lang}: the bulk download`);
+      assert.equal(reads.get(path.resolve(sheetFile)), 1, `${lang}: the worksheet`);
+      for (const page of PAGES) assert.equal(reads.get(path.join(ROOT, page)), 1, `${lang}: ${page}`);
     }
   });
 

@@ -1,11 +1,12 @@
-// The feedback page a student gets back through Moodle: one self-contained HTML file per
-// hand-in (no external file: the images the grader wrote to grading/images/ are inlined as
-// data URLs, the style is inline), in Spanish or English. Per lesson page: the score, the
+// The feedback page a student gets back (through Moodle, or handed out): one self-contained
+// HTML file per hand-in (no external file: the images the grader wrote to grading/images/ are
+// inlined as data URLs, the style is inline), in Spanish or English. Per lesson page: the score, the
 // compile errors as the grader reported them, and per scene the reference, the student's
 // render and the difference side by side. Everything from the hand-in is escaped.
 import fs from 'node:fs';
 import { strings, formatNumber, formatPercent } from './i18n.js';
-import { commentLines, escapeHtml as esc } from './comment.js';
+import { commentLines } from './summary.js';
+import { escapeHtml as esc } from '../grade/report.js';
 
 const CSS = `
 body { font: 15px/1.45 system-ui, sans-serif; margin: 0; color: #1d1d1f; background: #f4f4f6; }

@@ -3,7 +3,8 @@
 // renamed, re-indented and re-commented reads the same as its original. Names GLSL itself
 // defines (keywords, types, built-in functions and variables, GLSL ES 1.00 and 3.00, sections 3.6
 // and 8 of the specifications) are kept: they are the code's structure, not its author's taste.
-// (research/page/glsl-tokens.js is research code; course/ does not import it.)
+// (research/page/glsl-tokens.js is research code; course/ does not import it.) Used by
+// course/similarity/compare.js.
 
 const KEYWORDS = `attribute const uniform varying in out inout centroid flat smooth layout invariant
 break continue do for while if else switch case default return discard struct precision highp mediump lowp

@@ -1,8 +1,8 @@
-// grading/similarity.html: the pairs of hand-ins course/moodle/similarity.js found nearly the
-// same, best first, each with its shared statements side by side, as each student wrote them, at the lines of
-// their own files.
+// grading/similarity.html: the pairs of hand-ins course/similarity/compare.js found nearly the
+// same, best first, each with its shared statements side by side, as each student wrote them,
+// at the lines of their own files.
 // For the instructor, in English like report.html; it changes no grade and says so.
-import { escapeHtml as esc } from './comment.js';
+import { escapeHtml as esc } from '../grade/report.js';
 
 const CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5rem; color: #222; background: #fafafa; }

@@ -1,5 +1,5 @@
 // Hand-ins whose shader code is nearly the same, for a human to look at; it never changes a
-// grade. Each shader is cut into statements (course/moodle/glsl-tokens.js: comments, spacing,
+// grade. Each shader is cut into statements (course/similarity/glsl-tokens.js: comments, spacing,
 // names and number spelling normalised away). Left out of the comparison: the kit skeleton's
 // own statements (course/kit/pages.js readKitPages(): the solution page with its solution blocks
 // stripped, which every hand-in starts from) and statements more than `commonShare` of the

@@ -1,5 +1,5 @@
-// What a student reads from the round trip (the worksheet's feedback comment and the feedback
-// page), in Spanish (the course's language) and English; `--lang es|en` picks one.
+// What a student reads of their grading (the feedback page, and the comment Moodle's worksheet
+// carries), in Spanish (the course's language) and English; `npm run grade -- --lang es|en` picks one.
 
 export const LANGS = ['es', 'en'];
 
@@ -68,7 +68,7 @@ const STRINGS = {
 
 /** The strings of one language; an unknown one is an error naming the known ones. */
 export function strings(lang) {
-  if (!STRINGS[lang]) throw new Error(`course/moodle/i18n.js: language must be one of ${LANGS.join(', ')}, got ${JSON.stringify(lang)}`);
+  if (!STRINGS[lang]) throw new Error(`course/feedback/i18n.js: language must be one of ${LANGS.join(', ')}, got ${JSON.stringify(lang)}`);
   return STRINGS[lang];
 }
 
