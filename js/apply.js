@@ -5,8 +5,8 @@
 
 import { VertexNormalsHelper } from 'three/addons/helpers/VertexNormalsHelper.js';
 import { VertexTangentsHelper } from 'three/addons/helpers/VertexTangentsHelper.js';
-import { uniformValue } from './params.js';
-import { LIGHTS, setLightCount } from './material.js';
+import { uniformsOf, toUniform } from './keys.js';
+import { LIGHTS } from './material.js';
 import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap, release } from './assets.js';
 
 // Texture keys: what loads them, what stands in for "none", the message when a load fails.
@@ -39,7 +39,7 @@ export function handlerName(key, row) {
  * Returns apply(key, file?): file is a File a student dropped, else state[key] is applied.
  */
 export function createApplier({ scene, viewer, messages, t, state, rows, tangents }) {
-  const { mesh, material } = scene;
+  const { mesh } = scene;
   const latest = {}; // key -> token of the newest load, so a slow old load cannot win a race
   const helpers = {};
 
@@ -96,8 +96,8 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
   }
 
   async function applyTexture(key, file) {
-    const uniform = material.uniforms[rows[key].uniform];
-    if (!uniform) return true; // this lesson does not sample it
+    const uniform = scene.uniform(rows[key].uniform);
+    if (!uniform) return true; // the shaders do not sample it: nothing is loaded
     const slot = TEXTURES[key];
     const value = state[key];
     const name = file?.name ?? value;
@@ -115,14 +115,14 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
   }
 
   const handlers = {
-    lights: () => {
-      setLightCount(material, (state.lights ?? LIGHTS).length);
+    lights: (key) => {
+      scene.resize(key, (state.lights ?? LIGHTS).length);
       return true;
     },
     mesh: applyMesh,
     texture: applyTexture,
     environment: () => {
-      scene.environment?.update(material.uniforms.environmentMap?.value ?? null, state.showEnvironment);
+      scene.environment?.update(scene.uniform(rows.envMap.uniform)?.value ?? null, state.showEnvironment);
       return true;
     },
     axes: () => {
@@ -135,8 +135,10 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     },
     helpers: updateHelpers,
     uniform: (key) => {
-      const uniform = material.uniforms[rows[key].uniform];
-      if (uniform) uniform.value = uniformValue(key, state[key], rows);
+      for (const name of uniformsOf(rows[key])) {
+        const uniform = scene.uniform(name);
+        if (uniform) uniform.value = toUniform(rows[key], state[key]);
+      }
       return true;
     },
     camera: () => {

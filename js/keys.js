@@ -5,8 +5,10 @@
 // and lab.set() all read this table (README, "Test API"); a plugin (js/plugins.js) adds rows of
 // its own. Pure: no DOM, so Node tests import it.
 //
-// Slider values are kept in slider units (log2 where `log2` is set), exactly as the URL carries
-// them; js/params.js's uniformValue() turns them into what the shader receives.
+// A row's `uniform` is the one place a uniform is named: the lesson material (js/material.js)
+// has it on every page whose shaders declare it. Slider values are kept in slider units (log2
+// where `log2` is set), exactly as the URL carries them; toUniform() turns them into what the
+// shader receives.
 
 export const bool = { parse: (s) => s === '1' || s === 'true', format: (v) => (v ? '1' : '0') };
 export const text = { parse: (s) => s, format: (v) => v };
@@ -45,12 +47,22 @@ const size = {
 
 const label = (en, es) => ({ en, es });
 
+/** The uniforms a row feeds: its `uniform`, one name or a list of them (the lights). */
+export const uniformsOf = (row) => (row.uniform === undefined ? [] : [row.uniform].flat());
+
+/** What the shader receives for a row's value: 2^value for a log2 slider, else the value. */
+export const toUniform = (row, value) => (row.log2 ? 2 ** value : value);
+
 // Handbook of the columns: apply names a handler of js/apply.js ('start': read once when the
 // page starts; 'frame': read before every frame); folder: the panel folder (null: URL and
-// lab.set only). The handout's sections: exposure (2), roughness holding 1/m (3, footnote 3),
-// bumpiness (5).
+// lab.set only); uniform: the uniform(s) the handler sets; define: the #define holding the
+// length of the row's array uniforms (an array's size is a constant expression, GLSL ES 1.00
+// section 4.1.9). The handout's sections: the lights (3), exposure (2), roughness holding 1/m
+// (3, footnote 3), bumpiness (5).
 export const KEYS = {
-  lights: { ...lightList, default: null, apply: 'lights', folder: null },
+  lights: {
+    ...lightList, default: null, uniform: ['lightPositions', 'lightColors'], define: 'NUM_LIGHTS', apply: 'lights', folder: null,
+  },
   mesh: {
     ...text, default: 'sphere', apply: 'mesh', folder: 'model',
     label: label('Mesh', 'Malla'),

@@ -8,7 +8,8 @@ import { pickLanguage, translator } from './i18n.js';
 import { createViewer } from './viewer.js';
 import { createMessages } from './messages.js';
 import { createLessonScene } from './scene.js';
-import { createShaders, readSources } from './shaders.js';
+import { createShaders } from './shaders.js';
+import { readSources } from './shader-reload.js';
 import { createApplier } from './apply.js';
 import { createStateControl } from './state.js';
 import { createPanel } from './panel.js';
@@ -17,8 +18,9 @@ import { requestedPlugins, mergePlugin } from './plugins.js';
 import { createLabApi, labWithoutWebGL } from './lab-api.js';
 
 /**
- * config: { lesson: 'phong' | …, uniforms: [names], controls: [state keys], defaults: {state},
- *           tangents: bool, vertexShader = 'vertexShader', fragmentShader = 'fragmentShader' (script ids) }
+ * config: { lesson: 'phong' | …, controls: [state keys], defaults: {state}, tangents: bool,
+ *           vertexShader = 'vertexShader', fragmentShader = 'fragmentShader' (script ids) }
+ * The uniforms are those of the rows (js/keys.js) that the shaders declare (js/material.js).
  */
 export function startLab(config) {
   const rows = { ...KEYS };
@@ -45,8 +47,10 @@ export function startLab(config) {
   const ids = { vertex: config.vertexShader ?? 'vertexShader', fragment: config.fragmentShader ?? 'fragmentShader' };
   const sources = readSources(ids);
   const tangents = Boolean(config.tangents);
-  const scene = createLessonScene({ viewer, sources, uniforms: config.uniforms, state, tangents, t });
-  const shaders = createShaders({ ids, sources, scene, viewer, messages, t, pageName });
+  const scene = createLessonScene({ viewer, sources, rows, state, tangents, t });
+  const shaders = createShaders({
+    ids, sources, scene, viewer, messages, t, pageName, reapply: (keys) => control.applyKeys(keys, { draw: false }),
+  });
   const apply = createApplier({ scene, viewer, messages, t, state, rows, tangents });
   let panel = null;
   const control = createStateControl({ schema, state, pageDefaults, apply, after: () => panel?.refresh(), render: () => viewer.requestRender() });

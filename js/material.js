@@ -1,11 +1,16 @@
-// The lesson's ShaderMaterial: the GLSL from the page's script tags, and only the uniforms the
-// page asks for. ShaderMaterial (not RawShaderMaterial) so three.js declares its built-ins
-// (position, normal, uv, modelViewMatrix, projectionMatrix, normalMatrix, viewMatrix,
+// The lesson's ShaderMaterial: the GLSL from the page's script tags, and the uniforms its
+// program declares among those the state keys feed (js/keys.js `uniform`), no others: a scene
+// models only what its shaders use (no lights on envMapping, NUM_LIGHTS only where the lights
+// are declared). three.js ignores a uniform the program does not declare, but a texture bound
+// to it would still be loaded. ShaderMaterial (not RawShaderMaterial) so three.js declares its
+// built-ins (position, normal, uv, modelViewMatrix, projectionMatrix, normalMatrix, viewMatrix,
 // cameraPosition) and maps the handout's GLSL ES 1.0 words (attribute, varying, texture2D,
 // textureCube, gl_FragColor) onto WebGL2 (three.js WebGLProgram's compatibility prefix).
 
 import * as THREE from 'three';
 import { isClosed } from './closed-mesh.js';
+import { uniformsOf, toUniform } from './keys.js';
+import { declarations, stripComments } from './shader-lint.js';
 
 // The original course's two point lights, in world space (handout, section 3).
 export const LIGHTS = [
@@ -13,49 +18,93 @@ export const LIGHTS = [
   { position: [-50, -50, -50], color: [0.5, 0.5, 0.6] },
 ];
 
-/** Text of a shader script tag, or an error naming the missing id. */
-export function shaderSource(id, root = document) {
-  const tag = root.getElementById(id);
-  if (!tag) throw new Error(`shaders: no <script id="${id}"> in the page: the lesson needs one`);
-  return tag.textContent;
+/** The names the sources ({ vertex, fragment }) declare as uniforms, comments ignored. */
+export function declaredUniforms({ vertex, fragment }) {
+  const declared = [vertex, fragment].flatMap((source) => declarations(stripComments(source)));
+  return new Set(declared.filter((d) => d.qualifier === 'uniform').map((d) => d.name));
 }
+
+// A uniform's value until its key is applied, by the handler of the row that feeds it
+// (js/apply.js): a texture is bound when it has loaded, the lights are one vector each. Any other
+// row starts at its default, as the shader receives it.
+const FIRST_VALUE = {
+  texture: () => null,
+  lights: () => LIGHTS.map(() => new THREE.Vector3()),
+};
+const firstValue = (row) => (row.apply in FIRST_VALUE ? FIRST_VALUE[row.apply]() : toUniform(row, row.default));
 
 /**
- * Uniforms by name. Each page lists the ones its shaders use; the layer creates no others
- * (a scene models only what it needs).
+ * The lesson material over `rows` (the page's schema, read again at each declare(), so a
+ * plugin's rows count from the next change of the sources). Returns { material, declare(sources),
+ * uniform(name), resize(key, count) }; material.uniforms is changed in place (lab.uniforms is it).
  */
-function makeUniform(name) {
-  switch (name) {
-    case 'lightPositions':
-      return { value: LIGHTS.map(() => new THREE.Vector3()) };
-    case 'lightColors':
-      return { value: LIGHTS.map((l) => new THREE.Vector3(...l.color)) };
-    case 'diffuseTexture':
-    case 'normalMap':
-    case 'environmentMap':
-      return { value: null };
-    case 'exposure':
-    case 'roughness':
-    case 'bumpiness':
-      return { value: 1 };
-    default:
-      throw new Error(`material: unknown uniform '${name}' (known: lightPositions, lightColors, diffuseTexture, normalMap, environmentMap, exposure, roughness, bumpiness)`);
-  }
-}
-
-export function createMaterial({ vertexShader, fragmentShader, uniforms: names }) {
-  const uniforms = Object.fromEntries(names.map((name) => [name, makeUniform(name)]));
-  const defines = names.includes('lightPositions') ? { NUM_LIGHTS: LIGHTS.length } : {};
-  return new THREE.ShaderMaterial({
-    vertexShader,
-    fragmentShader,
+export function createLessonMaterial({ sources, rows }) {
+  const uniforms = {};
+  // Every uniform a source has declared, kept when a later source drops it: the handlers keep
+  // its value current, so declaring it again brings back the texture or file it had.
+  const made = {};
+  const material = new THREE.ShaderMaterial({
+    vertexShader: sources.vertex,
+    fragmentShader: sources.fragment,
     uniforms,
-    defines,
+    defines: {},
     // Front faces only: the back faces of a closed mesh are hidden, and running the lesson's
     // shader on them cost about 40% of the frame (research/bench/RESULTS.md). They are drawn
     // by the cheap flat pass below instead.
     side: THREE.FrontSide,
   });
+
+  // A row's #define holds the length of its declared array uniforms, and exists only with them.
+  function updateDefines() {
+    for (const row of Object.values(rows)) {
+      if (!row.define) continue;
+      const used = uniformsOf(row).find((name) => name in uniforms);
+      if (used) material.defines[row.define] = uniforms[used].value.length;
+      else delete material.defines[row.define];
+    }
+  }
+
+  /**
+   * Takes the uniforms `next` ({ vertex, fragment }) declares, before it is compiled. Returns
+   * the keys whose uniforms no source had declared before: they are to be applied, so their
+   * uniforms get the state's values (a texture is loaded only then).
+   */
+  function declare(next) {
+    const feeds = {}; // uniform name -> key of the row that feeds it
+    for (const [key, row] of Object.entries(rows)) for (const name of uniformsOf(row)) feeds[name] = key;
+    const wanted = [...declaredUniforms(next)].filter((name) => name in feeds);
+    for (const name of Object.keys(uniforms)) if (!wanted.includes(name)) delete uniforms[name];
+    const fresh = new Set();
+    for (const name of wanted) {
+      if (!made[name]) {
+        made[name] = { value: firstValue(rows[feeds[name]]) };
+        fresh.add(feeds[name]);
+      }
+      uniforms[name] = made[name];
+    }
+    updateDefines();
+    return [...fresh];
+  }
+  declare(sources);
+
+  return {
+    material,
+    declare,
+    /** The uniform `name`, if a source has declared it: what a handler sets (js/apply.js). */
+    uniform: (name) => made[name],
+    /**
+     * Gives the array uniforms of row `key` (the lights) `count` entries. Their #define then
+     * changes, which recompiles: lab.set({ lights }) does, the accuracy sweeps put lights on and
+     * inside the surface.
+     */
+    resize(key, count) {
+      const arrays = uniformsOf(rows[key]).filter((name) => made[name] && made[name].value.length !== count);
+      if (arrays.length === 0) return;
+      for (const name of arrays) made[name].value = Array.from({ length: count }, () => new THREE.Vector3());
+      updateDefines();
+      material.needsUpdate = true;
+    },
+  };
 }
 
 // #aaa000: a back face seen (from inside, or an inside-out mesh) is obvious.
@@ -98,28 +147,15 @@ export function createBackFaces(mesh) {
 }
 
 /**
- * Makes room for `count` lights: NUM_LIGHTS is a #define, so a different count recompiles.
- * (lab.set({ lights }) changes it: the accuracy sweeps put lights on and inside the surface.)
- */
-export function setLightCount(material, count) {
-  const { lightPositions, lightColors } = material.uniforms;
-  if (!lightPositions || lightPositions.value.length === count) return;
-  lightPositions.value = Array.from({ length: count }, () => new THREE.Vector3());
-  lightColors.value = Array.from({ length: count }, () => new THREE.Vector3());
-  material.defines.NUM_LIGHTS = count;
-  material.needsUpdate = true;
-}
-
-/**
  * Puts the lights in view space for this frame: the world positions through the camera's view
  * matrix, or, with "Fix lights to camera", the world positions taken as view-space ones.
  */
 export function updateLights(uniforms, camera, fixLights, lights = LIGHTS) {
-  if (!uniforms.lightPositions) return;
-  camera.updateMatrixWorld();
+  const { lightPositions, lightColors } = uniforms;
+  if (lightPositions) camera.updateMatrixWorld();
   lights.forEach((light, i) => {
-    const p = uniforms.lightPositions.value[i].fromArray(light.position);
-    if (!fixLights) p.applyMatrix4(camera.matrixWorldInverse);
-    uniforms.lightColors?.value[i].fromArray(light.color);
+    const p = lightPositions?.value[i].fromArray(light.position);
+    if (p && !fixLights) p.applyMatrix4(camera.matrixWorldInverse);
+    lightColors?.value[i].fromArray(light.color);
   });
 }

@@ -1,6 +1,6 @@
 // The page state as the URL, the panel and lab.set() share it (README, "Test API"), over the
 // table of keys in js/keys.js (plus the rows a plugin adds). Pure: no DOM, so Node tests import it.
-import { KEYS } from './keys.js';
+import { KEYS, toUniform } from './keys.js';
 
 /**
  * A schema over `rows` (key -> row of js/keys.js). Returns the functions that read, check and
@@ -78,9 +78,9 @@ export function createSchema(rows = KEYS) {
   return { rows, validate, read, defaults, parse, format, isDefault };
 }
 
-/** Value the shader receives for a slider held in slider units. */
+/** Value the shader receives for key's value held in slider units (for tools; the page uses toUniform). */
 export function uniformValue(key, value, rows = KEYS) {
-  return rows[key].log2 ? 2 ** value : value;
+  return toUniform(rows[key], value);
 }
 
 // The schema of the shipped layer alone (what Node tests and the course tools read).

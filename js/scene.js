@@ -3,7 +3,7 @@
 // (a debug view, the warning colour after a compile error, a plugin's stand-in, or the lesson's).
 
 import * as THREE from 'three';
-import { createMaterial, createBackFaces, updateLights, LIGHTS } from './material.js';
+import { createLessonMaterial, createBackFaces, updateLights, LIGHTS } from './material.js';
 import { createEnvironmentBackground } from './environment.js';
 import { createDebugViews, availableViews } from './debug-views.js';
 import { createLegend } from './page-tools.js';
@@ -13,11 +13,14 @@ const WARNING_COLOR = 0xff5a1e;
 
 /**
  * Builds the scene of one page in `viewer` (js/viewer.js). `sources`: { vertex, fragment };
- * `uniforms`: the names the page lists; `state`: the page state (read each frame);
- * `tangents`: whether the page asks for tangent attributes.
+ * `rows`: the page's schema (the uniforms its keys feed); `state`: the page state (read each
+ * frame); `tangents`: whether the page asks for tangent attributes. Whether there is an
+ * environment background and a light debug view follows the uniforms the page's shaders
+ * declare when it opens.
  */
-export function createLessonScene({ viewer, sources, uniforms, state, tangents, t }) {
-  const material = createMaterial({ vertexShader: sources.vertex, fragmentShader: sources.fragment, uniforms });
+export function createLessonScene({ viewer, sources, rows, state, tangents, t }) {
+  const lesson = createLessonMaterial({ sources, rows });
+  const { material } = lesson;
   const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
   viewer.scene.add(mesh);
   const syncBackFaces = createBackFaces(mesh);
@@ -26,7 +29,7 @@ export function createLessonScene({ viewer, sources, uniforms, state, tangents, 
 
   const environment = material.uniforms.environmentMap ? createEnvironmentBackground(viewer.camera) : null;
   if (environment) viewer.scene.add(environment.object);
-  const debugViews = createDebugViews({ lightPositions: material.uniforms.lightPositions ?? { value: [] } });
+  const debugViews = createDebugViews({ lightPositions: lesson.uniform('lightPositions') ?? { value: [] } });
   const showLegend = createLegend(document.body, t);
   const warning = new THREE.MeshBasicMaterial({
     color: new THREE.Color().setHex(WARNING_COLOR, THREE.LinearSRGBColorSpace), // these bytes on screen
@@ -43,6 +46,12 @@ export function createLessonScene({ viewer, sources, uniforms, state, tangents, 
     debugViews: availableViews({ tangents, lights: Boolean(material.uniforms.lightPositions) }),
     /** A plugin's source of generated meshes: (state) => { geometry, info } | null (js/plugins.js). */
     meshSource: null,
+    /** The uniforms of new sources, before they compile: the keys to apply (js/material.js). */
+    declare: lesson.declare,
+    /** The uniform a key's handler sets, if the shaders have declared it. */
+    uniform: lesson.uniform,
+    /** `count` entries in the array uniforms of key `key` (the lights). */
+    resize: lesson.resize,
     /** The material on the mesh, chosen again after anything that affects the choice. */
     updateMaterial() {
       mesh.material = debugViews(state.debugView) ?? (failed ? warning : override() ?? material);

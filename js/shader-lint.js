@@ -13,7 +13,8 @@ export function stripComments(source) {
     .replace(/\/\/[^\n]*/g, (c) => ' '.repeat(c.length));
 }
 
-function declarations(code) {
+/** The varying and uniform declarations of comment-free code: [{ qualifier, name, line }]. */
+export function declarations(code) {
   return [...code.matchAll(DECLARATION)].map((m) => ({
     qualifier: m[1],
     name: m[2],

@@ -2,19 +2,17 @@
 // compile errors as data (lab.shaderErrors) and on screen at the HTML line, lint warnings, and
 // replacing the sources (Reload shaders, or a tool giving another file's shaders).
 
-import { shaderSource } from './material.js';
-
-/** The text of the page's two shader tags. */
-export const readSources = (ids) => ({ vertex: shaderSource(ids.vertex), fragment: shaderSource(ids.fragment) });
 import { captureShaderErrors, scriptTagLine } from './shader-errors.js';
 import { lintShaders } from './shader-lint.js';
 import { fetchShaderSources } from './shader-reload.js';
 
 /**
- * ids: { vertex, fragment } script ids; sources: their text (readSources); scene: js/scene.js's; viewer, messages, t as elsewhere;
- * pageName: the file name without .html (messages say which file to edit).
+ * ids: { vertex, fragment } script ids; sources: their text (js/shader-reload.js's readSources);
+ * scene: js/scene.js's; viewer, messages, t as elsewhere; pageName: the file name without .html
+ * (messages say which file to edit); reapply(keys): applies the keys of uniforms that new
+ * sources declare for the first time (js/state.js's applyKeys, without drawing).
  */
-export function createShaders({ ids, sources, scene, viewer, messages, t, pageName }) {
+export function createShaders({ ids, sources, scene, viewer, messages, t, pageName, reapply }) {
   const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
   const warnings = []; // lint warnings, as shown: lab.warnings
@@ -67,8 +65,11 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     errors.length = 0;
     Object.assign(sources, fresh);
     html = fromHtml;
+    // The set of uniforms follows the new text (a student who declares roughness gets it).
+    const newKeys = scene.declare(sources);
     compile();
     scene.setFailed(false);
+    if (newKeys.length > 0) await reapply(newKeys);
     await settle();
     return !scene.failed;
   }

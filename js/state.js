@@ -78,8 +78,11 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
       }
       return applyAll(changed, options);
     },
-    /** Applies the whole state as it is (the page's start, or a plugin's keys). */
-    applyKeys: (keys) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]]))),
+    /**
+     * Applies `keys` as the state holds them: the page's start, a plugin's keys, the keys of the
+     * uniforms new shaders declare. options: { draw }.
+     */
+    applyKeys: (keys, options) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]])), options),
     /** A student's file into a slot (mesh, texture, normalMap), as a drop does. */
     async loadFile(slot, file) {
       const previous = state[slot];

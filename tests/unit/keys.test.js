@@ -1,9 +1,10 @@
 // The table of state keys (js/keys.js) and the research plugin's rows (research/page/keys.js):
 // every key is applied by some handler, every control a student sees is labelled in both
-// languages, and a plugin cannot declare a key twice or one without a handler.
+// languages, the uniforms the rows name are the contract's, and a plugin cannot declare a key
+// twice or one without a handler.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { KEYS, FOLDERS, parseSize } from '../../js/keys.js';
+import { KEYS, FOLDERS, parseSize, uniformsOf, toUniform } from '../../js/keys.js';
 import { createSchema } from '../../js/params.js';
 import { HANDLER_NAMES, handlerName } from '../../js/apply.js';
 import { mergePlugin } from '../../js/plugins.js';
@@ -20,6 +21,36 @@ test('a key without a handler is an error naming it, not a silent no-op', () => 
   assert.throws(() => handlerName('glow', { default: 0 }), /keys: 'glow' has apply undefined; use one of/);
   assert.throws(() => handlerName('glow', { apply: 'unifrom' }), /'glow' has apply "unifrom"/);
 });
+
+// README, "Uniforms (names are a contract)": the rows name each one once, and nothing else.
+const UNIFORM_ROWS = {
+  lights: ['lightPositions', 'lightColors'],
+  texture: ['diffuseTexture'],
+  normalMap: ['normalMap'],
+  envMap: ['environmentMap'],
+  exposure: ['exposure'],
+  roughness: ['roughness'],
+  bumpiness: ['bumpiness'],
+};
+
+test('the rows name the contract\'s uniforms, each fed by one row', () => {
+  const named = Object.fromEntries(Object.entries(KEYS).map(([key, row]) => [key, uniformsOf(row)]).filter(([, u]) => u.length));
+  assert.deepEqual(named, UNIFORM_ROWS);
+  assert.equal(KEYS.lights.define, 'NUM_LIGHTS');
+  assert.deepEqual(Object.keys(KEYS).filter((key) => KEYS[key].define), ['lights'], 'only the lights are arrays');
+});
+
+const SHADER_VALUES = [
+  ['exposure', 14, 2 ** 14],
+  ['roughness', -16, 2 ** -16],
+  ['bumpiness', 0, 1],
+  ['normalLength', 0.3, 0.3],
+];
+for (const [key, value, expected] of SHADER_VALUES) {
+  test(`toUniform: ${key}=${value} reaches the shader as ${expected}`, () => {
+    assert.equal(toUniform(KEYS[key], value), expected);
+  });
+}
 
 const LABELLED = [...Object.entries(KEYS), ...Object.entries(RESEARCH_KEYS)].filter(([, row]) => row.folder);
 for (const [key, row] of LABELLED) {
