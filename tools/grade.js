@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
 // With --worksheet, or a zip that may hold several hand-ins among HANDINS (Moodle's "Download all
-// submissions"), through the Moodle adapter (course/moodle/roundtrip.js); else straight to the grader.
+// submissions", or one cut short), through the Moodle adapter (course/moodle/roundtrip.js); else
+// straight to the grader.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
 import os from 'node:os';
 import path from 'node:path';
@@ -40,7 +41,9 @@ try {
   const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
   let rows;
   let moodle;
-  if (v.worksheet || opened.handins.some((h) => h.bundle)) {
+  // A refused zip may be a download cut short: the adapter then stops (course/moodle/damaged.js).
+  const damaged = opened?.handins.some((h) => h.rejected) ? (await import('../course/moodle/damaged.js')).damagedDownload : () => null;
+  if (v.worksheet || opened.handins.some((h) => h.bundle || (h.rejected && damaged(h.file, h.rejected)))) {
     const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
     ({ rows, moodle } = await gradeForMoodle({ inputs: positionals, opened, worksheet: v.worksheet ?? null, lang: v.lang, ...options }));
   } else {

@@ -9,7 +9,8 @@ import path from 'node:path';
 import { zipSync } from 'fflate';
 import { HANDIN_PATTERN } from '../../handin/naming.js';
 import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
-import { parseSubmissionSegment, cleanFilename } from './names.js';
+import { parseSubmissionSegment, inSubmissionFolder, cleanFilename } from './names.js';
+import { damagedDownload } from './damaged.js';
 
 export const BULK_LIMITS = {
   maxArchiveBytes: 512 * 1024 * 1024, // a course's submissions; read into memory once
@@ -28,8 +29,9 @@ const LOOSE_NAME = 'loose-files.zip';
  * hand-in limits stopped it; the hand-in limits are the tighter, so that listing holds here too).
  * Null when it is not one (not a zip, or its entries are not in Moodle's submission folders); a
  * zip that is corrupt or over the limits is then graded as the hand-in it was opened as, refused
- * with the reason. Else { file, submissions: [{ prefix, name, id, plugin, files: [{ path, entry }],
- * notes }], skipped: [{ name, why }] }, sorted by prefix.
+ * with the reason, unless it is corrupt and starts as a download does (course/moodle/damaged.js):
+ * then it throws DamagedDownloadError. Else { file, submissions: [{ prefix, name, id, plugin,
+ * files: [{ path, entry }], notes }], skipped: [{ name, why }] }, sorted by prefix.
  */
 export async function readBulk(file, { bytes = null, listing = null } = {}) {
   if (!listing) {
@@ -39,8 +41,12 @@ export async function readBulk(file, { bytes = null, listing = null } = {}) {
     try {
       listing = await listZip(bytes, BULK_LIMITS);
     } catch (err) {
-      if (err instanceof ArchiveError) return null;
-      throw err;
+      if (!(err instanceof ArchiveError)) throw err;
+      if (!err.limit) {
+        const damaged = damagedDownload(file, err.message, bytes);
+        if (damaged) throw damaged;
+      }
+      return null;
     }
   }
   const bySegment = new Map();
@@ -50,7 +56,7 @@ export async function readBulk(file, { bytes = null, listing = null } = {}) {
     if (isFinderMetadata(entry.name)) continue;
     const [segment, ...inner] = entry.name.split('/');
     const parsed = parseSubmissionSegment(segment);
-    if (!parsed || (inner.length === 0 && !parsed.rest) || (inner.length > 0 && parsed.rest)) {
+    if (!inSubmissionFolder(entry.name)) {
       foreign++;
       skipped.push({ name: entry.name, why: "not in a Moodle submission folder (name_id_assignsubmission_file)" });
       continue;
@@ -102,7 +108,7 @@ async function handinBytes(handin) {
   // Loose files become one zip: checked against the hand-in limits before anything is inflated.
   const total = handin.files.reduce((sum, f) => sum + f.entry.size, 0);
   if (handin.files.length > LIMITS.maxEntries || total > LIMITS.maxTotalBytes) {
-    throw new ArchiveError(`the submission's loose files (${handin.files.length}, ${total} bytes) exceed the hand-in limits`);
+    throw new ArchiveError(`the submission's loose files (${handin.files.length}, ${total} bytes) exceed the hand-in limits`, { limit: true });
   }
   const tree = {};
   for (const f of handin.files) tree[f.path] = await readEntry(f.entry);
@@ -111,8 +117,10 @@ async function handinBytes(handin) {
 
 /**
  * Writes each submission's hand-ins under `dir` (`<dir>/<prefix>/<name>`) and returns
- * [{ file, submission, notes }]. A hand-in that cannot be read out of the bulk zip (corrupt,
- * over a limit) is written as an empty file: the grader then refuses it and the row says so.
+ * [{ file, submission, notes, unread, refused }]. A hand-in whose bytes the download does not
+ * give back (it fails its CRC check, lies about its size, does not inflate) is not written:
+ * `unread` says why. Moodle zipped what it stored, so the damage is in the download, not in the
+ * student's file. Loose files over the hand-in limits are not zipped: `refused` says why.
  */
 export async function unpackBulk(bulk, dir) {
   const written = [];
@@ -127,21 +135,20 @@ export async function unpackBulk(bulk, dir) {
       let name = safePart(handin.name, 'handin.zip');
       for (let n = 2; names.has(name.toLowerCase()); n++) name = `${n}-${safePart(handin.name, 'handin.zip')}`;
       names.add(name.toLowerCase());
-      const notes = [...submission.notes];
-      let bytes;
+      const file = path.join(dir, folder, name);
+      const item = { file, submission, notes: [...submission.notes], unread: '', refused: '' };
       try {
-        bytes = await handinBytes(handin);
+        const bytes = await handinBytes(handin);
+        fs.mkdirSync(path.dirname(file), { recursive: true });
+        fs.writeFileSync(file, bytes);
       } catch (err) {
         if (!(err instanceof ArchiveError)) throw err;
-        notes.push(`${submission.prefix}: ${err.message}`);
-        bytes = new Uint8Array(0);
+        if (err.limit) item.refused = err.message;
+        else item.unread = err.message;
       }
-      const file = path.join(dir, folder, name);
-      fs.mkdirSync(path.dirname(file), { recursive: true });
-      fs.writeFileSync(file, bytes);
-      written.push({ file, submission, notes });
+      written.push(item);
     }
-    if (handins.length === 0) written.push({ file: null, submission, notes: [...submission.notes, `${submission.prefix}: no files to grade`] });
+    if (handins.length === 0) written.push({ file: null, submission, notes: [...submission.notes, `${submission.prefix}: no files to grade`], unread: '', refused: '' });
   }
   return written;
 }

@@ -48,6 +48,13 @@ export function parseSubmissionSegment(segment) {
   return { prefix: rest === '' && parts.length > at + 2 ? `${prefix}_` : prefix, name, id: id === null ? null : Number(id), plugin: type, rest };
 }
 
+/** Whether a download's entry lies in a submission folder, or is a flat file of one ("folders" off). */
+export function inSubmissionFolder(entryName) {
+  const [segment, ...inner] = String(entryName).split('/');
+  const parsed = parseSubmissionSegment(segment);
+  return Boolean(parsed) && inner.length > 0 !== Boolean(parsed.rest);
+}
+
 /**
  * The folder mod/assign/feedback/file/importziplib.php, is_valid_filename_for_import(), maps
  * to a participant: "fullname_uniqueid_assignfeedback_file". It splits the part on "_" (at most

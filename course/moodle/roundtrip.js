@@ -4,7 +4,9 @@
 // (course/moodle/submissions.js). After, from the grader's results: grading/similarity.html with
 // each hand-in named by its people, the grading worksheet filled (grading/worksheet.csv), and the
 // feedback pages for "Upload multiple feedback files in a zip" (grading/feedback.zip and
-// grading/feedback/). Nothing is opened again: the grader returns what it opened.
+// grading/feedback/). Nothing is opened again: the grader returns what it opened. A hand-in the
+// download did not give back (course/moodle/submissions.js) gets no grade and a comment that
+// does not blame the student (course/moodle/comment.js).
 import fs from 'node:fs';
 import path from 'node:path';
 import { grade as runGrader, REPO_ROOT } from '../grade/grade.js';
@@ -16,7 +18,7 @@ import { writeSimilarity } from '../similarity/write.js';
 import { expandBulks } from './submissions.js';
 import { readWorksheet, writeWorksheet, gradeCell } from './worksheet.js';
 import { matchParticipants } from './match.js';
-import { commentHtml, severalHtml } from './comment.js';
+import { commentHtml, severalHtml, unreadHtml, unreadReason } from './comment.js';
 import { writeFeedbackFiles } from './feedback-files.js';
 
 function readSheet(worksheet) {
@@ -39,12 +41,18 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
     if (!list) continue;
     if (list.length > 1) {
       fills.set(row.participantId, { grade: null, comment: severalHtml(list.length, lang) });
+    } else if (list[0].submission?.unread) {
+      // Damaged in the instructor's download, not by the student: no grade, and no blame.
+      fills.set(row.participantId, { grade: null, comment: unreadHtml(lang) });
     } else {
       const { graded } = list[0];
       // A hand-in the grader could not open gets no grade: a 0 is the instructor's decision.
       fills.set(row.participantId, { grade: graded.rejected ? null : gradeCell(graded.total, row.cells[maxGrade], sheet.language), comment: commentHtml(graded, lang) });
     }
-    for (const h of list) pages.push({ fullname: h.person.fullname, participantId: row.participantId, html: feedbackHtml({ graded: h.graded, people: peopleOf.get(h.graded) ?? [], lang }) });
+    for (const h of list) {
+      const shown = h.submission?.unread ? { ...h.graded, rejected: unreadReason(lang) } : h.graded;
+      pages.push({ fullname: h.person.fullname, participantId: row.participantId, html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang }) });
+    }
   }
   const sheetOut = path.join(out, 'worksheet.csv');
   fs.writeFileSync(sheetOut, writeWorksheet(sheet, fills));

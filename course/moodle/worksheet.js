@@ -1,11 +1,14 @@
 // Moodle's offline grading worksheet ("Download grading worksheet", mod/assign/feedback/offline/
 // locallib.php download_grades(), a CSV of mod/assign/gradingtable.php's columns): read it,
 // then write it back with the grade and feedback-comments cells filled, and nothing else
-// changed. Rows we do not fill are copied byte for byte; filled rows are written again by
-// csv-stringify with the file's delimiter, quoting and line ending; the BOM stays if it was there.
+// changed but, in those rows, a Spanish "Last modified (grade)" date rewritten in the form
+// Moodle's importer reads (course/moodle/dates.js). Rows we do not fill are copied byte for
+// byte; filled rows are written again by csv-stringify with the file's delimiter, quoting and
+// line ending; the BOM stays if it was there.
 import { parse } from 'csv-parse/sync';
 import { stringify } from 'csv-stringify/sync';
 import { WORKSHEET_LANGUAGES, REQUIRED_COLUMNS } from './strings.js';
+import { importableModified } from './dates.js';
 
 /** A worksheet we cannot fill; the message says what to do. */
 export class WorksheetError extends Error {}
@@ -107,6 +110,7 @@ export function gradeCell(total, maxGradeCell, language) {
 /**
  * The worksheet's bytes with `fills` (Map participantId -> { grade: cell text | null, comment:
  * text | null }) written into the grade and feedback-comments cells; null leaves a cell alone.
+ * A filled row's "Last modified (grade)" is rewritten when Moodle could not read it back.
  */
 export function writeWorksheet(sheet, fills) {
   const { columns, delimiter, eol } = sheet;
@@ -123,6 +127,9 @@ export function writeWorksheet(sheet, fills) {
     while (cells.length < width) cells.push('');
     if (fill.grade !== null) cells[columns.grade] = fill.grade;
     if (fill.comment !== null && columns.comments >= 0) cells[columns.comments] = fill.comment;
+    // A date Moodle's importer cannot read back would make it skip the row (course/moodle/dates.js).
+    const modified = importableModified(cells[columns.modified], sheet.language);
+    if (modified !== null) cells[columns.modified] = modified;
     const endsWithEol = raw.toString('utf8').endsWith(eol);
     const line = stringify([cells], { delimiter, record_delimiter: eol, quoted: sheet.quoteAll, quoted_empty: sheet.quoteAll });
     parts.push(Buffer.from(endsWithEol ? line : line.slice(0, -eol.length), 'utf8'));

@@ -6,7 +6,12 @@
 // hand-ins contain (the unavoidable lines of a correct answer, such as vNormal = normalMatrix
 // * normal). A pair's score is the weighted Jaccard index of what is left: statements and
 // pairs of consecutive statements (so the same order counts), each weighed by its token count.
+// Two hand-ins whose shaders are the same text (spacing and comments aside) are always listed,
+// first, whatever the class shares: the common rule would otherwise set aside all they share
+// when everyone's answer is alike. Every listed pair carries what it shares that the class does
+// not (course/similarity/idiosyncrasy.js), rarest first, which orders the identical ones.
 import { statements } from './glsl-tokens.js';
+import { writtenText, traitsOf, sharedRarities } from './idiosyncrasy.js';
 
 export const DEFAULTS = { commonShare: 0.5, minScore: 0.5, maxPairs: 30, minHandinsForCommon: 4 };
 
@@ -40,16 +45,25 @@ function features(units) {
 /**
  * Compares every pair. `handins`: [{ id, label, sources: { page: { shaderId: text | { text,
  * firstLine } } } }]; `kitSources`: the kit skeleton's shaders in the same shape. Returns
- * { pairs: [{ a, b, score, shared: [{ page, id, left: unit, right: unit }] }] (best first, only
- * those at minScore or above, at most maxPairs), ranking: every pair's { a, b, score } best
- * first, excluded: { kit, common }: how many distinct statements were left out }.
+ * { pairs: [{ a, b, score, identical, shared: [{ page, id, left: unit, right: unit }], rare:
+ * [{ kind, text, holders }], weight }] (the identical ones first, by weight; then the others at
+ * minScore or above, best first, at most maxPairs), ranking: every pair's { a, b, score,
+ * identical } best first, excluded: { kit, common }: how many distinct statements were left
+ * out, identical: how many pairs are the same text }.
  */
 export function compareHandins(handins, kitSources, options = {}) {
   const { commonShare, minScore, maxPairs, minHandinsForCommon } = { ...DEFAULTS, ...options };
-  const kit = new Set(shaderUnits(kitSources).flatMap((s) => s.units.map((u) => `${s.key}\u0000${u.norm}`)));
+  const kitShaders = shaderUnits(kitSources);
+  const kit = new Set(kitShaders.flatMap((s) => s.units.map((u) => `${s.key}\u0000${u.norm}`)));
+  const kitTraits = traitsOf(kitShaders);
   const prepared = handins.map((h) => ({ handin: h, shaders: shaderUnits(h.sources) }));
+  const df = new Map(); // trait -> hand-ins holding it
   for (const p of prepared) {
     for (const s of p.shaders) s.units = s.units.filter((u) => !kit.has(`${s.key}\u0000${u.norm}`));
+    // Only a hand-in that wrote something of its own can be identical to another.
+    p.written = p.shaders.some((s) => s.units.length) ? p.shaders.map((s) => `${s.key}\u0000${writtenText(s.text)}`).sort().join('\u0001') : null;
+    p.traits = traitsOf(p.shaders, kitTraits);
+    for (const t of p.traits) df.set(t, (df.get(t) ?? 0) + 1);
   }
   // In how many hand-ins each statement occurs (per shader).
   const seen = new Map();
@@ -100,15 +114,25 @@ export function compareHandins(handins, kitSources, options = {}) {
           }
         }
       }
-      const score = union > 0 ? inter / union : 0;
-      ranking.push({ a: A.handin, b: B.handin, score });
-      if (score >= minScore && score > 0) {
+      const identical = A.written !== null && A.written === B.written;
+      const score = identical ? 1 : union > 0 ? inter / union : 0;
+      ranking.push({ a: A.handin, b: B.handin, score, identical });
+      if (identical || (score >= minScore && score > 0)) {
+        // The same text has the same statements in the same order: all of them are shown.
+        if (identical) {
+          const other = new Map(B.shaders.map((s) => [s.key, s]));
+          shared.splice(0, shared.length, ...A.shaders.flatMap((s) => s.units.map((u, n) => ({ page: s.page, id: s.id, left: u, right: other.get(s.key).units[n] }))));
+        }
         shared.sort((x, y) => x.page.localeCompare(y.page) || x.id.localeCompare(y.id) || x.left.first - y.left.first);
-        pairs.push({ a: A.handin, b: B.handin, score, shared });
+        pairs.push({ a: A.handin, b: B.handin, score, identical, shared, ...sharedRarities(A.traits, B.traits, df, prepared.length, commonShare) });
       }
     }
   }
   ranking.sort((x, y) => y.score - x.score);
-  pairs.sort((x, y) => y.score - x.score);
-  return { pairs: pairs.slice(0, maxPairs), ranking, excluded: { kit: kit.size, common: common.size }, options: { commonShare, minScore } };
+  const same = pairs.filter((p) => p.identical).sort((x, y) => y.weight - x.weight);
+  const alike = pairs.filter((p) => !p.identical).sort((x, y) => y.score - x.score);
+  return {
+    pairs: [...same, ...alike.slice(0, maxPairs)], ranking,
+    excluded: { kit: kit.size, common: common.size }, identical: same.length, options: { commonShare, minScore },
+  };
 }

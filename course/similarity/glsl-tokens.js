@@ -33,9 +33,10 @@ export function canonicalNumber(text) {
 /**
  * Tokens of a GLSL source: [{ kind: 'name' | 'known' | 'number' | 'op' | 'directive', text, norm,
  * line, start }] with `norm` the compared form ('$' for a student's name), `line` 1-based and
- * `start` the token's offset in the source.
+ * `start` the token's offset in the source. With `comments`, each comment is a token too (kind
+ * 'comment', its text without the markers, spacing collapsed), for what a student wrote in them.
  */
-export function tokenize(source) {
+export function tokenize(source, { comments = false } = {}) {
   const tokens = [];
   let line = 1;
   let i = 0;
@@ -44,10 +45,12 @@ export function tokenize(source) {
     const c = text[i];
     if (c === '\n') { line++; i++; continue; }
     if (/\s/.test(c)) { i++; continue; }
-    if (text.startsWith('//', i)) { while (i < text.length && text[i] !== '\n') i++; continue; }
-    if (text.startsWith('/*', i)) {
-      const end = text.indexOf('*/', i + 2);
-      const stop = end < 0 ? text.length : end + 2;
+    if (text.startsWith('//', i) || text.startsWith('/*', i)) {
+      const block = text[i + 1] === '*';
+      const end = block ? text.indexOf('*/', i + 2) : text.indexOf('\n', i);
+      const stop = end < 0 ? text.length : block ? end + 2 : end;
+      const body = text.slice(i + 2, block && end >= 0 ? end : stop).replace(/\s+/g, ' ').trim();
+      if (comments && body) tokens.push({ kind: 'comment', text: body, norm: body, line, start: i });
       line += (text.slice(i, stop).match(/\n/g) ?? []).length;
       i = stop;
       continue;

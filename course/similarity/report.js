@@ -19,6 +19,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .code th { font-weight: 600; }
 .page { font-weight: 600; background: #f0f0f3; }
 .note { color: #666; font-size: 12px; }
+ul.rare { margin: .2rem 0 .6rem; } ul.rare code { background: #fff3cd; }
 `;
 
 const MAX_ROWS = 60; // shared statements shown per pair
@@ -30,6 +31,19 @@ const lineLabel = (unit) => (unit.last > unit.first ? `${unit.first}-${unit.last
 function sourceOf(handin, page, id) {
   const shader = handin.sources[page]?.[id];
   return { text: typeof shader === 'string' ? shader : shader?.text ?? '' };
+}
+
+const alike = (pair) => (pair.identical ? 'the same shader text' : `${(100 * pair.score).toFixed(0)}% alike`);
+const KIND_LABELS = { comment: 'comment', name: 'name', number: 'number written' };
+const MAX_RARE = 20;
+
+// What the two share that most of the class does not, rarest first.
+function rareList(pair) {
+  const rare = pair.rare ?? [];
+  if (!rare.length) return pair.identical ? '<p class="note">They share nothing the rest of the class does not write too.</p>' : '';
+  const items = rare.slice(0, MAX_RARE).map((r) => `<li>${KIND_LABELS[r.kind]} <code>${esc(r.text)}</code> <span class="note">(${r.holders === 2 ? 'only these two' : `${r.holders} hand-ins`})</span></li>`);
+  const more = rare.length > MAX_RARE ? `<li class="note">and ${rare.length - MAX_RARE} more</li>` : '';
+  return `<p>Shared and rare in the class:</p><ul class="rare">${items.join('')}${more}</ul>`;
 }
 
 function pairSection(pair, index) {
@@ -45,7 +59,8 @@ function pairSection(pair, index) {
       + `<td class="ln">${lineLabel(s.right)}</td><td>${esc(written(right.text, s.right))}</td></tr>`);
   }
   const more = pair.shared.length > MAX_ROWS ? `<p class="note">${pair.shared.length - MAX_ROWS} more shared statements not shown.</p>` : '';
-  return `<h2 id="pair${index + 1}">${index + 1}. ${esc(pair.a.label)} ↔ ${esc(pair.b.label)}: ${(100 * pair.score).toFixed(0)}% alike</h2>
+  return `<h2 id="pair${index + 1}">${index + 1}. ${esc(pair.a.label)} ↔ ${esc(pair.b.label)}: ${alike(pair)}</h2>
+${rareList(pair)}
 <table class="code"><colgroup><col class="ln"><col><col class="ln"><col></colgroup>
 <tr><th>line</th><th>${esc(pair.a.label)}</th><th>line</th><th>${esc(pair.b.label)}</th></tr>
 ${rows.join('\n')}</table>${more}`;
@@ -55,7 +70,7 @@ ${rows.join('\n')}</table>${more}`;
 export function similarityHtml({ pairs, excluded, options }, count) {
   const summary = pairs.length
     ? `<table><tr><th>#</th><th>hand-in</th><th>hand-in</th><th>alike</th></tr>${pairs
-      .map((p, i) => `<tr><td class="num"><a href="#pair${i + 1}">${i + 1}</a></td><td>${esc(p.a.label)}</td><td>${esc(p.b.label)}</td><td class="num"><span class="bar" style="width:${Math.round(80 * p.score)}px"></span>${(100 * p.score).toFixed(0)}%</td></tr>`)
+      .map((p, i) => `<tr><td class="num"><a href="#pair${i + 1}">${i + 1}</a></td><td>${esc(p.a.label)}</td><td>${esc(p.b.label)}</td><td class="num"><span class="bar" style="width:${Math.round(80 * p.score)}px"></span>${p.identical ? 'same text' : `${(100 * p.score).toFixed(0)}%`}</td></tr>`)
       .join('\n')}</table>`
     : `<p>No pair of hand-ins is ${(100 * options.minScore).toFixed(0)}% alike or more.</p>`;
   return `<!DOCTYPE html>
@@ -68,7 +83,10 @@ copying is for the instructor to judge (a short correct answer can only be writt
 <p class="note">${count} hand-ins compared. Not counted: the ${excluded.kit} statements of the kit skeleton every hand-in
 starts from, and ${excluded.common} statements that more than ${(100 * options.commonShare).toFixed(0)}% of the hand-ins contain.
 A pair's score weighs each shared statement (and each shared pair of consecutive statements) by its length; pairs
-from ${(100 * options.minScore).toFixed(0)}% are listed.</p>
+from ${(100 * options.minScore).toFixed(0)}% are listed. Two hand-ins whose shaders are the same text once spacing and comments
+are set aside are always listed, first, whatever the class shares (a short lesson's correct answers are alike), each with
+what the two share that at most ${(100 * options.commonShare).toFixed(0)}% of the hand-ins hold (comments, names, numbers as
+written), rarest first; those with the rarest go first.</p>
 ${summary}
 ${pairs.map(pairSection).join('\n')}
 </body></html>

@@ -1,8 +1,10 @@
-// The Moodle round trip (course/moodle/): Moodle's names, the worksheet and the comments
-// (course/feedback/summary.js) on their own; the similarity report (course/similarity/) on twenty
-// independent hand-ins and a renamed copy (no browser); then, in Chromium, two "Download all
-// submissions" zips built from Moodle's naming (individual with an English worksheet, groups
-// with a Spanish one) graded end to end, each zip and kit page read once.
+// The Moodle round trip (course/moodle/): Moodle's names, the worksheet, its dates and the
+// comments (course/feedback/summary.js) on their own, and downloads damaged as a whole; the
+// similarity report (course/similarity/) on twenty independent hand-ins and a renamed copy, and
+// on a class whose answers are alike with two hand-ins of the same text (no browser); then, in
+// Chromium, three "Download all submissions" zips built from Moodle's naming (individual with an
+// English worksheet, groups with a Spanish one, one with an entry damaged in the download)
+// graded end to end, each zip and kit page read once; last the CLI, refusing damaged downloads.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -21,9 +23,15 @@ import { readWorksheet, gradeCell, participantIdOf, WorksheetError } from '../..
 import { targetsOf, worksheetPeople } from '../../course/moodle/match.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { compareHandins } from '../../course/similarity/compare.js';
+import { similarityHtml } from '../../course/similarity/report.js';
 import { gradeForMoodle } from '../../course/moodle/roundtrip.js';
-import { submissionFolder, bulkZip, worksheetCsv } from '../fixtures/moodle-bulk.js';
-import { independentVariants, renamedCopy } from '../fixtures/moodle-variants.js';
+import { importableModified } from '../../course/moodle/dates.js';
+import { damagedDownload, DamagedDownloadError } from '../../course/moodle/damaged.js';
+import { unreadHtml } from '../../course/moodle/comment.js';
+import { listZip } from '../../course/grade/archive.js';
+import { strings } from '../../course/feedback/i18n.js';
+import { submissionFolder, bulkZip, worksheetCsv, damageEntry, DAMAGED_DOWNLOADS } from '../fixtures/moodle-bulk.js';
+import { independentVariants, renamedCopy, alikeClass, sameTextCopy } from '../fixtures/moodle-variants.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-moodle-test-'));
@@ -117,6 +125,45 @@ describe('Moodle names, worksheet and comments', () => {
     ]);
     assert.match(commentLines(graded, 'en')[3], /Failing: default \(19\.8% of pixels off\), cube \(hung or failed twice; the instructor looks at it\)/);
   });
+
+  // "Last modified (grade)" as userdate() writes it (strftimedaydatetime; es: '%A, %d de %B de %Y, %H:%M').
+  const DATES = [
+    { cell: 'lunes, 3 de marzo de 2025, 10:15', lang: 'es', out: '2025-03-03 10:15', en: 'Monday, 3 March 2025, 10:15 AM' },
+    { cell: 'miércoles, 17 de septiembre de 2025, 21:05', lang: 'es', out: '2025-09-17 21:05', en: 'Wednesday, 17 September 2025, 9:05 PM' },
+    { cell: '1 de enero de 2026, 00:00', lang: 'es', out: '2026-01-01 00:00', en: 'Thursday, 1 January 2026, 12:00 AM' },
+    { cell: 'Monday, 3 March 2025, 10:15 AM', lang: 'en', out: null },
+    { cell: '-', lang: 'es', out: null },
+    { cell: 'lunes, 3 de marzo de 2025', lang: 'es', out: null },
+    { cell: 'lunes, 3 de marzp de 2025, 10:15', lang: 'es', out: null },
+  ];
+  for (const d of DATES) {
+    test(`"Last modified (grade)" ${JSON.stringify(d.cell)} (${d.lang}) is written back as ${JSON.stringify(d.out)}`, () => {
+      assert.equal(importableModified(d.cell, d.lang), d.out);
+    });
+  }
+  // Moodle's importer reads the cell with PHP's strtotime() (importgradeslib.php, next()).
+  const php = spawnSync('php', ['-v']).status === 0;
+  test('PHP\'s strtotime() reads the rewritten dates as the English ones and not the Spanish ones', { skip: !php && 'no php on this machine (Debian: apt-get install php-cli)' }, () => {
+    const dated = DATES.filter((d) => d.en);
+    const code = `date_default_timezone_set('Europe/Madrid'); echo json_encode(array_map(fn ($s) => strtotime($s), json_decode($argv[1])));`;
+    const run = spawnSync('php', ['-r', code, JSON.stringify(dated.flatMap((d) => [d.cell, d.out, d.en]))], { encoding: 'utf8' });
+    assert.equal(run.status, 0, run.stderr);
+    const times = JSON.parse(run.stdout);
+    dated.forEach((d, i) => {
+      const [spanish, rewritten, english] = times.slice(3 * i, 3 * i + 3);
+      assert.equal(spanish, false, `${d.cell}: Moodle cannot read it`);
+      assert.ok(Number.isInteger(rewritten) && rewritten === english, `${d.out}: ${rewritten}, ${d.en}: ${english}`);
+    });
+  });
+
+  for (const lang of ['es', 'en']) {
+    test(`${lang}: the comment for a file the download did not give back blames the download, not the student`, () => {
+      const comment = unreadHtml(lang);
+      assert.match(comment, lang === 'es' ? /no se pudo leer de la descarga de Moodle del profesor.*El profesor lo revisará contigo/ : /could not be read from the instructor(&#39;|')s Moodle download.*The instructor will check it with you/);
+      assert.doesNotMatch(comment, /zip|CRC|corrupt|could not be graded|No se pudo corregir/);
+      assert.notEqual(comment, strings(lang).rejected('x'));
+    });
+  }
 });
 
 describe('similarity report (no browser)', () => {
@@ -150,6 +197,43 @@ describe('similarity report (no browser)', () => {
   });
 });
 
+describe('similarity in a class whose answers are alike (no browser)', () => {
+  const kitSources = sourcesOf(kit);
+  const alike = alikeClass(kitSources['phong.html'], 8, 3);
+  const handins = alike.map((v, i) => ({ id: `a${i}`, label: `alike ${i}`, sources: { ...kitSources, 'phong.html': v.shaders } }));
+  handins.push({ id: 'copy', label: 'copy of 3', sources: { ...kitSources, 'phong.html': sameTextCopy(alike[3]) } });
+  const result = compareHandins(handins, kitSources);
+  const isCopy = (p) => p.a.id === 'a3' && p.b.id === 'copy';
+
+  test('every statement of the answer is common to the class, so no pair of different authors is listed', () => {
+    assert.ok(result.excluded.common > 10);
+    assert.ok(result.ranking.filter((p) => !p.identical).every((p) => p.score === 0));
+    assert.deepEqual(result.pairs.filter((p) => !p.identical), []);
+  });
+  test('the two hand-ins of the same text are listed first, with what only they share', () => {
+    const [first] = result.pairs;
+    assert.ok(first && isCopy(first), JSON.stringify(result.pairs.map((p) => [p.a.id, p.b.id])));
+    assert.equal(first.identical, true);
+    assert.equal(first.score, 1);
+    const rare = first.rare.map((r) => `${r.kind}:${r.text}`);
+    assert.ok(rare.includes(`comment:${alike[3].comment.replace(/^\/\/\s*/, '')}`), rare.join(', '));
+    for (const role of ['N', 'V', 'L', 'H', 'd2']) assert.ok(rare.includes(`name:${alike[3].names[role]}`), `${role}: ${rare.join(', ')}`);
+    assert.ok(first.rare.every((r) => r.holders === 2), 'only the two hold them');
+    assert.ok(first.shared.length > 10, 'their statements are shown side by side');
+  });
+  test('identical textbook answers are listed too, after the pair whose shared traits are rarer', () => {
+    const textbook = result.pairs.filter((p) => p.identical && !isCopy(p));
+    assert.deepEqual(textbook.map((p) => [p.a.id, p.b.id]), [['a8', 'a9'], ['a8', 'a10'], ['a9', 'a10']]);
+    assert.ok(textbook.every((p) => p.weight < result.pairs[0].weight && p.rare.every((r) => r.holders === 3)));
+    assert.equal(result.identical, 4);
+  });
+  test('the page says the copy is the same text and quotes what only the two share', () => {
+    const html = similarityHtml(result, handins.length);
+    assert.match(html, /alike 3 ↔ copy of 3: the same shader text/);
+    assert.ok(html.includes(`<code>${alike[3].names.d2}</code> <span class="note">(only these two)</span>`));
+  });
+});
+
 // ---- In Chromium: the round trip end to end, one scene per page to keep it short.
 const SCENES = { size: '160x160', pages: { phong: [{ name: 'default', points: 2, params: {} }], envMapping: [{ name: 'default', points: 2, params: {} }], normalMapping: [{ name: 'default', points: 2, params: {} }] } };
 const readme = (group) => strToU8(formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' }));
@@ -170,6 +254,32 @@ const ES_PEOPLE = [
   { uniqueid: 2003, fullname: 'Pablo Ruiz', email: 'pr@example.org', group: 'Grupo B', submitted: true },
   { uniqueid: 2004, fullname: 'Carla Vidal', email: 'cv@example.org', group: 'Grupo C', submitted: false },
 ];
+// Graded before (their "Last modified (grade)" holds a date): one whose file the download damaged.
+const DAMAGED_PEOPLE = [
+  { uniqueid: 3001, fullname: 'Irene Soto', email: 'is@example.org', submitted: true, marked: true },
+  { uniqueid: 3002, fullname: 'Tomás Vera', email: 'tv@example.org', submitted: true, marked: true, grade: '5,00' },
+];
+
+describe('a download damaged as a whole (no browser)', () => {
+  const download = bulkZip({
+    [submissionFolder(EN_PEOPLE[0])]: { 'VID_practica03_Grupo01.zip': handinZip(pick(solution), 1) },
+    [submissionFolder(EN_PEOPLE[1])]: { 'VID_practica03_Grupo02.zip': handinZip(pick(kit), 2) },
+  });
+  const handin = handinZip(pick(solution), 3);
+  for (const [how, cut] of Object.entries(DAMAGED_DOWNLOADS)) {
+    test(`${how}: yauzl refuses it; a download is told from a student's hand-in cut the same way`, async () => {
+      const dir = fs.mkdtempSync(path.join(tmp, 'cut-'));
+      const files = { download: path.join(dir, 'PRACTICA03-42.zip'), handin: path.join(dir, 'VID_practica03_Grupo03.zip') };
+      fs.writeFileSync(files.download, cut(download));
+      fs.writeFileSync(files.handin, cut(handin));
+      for (const file of Object.values(files)) await assert.rejects(listZip(new Uint8Array(fs.readFileSync(file))), /not a zip file|corrupt zip/);
+      const error = damagedDownload(files.download, 'not a zip file');
+      assert.ok(error instanceof DamagedDownloadError);
+      assert.match(error.message, /PRACTICA03-42\.zip starts as Moodle's "Download all submissions" zip but cannot be read as a whole \(not a zip file\).*Download it again from Moodle/);
+      assert.equal(damagedDownload(files.handin, 'not a zip file'), null);
+    });
+  }
+});
 
 describe('the round trip in Chromium', () => {
   const runs = {};
@@ -186,12 +296,20 @@ describe('the round trip in Chromium', () => {
       [submissionFolder({ group: 'Grupo A', groupid: 501 })]: { 'VID_practica03_Grupo11.zip': handinZip(broken(), 11) },
       [submissionFolder({ group: 'Grupo B', groupid: 502 })]: { 'VID_practica03_Grupo12.zip': handinZip(pick(kit), 12) },
     });
+    // Stored, so one bit flipped in Tomás's zip fails the entry's CRC check and nothing else.
+    const damagedZip = handinZip(pick(solution), 22);
+    const damagedBulk = damageEntry(bulkZip({
+      [submissionFolder(DAMAGED_PEOPLE[0])]: { 'VID_practica03_Grupo21.zip': handinZip(pick(solution), 21) },
+      [submissionFolder(DAMAGED_PEOPLE[1])]: { 'VID_practica03_Grupo22.zip': damagedZip },
+    }, { level: 0 }), damagedZip);
     const specs = {
       en: { bulk: enBulk, sheet: worksheetCsv({ lang: 'en', people: EN_PEOPLE, maxGrade: '10.00' }) },
       es: { bulk: esBulk, sheet: worksheetCsv({ lang: 'es', team: true, people: ES_PEOPLE, maxGrade: '10,00', bom: true, eol: '\r\n', quoteAll: true }) },
+      damaged: { lang: 'es', bulk: damagedBulk, sheet: worksheetCsv({ lang: 'es', people: DAMAGED_PEOPLE, maxGrade: '10,00' }) },
     };
-    for (const [lang, spec] of Object.entries(specs)) {
-      const dir = path.join(tmp, lang);
+    for (const [name, spec] of Object.entries(specs)) {
+      const lang = spec.lang ?? name;
+      const dir = path.join(tmp, name);
       fs.mkdirSync(dir);
       const bulkFile = path.join(dir, `PRACTICA03-Práctica 03-${lang}-42.zip`);
       const sheetFile = path.join(dir, 'Grading worksheet.csv');
@@ -211,7 +329,7 @@ describe('the round trip in Chromium', () => {
       } finally {
         fs.readFileSync = readFileSync;
       }
-      runs[lang] = { result, out, spec, reads, bulkFile, sheetFile, written: fs.readFileSync(path.join(out, 'worksheet.csv')) };
+      runs[name] = { result, out, spec, reads, bulkFile, sheetFile, written: fs.readFileSync(path.join(out, 'worksheet.csv')) };
     }
   });
 
@@ -310,6 +428,37 @@ describe('the round trip in Chromium', () => {
     assert.match(html, /This page changes no grade/);
     assert.deepEqual(fs.readFileSync(path.join(tmp, 'en', 'Grading worksheet.csv')), runs.en.spec.sheet.bytes);
   });
+
+  test('an entry the download damaged: the instructor is told, the student is not blamed, the grade stays empty', () => {
+    const { result, out } = runs.damaged;
+    const { header, byId } = cells(runs.damaged);
+    const [g, c] = [column(header, 'Calificación'), column(header, 'Comentarios de retroalimentación')];
+    assert.equal(byId[3001][g], '10,00', 'the other hand-in of the download is graded');
+    assert.equal(byId[3002][g], '5,00', 'the grade stays as it was: the instructor\'s to decide');
+    assert.equal(byId[3002][c], unreadHtml('es'));
+    assert.doesNotMatch(byId[3002][c], /zip|No se pudo corregir/);
+    const row = result.rows.find((r) => r.file.includes('Tomás Vera_3002'));
+    assert.match(row.reason, /could not be read from the download PRACTICA03-Práctica 03-es-42\.zip \(corrupt zip \(.*fails its CRC check.*\)\): the download is damaged there, not the student's file; download it again from Moodle, or ask the student for the file/);
+    assert.doesNotMatch(row.reason, /not a zip file/);
+    assert.ok(!fs.existsSync(path.resolve(row.file)), 'no empty file written in its place');
+    assert.ok(result.moodle.notes.some((n) => /^Tomás Vera_3002_assignsubmission_file\/VID_practica03_Grupo22\.zip: could not be read from the download/.test(n)), result.moodle.notes.join('\n'));
+    const csv = fs.readFileSync(path.join(out, 'grades.csv'), 'utf8');
+    assert.match(csv, /could not be read from the download/);
+    assert.doesNotMatch(csv, /not a zip file/);
+    const page = new TextDecoder().decode(unzipSync(fs.readFileSync(path.join(out, 'feedback.zip')))['Tomás Vera_3002_assignfeedback_file/practica03-retroalimentacion.html']);
+    assert.match(page, /no se pudo leer de la descarga de Moodle del profesor/);
+    assert.doesNotMatch(page, /not a zip|could not be read from the download/);
+  });
+
+  test('Spanish dates Moodle cannot read back are rewritten in the rows filled, and only there', () => {
+    const before = parse(runs.damaged.spec.sheet.bytes, { bom: true });
+    const afterRows = parse(runs.damaged.written, { bom: true });
+    const m = before[0].indexOf('Última modificación (calificación)');
+    assert.deepEqual(afterRows.slice(1).map((r) => r[m]), ['2025-03-03 10:15', '2025-03-03 10:15']);
+    const filled = ['Calificación', 'Comentarios de retroalimentación', 'Última modificación (calificación)'].map((n) => before[0].indexOf(n));
+    for (let r = 1; r < before.length; r++) assert.deepEqual(afterRows[r].filter((_, i) => !filled.includes(i)), before[r].filter((_, i) => !filled.includes(i)));
+    assert.equal(before[1][m], 'lunes, 3 de marzo de 2025, 10:15', 'as Moodle wrote it');
+  });
 });
 
 describe('the grade CLI with Moodle options', () => {
@@ -319,13 +468,32 @@ describe('the grade CLI with Moodle options', () => {
     { name: 'an unknown --lang', args: () => [tmp, '--lang', 'fr'], code: 2, stderr: /--lang es or en/ },
     { name: 'a worksheet where the filled one goes', args: () => [tmp, '--worksheet', path.join(tmp, 'cli', 'worksheet.csv'), '--out', path.join(tmp, 'cli')], code: 2, stderr: /--worksheet outside --out/ },
   ];
-  before(() => fs.writeFileSync(path.join(tmp, 'w.csv'), 'Name,Mark\nAna,7\n'));
+  // A download damaged as a whole stops the grading before it starts, with or without the worksheet.
+  const download = bulkZip({
+    [submissionFolder(EN_PEOPLE[0])]: { 'VID_practica03_Grupo01.zip': handinZip(pick(solution), 1) },
+    [submissionFolder(EN_PEOPLE[1])]: { 'VID_practica03_Grupo02.zip': handinZip(pick(kit), 2) },
+  });
+  const cutFile = (how) => path.join(tmp, 'cut', `${how.replace(/\W+/g, '-')}`, 'PRACTICA03-Práctica 03-42.zip');
+  const sheet = () => path.join(tmp, 'cut', 'Grading worksheet.csv');
+  for (const how of Object.keys(DAMAGED_DOWNLOADS)) {
+    CASES.push({ name: `a download ${how}, with --worksheet`, args: () => [cutFile(how), '--worksheet', sheet(), '--out', path.join(tmp, 'cli')], code: 1, stderr: /PRACTICA03-Práctica 03-42\.zip starts as Moodle's "Download all submissions" zip but cannot be read as a whole \((not a zip file|corrupt zip).*\): it was cut short or damaged on the way\. Download it again from Moodle/ });
+  }
+  CASES.push({ name: 'a download cut to 55 %, without --worksheet', args: () => [cutFile('cut to 55 %'), '--out', path.join(tmp, 'cli')], code: 1, stderr: /cannot be read as a whole/ });
+  before(() => {
+    fs.writeFileSync(path.join(tmp, 'w.csv'), 'Name,Mark\nAna,7\n');
+    for (const [how, cut] of Object.entries(DAMAGED_DOWNLOADS)) {
+      fs.mkdirSync(path.dirname(cutFile(how)), { recursive: true });
+      fs.writeFileSync(cutFile(how), cut(download));
+    }
+    fs.writeFileSync(sheet(), worksheetCsv({ lang: 'en', people: EN_PEOPLE, maxGrade: '10.00' }).bytes);
+  });
   for (const c of CASES) {
     test(`${c.name}: exit ${c.code}, before any grading`, () => {
       const result = run(c.args());
       assert.equal(result.status, c.code, result.stderr);
       assert.match(result.stderr, c.stderr);
       assert.ok(!fs.existsSync(path.join(tmp, 'cli', 'grades.csv')));
+      assert.ok(!fs.existsSync(path.join(tmp, 'cli', 'worksheet.csv')));
     });
   }
 });
