@@ -9,7 +9,8 @@ import { uniformsOf, toUniform } from './keys.js';
 import { LIGHTS } from './material.js';
 import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap, release } from './assets.js';
 
-// Texture keys: what loads them, what stands in for "none", the message when a load fails.
+// Texture keys: what loads them (given the renderer: a cube map is copied on the GPU, js/assets.js),
+// what stands in for "none", the message when a load fails.
 const TEXTURES = {
   texture: { none: defaultDiffuse, load: loadTexture, error: 'badImage' },
   normalMap: { none: flatNormalMap, load: loadTexture, error: 'badImage' },
@@ -102,7 +103,7 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     const value = state[key];
     const name = file?.name ?? value;
     const loaded = await loading(key, name,
-      async () => (file || value !== 'none' ? slot.load(file ?? value) : slot.none()),
+      async () => (file || value !== 'none' ? slot.load(file ?? value, viewer.renderer) : slot.none()),
       () => messages.show(t(slot.error, { file: name }), { kind: 'error' }));
     if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
     const texture = loaded.value; // null: no cube map

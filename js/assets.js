@@ -33,7 +33,8 @@ function keep(key, load) {
 
 /** Frees a geometry or texture taken off the mesh, unless it is a kept bundled asset. */
 export function release(asset) {
-  if (asset && !shared.has(asset)) asset.dispose();
+  // A copied cube map's texture belongs to its render target, which holds the framebuffers.
+  if (asset && !shared.has(asset)) (asset.renderTarget ?? asset).dispose();
 }
 
 /** A bundled mesh name ('sphere') or a path ('data/meshes/x.obj') to a URL. */
@@ -115,9 +116,18 @@ function decodeTexture(source) {
   });
 }
 
-/** Loads a six-face cube map (kept) from a folder holding posx.jpg … negz.jpg. */
-export function loadCubeMap(folder) {
-  return keep(`cube ${folder}`, () => decodeCubeMap(folder));
+/**
+ * Loads a six-face cube map (kept) from a folder holding posx.jpg … negz.jpg, copied by
+ * `renderer` into the texture the lesson samples (copyCubeMap).
+ */
+export function loadCubeMap(folder, renderer) {
+  return keep(`cube ${folder}`, async () => {
+    const faces = await decodeCubeMap(folder);
+    const texture = copyCubeMap(renderer, faces);
+    texture.name = faces.name;
+    faces.dispose(); // its GPU copy was only the source of this one
+    return texture;
+  });
 }
 
 function decodeCubeMap(folder) {
@@ -133,4 +143,41 @@ function decodeCubeMap(folder) {
       () => reject(new Error(fileName(folder))),
     );
   });
+}
+
+/**
+ * `source` (a cube texture) copied into a new WebGLCubeRenderTarget of the same face size;
+ * returns its texture (`texture.renderTarget` is the target: release() disposes it).
+ *
+ * Why: cube-map files follow the RenderMan/OpenGL convention, which looks at the cube from
+ * outside, and three.js mirrors x whenever it samples an image CubeTexture (the x flip put in
+ * envMapRotation by WebGLMaterials.js and in backgroundRotation by WebGLBackground.js), but not
+ * a render target's cube texture (the note in WebGLCubeRenderTarget.js). Drawn as a background
+ * by a CubeCamera, the faces land in the target in three.js's own orientation, so the handout's
+ * plain lookup of the reflection vector, textureCube(environmentMap, r) (section 4), sees what
+ * three.js's mirrors and backgrounds see. The source is sampled NEAREST and each target texel's centre looks at the
+ * centre of one source texel (same size, 90-degree faces), so the copy moves texels unchanged;
+ * then the target builds its mipmaps as the loaded texture did (LinearMipmapLinear).
+ * `mipmaps: false` gives a copy without them (research/page/variants.js, mipmaps=0); a source
+ * already on the GPU keeps its filters there, but at the centre of a texel, at the size of the
+ * level it copies, linear filtering reads that texel alone.
+ */
+export function copyCubeMap(renderer, source, { mipmaps = true } = {}) {
+  const size = source.image[0].width;
+  const target = new THREE.WebGLCubeRenderTarget(size, {
+    type: THREE.UnsignedByteType,
+    colorSpace: THREE.NoColorSpace,
+    generateMipmaps: mipmaps,
+    minFilter: mipmaps ? THREE.LinearMipmapLinearFilter : THREE.LinearFilter,
+    magFilter: THREE.LinearFilter,
+    depthBuffer: false,
+  });
+  const filters = [source.minFilter, source.magFilter];
+  source.minFilter = THREE.NearestFilter;
+  source.magFilter = THREE.NearestFilter;
+  const scene = new THREE.Scene();
+  scene.background = source;
+  new THREE.CubeCamera(0.1, 10, target).update(renderer, scene);
+  [source.minFilter, source.magFilter] = filters;
+  return target.texture;
 }

@@ -1,7 +1,8 @@
 // "Show environment": the cube map drawn behind the mesh, fixed to the camera like the lesson's
 // reflection (handout, section 4: the environment stays put while the object turns), so a
 // student sees what the mirror reflects. A full-screen triangle pair at the far plane whose
-// view-space direction looks the cube map up with the same x mirror as envMapping.html.
+// view-space direction looks the cube map up as the mirror does, plainly: the layer's cube map
+// is already in three.js's orientation (js/assets.js, copyCubeMap).
 
 import * as THREE from 'three';
 
@@ -18,9 +19,7 @@ const fragmentShader = /* glsl */ `
 uniform samplerCube environmentMap;
 varying vec3 vDirection;
 void main() {
-  vec3 d = normalize(vDirection);
-  // three.js mirrors x for image cube maps (see envMapping.html).
-  gl_FragColor = vec4(textureCube(environmentMap, vec3(-d.x, d.y, d.z)).rgb, 1.0);
+  gl_FragColor = vec4(textureCube(environmentMap, normalize(vDirection)).rgb, 1.0);
 }`;
 
 export function createEnvironmentBackground(camera) {
@@ -37,7 +36,7 @@ export function createEnvironmentBackground(camera) {
   quad.visible = false;
   return {
     object: quad,
-    /** Shows `texture` (a CubeTexture) or hides the background when null or when show is off. */
+    /** Shows `texture` (the layer's cube map) or hides the background when null or when show is off. */
     update(texture, show) {
       material.uniforms.environmentMap.value = texture;
       quad.visible = Boolean(show && texture);

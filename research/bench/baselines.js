@@ -11,8 +11,8 @@
 //   (1 - f0) 2^(...) term, under 1% where the highlight is (v.h near 1);
 // - c_diff: the same image, uploaded as sRGB so the sampler decodes it (three's way), and the
 //   output encoded to sRGB by three (outputColorSpace), instead of from_sRGB / to_sRGB in GLSL.
-// envMapping: the cube map as the lesson reads it (no decoding, linear output); three mirrors x
-// for image cube maps as the lesson does. MeshPhongMaterial reflects per fragment; MeshBasic-
+// envMapping: the cube map as the lesson reads it (no decoding, linear output), a render target's
+// texture (js/assets.js), which three samples without a flip, as the lesson does. MeshPhongMaterial reflects per fragment; MeshBasic-
 // Material computes the reflection vector per vertex (envmap_pars_vertex: no ENV_WORLDPOS).
 
 export const BASELINES = {

@@ -41,7 +41,7 @@ async function buildRow(spec) {
     case 'lesson':
       return { material: lesson };
     case 'variant':
-      return { material: buildVariant(lesson, spec.spec, { sources }).material };
+      return { material: buildVariant(lesson, spec.spec, { sources, renderer: lab.renderer }).material };
     case 'sphere':
       return { material: lesson, geometry: sphereMesh(spec.segments, { tangents: Boolean(lesson.uniforms.normalMap) }).geometry };
     case 'texture': {

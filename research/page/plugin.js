@@ -34,7 +34,7 @@ function install(host) {
     current = { key, variant: null };
     if (describeSpec(spec()) !== 'lesson') {
       try {
-        current.variant = buildVariant(scene.material, spec(), { sources: shaders.sources, strictMath: state.strictMath });
+        current.variant = buildVariant(scene.material, spec(), { sources: shaders.sources, strictMath: state.strictMath, renderer: viewer.renderer });
       } catch (error) {
         messages.show(error.message, { kind: 'error', group: 'variants' });
       }

@@ -9,6 +9,7 @@ import * as THREE from 'three';
 import { isDefault } from './keys.js';
 import { withStrictMath } from './strict-math.js';
 import { meshFromObj } from '../../js/mesh.js';
+import { copyCubeMap, release } from '../../js/assets.js';
 import { gouraudShaders, withGamma22 } from './variant-shaders.js';
 import { emulateFp16 } from './fp16-emulation.js';
 
@@ -27,10 +28,11 @@ export function describeSpec(spec) {
  * mipmaps } with the URL's values; sources: { vertex, fragment }, the student's text;
  * strictMath: wrap as the page does. Uniform objects are shared with the lesson (the sliders and
  * lights move both), except texture uniforms when mipmaps are off: those hold a copy of the
- * lesson's texture without mipmaps, kept current by the returned sync().
+ * lesson's texture without mipmaps, kept current by the returned sync() (`renderer` makes the
+ * copy of a cube map, which lives only on the GPU).
  * @returns {{ material: THREE.ShaderMaterial, sync(): void, dispose(): void }}
  */
-export function buildVariant(lesson, spec, { sources, strictMath = false }) {
+export function buildVariant(lesson, spec, { sources, strictMath = false, renderer = null }) {
   let { vertex: vertexShader, fragment: fragmentShader } = sources;
   if (spec.shading === 'gouraud') {
     if (!lesson.uniforms.lightPositions) throw new Error('variants: shading=gouraud needs a lit lesson (lightPositions)');
@@ -48,8 +50,9 @@ export function buildVariant(lesson, spec, { sources, strictMath = false }) {
     for (const name of TEXTURE_UNIFORMS) {
       const source = lesson.uniforms[name]?.value;
       if (source === undefined || copies.get(name)?.source === source) continue;
-      copies.get(name)?.copy?.dispose?.();
-      const copy = source ? withoutMipmaps(source) : source;
+      const old = copies.get(name);
+      if (old && old.copy !== old.source) release(old.copy);
+      const copy = source ? withoutMipmaps(source, renderer) : source;
       copies.set(name, { source, copy });
       uniforms[name] = { value: copy };
     }
@@ -68,7 +71,7 @@ export function buildVariant(lesson, spec, { sources, strictMath = false }) {
     sync,
     dispose() {
       material.dispose();
-      for (const { source, copy } of copies.values()) if (copy !== source) copy?.dispose?.();
+      for (const { source, copy } of copies.values()) if (copy !== source) release(copy);
     },
   };
 }
@@ -76,10 +79,17 @@ export function buildVariant(lesson, spec, { sources, strictMath = false }) {
 /**
  * A copy of an image texture sampled without mipmaps (minFilter LinearFilter), for mipmaps=0:
  * it shares the image, gets its own GPU texture, and leaves the lesson's mipmapped one as it
- * was. Data textures (the 1x1 stand-ins) have none to remove.
+ * was. Data textures (the 1x1 stand-ins) have none to remove. The page's cube map is a render
+ * target's texture (js/assets.js) with no image to share: `renderer` copies its level 0 again.
  */
-export function withoutMipmaps(texture) {
+export function withoutMipmaps(texture, renderer) {
   if (texture.isDataTexture || !texture.generateMipmaps) return texture;
+  if (texture.isRenderTargetTexture) {
+    if (!renderer) throw new Error('variants: mipmaps=0 on a cube map needs the renderer (buildVariant\'s renderer option)');
+    const copy = copyCubeMap(renderer, texture, { mipmaps: false });
+    copy.name = `${texture.name} (no mipmaps)`;
+    return copy;
+  }
   const copy = texture.clone();
   copy.generateMipmaps = false;
   copy.minFilter = THREE.LinearFilter;

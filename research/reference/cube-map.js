@@ -1,5 +1,11 @@
-// Cube maps for the float64 reference: the six face images envMapping.html loads, and the
-// lookup textureCube() does at magnification, in float64.
+// Cube maps for the float64 reference: the six faces envMapping.html samples, and the lookup
+// textureCube() does at magnification, in float64.
+//
+// The faces are the files' in three.js's orientation, as js/assets.js's copyCubeMap leaves them
+// on the GPU: three.js mirrors x when it samples an image CubeTexture and the copy (a background
+// drawn by a CubeCamera) bakes that in. A direction d of that copy reads the files along
+// (-d.x, d.y, d.z): by table 3.21 that is +x's texel from -x's file and -x's from +x's, every
+// face mirrored left to right (s -> 1 - s, t kept).
 //
 // Face selection and face coordinates: OpenGL ES 3.0, section 3.8.9, table 3.21 (the major
 // axis of the direction picks the face; sc, tc are the other two components with the signs of
@@ -16,9 +22,28 @@ import { loadImage } from './texture.js';
 
 export const FACES = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'];
 
-/** Loads posx.jpg ... negz.jpg from a folder (js/assets.js's CUBE_FACES and file names). */
+/**
+ * The faces the page samples, from posx.jpg ... negz.jpg in a folder (js/assets.js's CUBE_FACES
+ * and file names): threeOrientation of the files.
+ */
 export function loadCubeMap(folder) {
-  return Object.fromEntries(FACES.map((face) => [face, loadImage(path.join(folder, `${face}.jpg`))]));
+  return threeOrientation(Object.fromEntries(FACES.map((face) => [face, loadImage(path.join(folder, `${face}.jpg`))])));
+}
+
+// The file each face of the copy comes from (the x faces swap; see the top of this file).
+const SOURCE_FACE = { posx: 'negx', negx: 'posx', posy: 'posy', negy: 'negy', posz: 'posz', negz: 'negz' };
+
+/** Six face images as the files hold them -> the faces of js/assets.js's copy of them. */
+export function threeOrientation(files) {
+  return Object.fromEntries(FACES.map((face) => [face, mirrorRows(files[SOURCE_FACE[face]])]));
+}
+
+function mirrorRows({ width, height, data }) {
+  const out = new Uint8Array(data.length);
+  for (let j = 0; j < height; j++) {
+    for (let i = 0; i < width; i++) out.set(data.subarray(4 * (j * width + i), 4 * (j * width + i) + 4), 4 * (j * width + width - 1 - i));
+  }
+  return { width, height, data: out };
 }
 
 /**

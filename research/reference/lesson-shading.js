@@ -6,7 +6,8 @@
 // - phong (§3): to_sRGB(exposure * sum (1/r^2)(c_diff + (n.h)^m) I_light (n.l)), c_diff the
 //   texel through from_sRGB; no ambient, no shadows, no energy normalisation.
 // - envMapping (§4): the cube-map texel along r = reflect(v, n), v from the camera to the
-//   point; x mirrored as three mirrors image cube maps (envMapping.html's comment).
+//   point, looked up as it is: the page's cube map is in three.js's orientation (js/assets.js
+//   copies the files into it; cube-map.js's loadCubeMap gives the same faces).
 // - normalMapping (§5): the §3 sum with n = normalize([T B N] n_t), n_t = texel - 0.5 with y
 //   negated (DirectX map) and x, y times bumpiness.
 //
@@ -81,13 +82,12 @@ export const LESSON_SHADERS = {
   },
 };
 
-/** §4: the cube-map direction of the mirror, r = reflect(v, n) with x mirrored (or null). */
+/** §4: the cube-map direction of the mirror, r = reflect(v, n) (or null). */
 export function mirrorLookup(frag) {
   const n = unitNormal(frag);
   if (!n) return null;
   const v = normalize(frag.p); // camera (view-space origin) -> point, as reflect() wants it
-  const r = sub(v, scale(n, 2 * dot(n, v)));
-  return [-r[0], r[1], r[2]];
+  return sub(v, scale(n, 2 * dot(n, v)));
 }
 
 /**
