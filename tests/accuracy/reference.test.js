@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import pngjs from 'pngjs';
 import { decodeImage, sampleBilinear, solidImage } from '../../research/reference/texture.js';
-import { cubeFace, sampleCube, FACES } from '../../research/reference/cube-map.js';
+import { cubeFace, sampleCube, threeOrientation, FACES } from '../../research/reference/cube-map.js';
 import { mipChain, roundHalfEven, piecewiseLog2, lambda2D, lambdaCube, sampleMipmapped } from '../../research/reference/mipmap.js';
 import { LESSON_SHADERS, LESSON_LOOKUPS, mappedNormal, mirrorLookup } from '../../research/reference/lesson-shading.js';
 import { decodeFloat32, decodePass, coverageMask, nonFinite, screenDerivatives } from '../../research/reference/float-pass.js';
@@ -142,14 +142,35 @@ test('lesson-shading.js: normalMapping with a texel of exactly 0.5 keeps N, and 
   near(flat, LESSON_SHADERS.phong(withTexels({ ...FRAG, n: [0, 0, 1] }, [0.5, 0.5, 0.5]), SCENE), 1e-12, 'flat map = phong');
 });
 
-test('lesson-shading.js: envMapping looks up reflect(v, n) with x mirrored', () => {
+test('lesson-shading.js: envMapping looks up reflect(v, n) as it is', () => {
   let asked;
   const frag = { p: [0, 0, -5], n: [1, 0, 1], textureCube: (name, d) => ((asked = [name, d]), TEXEL) };
   assert.deepEqual(LESSON_SHADERS.envMapping(frag, SCENE), TEXEL);
-  // v = (0, 0, -1), n = (1, 0, 1)/sqrt 2: r = v - 2 (n.v) n = (1, 0, 0); the lookup mirrors x.
+  // v = (0, 0, -1), n = (1, 0, 1)/sqrt 2: r = v - 2 (n.v) n = (1, 0, 0), looked up unchanged.
   assert.equal(asked[0], 'envMap');
-  near(asked[1], [-1, 0, 0], 1e-15, 'direction');
+  near(asked[1], [1, 0, 0], 1e-15, 'direction');
 });
+
+// js/assets.js's copy of the files, on 2x1 faces (left texel, right texel) named after their file:
+// each face of the copy is the file of its SOURCE face, left and right swapped.
+const FILE_FACES = Object.fromEntries(FACES.map((f, k) => [f, { width: 2, height: 1, data: new Uint8Array([k, 0, 0, 255, k, 1, 0, 255]) }]));
+const COPY_TABLE = [['posx', 'negx'], ['negx', 'posx'], ['posy', 'posy'], ['negy', 'negy'], ['posz', 'posz'], ['negz', 'negz']];
+for (const [face, file] of COPY_TABLE) {
+  test(`cube-map.js: the copy's ${face} is ${file}.jpg mirrored left to right`, () => {
+    const { data } = threeOrientation(FILE_FACES)[face];
+    assert.deepEqual([...data], [FACES.indexOf(file), 1, 0, 255, FACES.indexOf(file), 0, 0, 255]);
+  });
+}
+
+// What three.js's flip means: the copy along d is the files along (-d.x, d.y, d.z), in and
+// between faces (the bilinear footprint crosses edges the same way mirrored).
+const COPY_DIRECTIONS = [[1, 0.1, -0.2], [-1, 0.3, 0.4], [0.2, 0.9, -0.3], [-0.3, -0.8, 0.1], [0.25, -0.2, 0.9], [-0.4, 0.1, -0.7], [0.6, 0.6, 0.2]];
+const GRADIENT = Object.fromEntries(FACES.map((f, k) => [f, image(Array.from({ length: 4 }, (_, j) => Array.from({ length: 4 }, (_, i) => [40 * k + 10 * i, 60 * j, 255 - 30 * k])))]));
+for (const d of COPY_DIRECTIONS) {
+  test(`cube-map.js: the copy along (${d}) is the files along (${[-d[0], d[1], d[2]]})`, () => {
+    near(sampleCube(threeOrientation(GRADIENT), d), sampleCube(GRADIENT, [-d[0], d[1], d[2]]), 1e-12, 'flip');
+  });
+}
 
 test('lesson-shading.js: a vanished normal falls back to the triangle normal; none at all has no value', () => {
   const frag = withTexels({ ...FRAG, n: [0, 0, 0], dpdx: [0.01, 0, 0], dpdy: [0, 0.01, 0] });
