@@ -1,17 +1,16 @@
 // The second engine: Debian's Firefox ESR driven by puppeteer-core over WebDriver BiDi, headful
 // under an Xvfb of its own (Mesa's llvmpipe gives it WebGL 2 there; headless Firefox has no
 // WebGL on this machine), or headless when a test wants a page without WebGL.
-// Same session shape as infra/browser.js's startLab where that is cheap: { browser, baseUrl,
-// engine, version, newPage(), close() }. puppeteer drives Firefox over WebDriver BiDi by default
-// with `browser: 'firefox'` (pptr.dev, "WebDriver BiDi support"); puppeteer-core downloads no
+// infra/browser.js's startLab({ engine: 'firefox' }) serves the pages to it, and
+// infra/open-page.js opens them as it does in Chromium. puppeteer drives Firefox over WebDriver
+// BiDi by default with `browser: 'firefox'` (pptr.dev, "WebDriver BiDi support"); puppeteer-core downloads no
 // browser and needs an `executablePath` (node_modules/puppeteer-core/lib/esm/puppeteer/node/
 // FirefoxLauncher.js). puppeteer-core is pinned at 24.43.1, the last release for Node 20 (25+
 // needs Node >= 22.12).
 import fs from 'node:fs';
 import { spawn } from 'node:child_process';
 import puppeteer from 'puppeteer-core';
-import { REPO_ROOT } from './browser.js';
-import { startServer } from './static-server.js';
+import { settleWithin } from './timeout.js';
 
 export const FIREFOX_CANDIDATE = '/usr/bin/firefox-esr';
 export const XVFB = '/usr/bin/Xvfb';
@@ -21,7 +20,7 @@ const XVFB_TIMEOUT_MS = 30_000;
 // Prefs written into the throw-away profile (puppeteer's createProfile adds its own, which
 // already turn off updates, telemetry and first-run pages).
 export const FIREFOX_PREFS = {
-  // One CSS pixel per device pixel whatever Xvfb's DPI, as the Chromium session's deviceScaleFactor 1.
+  // One CSS pixel per device pixel whatever Xvfb's DPI, as Chromium's headless shell has it (README "Test API": `size`).
   'layout.css.devPixelsPerPx': '1.0',
   // performance.now() to the microsecond instead of Firefox's default 1 ms steps, so frame times
   // of a few milliseconds can be measured (research/bench, tests/engines/firefox.test.js).
@@ -134,7 +133,7 @@ export async function launchFirefox({ executablePath = findFirefox(), headless =
   // Bounded: a Firefox that does not answer browser.close() is killed (stopChild), then its X.
   const close = () => {
     closing ??= (async () => {
-      await Promise.race([browser.close().catch(() => {}), new Promise((resolve) => setTimeout(resolve, 10_000).unref())]);
+      await settleWithin(browser.close(), 10_000);
       await stopChild(firefox);
       await xvfb?.stop();
     })();
@@ -149,47 +148,3 @@ export async function launchFirefox({ executablePath = findFirefox(), headless =
   }
   return { browser, version, display: xvfb?.display ?? null, close };
 }
-
-/**
- * Starts the static server on `root` and launches Firefox (launchFirefox's options).
- * @returns {Promise<{ server, browser, baseUrl, engine: 'firefox', version, display, plugins, launchMs, newPage(), close() }>}
- */
-export async function startFirefoxLab({ root = REPO_ROOT, plugins = [], ...launchOptions } = {}) {
-  const server = await startServer({ root, port: 0 });
-  const started = Date.now();
-  let firefox;
-  try {
-    firefox = await launchFirefox(launchOptions);
-  } catch (err) {
-    await server.close();
-    throw err;
-  }
-  const launchMs = Date.now() - started;
-  let closing;
-  return {
-    server,
-    browser: firefox.browser,
-    baseUrl: server.url,
-    engine: 'firefox',
-    version: firefox.version,
-    display: firefox.display,
-    plugins,
-    launchMs,
-    // A page in a user context of its own (BiDi browser.createUserContext): no cookies or cache
-    // shared with the previous page, as the Chromium harness's fresh context per page.
-    async newPage() {
-      const context = await firefox.browser.createBrowserContext();
-      const page = await context.newPage();
-      return { page, context, close: () => context.close().catch(() => {}) };
-    },
-    close() {
-      closing ??= (async () => {
-        await firefox.close();
-        await server.close();
-      })();
-      return closing;
-    },
-  };
-}
-
-export { openFirefoxPage } from './firefox-page.js';

@@ -1,38 +1,21 @@
-// The Node half of opening a lesson page, for the tests and the grader: a fresh page (in a browser
-// context the caller gives, or one shared per browser and viewport), the page's own trouble
-// collected (page errors, console errors, failed or >= 400 requests), `plugins` named before the
-// page's scripts run, every step under a time limit; the in-page half (wait for window.lab and
-// its ready, collect errors, shader errors, warnings and a snapshot) is handin/capture.js's
+// The Node half of opening a lesson page, for the tests, the grader and the benchmarks, in either
+// engine (infra/browser.js startLab): a fresh page in the context its browser's pages share, the
+// page's own trouble collected (infra/page-errors.js), `plugins` named before the page's scripts
+// run, every step under a time limit (infra/timeout.js); the in-page half (wait for window.lab
+// and its ready, collect errors, shader errors, warnings and a snapshot) is handin/capture.js's
 // captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
 // texture fails the test instead of rendering a black image.
-import { captureLab, parseSize, PNG_PREFIX } from '../handin/capture.js';
-
-export { parseSize };
+import { captureLab, PNG_PREFIX } from '../handin/capture.js';
+import { collectPageErrors } from './page-errors.js';
+import { withTimeout, settleWithin } from './timeout.js';
 
 const READY_TIMEOUT_MS = 60_000;
+const CLOSE_LIMIT_MS = 5000;
 export const DEFAULT_PARAMS = { size: '512x512', ui: '0' };
-
-/** Thrown when a step of opening or driving a page does not finish within its time limit. */
-export class PageTimeout extends Error {
-  constructor(what, ms) {
-    super(`infra/open-page.js: ${what} did not finish within ${(ms / 1000).toFixed(1)} s`);
-    this.name = 'PageTimeout';
-  }
-}
 
 function formatErrors(list) {
   return list.map((e) => `  - ${e}`).join('\n');
-}
-
-// Rejects after ms, so a page whose lab.ready never settles (or a GPU process that hangs) fails
-// with what it was doing instead of hanging the caller.
-function withTimeout(promise, ms, what) {
-  let timer;
-  const timeout = new Promise((_, reject) => {
-    timer = setTimeout(() => reject(new PageTimeout(what, ms)), ms);
-  });
-  return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
 }
 
 /** Builds `${baseUrl}/${path}?size=512x512&ui=0&...params`; params override the defaults. */
@@ -44,74 +27,54 @@ export function pageUrl(baseUrl, pagePath, params = {}) {
   return `${baseUrl}/${pagePath.replace(/^\/+/, '')}?${query}`;
 }
 
-/** A viewport with a margin around a `size` canvas, so page layout never clips or scales it. */
-function viewportFor(size) {
-  let canvas = parseSize(DEFAULT_PARAMS.size);
-  try {
-    canvas = parseSize(size ?? DEFAULT_PARAMS.size);
-  } catch {
-    // an odd size is the page's to report (a notice); the viewport keeps the default
+// One browser context per browser, shared by the pages opened in it: each page is a fresh
+// JavaScript realm and WebGL context that finds three.js and the meshes in the context's HTTP
+// cache. The lessons keep no storage, so nothing else carries from one page to the next. Pages
+// are sized by `size=` alone (device pixel ratio 1, README "Test API"): Firefox has no viewport
+// emulation over WebDriver BiDi, and Chromium's window is large enough (infra/browser.js).
+const sharedContexts = new WeakMap(); // browser -> Promise<BrowserContext>
+
+/** The context the pages of `browser` share (made on first use). */
+export function labContext(browser) {
+  if (!sharedContexts.has(browser)) {
+    const made = browser.createBrowserContext();
+    made.catch(() => sharedContexts.delete(browser));
+    sharedContexts.set(browser, made);
   }
-  return { width: Math.max(1024, canvas.width + 64), height: Math.max(768, canvas.height + 64) };
+  return sharedContexts.get(browser);
 }
 
 /**
- * A browser context for lesson pages of `size`: device pixel ratio 1, and /favicon.ico answered
- * (Chromium asks for it on its own; the lessons have none, and that 404 is not a page error).
+ * openLabPage(browser, url, { plugins, timeout, consoleErrors, context }) opens `url` in a new
+ * page of `context` (default: labContext(browser)) and resolves once window.lab.ready has
+ * settled, with { page, context, url, first (captureLab's result, no snapshot), loadMs, errors(),
+ * capture(request, ms), close() }. errors(): what the page reported outside window.lab
+ * (infra/page-errors.js). capture(request) runs captureLab in the page and adds `pageErrors`,
+ * the errors() since the previous capture. A step over its time limit throws PageTimeout;
+ * nothing else about the page throws.
  */
-export async function newLabContext(browser, size) {
-  const context = await browser.newContext({ viewport: viewportFor(size), deviceScaleFactor: 1 });
-  await context.route('**/favicon.ico', (route) => route.fulfill({ status: 204, body: '' }));
-  return context;
-}
-
-/**
- * openLabPage(browser, url, { size, plugins, timeout, consoleErrors, context }) opens `url` in a
- * context of its own (or in `context`, whose HTTP cache its pages then share) and resolves once
- * window.lab.ready has settled, with
- * { page, context, url, first (captureLab's result, no snapshot), errors(), capture(request, ms), close() }.
- * errors(): what the page reported outside window.lab (`consoleErrors: false` leaves out
- * console.error, where three.js also logs a shader's compile errors). capture(request) runs
- * captureLab in the page and adds `pageErrors`, the errors() since the previous capture.
- * A step over its time limit throws PageTimeout; nothing else about the page throws.
- */
-export async function openLabPage(browser, url, { size, plugins = [], timeout = READY_TIMEOUT_MS, consoleErrors = true, context: shared = null } = {}) {
-  const context = shared ?? await newLabContext(browser, size ?? new URL(url).searchParams.get('size') ?? undefined);
+export async function openLabPage(browser, url, { plugins = [], timeout = READY_TIMEOUT_MS, consoleErrors = true, context = null } = {}) {
   let page = null;
   // Bounded: closing a page whose GPU process hangs may never finish (course/grade/browser-pool.js).
-  const close = () => Promise.race([
-    (shared ? page?.close() : context.close())?.catch(() => {}),
-    new Promise((resolve) => setTimeout(resolve, 5000).unref()),
-  ]);
+  const close = () => settleWithin(page?.close(), CLOSE_LIMIT_MS);
   try {
-    page = await context.newPage();
+    const started = Date.now();
+    page = await (context ?? await labContext(browser)).newPage();
     // Plugins (js/plugins.js) are named before the page's scripts run, so their keys are read
     // from the URL like the page's own: the research room's variants (research/page/plugin.js).
-    if (plugins.length) await page.addInitScript((list) => { window.labPlugins = list; }, plugins);
-    const collected = [];
-    page.on('pageerror', (err) => collected.push(`pageerror: ${err.message}`));
-    page.on('console', (msg) => {
-      if (consoleErrors && msg.type() === 'error') {
-        const where = msg.location()?.url;
-        collected.push(`console.error: ${msg.text()}${where ? ` (${where})` : ''}`);
-      }
-    });
-    page.on('requestfailed', (req) => collected.push(`request failed: ${new URL(req.url()).pathname} (${req.failure()?.errorText ?? 'unknown'})`));
-    page.on('response', (res) => {
-      if (res.status() >= 400) collected.push(`HTTP ${res.status()}: ${new URL(res.url()).pathname}`);
-    });
+    if (plugins.length) await page.evaluateOnNewDocument((list) => { window.labPlugins = list; }, plugins);
+    const collected = collectPageErrors(page, { consoleErrors });
     let seen = 0;
     const capture = async (request = {}, ms = timeout) => {
-      const result = await withTimeout(page.evaluate(captureLab, request), ms, `${url}: ${describe(request)}`);
+      const result = await withTimeout(page.evaluate(captureLab, request), ms, `infra/open-page.js: ${url}: ${describe(request)}`);
       const pageErrors = collected.slice(seen);
       seen = collected.length;
       return { ...result, pageErrors };
     };
-    const started = Date.now();
-    await withTimeout(page.goto(url, { waitUntil: 'load', timeout: 0 }), timeout, `load ${url}`);
+    await withTimeout(page.goto(url, { waitUntil: 'load', timeout: 0 }), timeout, `infra/open-page.js: load ${url}`);
     const left = Math.max(1, timeout - (Date.now() - started));
     const first = await capture({ snapshot: false, waitMs: left }, left + 1000);
-    return { page, context, url, first, errors: () => [...collected], capture, close };
+    return { page, context: page.browserContext(), url, first, loadMs: Date.now() - started, errors: () => [...collected], capture, close };
   } catch (err) {
     await close();
     throw err;
@@ -124,39 +87,25 @@ function describe(request) {
   return 'await window.lab.ready';
 }
 
-// One browser context per browser and viewport, shared by the pages openPage opens: a page of
-// its own (a fresh JavaScript realm and WebGL context) that finds three.js and the meshes in the
-// context's cache. Measured on an idle 2-core machine: with Debian's full chromium, 3.5
-// CPU-seconds an open instead of 4.3 in a context of its own; with the headless shell the tests
-// run (tools/ensure-chromium.js), 1.5 either way. The lessons keep no storage, so nothing else
-// carries from one page to the next.
-const sharedContexts = new WeakMap(); // browser -> Map(viewport key -> Promise<BrowserContext>)
-
-function sharedContext(browser, size) {
-  if (!sharedContexts.has(browser)) sharedContexts.set(browser, new Map());
-  const byViewport = sharedContexts.get(browser);
-  const { width, height } = viewportFor(size);
-  const key = `${width}x${height}`;
-  if (!byViewport.has(key)) {
-    const made = newLabContext(browser, size);
-    made.catch(() => byViewport.delete(key));
-    byViewport.set(key, made);
-  }
-  return byViewport.get(key);
+/** Scene params as the URL carries them (pageUrl writes String(value)), for lab.reset. */
+export function urlValues(params) {
+  return Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
 }
 
 /**
- * Opens `path` from the lab's server and waits for `await window.lab.ready`.
- * Throws if the page logged errors (page errors, console errors, failed or >= 400 requests,
- * window.lab.errors) unless `allowErrors` is set.
- * @returns {Promise<{ page, context, url: string, errors(): string[], labErrors(): Promise<string[]>, close(): Promise<void> }>}
+ * Opens `path` from the lab's server (a session of infra/browser.js startLab, either engine)
+ * and waits for `await window.lab.ready`. Throws if the page logged errors (page errors, console
+ * errors, failed or >= 400 requests, window.lab.errors) unless `allowErrors` is set.
+ * @returns {Promise<{ page, context, url: string, loadMs, errors(): string[], labErrors(): Promise<string[]>,
+ *   capture(request, ms), snapshot(): Promise<Buffer>, reset(params): Promise, close(): Promise<void> }>}
+ * reset(params) is lab.reset with the values as the URL would carry them (every key back to the
+ * page's default, then these), so one page stands for a page opened at that address.
  */
 export async function openPage(lab, pagePath, params = {}, { allowErrors = false, timeout = READY_TIMEOUT_MS, plugins = lab.plugins ?? [] } = {}) {
   const url = pageUrl(lab.baseUrl, pagePath, params);
   let opened;
   try {
-    const context = await sharedContext(lab.browser, params.size);
-    opened = await openLabPage(lab.browser, url, { size: params.size, plugins, timeout, context });
+    opened = await openLabPage(lab.browser, url, { plugins, timeout });
   } catch (err) {
     throw new Error(`infra/open-page.js: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`);
   }
@@ -174,13 +123,17 @@ export async function openPage(lab, pagePath, params = {}, { allowErrors = false
     const labPart = first.errors.length ? `\nwindow.lab.errors:\n${formatErrors(first.errors)}` : '';
     await fail(`the page reported errors${labPart}`, '\n(pass { allowErrors: true } to openPage if a test expects them)');
   }
-  return { page, context, url, errors: opened.errors, labErrors, capture: opened.capture, close };
+  return {
+    page, context, url, loadMs: opened.loadMs, errors: opened.errors, labErrors, capture: opened.capture, close,
+    snapshot: () => withTimeout(screenshot(page), timeout, `infra/open-page.js: ${url}: lab.snapshot()`),
+    reset: (next) => page.evaluate((p) => window.lab.reset(p), urlValues(next)),
+  };
 }
 
 /** PNG Buffer of the canvas as last drawn: window.lab.snapshot(), else a screenshot of the first canvas. */
 export async function screenshot(page) {
   const hasSnapshot = await page.evaluate(() => typeof window.lab?.snapshot === 'function');
-  if (!hasSnapshot) return page.locator('canvas').first().screenshot();
+  if (!hasSnapshot) return Buffer.from(await (await page.$('canvas')).screenshot());
   const dataUrl = await page.evaluate(() => window.lab.snapshot());
   if (typeof dataUrl !== 'string' || !dataUrl.startsWith(PNG_PREFIX)) {
     throw new Error(
@@ -188,7 +141,7 @@ export async function screenshot(page) {
         `got ${typeof dataUrl === 'string' ? JSON.stringify(dataUrl.slice(0, 40)) : typeof dataUrl}`,
     );
   }
-  return Buffer.from(dataUrl.slice(PNG_PREFIX.length), 'base64');
+  return pngBytes(dataUrl);
 }
 
 /** The PNG bytes of captureLab's `png` data URL. */

@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { expectMatchesReference, decodePng, encodePng } from './harness/compare.js';
-import { findChromium } from '../tools/ensure-chromium.js';
+import { findChromium } from '../infra/chromium.js';
 import { startLab } from '../infra/browser.js';
 import { openPage, screenshot } from '../infra/open-page.js';
 import { madeBy } from './harness/made-by.js';

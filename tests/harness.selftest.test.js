@@ -9,9 +9,9 @@ import path from 'node:path';
 import http from 'node:http';
 import { expectMatchesReference, decodePng, encodePng } from './harness/compare.js';
 import { startServer } from '../infra/static-server.js';
-import { findChromium } from '../tools/ensure-chromium.js';
+import { findChromium } from '../infra/chromium.js';
 import { startLab } from '../infra/browser.js';
-import { openPage, screenshot, pageUrl } from '../infra/open-page.js';
+import { openPage, screenshot, pageUrl, labContext } from '../infra/open-page.js';
 import { madeBy } from './harness/made-by.js';
 
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-selftest-'));
@@ -139,9 +139,8 @@ lab.ready = new Promise((resolve) => requestAnimationFrame(() => {
   after(() => lab?.close());
 
   test('Chromium gives a WebGL2 context', async () => {
-    const context = await lab.browser.newContext();
+    const page = await (await labContext(lab.browser)).newPage();
     try {
-      const page = await context.newPage();
       await page.goto(`${lab.baseUrl}/nolab.html`);
       const info = await page.evaluate(() => {
         const gl = document.createElement('canvas').getContext('webgl2');
@@ -150,7 +149,7 @@ lab.ready = new Promise((resolve) => requestAnimationFrame(() => {
       assert.ok(info, 'getContext("webgl2") returned null');
       assert.match(info.version, /WebGL 2/);
     } finally {
-      await context.close();
+      await page.close();
     }
   });
 
@@ -200,14 +199,13 @@ lab.ready = new Promise((resolve) => requestAnimationFrame(() => {
     // The limit covers the load too: 5 s, so a busy machine's slow load of this tiny page still
     // ends in the wait for window.lab, the step under test, rather than in the load.
     await assert.rejects(openPage(lab, 'nolab.html', {}, { timeout: 5000 }), /window\.lab to be defined/);
-    const context = await lab.browser.newContext({ deviceScaleFactor: 1 });
+    const page = await (await labContext(lab.browser)).newPage();
     try {
-      const page = await context.newPage();
       await page.goto(`${lab.baseUrl}/nolab.html`);
       const img = decodePng(await screenshot(page));
       assert.deepEqual([img.width, img.height], [20, 10]);
     } finally {
-      await context.close();
+      await page.close();
     }
   });
 });

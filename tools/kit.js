@@ -28,7 +28,7 @@ if (values.help) {
 
 try {
   const started = Date.now();
-  // Loaded once the arguments are good: the reference renderer brings in Playwright (about a
+  // Loaded once the arguments are good: the reference renderer brings in puppeteer-core (a third of a
   // second), which a usage message does not need.
   const { renderReferenceSet } = await import('../course/grade/references.js');
   // The self-check images need Chromium; --no-references builds a kit whose hand-in page then

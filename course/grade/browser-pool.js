@@ -7,18 +7,7 @@
 // too (measured: even page.goto of a fresh context times out). Closing the browser kills the GPU
 // process. With one browser per worker, a student's endless loop stalls only the worker grading
 // it, and a timeout never depends on what another worker was rendering at the time.
-import { launchBrowser } from '../../infra/browser.js';
-
-const CLOSE_LIMIT_MS = 15_000;
-
-/** Resolves to { status: 'timeout' } after ms, unless `promise` settles first. */
-export function limit(promise, ms) {
-  let timer;
-  const expired = new Promise((resolve) => {
-    timer = setTimeout(() => resolve({ status: 'timeout' }), ms);
-  });
-  return Promise.race([promise, expired]).finally(() => clearTimeout(timer));
-}
+import { launchBrowser, closeBrowser } from '../../infra/browser.js';
 
 /**
  * createBrowserSlot({ launch }) -> { browser(), restart(), generation, restarts, close() }.
@@ -31,12 +20,12 @@ export function createBrowserSlot({ launch = () => launchBrowser() } = {}) {
   let generation = 0;
   let restarts = 0;
 
-  // Forgets the running browser and closes it (bounded: a hung one may never say it closed).
+  // Forgets the running browser and closes it (bounded, then killed: a hung one may never say it closed).
   async function shut() {
     const old = current;
     current = null;
     const browser = await old?.catch(() => null);
-    if (browser) await limit(browser.close().catch(() => {}), CLOSE_LIMIT_MS);
+    if (browser) await closeBrowser(browser);
   }
 
   return {
@@ -50,7 +39,7 @@ export function createBrowserSlot({ launch = () => launchBrowser() } = {}) {
         });
       }
       const browser = await current;
-      if (!browser.isConnected()) {
+      if (!browser.connected) {
         // The browser died on its own (killed, crashed): launch another.
         current = null;
         return this.browser();

@@ -13,7 +13,8 @@
 // render. Opening a pristine page (the solution, or the kit with its own shaders) runs nothing
 // of the student's and cannot hang on it, so it gets at least PRISTINE_OPEN_MS: on a busy machine
 // a cold start (browser, three.js, meshes) was measured at 24 s.
-import { openLabPage, newLabContext, pageUrl, pngBytes, PageTimeout } from '../../infra/open-page.js';
+import { openLabPage, pageUrl, pngBytes } from '../../infra/open-page.js';
+import { PageTimeout } from '../../infra/timeout.js';
 import { createBrowserSlot } from './browser-pool.js';
 
 export const RETRY_FACTOR = 3;
@@ -64,10 +65,6 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
   const pristine = Math.max(long, PRISTINE_OPEN_MS);
   const pages = new Map(); // url -> { generation, opened }
   const stats = { renders: 0, opens: 0, retries: 0 };
-  // One context per browser: its pages share the HTTP and code caches, so three.js and the
-  // meshes are fetched and compiled once per browser, not once per lesson page.
-  let context = null;
-
   // The page in front of the context's window. Only the front page gets animation frames at
   // the display rate; the others get about one a second (measured: lab.render() took 1017 ms on
   // a page behind, 16 ms in front), and every scene waits for a frame (js/viewer.js).
@@ -82,9 +79,9 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
   async function open(url, budget) {
     const known = pages.get(url);
     if (known && known.generation === slot.generation && !known.opened.page.isClosed()) return toFront(known.opened);
-    const browser = await slot.browser();
-    if (context?.generation !== slot.generation) context = { generation: slot.generation, made: await newLabContext(browser, size) };
-    const opened = await openLabPage(browser, url, { size, timeout: budget, consoleErrors: false, context: context.made });
+    // In the context every page of this browser shares (infra/open-page.js labContext): three.js
+    // and the meshes are fetched and compiled once per browser, not once per lesson page.
+    const opened = await openLabPage(await slot.browser(), url, { timeout: budget, consoleErrors: false });
     pages.set(url, { generation: slot.generation, opened });
     stats.opens++;
     front = opened; // a new tab opens in front

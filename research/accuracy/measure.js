@@ -1,4 +1,4 @@
-// One page state measured against the float64 reference, on a Playwright
+// One page state measured against the float64 reference, on a puppeteer-core
 // page whose window.lab is ready (infra/open-page.js's openPage).
 //
 // Three comparisons, all on the pixels whose 3x3 neighbourhood the mesh's front faces cover
@@ -19,9 +19,8 @@ import { compareOnMask, rgbValues } from '../reference/image-diff.js';
 import { lambda2D } from '../reference/mipmap.js';
 import { vec3At } from '../reference/float-pass.js';
 import { decodePng } from '../../infra/png.js';
+import { pngBytes } from '../../infra/open-page.js';
 import { readPageState, readPageTextures, sceneFromState } from './page-state.js';
-
-const PNG_PREFIX = 'data:image/png;base64,';
 
 /** The quantities a lesson's reference needs from research/page/geometry-pass.js, plus its colour. */
 export function passQuantities(lesson, { filter = 'mipmap', color = true } = {}) {
@@ -62,7 +61,7 @@ export function minifiedShare(pass, mask, image) {
 
 /**
  * Measures the page as it is now.
- * @param {import('playwright-core').Page} page
+ * @param {import('puppeteer-core').Page} page
  * @param {object} options
  * @param {string} options.root the folder the page's files are served from
  * @param {'page'|'files'} [options.texels='page'] the GPU's texels, or the files decoded in Node
@@ -82,7 +81,7 @@ export async function measurePage(page, { root, texels = 'page', filter = 'mipma
   const pageState = await readPageState(page);
   const scene = sceneFromState(pageState, { root, texels: texels === 'page' ? await readPageTextures(page) : null });
   const pass = decodePass(result.pass);
-  const image = decodePng(Buffer.from(result.snapshot.slice(PNG_PREFIX.length), 'base64'));
+  const image = decodePng(pngBytes(result.snapshot));
   const reference = renderReference({ lesson, pass, scene, filter, lod });
   const floatImage = floatToImage(pass, pass.buffers.color);
   const mask = definedMask(reference.mask, reference.values);

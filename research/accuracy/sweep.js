@@ -1,4 +1,4 @@
-// The checks of the extreme sweeps for one page state, on a Playwright page
+// The checks of the extreme sweeps for one page state, on a puppeteer-core page
 // whose window.lab is ready: NaN or Inf in the float geometry pass or in the float colour target
 // (with and without strict math, research/page/strict-math.js), and pixels of the object that the page
 // paints black where the float64 reference is not black. The 8-bit canvas is not read: SwiftShader

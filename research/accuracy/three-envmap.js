@@ -6,7 +6,7 @@
 // camera, where the two must agree. Both are drawn in the same page with the same sampler, so
 // only the shaders differ.
 
-const PNG_PREFIX = 'data:image/png;base64,';
+import { pngBytes } from '../../infra/open-page.js';
 
 /**
  * In the page: three's canvas snapshot and float colour target, then the lesson's material back.
@@ -38,5 +38,5 @@ export async function renderThreeMirror(page) {
       await window.lab.render();
     }
   });
-  return { snapshot: Buffer.from(snapshot.slice(PNG_PREFIX.length), 'base64'), color, lights };
+  return { snapshot: pngBytes(snapshot), color, lights };
 }

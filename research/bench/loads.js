@@ -1,5 +1,7 @@
 // Page load -> lab.ready, and frames drawn while idle ("must be 0: render on
-// demand"), for each lesson page as a student opens it (no parameters, panel shown).
+// demand"), for each lesson page as a student opens it (no parameters, panel shown), each load
+// in a browser context of its own, so nothing comes from the cache: a student's first open.
+import { setTimeout as sleep } from 'node:timers/promises';
 
 const PAGES = ['simpleTexture', 'phong', 'envMapping', 'normalMapping'];
 const RUNS = 5;
@@ -16,16 +18,15 @@ const HOOK = `(() => {
 })();`;
 
 async function loadOnce(lab, page) {
-  const context = await lab.browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  const context = await lab.browser.createBrowserContext();
   try {
-    await context.route('**/favicon.ico', (route) => route.fulfill({ status: 204, body: '' }));
-    await context.addInitScript(HOOK);
     const tab = await context.newPage();
+    await tab.evaluateOnNewDocument(HOOK);
     await tab.goto(`${lab.baseUrl}/${page}.html`, { waitUntil: 'load' });
-    await tab.waitForFunction(() => window.__benchReadyAt !== undefined, null, { timeout: 60000 });
+    await tab.waitForFunction(() => window.__benchReadyAt !== undefined, { timeout: 60000 });
     const readyAt = await tab.evaluate(() => window.__benchReadyAt);
     const before = await tab.evaluate(() => window.lab.frames);
-    await tab.waitForTimeout(IDLE_MS);
+    await sleep(IDLE_MS);
     const after = await tab.evaluate(() => window.lab.frames);
     const errors = await tab.evaluate(() => window.lab.errors.length);
     if (errors) throw new Error(`bench/loads: ${page}.html reported ${errors} error(s) while loading`);

@@ -133,7 +133,7 @@ async function benchPage(lab, lesson, { frames, log }) {
  */
 export async function runBench({ frames = 31, pages = PAGES, out = path.join(REPO_ROOT, 'research/bench'), loads = true, screenshots = true, log = () => {} } = {}) {
   const lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  const meta = { date: new Date().toISOString().slice(0, 16).replace('T', ' '), cpus: os.cpus().length, loadBefore: os.loadavg(), frames, browser: `Chromium ${lab.browser.version()}` };
+  const meta = { date: new Date().toISOString().slice(0, 16).replace('T', ' '), cpus: os.cpus().length, loadBefore: os.loadavg(), frames, browser: `Chromium ${lab.version}` };
   const results = { meta, pages: [], loads: [] };
   try {
     for (const lesson of pages) results.pages.push(await benchPage(lab, lesson, { frames, log }));

@@ -9,8 +9,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
-import { REPO_ROOT } from '../../infra/browser.js';
-import { startFirefoxLab } from '../../infra/firefox.js';
+import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { labContext } from '../../infra/open-page.js';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { renderReferenceSet, MADE_BY } from '../../course/grade/references.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
@@ -33,7 +33,7 @@ before(async () => {
     const file = path.join(kitDir, page);
     fs.writeFileSync(file, replaceShaders(fs.readFileSync(file, 'utf8'), shaderSources(solution[page])));
   }
-  firefox = await startFirefoxLab({ root: kitDir });
+  firefox = await startLab({ engine: 'firefox', root: kitDir });
 });
 after(async () => {
   await firefox?.close();
@@ -43,7 +43,7 @@ after(async () => {
 test('firefox: a solved kit passes every public scene of the self-check', { skip: noFirefox }, async () => {
   const madeBy = JSON.parse(fs.readFileSync(path.join(kitDir, 'handin/references', MADE_BY), 'utf8'));
   assert.match(madeBy.renderer, /SwiftShader/, 'the references record the renderer that drew them');
-  const { page, close } = await firefox.newPage();
+  const page = await (await labContext(firefox.browser)).newPage();
   try {
     await page.goto(`${firefox.baseUrl}/handin/index.html`);
     await page.waitForFunction(() => window.handin !== undefined);
@@ -55,6 +55,6 @@ test('firefox: a solved kit passes every public scene of the self-check', { skip
     assert.deepEqual(verdicts.filter((v) => !/matches/.test(v)), [], 'scenes that do not match');
     assert.ok(verdicts.every((v) => /calibrated limit/.test(v)), `Firefox is another renderer, and each verdict says so:\n${verdicts.join('\n')}`);
   } finally {
-    await close();
+    await page.close();
   }
 });

@@ -9,12 +9,11 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
-import { REPO_ROOT } from '../../infra/browser.js';
-import { startFirefoxLab, openFirefoxPage } from '../../infra/firefox.js';
+import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { openPage, urlValues } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../../infra/png.js';
 import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../handin/metric.js';
 import { findSpeckles } from '../harness/speckles.js';
-import { urlValues } from '../harness/scenes.js';
 import { SCENES as simpleTexture } from '../pages/scenes/simpleTexture.js';
 import { SCENES as phong } from '../pages/scenes/phong.js';
 import { SCENES as envMapping } from '../pages/scenes/envMapping.js';
@@ -27,7 +26,7 @@ let firefox;
 const warm = {};
 
 before(async () => {
-  if (!noFirefox) firefox = await startFirefoxLab();
+  if (!noFirefox) firefox = await startLab({ engine: 'firefox' });
 });
 after(async () => {
   for (const opened of Object.values(warm)) await opened.close();
@@ -41,13 +40,13 @@ async function warmPage(page) {
     await opened.close();
     delete warm[other];
   }
-  warm[page] ??= await openFirefoxPage(firefox, `${page}.html`, {});
+  warm[page] ??= await openPage(firefox, `${page}.html`, {});
   return warm[page];
 }
 
 async function render(page, { params = {}, fresh = false }) {
   if (fresh) {
-    const opened = await openFirefoxPage(firefox, `${page}.html`, params);
+    const opened = await openPage(firefox, `${page}.html`, params);
     try {
       return await opened.snapshot();
     } finally {

@@ -13,9 +13,9 @@ import fs from 'node:fs';
 import path from 'node:path';
 import pngjs from 'pngjs';
 import { engines } from '../../infra/engines.js';
-import { startFirefoxLab, openFirefoxPage, launchFirefox, running } from '../../infra/firefox.js';
+import { launchFirefox, running } from '../../infra/firefox.js';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { openPage } from '../../infra/open-page.js';
 import { compareImages } from '../../handin/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 
@@ -45,11 +45,11 @@ const figures = { engines: here, firefox: {}, chromium: {}, scenes: [] };
 
 before(async () => {
   if (noFirefox) return;
-  firefox = await startFirefoxLab();
+  firefox = await startLab({ engine: 'firefox' });
   figures.firefox = { version: firefox.version, launchMs: firefox.launchMs };
   if (!noChromium) {
     chromium = await startLab();
-    figures.chromium = { version: chromium.browser.version() };
+    figures.chromium = { version: chromium.version, launchMs: chromium.launchMs };
   }
 });
 after(async () => {
@@ -86,21 +86,11 @@ function meshShare({ data }) {
   return drawn / (data.length / 4);
 }
 
-async function renderFirefox(page, params) {
-  const opened = await openFirefoxPage(firefox, `${page}.html`, { size: SIZE, ...params });
+/** A fresh page of `session` (either engine): its snapshot, how long it took to load, its frame time. */
+async function render(session, page, params) {
+  const opened = await openPage(session, `${page}.html`, { size: SIZE, ...params });
   try {
     return { png: await opened.snapshot(), loadMs: opened.loadMs, renderMs: await opened.page.evaluate(renderMs) };
-  } finally {
-    await opened.close();
-  }
-}
-
-async function renderChromium(page, params) {
-  const started = Date.now();
-  const opened = await openPage(chromium, `${page}.html`, { size: SIZE, ...params });
-  try {
-    const loadMs = Date.now() - started;
-    return { png: await screenshot(opened.page), loadMs, renderMs: await opened.page.evaluate(renderMs) };
   } finally {
     await opened.close();
   }
@@ -110,12 +100,12 @@ async function renderChromium(page, params) {
 const md5 = ({ data }) => crypto.createHash('md5').update(data).digest('hex');
 
 async function compareScene(t, page, scene, params) {
-  const ff = await renderFirefox(page, params);
+  const ff = await render(firefox, page, params);
   const image = PNG.sync.read(ff.png);
   const row = { page, scene, firefox: { loadMs: ff.loadMs, renderMs: ff.renderMs, md5: md5(image) } };
   figures.scenes.push(row);
   if (noChromium) return { image, row };
-  const cr = await renderChromium(page, params);
+  const cr = await render(chromium, page, params);
   const reference = PNG.sync.read(cr.png);
   const result = compareImages(reference, image);
   Object.assign(row, { chromium: { loadMs: cr.loadMs, renderMs: cr.renderMs, md5: md5(reference) }, offShare: result.offShare, meanDiff: result.meanDiff, maxDiff: result.maxDiff, pass: result.pass });
@@ -140,7 +130,7 @@ for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
 }
 
 test('firefox: window.labPlugins is set before the page runs (research plugin reads mipmaps=0)', { skip: noFirefox }, async () => {
-  const opened = await openFirefoxPage(firefox, 'phong.html', { size: SIZE, mipmaps: '0' }, { plugins: [RESEARCH_PLUGIN] });
+  const opened = await openPage(firefox, 'phong.html', { size: SIZE, mipmaps: '0' }, { plugins: [RESEARCH_PLUGIN] });
   try {
     assert.equal(await opened.page.evaluate(() => window.lab.state.mipmaps), false);
   } finally {

@@ -9,7 +9,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { startLab, CHROMIUM_ARGS, REPO_ROOT } from '../../infra/browser.js';
-import { startFirefoxLab } from '../../infra/firefox.js';
+import { labContext } from '../../infra/open-page.js';
+import { collectPageErrors } from '../../infra/page-errors.js';
 import { strings } from '../../js/i18n.js';
 
 const VIEWPORT = { width: 800, height: 600 };
@@ -32,32 +33,23 @@ function watchLab() {
   });
 }
 
-// Per engine: a session without WebGL and a page in it at 800x600 with watchLab installed.
-// The two drivers differ only in names (playwright addInitScript, puppeteer evaluateOnNewDocument).
-const DRIVERS = {
-  chromium: {
-    start: () => startLab({ args: [...CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'] }),
-    async open(session) {
-      const context = await session.browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
-      await context.route('**/favicon.ico', (route) => route.fulfill({ status: 204, body: '' }));
-      const page = await context.newPage();
-      await page.addInitScript(watchLab);
-      return { page, close: () => context.close() };
-    },
-  },
-  firefox: {
-    // Headless Firefox refuses WebGL here on its own (AllowWebgl2:false); the pref makes that
-    // hold on any machine, whatever Firefox decides about its drivers.
-    start: () => startFirefoxLab({ headless: true, prefs: { 'webgl.disabled': true } }),
-    async open(session) {
-      const { page, close } = await session.newPage();
-      // Headless Firefox does emulate a viewport over BiDi (browsingContext.setViewport).
-      await page.setViewport(VIEWPORT);
-      await page.evaluateOnNewDocument(watchLab);
-      return { page, close };
-    },
-  },
+// Per engine, how to launch it without WebGL; the pages are opened the same way in both.
+const WITHOUT_WEBGL = {
+  chromium: { args: [...CHROMIUM_ARGS, '--disable-webgl', '--disable-3d-apis'] },
+  // Headless Firefox refuses WebGL here on its own (AllowWebgl2:false); the pref makes that
+  // hold on any machine, whatever Firefox decides about its drivers.
+  firefox: { headless: true, prefs: { 'webgl.disabled': true } },
 };
+
+/** A page of `session` at 800x600 with watchLab installed before the page's scripts. */
+async function openWatched(session) {
+  const page = await (await labContext(session.browser)).newPage();
+  // Both emulate a viewport here: Chromium over the DevTools protocol, headless Firefox over
+  // BiDi (browsingContext.setViewport); the lesson tests size the canvas with `size=` instead.
+  await page.setViewport(VIEWPORT);
+  await page.evaluateOnNewDocument(watchLab);
+  return page;
+}
 
 /** The noWebGL template of `lang` split around {reason}: [before, after]. */
 function template(lang) {
@@ -66,23 +58,19 @@ function template(lang) {
 }
 
 const here = engines();
-for (const engine of Object.keys(DRIVERS)) {
+for (const engine of Object.keys(WITHOUT_WEBGL)) {
   const skip = !here.includes(engine) && `${engine} is not among the engines here (infra/engines.js)`;
   describe(`no WebGL, ${engine}`, { skip }, () => {
     let session;
     before(async () => {
-      session = await DRIVERS[engine].start();
+      session = await startLab({ engine, ...WITHOUT_WEBGL[engine] });
     });
     after(async () => session?.close());
 
     for (const lang of LANGS) {
       test(`lang=${lang}: the message in ${lang}, lab.webgl false, lab.ready rejected at once`, async (t) => {
-        const { page, close } = await DRIVERS[engine].open(session);
-        const pageErrors = [];
-        const consoleErrors = [];
-        page.on('pageerror', (err) => pageErrors.push(err.message));
-        page.on('console', (msg) => msg.type() === 'error' && consoleErrors.push(msg.text()));
-        page.on('response', (res) => res.status() >= 400 && !res.url().endsWith('/favicon.ico') && pageErrors.push(`HTTP ${res.status()} ${res.url()}`));
+        const page = await openWatched(session);
+        const reported = collectPageErrors(page);
         try {
           await page.goto(`${session.baseUrl}/phong.html?lang=${lang}`, { waitUntil: 'load' });
           const seen = await page.evaluate(async () => {
@@ -114,17 +102,16 @@ for (const engine of Object.keys(DRIVERS)) {
           const { left, top, right, bottom } = seen.rect;
           assert.ok(left >= 0 && top >= 0 && right <= seen.viewport[0] && bottom <= seen.viewport[1], `the message lies inside the ${seen.viewport.join('x')} window: ${JSON.stringify(seen.rect)}`);
           assert.ok(seen.shown, 'the message is displayed, opaque, and nothing covers it');
-          assert.deepEqual(pageErrors, []);
           // three.js reports the failed context on the console itself (WebGLRenderer's constructor);
-          // anything else there would be the page's own trouble.
-          assert.deepEqual(consoleErrors.filter((text) => !text.startsWith('THREE.WebGLRenderer:')), []);
+          // anything else reported would be the page's own trouble.
+          assert.deepEqual(reported.filter((text) => !text.startsWith('console.error: THREE.WebGLRenderer:')), []);
           if (lang === 'es') {
             const file = process.env.UPDATE ? path.join(REPO_ROOT, `docs/no-webgl-${engine}.png`) : path.join(REPO_ROOT, `tests/output/engines/no-webgl-${engine}.png`);
             fs.mkdirSync(path.dirname(file), { recursive: true });
             await page.screenshot({ path: file });
           }
         } finally {
-          await close();
+          await page.close();
         }
       });
     }

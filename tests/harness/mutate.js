@@ -23,7 +23,14 @@ export async function openMutatedPage(lab, pagePath, params, { line, replacement
   const body = mutatedHtml(pagePath, line, replacement);
   const opened = await openPage(lab, pagePath, params);
   const { page } = opened;
-  await page.route((url) => url.pathname === `/${pagePath}`, (route) => route.fulfill({ contentType: 'text/html; charset=utf-8', body }));
+  // Request interception (pptr.dev, Page.setRequestInterception) answers this page's own URL with
+  // the mutated body and lets every other request through; it is on for this page only.
+  await page.setRequestInterception(true);
+  page.on('request', (request) => {
+    if (request.isInterceptResolutionHandled()) return;
+    if (new URL(request.url()).pathname === `/${pagePath}`) request.respond({ status: 200, contentType: 'text/html; charset=utf-8', body });
+    else request.continue();
+  });
   await page.reload({ waitUntil: 'load' });
   await page.waitForFunction(() => window.lab !== undefined);
   await page.evaluate(() => window.lab.ready.then(() => true));

@@ -8,15 +8,10 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab } from '../../infra/browser.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { openPage, screenshot, urlValues } from '../../infra/open-page.js';
 import { expectMatchesReference, decodePng, exactDiffs } from './compare.js';
 import { findSpeckles } from './speckles.js';
 import { madeBy } from './made-by.js';
-
-/** Scene params as the URL carries them (infra/open-page.js pageUrl writes String(value)). */
-export function urlValues(params) {
-  return Object.fromEntries(Object.entries(params).map(([key, value]) => [key, String(value)]));
-}
 
 // Keys lab.reset leaves alone (README "Test API": start-only); a scene setting one needs its own page.
 const START_ONLY = ['size', 'ui', 'lang'];

@@ -6,8 +6,11 @@
 // fragment (envmap_fragment.glsl.js, ENV_WORLDPOS for PHONG), must show the same picture when
 // nothing else contributes: black diffuse and specular, no emissive, no lights in the scene,
 // combine = AddOperation with reflectivity 1 (outgoing light = the envMap texel), no tone
-// mapping and a linear output colour space (js/viewer.js), the same CubeTexture. Both are
-// rendered in the same page, so only the shaders differ: in every engine here (infra/engines.js).
+// mapping and a linear output colour space (js/viewer.js), the same cube texture: the layer's,
+// a render target's (js/assets.js), which three.js samples without the x flip it applies to an
+// image CubeTexture (WebGLMaterials.js), so the handout's plain textureCube(environmentMap, r)
+// is the picture to match. Both are rendered in the same page, so only the shaders differ: in
+// every engine here (infra/engines.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -15,7 +18,7 @@ import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { engines } from '../../infra/engines.js';
-import { startEngine, openEnginePage } from '../../infra/engine-session.js';
+import { openPage, pngBytes } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { compareOnMask, describeDiff, rgbValues, erode, diffImage } from '../../research/reference/image-diff.js';
@@ -36,7 +39,7 @@ let lab;
 const others = {}; // engine -> session, for the engines after Chromium
 before(async () => {
   lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
   fs.mkdirSync(OUTPUT, { recursive: true });
 });
 after(async () => {
@@ -81,6 +84,7 @@ function renderBoth(page) {
         return n;
       })(),
       cubeTexture: Boolean(uniforms.environmentMap.value?.isCubeTexture),
+      renderTargetTexture: Boolean(uniforms.environmentMap.value?.isRenderTargetTexture),
       camera: window.lab.camera.position.toArray(),
     };
     mesh.material.dispose();
@@ -90,12 +94,11 @@ function renderBoth(page) {
   });
 }
 
-const fromDataUrl = (url) => Buffer.from(url.slice('data:image/png;base64,'.length), 'base64');
 
 /** Renders both materials and compares them on the eroded front-face coverage. */
 async function compareWithThree(page, name) {
   const { shots, setup } = await renderBoth(page);
-  const png = Object.fromEntries(Object.entries(shots).map(([k, v]) => [k, fromDataUrl(v)]));
+  const png = Object.fromEntries(Object.entries(shots).map(([k, v]) => [k, pngBytes(v)]));
   const image = Object.fromEntries(Object.entries(png).map(([k, v]) => [k, decodePng(v)]));
   const { width, height } = image.lesson;
 
@@ -113,11 +116,11 @@ async function compareWithThree(page, name) {
   return { setup, diff };
 }
 
-const EXPECTED_SETUP = { emissive: 0, envMapRotation: [0, 0, 0], toneMapping: true, linearOutput: true, lights: 0, cubeTexture: true, camera: [0, 0, 5] };
+const EXPECTED_SETUP = { emissive: 0, envMapRotation: [0, 0, 0], toneMapping: true, linearOutput: true, lights: 0, cubeTexture: true, renderTargetTexture: true, camera: [0, 0, 5] };
 
 for (const engine of ENGINES) for (const { mesh, minCompared } of MESHES) {
   test(`${engine === 'chromium' ? '' : `${engine}: `}§4 environment mapping: ${mesh} at the default camera matches three.js's MeshPhongMaterial reflection within ${MAX_LSB} LSB`, async (t) => {
-    const opened = await openEnginePage(engine === 'chromium' ? lab : others[engine], PAGE, { mesh, axes: 0 });
+    const opened = await openPage(engine === 'chromium' ? lab : others[engine], PAGE, { mesh, axes: 0 });
     try {
       const { setup, diff } = await compareWithThree(opened.page, engine === 'chromium' ? mesh : `${mesh}-${engine}`);
       assert.deepEqual(setup, EXPECTED_SETUP, "nothing but the environment may reach three's output, and the view rotation must be the identity");
@@ -132,19 +135,20 @@ for (const engine of ENGINES) for (const { mesh, minCompared } of MESHES) {
   });
 }
 
-// The x mirror of image cube maps (envMapping.html's comment; WebGLMaterials.js) is the one
-// detail a student is most likely to miss: without it the page must fail this comparison.
-test('§4 mutation check: a page without the cube map x mirror fails the comparison', async (t) => {
+// The x flip three.js applies to image cube maps, written into the shader by a student who
+// knows that convention, mirrors the world left to right: on the layer's cube map it must fail
+// this comparison (and without the layer's copy the plain lookup would be the one failing).
+test('§4 mutation check: a page that flips x in the lookup fails the comparison', async (t) => {
   const opened = await openMutatedPage(lab, PAGE, { mesh: 'sphere', axes: 0 }, {
-    line: 'textureCube(environmentMap, vec3(-r.x, r.y, r.z))',
-    replacement: 'textureCube(environmentMap, r) /* mutated */',
+    line: 'color = textureCube(environmentMap, r).rgb;',
+    replacement: 'color = textureCube(environmentMap, vec3(-r.x, r.y, r.z)).rgb; /* mutated */',
     marker: '/* mutated */',
   });
   try {
     const { page } = opened;
     const { diff } = await compareWithThree(page, 'sphere-mutated');
     t.diagnostic(describeDiff(diff));
-    assert.ok(diff.maxLsb > MAX_LSB && diff.overOne > diff.count / 10, `the missing mirror went unnoticed: ${describeDiff(diff)}`);
+    assert.ok(diff.maxLsb > MAX_LSB && diff.overOne > diff.count / 10, `the x-flipped lookup went unnoticed: ${describeDiff(diff)}`);
   } finally {
     await opened.close();
   }

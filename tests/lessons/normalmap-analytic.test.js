@@ -14,10 +14,9 @@ import path from 'node:path';
 import pngjs from 'pngjs';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
-import { screenshot } from '../../infra/open-page.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { engines } from '../../infra/engines.js';
-import { startEngine, openEnginePage } from '../../infra/engine-session.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue } from '../../js/params.js';
 import { blinnPhong } from '../../research/reference/blinn-phong.js';
@@ -73,12 +72,12 @@ before(async () => {
     fs.writeFileSync(path.join(REPO_ROOT, mapPath(name)), pngjs.PNG.sync.write(png));
   }
   lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
 });
 // One page per engine at BASE for the checks below: each one sets the map and the bumpiness it
 // draws (render()), the only keys they change.
 const pages = {};
-const pageOf = async (engine) => (pages[engine] ??= await openEnginePage(sessionOf(engine), PAGE, BASE));
+const pageOf = async (engine) => (pages[engine] ??= await openPage(sessionOf(engine), PAGE, BASE));
 after(async () => {
   for (const opened of Object.values(pages)) await opened.close();
   await lab?.close();

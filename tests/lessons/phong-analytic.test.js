@@ -11,9 +11,9 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { REPO_ROOT } from '../../infra/browser.js';
+import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { engines } from '../../infra/engines.js';
-import { startEngine, openEnginePage } from '../../infra/engine-session.js';
+import { openPage } from '../../infra/open-page.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue, PARAMS } from '../../js/params.js';
@@ -63,7 +63,7 @@ const sessions = {};
 const pages = {};
 before(async () => {
   for (const engine of ENGINES) {
-    sessions[engine] = await startEngine(engine, { plugins: [RESEARCH_PLUGIN] });
+    sessions[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
     fs.mkdirSync(outputOf(engine), { recursive: true });
   }
 });
@@ -73,7 +73,7 @@ after(async () => {
 });
 
 async function showScene(engine, params) {
-  pages[engine] ??= await openEnginePage(sessions[engine], 'phong.html', BASE);
+  pages[engine] ??= await openPage(sessions[engine], 'phong.html', BASE);
   const { size, ...rest } = BASE;
   await pages[engine].reset({ ...rest, ...params });
   return pages[engine];

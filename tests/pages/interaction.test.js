@@ -4,8 +4,10 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { pathToFileURL } from 'node:url';
 import path from 'node:path';
+import { setTimeout as sleep } from 'node:timers/promises';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { openPage, screenshot, labContext } from '../../infra/open-page.js';
+import { chooseFile, innerText } from '../harness/page-ui.js';
 
 const IDLE_MS = 1000;
 let lab;
@@ -14,25 +16,19 @@ before(async () => {
 });
 after(async () => lab?.close());
 
-/** Loads a file through the panel's button, as a student would. */
-async function chooseFile(page, buttonLabel, file) {
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.getByText(buttonLabel).click()]);
-  await chooser.setFiles(file);
-}
-
-const until = (page, fn, arg) => page.waitForFunction(fn, arg, { timeout: 10000 });
+const until = (page, fn, arg) => page.waitForFunction(fn, { timeout: 10000 }, arg);
 
 const BAD_FILES = [
   {
     name: 'an OBJ whose face points past the vertices',
     button: 'Load OBJ…',
-    file: { name: 'broken.obj', mimeType: 'text/plain', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 40\n') },
+    file: { name: 'broken.obj', buffer: Buffer.from('v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 40\n') },
     expect: /broken\.obj.*line 4: face refers to vertex 40 of 3/,
   },
   {
     name: 'a text file given as a texture',
     button: 'Load texture…',
-    file: { name: 'notes.png', mimeType: 'image/png', buffer: Buffer.from('this is not an image') },
+    file: { name: 'notes.png', buffer: Buffer.from('this is not an image') },
     expect: /notes\.png/,
   },
 ];
@@ -48,7 +44,7 @@ for (const bad of BAD_FILES) {
       await until(page, () => window.lab.errors.length > 0);
       const [error] = await page.evaluate(() => window.lab.errors);
       assert.match(error, bad.expect);
-      assert.match(await page.locator('.lab-error').first().innerText(), bad.expect);
+      assert.match(await innerText(page, '.lab-error'), bad.expect);
       assert.equal(await page.evaluate(() => window.lab.uniforms.diffuseTexture.value.name), texture);
       assert.ok((await screenshot(page)).equals(before), 'the picture changed after a bad file');
     } finally {
@@ -62,7 +58,7 @@ test('a good OBJ through the button replaces the mesh and keeps it out of the UR
   const { page } = opened;
   try {
     const quad = 'v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n';
-    await chooseFile(page, 'Load OBJ…', { name: 'quad.obj', mimeType: 'text/plain', buffer: Buffer.from(quad) });
+    await chooseFile(page, 'Load OBJ…', { name: 'quad.obj', buffer: Buffer.from(quad) });
     await until(page, () => window.lab.meshInfo?.name === 'quad.obj');
     assert.deepEqual(await page.evaluate(() => [window.lab.meshInfo.vertices, window.lab.meshInfo.triangles]), [4, 2]);
     await page.evaluate(() => window.lab.set({ exposure: 12 }));
@@ -92,17 +88,15 @@ test('an OBJ and an image dropped on the page load into the mesh and the diffuse
 });
 
 test('opened from file:// the page shows how to serve it', async () => {
-  const context = await lab.browser.newContext();
+  const page = await (await labContext(lab.browser)).newPage();
   try {
-    const page = await context.newPage();
     await page.goto(pathToFileURL(path.join(REPO_ROOT, 'simpleTexture.html')).href);
-    const banner = page.locator('#file-protocol-banner');
-    await banner.waitFor({ timeout: 10000 });
-    const text = await banner.innerText();
+    await page.waitForSelector('#file-protocol-banner', { timeout: 10000 });
+    const text = await innerText(page, '#file-protocol-banner');
     assert.match(text, /python3 -m http\.server 8000/);
     assert.match(text, /http:\/\/localhost:8000\/simpleTexture\.html/);
   } finally {
-    await context.close();
+    await page.close();
   }
 });
 
@@ -111,7 +105,7 @@ test('render on demand: an idle page draws no frame; lab.set draws one', async (
   const { page } = opened;
   try {
     const frames = await page.evaluate(() => window.lab.frames);
-    await page.waitForTimeout(IDLE_MS);
+    await sleep(IDLE_MS);
     assert.equal(await page.evaluate(() => window.lab.frames), frames, 'frames were drawn while idle');
     const after = await page.evaluate(async () => {
       await window.lab.set({ roughness: -4 });

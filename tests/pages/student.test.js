@@ -3,11 +3,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs/promises';
+import os from 'node:os';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { expectMatchesReference, decodePng } from '../harness/compare.js';
 import { madeBy } from '../harness/made-by.js';
+import { innerText, clickText, download } from '../harness/page-ui.js';
 import { strings } from '../../js/i18n.js';
 import { KEYS, FOLDERS } from '../../js/keys.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
@@ -19,7 +21,7 @@ before(async () => {
 });
 after(async () => lab?.close());
 
-const until = (page, fn, arg) => page.waitForFunction(fn, arg, { timeout: 15000 });
+const until = (page, fn, arg) => page.waitForFunction(fn, { timeout: 15000 }, arg);
 const GOOD_LINE = '  vec3 v = normalize(-vPosition);';
 const BAD_LINE = '  vec3 v = normalize(-vPositon);';
 const WARNING_RGB = [0xff, 0x5a, 0x1e];
@@ -38,7 +40,7 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
     assert.match(error, /fragment/);
     assert.match(error, new RegExp(`line ${badLine}: .*vPositon`));
     assert.ok(error.includes(`> ${badLine} | ${BAD_LINE}`), `the bad line is not quoted in:\n${error}`);
-    assert.ok((await page.locator('.lab-error').innerText()).includes(`line ${badLine}`));
+    assert.ok((await innerText(page, '.lab-error')).includes(`line ${badLine}`));
     const [structured] = await page.evaluate(() => window.lab.shaderErrors);
     assert.equal(structured.stage, 'fragment');
     assert.equal(structured.line, badLine);
@@ -155,8 +157,9 @@ for (const lang of ['es', 'en']) {
             [...document.querySelectorAll('.lil-gui .lil-gui > .lil-title')].map((e) => e.textContent.trim()),
           );
           for (const folder of folders) assert.ok(want.folders.has(folder), `${pagePath}: folder '${folder}'`);
-          const task = await opened.page.locator('.lab-task:visible summary').innerText();
-          assert.equal(task, lang === 'es' ? 'Qué hacer' : 'What to do');
+          // The box of the page's language is the one shown (checkVisibility: CSSOM View).
+          const tasks = await opened.page.$$eval('.lab-task', (list) => list.filter((t) => t.checkVisibility()).map((t) => t.querySelector('summary')?.innerText));
+          assert.deepEqual(tasks, [lang === 'es' ? 'Qué hacer' : 'What to do']);
         } finally {
           await opened.close();
         }
@@ -168,12 +171,14 @@ for (const lang of ['es', 'en']) {
 test('the screenshot button downloads the canvas as a PNG named after the page', async () => {
   const opened = await openPage(lab, 'phong.html', { ui: 1, lang: 'en' });
   const { page } = opened;
+  const dir = await fs.mkdtemp(path.join(os.tmpdir(), 'shader-lab-download-'));
   try {
-    const [download] = await Promise.all([page.waitForEvent('download'), page.getByText('Screenshot (PNG)').click()]);
-    assert.match(download.suggestedFilename(), /^phong-\d{4}-\d{2}-\d{2}-\d{2}-\d{2}-\d{2}\.png$/);
-    const file = await fs.readFile(await download.path());
+    const saved = await download(page, dir, () => clickText(page, 'Screenshot (PNG)'));
+    assert.match(saved.name, /^phong-\d{4}-\d{2}-\d{2}-\d{2}-\d{2}-\d{2}\.png$/);
+    const file = await fs.readFile(saved.file);
     assert.ok(file.equals(await screenshot(page)), 'the downloaded PNG differs from the canvas');
   } finally {
     await opened.close();
+    await fs.rm(dir, { recursive: true, force: true });
   }
 });

@@ -5,10 +5,12 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import { setTimeout as sleep } from 'node:timers/promises';
 import { startLab } from '../../infra/browser.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
+import { innerText } from '../harness/page-ui.js';
 import { emulateFp16, roundHalf } from '../../research/page/fp16-emulation.js';
 import { withGamma22 } from '../../research/page/variant-shaders.js';
 import { createSchema } from '../../js/params.js';
@@ -108,7 +110,7 @@ test('error view: black for the lesson, a heatmap with a legend for Gouraud', as
   try {
     const heat = decodePng(await screenshot(opened.page));
     assert.ok(lit(heat) > 500, `Gouraud's error should show, ${lit(heat)} pixels lit`);
-    assert.match(await opened.page.locator('.lab-error-legend').innerText(), /per-fragment highp.*LSB/s);
+    assert.match(await innerText(opened.page, '.lab-error-legend'), /per-fragment highp.*LSB/s);
   } finally {
     await opened.close();
   }
@@ -119,9 +121,9 @@ test('stats=1 shows the frame-time readout; variants still render on demand', as
   const { page } = opened;
   try {
     await page.evaluate(() => window.lab.render());
-    assert.match(await page.locator('.lab-stats').innerText(), /^gouraud: frame \d+\.\d ms/);
+    assert.match(await innerText(page, '.lab-stats'), /^gouraud: frame \d+\.\d ms/);
     const frames = await page.evaluate(() => window.lab.frames);
-    await page.waitForTimeout(1000);
+    await sleep(1000);
     assert.equal(await page.evaluate(() => window.lab.frames), frames, 'frames were drawn while idle');
   } finally {
     await opened.close();

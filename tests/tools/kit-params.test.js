@@ -84,7 +84,7 @@ async function warm(session, page) {
   const opened = await openPage(session, `${page}.html`, { size: SIZE });
   return {
     async draw(params) {
-      await opened.page.evaluate((p) => window.lab.reset(p), Object.fromEntries(Object.entries(params).map(([k, v]) => [k, String(v)])));
+      await opened.reset(params);
       return decodePng(await screenshot(opened.page));
     },
     close: () => opened.close(),

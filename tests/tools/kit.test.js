@@ -16,8 +16,9 @@ import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
 import { startLab } from '../../infra/browser.js';
-import { openPage, screenshot } from '../../infra/open-page.js';
+import { openPage, screenshot, labContext } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
+import { innerText, innerTexts, fill, download } from '../harness/page-ui.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-kit-test-'));
@@ -90,15 +91,14 @@ test('kit simpleTexture.html renders like the repository one', async () => {
 });
 
 async function openHandinPage() {
-  const context = await lab.browser.newContext({ viewport: { width: 1200, height: 900 }, acceptDownloads: true });
-  const page = await context.newPage();
+  const page = await (await labContext(lab.browser)).newPage();
   await page.goto(`${lab.baseUrl}/handin/index.html`);
   await page.waitForFunction(() => window.handin !== undefined);
   await page.evaluate(() => window.handin.ready);
-  return { page, close: () => context.close() };
+  return { page, close: () => page.close() };
 }
 
-const problemsText = (page) => page.locator('#problems').innerText();
+const problemsText = (page) => innerText(page, '#problems');
 
 test('the hand-in page refuses to build with empty fields, saying what to fill in', async () => {
   const { page, close } = await openHandinPage();
@@ -115,13 +115,13 @@ test('the hand-in page refuses to build with empty fields, saying what to fill i
 });
 
 async function fillForm(page, group) {
-  await page.fill('#group', String(group));
-  await page.locator('.author-name').nth(0).fill('Ana García');
-  await page.locator('.author-hours').nth(0).fill('12,5');
-  await page.locator('.author-name').nth(1).fill('Luis Pérez');
-  await page.locator('.author-hours').nth(1).fill('10');
-  await page.fill('#decisions', 'Normal nula: se usa la de la cara.');
-  await page.fill('#sources', 'Solo el guion y la documentación de la API.');
+  await fill(page, '#group', String(group));
+  await fill(page, '.author-name', 'Ana García', 0);
+  await fill(page, '.author-hours', '12,5', 0);
+  await fill(page, '.author-name', 'Luis Pérez', 1);
+  await fill(page, '.author-hours', '10', 1);
+  await fill(page, '#decisions', 'Normal nula: se usa la de la cara.');
+  await fill(page, '#sources', 'Solo el guion y la documentación de la API.');
 }
 
 test('a shader that does not compile: the page shows its HTML line and refuses the zip', async () => {
@@ -134,7 +134,7 @@ test('a shader that does not compile: the page shows its HTML line and refuses t
     await page.click('#build');
     await page.waitForSelector('#problems li', { timeout: 120_000 });
     assert.match(await problemsText(page), /phong\.html: the shader does not compile/);
-    assert.match(await page.locator('#page-phong pre.error').first().innerText(), /line \d+:/);
+    assert.match(await innerText(page, '#page-phong pre.error'), /line \d+:/);
   } finally {
     await close();
     fs.writeFileSync(file, kitPhong);
@@ -148,17 +148,17 @@ test('a solved kit: the self-check matches the references, the zip downloads and
     fs.writeFileSync(file, replaceShaders(fs.readFileSync(file, 'utf8'), shaderSources(solution[page])));
   }
   const { page, close } = await openHandinPage();
-  const zipFile = path.join(tmp, 'downloads', 'VID_practica03_Grupo07.zip');
+  let zipFile;
   try {
     await page.click('#check');
     await page.waitForFunction((n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'),
-      Object.values(JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages).flat().length, { timeout: 240_000 });
-    const verdicts = await page.locator('.scene figcaption').allInnerTexts();
+      { timeout: 240_000 }, Object.values(JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages).flat().length);
+    const verdicts = await innerTexts(page, '.scene figcaption');
     assert.ok(verdicts.every((v) => /matches/.test(v)), verdicts.join('\n'));
     await fillForm(page, 7);
-    const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), page.click('#build')]);
-    assert.equal(download.suggestedFilename(), 'VID_practica03_Grupo07.zip');
-    await download.saveAs(zipFile);
+    const saved = await download(page, path.join(tmp, 'downloads'), () => page.click('#build'), { timeout: 120_000 });
+    assert.equal(saved.name, 'VID_practica03_Grupo07.zip');
+    zipFile = saved.file;
   } finally {
     await close();
   }

@@ -1,8 +1,8 @@
-// Which Chromium the tests launch (tools/ensure-chromium.js): CHROMIUM_PATH alone when set, else
+// Which Chromium the tests launch (infra/chromium.js): CHROMIUM_PATH alone when set, else
 // Debian's headless shell, else the full browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { findChromium, HEADLESS_SHELL_PATH, DEFAULT_CHROMIUM_PATH } from '../../tools/ensure-chromium.js';
+import { findChromium, HEADLESS_SHELL_PATH, DEFAULT_CHROMIUM_PATH } from '../../infra/chromium.js';
 
 const CASES = [
   { name: 'both installed: the headless shell', env: {}, present: [HEADLESS_SHELL_PATH, DEFAULT_CHROMIUM_PATH], found: HEADLESS_SHELL_PATH },
