@@ -23,12 +23,32 @@ module.exports = {
       from: { path: SHIPPED },
       to: { pathNot: `${SHIPPED}|^node_modules/`, dependencyTypesNot: BUILTIN },
     },
-    below('layer-is-the-floor', '^js/', ['handin'], 'js/ is what every lesson page loads; the hand-in page builds on it, not the other way.'),
-    below('infra-below-course', '^infra/', ['course', 'research', 'tools', 'tests'], 'infra/ opens pages and serves files for every room above it.'),
-    below('course-below-research', '^course/', ['research', 'tools', 'tests'], 'The course room (kit, grader, Moodle) never depends on the research room or the CLIs.'),
+    below(
+      'layer-is-the-floor',
+      '^js/',
+      ['handin'],
+      'js/ is what every lesson page loads; the hand-in page builds on it, not the other way.',
+    ),
+    below(
+      'infra-below-course',
+      '^infra/',
+      ['course', 'research', 'tools', 'tests'],
+      'infra/ opens pages and serves files for every room above it.',
+    ),
+    below(
+      'course-below-research',
+      '^course/',
+      ['research', 'tools', 'tests'],
+      'The course room (kit, grader, Moodle) never depends on the research room or the CLIs.',
+    ),
     below('research-below-tools', '^research/', ['tools', 'tests'], 'The research room is driven by the CLIs, never the reverse.'),
     below('tools-below-tests', '^tools/', ['tests'], 'Nothing imports the tests.'),
-    below('grader-knows-no-moodle', '^course/(grade|kit)/', ['course/moodle'], 'The grader goes from hand-in files to results; the Moodle adapter sits at its edge.'),
+    below(
+      'grader-knows-no-moodle',
+      '^course/(grade|kit)/',
+      ['course/moodle'],
+      'The grader goes from hand-in files to results; the Moodle adapter sits at its edge.',
+    ),
     {
       name: 'no-circular',
       comment: 'A cycle makes two modules one concern.',
@@ -38,7 +58,8 @@ module.exports = {
     },
     {
       name: 'not-to-unresolvable',
-      comment: 'An import that resolves to nothing fails at run time (an absolute path is a URL the static server answers, imported inside a page).',
+      comment:
+        'An import that resolves to nothing fails at run time (an absolute path is a URL the static server answers, imported inside a page).',
       severity: 'error',
       from: {},
       to: { couldNotResolve: true, pathNot: '^/' },

@@ -30,7 +30,18 @@ export function parseSize(size) {
  */
 export async function captureLab(request = {}, win = globalThis) {
   const { waitMs = 20_000, shaders = null, params = null, snapshot = true } = request ?? {};
-  const result = { started: false, failure: null, errors: [], shaderErrors: [], warnings: [], png: null, compiled: null, contextLost: false, renderer: null, api: { reset: false, setShaders: false } };
+  const result = {
+    started: false,
+    failure: null,
+    errors: [],
+    shaderErrors: [],
+    warnings: [],
+    png: null,
+    compiled: null,
+    contextLost: false,
+    renderer: null,
+    api: { reset: false, setShaders: false },
+  };
   const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
   const started = Date.now();
   const find = () => {
@@ -72,13 +83,19 @@ export async function captureLab(request = {}, win = globalThis) {
   if (shaders) {
     await step('lab.setShaders', async () => {
       if (!result.api.setShaders) throw new Error('this page has no lab.setShaders; load the page with the shaders instead');
-      const compiled = await lab.setShaders({ vertex: shaders.vertex, fragment: shaders.fragment }, shaders.html === undefined ? undefined : { html: shaders.html });
+      const compiled = await lab.setShaders(
+        { vertex: shaders.vertex, fragment: shaders.fragment },
+        shaders.html === undefined ? undefined : { html: shaders.html },
+      );
       if (typeof compiled === 'boolean') result.compiled = compiled;
     });
   }
   // The snapshot below draws the frame: reset need not draw one first (older pages ignore the option).
   const options = { draw: !snapshot };
-  if (params) await step(result.api.reset ? 'lab.reset' : 'lab.set', () => (result.api.reset ? lab.reset(params, options) : lab.set(params, options)));
+  if (params)
+    await step(result.api.reset ? 'lab.reset' : 'lab.set', () =>
+      result.api.reset ? lab.reset(params, options) : lab.set(params, options),
+    );
   const lost = () => {
     try {
       return lab.renderer?.getContext?.()?.isContextLost?.() === true;
@@ -102,7 +119,11 @@ export async function captureLab(request = {}, win = globalThis) {
   }
   // Read after the frame, which is where three.js compiles and reports.
   result.errors = Array.from(lab.errors ?? [], String);
-  result.shaderErrors = Array.from(lab.shaderErrors ?? [], (e) => ({ stage: String(e.stage), line: e.line === null || e.line === undefined ? null : Number(e.line), message: String(e.message) }));
+  result.shaderErrors = Array.from(lab.shaderErrors ?? [], (e) => ({
+    stage: String(e.stage),
+    line: e.line === null || e.line === undefined ? null : Number(e.line),
+    message: String(e.message),
+  }));
   result.warnings = Array.from(lab.warnings ?? [], String);
   return result;
 }

@@ -15,7 +15,13 @@ const say = ({ es, en }) => `  - ${en}\n    ${es}`;
 let values;
 try {
   ({ values } = parseArgs({
-    options: { group: { type: 'string' }, readme: { type: 'string' }, dir: { type: 'string', default: '.' }, out: { type: 'string' }, help: { type: 'boolean', short: 'h' } },
+    options: {
+      group: { type: 'string' },
+      readme: { type: 'string' },
+      dir: { type: 'string', default: '.' },
+      out: { type: 'string' },
+      help: { type: 'boolean', short: 'h' },
+    },
   }));
 } catch (err) {
   console.error(`handin/cli.js: ${err.message}\n${USAGE}`);

@@ -14,18 +14,14 @@ export function lineChanges(before, after) {
   const a = before.split('\n');
   const b = after.split('\n');
   if (a.length * b.length > MAX_CELLS) {
-    return [
-      ...a.map((text, i) => ({ kind: 'removed', line: i + 1, text })),
-      ...b.map((text, i) => ({ kind: 'added', line: i + 1, text })),
-    ];
+    return [...a.map((text, i) => ({ kind: 'removed', line: i + 1, text })), ...b.map((text, i) => ({ kind: 'added', line: i + 1, text }))];
   }
   // lcs[i][j]: length of the LCS of a[i..] and b[j..], filled from the end.
   const width = b.length + 1;
   const lcs = new Uint32Array((a.length + 1) * width);
   for (let i = a.length - 1; i >= 0; i--) {
     for (let j = b.length - 1; j >= 0; j--) {
-      lcs[i * width + j] = a[i] === b[j] ? lcs[(i + 1) * width + j + 1] + 1
-        : Math.max(lcs[(i + 1) * width + j], lcs[i * width + j + 1]);
+      lcs[i * width + j] = a[i] === b[j] ? lcs[(i + 1) * width + j + 1] + 1 : Math.max(lcs[(i + 1) * width + j], lcs[i * width + j + 1]);
     }
   }
   const changes = [];
@@ -63,7 +59,8 @@ export function outsideChanges(kitHtml, html) {
     lineChanges(part.text, mine[i].text).map((c) => ({
       ...c,
       line: c.line - 1 + (c.kind === 'added' ? mine[i].line : part.line),
-    })));
+    })),
+  );
 }
 
 /** "lines 12, 40-42" for a list of line numbers (sorted, runs joined). */

@@ -95,7 +95,9 @@ export function compareImages(reference, actual, limits = {}) {
   const offShare = off / diffs.length;
   const meanDiff = sum / diffs.length;
   const pass = offShare <= maxOffShare && meanDiff <= maxMeanDiff;
-  const reason = pass ? '' : `${(100 * offShare).toFixed(2)}% of pixels off by more than ${pixelThreshold}, mean difference ${meanDiff.toFixed(2)}`;
+  const reason = pass
+    ? ''
+    : `${(100 * offShare).toFixed(2)}% of pixels off by more than ${pixelThreshold}, mean difference ${meanDiff.toFixed(2)}`;
   return { pass, sizeMismatch: false, offShare, meanDiff, maxDiff, diffs, reason };
 }
 

@@ -15,7 +15,10 @@ const SECTIONS = {
 
 /** "10,5" or "10.5 h" -> 10.5; anything else -> NaN. */
 export function parseHours(value) {
-  const text = String(value ?? '').trim().replace(/\s*h(oras?|ours?)?$/i, '').replace(',', '.');
+  const text = String(value ?? '')
+    .trim()
+    .replace(/\s*h(oras?|ours?)?$/i, '')
+    .replace(',', '.');
   return /^\d+(\.\d+)?$/.test(text) ? Number(text) : NaN;
 }
 
@@ -83,7 +86,9 @@ export function formatReadme({ group, authors, decisions, sources }) {
  * a readme written by hand may lack sections, which then come back empty (null group).
  */
 export function parseReadme(text) {
-  const lines = String(text ?? '').replace(/\r\n?/g, '\n').split('\n');
+  const lines = String(text ?? '')
+    .replace(/\r\n?/g, '\n')
+    .split('\n');
   const fields = { group: null, authors: [], decisions: '', sources: '' };
   const title = lines.find((l) => /^#\s/.test(l)) ?? '';
   const group = /grupo|group/i.test(title) ? /(\d{1,3})\s*$/.exec(title.trim()) : null;

@@ -35,7 +35,11 @@ export function findShaderTags(html) {
 
 /** { id: text } of the page's shader tags that have an id. */
 export function shaderSources(html) {
-  return Object.fromEntries(findShaderTags(html).filter((t) => t.id).map((t) => [t.id, t.text]));
+  return Object.fromEntries(
+    findShaderTags(html)
+      .filter((t) => t.id)
+      .map((t) => [t.id, t.text]),
+  );
 }
 
 /**

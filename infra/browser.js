@@ -54,6 +54,7 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
     throw new Error(
       `infra/browser.js: could not launch ${executablePath}: ${err.message.split('\n')[0]}\n` +
         `Check that \`${executablePath} --headless --no-sandbox --version\` works; reinstall it with apt-get (chromium-headless-shell or chromium).`,
+      { cause: err },
     );
   }
 }
@@ -87,7 +88,8 @@ const versionOf = async (browser) => (await browser.version()).split('/').pop();
  * @returns {Promise<{ server, browser, baseUrl, engine, version, display, plugins, launchMs, close(): Promise<void> }>}
  */
 export async function startLab({ engine = 'chromium', root = REPO_ROOT, plugins = [], browser: shared = null, ...launchOptions } = {}) {
-  if (engine !== 'chromium' && engine !== 'firefox') throw new Error(`infra/browser.js: unknown engine "${engine}" (known: chromium, firefox)`);
+  if (engine !== 'chromium' && engine !== 'firefox')
+    throw new Error(`infra/browser.js: unknown engine "${engine}" (known: chromium, firefox)`);
   const server = await startServer({ root, port: 0 });
   const started = Date.now();
   let browser = shared;

@@ -65,7 +65,11 @@ function run(command, args, env, log) {
 export function ensureChromium({ env = process.env, log = () => {} } = {}) {
   if (env.CHROMIUM_PATH) {
     // An explicit path is the user's choice: installing the Debian package would not fix it.
-    if (!findChromium(env)) throw new ChromiumMissing('bad-path', `CHROMIUM_PATH=${env.CHROMIUM_PATH} is not an executable file; fix it or unset it to use ${chromiumCandidate({})}`);
+    if (!findChromium(env))
+      throw new ChromiumMissing(
+        'bad-path',
+        `CHROMIUM_PATH=${env.CHROMIUM_PATH} is not an executable file; fix it or unset it to use ${chromiumCandidate({})}`,
+      );
     log(`using ${env.CHROMIUM_PATH}`);
     return env.CHROMIUM_PATH;
   }
@@ -75,7 +79,8 @@ export function ensureChromium({ env = process.env, log = () => {} } = {}) {
   }
   const canInstall = process.getuid?.() === 0 && onPath('apt-get', env);
   // The lock timeout lets this wait for an apt run already in progress instead of failing on its lock.
-  const installed = canInstall &&
+  const installed =
+    canInstall &&
     run('apt-get', ['update'], env, log) &&
     run('apt-get', ['install', '-y', '-o', 'DPkg::Lock::Timeout=600', 'chromium-headless-shell'], env, log) &&
     isExecutable(HEADLESS_SHELL_PATH);

@@ -26,7 +26,10 @@ export function missing(engine, { env = process.env, fileExists = exists } = {})
  * With it: exactly those named; throws when one is unknown or cannot run here.
  */
 export function engines({ env = process.env, fileExists = exists } = {}) {
-  const wanted = (env.ENGINES ?? '').split(',').map((name) => name.trim().toLowerCase()).filter(Boolean);
+  const wanted = (env.ENGINES ?? '')
+    .split(',')
+    .map((name) => name.trim().toLowerCase())
+    .filter(Boolean);
   if (!wanted.length) return ENGINES.filter((engine) => !missing(engine, { env, fileExists }));
   const problems = wanted.map((engine) => missing(engine, { env, fileExists })).filter(Boolean);
   if (problems.length) throw new Error(`infra/engines.js: ENGINES=${env.ENGINES}: ${problems.join('; ')}`);

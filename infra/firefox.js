@@ -71,13 +71,19 @@ function stopChild(child, ms = 5000) {
  * two engineers) never race for `:99`. Resolves { display: ':N', child, stop() }.
  */
 export function startXvfb({ screen = '1280x1024x24' } = {}) {
-  const child = track(spawn(XVFB, ['-displayfd', '3', '-screen', '0', screen, '-nolisten', 'tcp', '-noreset'], { stdio: ['ignore', 'ignore', 'pipe', 'pipe'] }));
+  const child = track(
+    spawn(XVFB, ['-displayfd', '3', '-screen', '0', screen, '-nolisten', 'tcp', '-noreset'], {
+      stdio: ['ignore', 'ignore', 'pipe', 'pipe'],
+    }),
+  );
   let stderr = '';
   child.stderr.on('data', (chunk) => (stderr = (stderr + chunk).slice(-2000)));
   return new Promise((resolve, reject) => {
     const fail = (why) => {
       clearTimeout(timer);
-      stopChild(child).then(() => reject(new Error(`infra/firefox.js: Xvfb ${why}${stderr ? `:\n${stderr}` : ''}\nInstall it with \`apt-get install xvfb\`.`)));
+      stopChild(child).then(() =>
+        reject(new Error(`infra/firefox.js: Xvfb ${why}${stderr ? `:\n${stderr}` : ''}\nInstall it with \`apt-get install xvfb\`.`)),
+      );
     };
     const timer = setTimeout(() => fail(`gave no display within ${XVFB_TIMEOUT_MS / 1000} s`), XVFB_TIMEOUT_MS);
     child.once('error', (err) => fail(`could not start (${err.message})`));
@@ -98,7 +104,13 @@ export function startXvfb({ screen = '1280x1024x24' } = {}) {
  * without one. `prefs` are added to FIREFOX_PREFS. Resolves { browser, version, display, close() };
  * close() stops Firefox, then its Xvfb, and is idempotent.
  */
-export async function launchFirefox({ executablePath = findFirefox(), headless = false, prefs = {}, args = [], timeout = LAUNCH_TIMEOUT_MS } = {}) {
+export async function launchFirefox({
+  executablePath = findFirefox(),
+  headless = false,
+  prefs = {},
+  args = [],
+  timeout = LAUNCH_TIMEOUT_MS,
+} = {}) {
   if (!executablePath) {
     throw new Error(`infra/firefox.js: Firefox not found at ${FIREFOX_CANDIDATE}; \`apt-get install firefox-esr\` or set FIREFOX_PATH`);
   }
@@ -125,6 +137,7 @@ export async function launchFirefox({ executablePath = findFirefox(), headless =
     throw new Error(
       `infra/firefox.js: could not launch ${executablePath}${xvfb ? ` on Xvfb ${xvfb.display}` : ' headless'}: ${err.message.split('\n')[0]}\n` +
         `Check that \`${executablePath} --version\` works (apt-get install firefox-esr).`,
+      { cause: err },
     );
   }
   const firefox = browser.process();
@@ -144,7 +157,9 @@ export async function launchFirefox({ executablePath = findFirefox(), headless =
     version = await browser.version();
   } catch (err) {
     await close();
-    throw new Error(`infra/firefox.js: ${executablePath} started but did not answer over WebDriver BiDi: ${err.message.split('\n')[0]}`);
+    throw new Error(`infra/firefox.js: ${executablePath} started but did not answer over WebDriver BiDi: ${err.message.split('\n')[0]}`, {
+      cause: err,
+    });
   }
   return { browser, version, display: xvfb?.display ?? null, close };
 }

@@ -59,10 +59,13 @@ export async function openLabPage(browser, url, { plugins = [], timeout = READY_
   const close = () => settleWithin(page?.close(), CLOSE_LIMIT_MS);
   try {
     const started = Date.now();
-    page = await (context ?? await labContext(browser)).newPage();
+    page = await (context ?? (await labContext(browser))).newPage();
     // Plugins (js/plugins.js) are named before the page's scripts run, so their keys are read
     // from the URL like the page's own: the research room's variants (research/page/plugin.js).
-    if (plugins.length) await page.evaluateOnNewDocument((list) => { window.labPlugins = list; }, plugins);
+    if (plugins.length)
+      await page.evaluateOnNewDocument((list) => {
+        window.labPlugins = list;
+      }, plugins);
     const collected = collectPageErrors(page, { consoleErrors });
     let seen = 0;
     const capture = async (request = {}, ms = timeout) => {
@@ -101,13 +104,18 @@ export function urlValues(params) {
  * reset(params) is lab.reset with the values as the URL would carry them (every key back to the
  * page's default, then these), so one page stands for a page opened at that address.
  */
-export async function openPage(lab, pagePath, params = {}, { allowErrors = false, timeout = READY_TIMEOUT_MS, plugins = lab.plugins ?? [] } = {}) {
+export async function openPage(
+  lab,
+  pagePath,
+  params = {},
+  { allowErrors = false, timeout = READY_TIMEOUT_MS, plugins = lab.plugins ?? [] } = {},
+) {
   const url = pageUrl(lab.baseUrl, pagePath, params);
   let opened;
   try {
     opened = await openLabPage(lab.browser, url, { plugins, timeout });
   } catch (err) {
-    throw new Error(`infra/open-page.js: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`);
+    throw new Error(`infra/open-page.js: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`, { cause: err });
   }
   const { page, context, first, close } = opened;
   const fail = async (message, hint = '') => {
@@ -124,7 +132,14 @@ export async function openPage(lab, pagePath, params = {}, { allowErrors = false
     await fail(`the page reported errors${labPart}`, '\n(pass { allowErrors: true } to openPage if a test expects them)');
   }
   return {
-    page, context, url, loadMs: opened.loadMs, errors: opened.errors, labErrors, capture: opened.capture, close,
+    page,
+    context,
+    url,
+    loadMs: opened.loadMs,
+    errors: opened.errors,
+    labErrors,
+    capture: opened.capture,
+    close,
     snapshot: () => withTimeout(screenshot(page), timeout, `infra/open-page.js: ${url}: lab.snapshot()`),
     reset: (next) => page.evaluate((p) => window.lab.reset(p), urlValues(next)),
   };

@@ -10,7 +10,7 @@ export function decodePng(buf) {
     const { width, height, data } = PNG.sync.read(buf);
     return { width, height, data };
   } catch (err) {
-    throw new Error(`infra/png.js: not a valid PNG (${err.message}); pass the Buffer of a PNG file or of lab.snapshot()`);
+    throw new Error(`infra/png.js: not a valid PNG (${err.message}); pass the Buffer of a PNG file or of lab.snapshot()`, { cause: err });
   }
 }
 

@@ -26,5 +26,8 @@ export function withTimeout(promise, ms, what) {
 
 /** Waits for `promise` at most `ms`, whatever it does: for a close() that may never answer. */
 export function settleWithin(promise, ms) {
-  return withTimeout(Promise.resolve(promise), ms, 'close').then(() => {}, () => {});
+  return withTimeout(Promise.resolve(promise), ms, 'close').then(
+    () => {},
+    () => {},
+  );
 }

@@ -26,7 +26,19 @@ const HELPERS = {
 const SUPERSEDED = Symbol('superseded');
 
 /** The names a row of js/keys.js may give as `apply`. */
-export const HANDLER_NAMES = ['lights', 'mesh', 'texture', 'environment', 'axes', 'material', 'helpers', 'uniform', 'camera', 'frame', 'start'];
+export const HANDLER_NAMES = [
+  'lights',
+  'mesh',
+  'texture',
+  'environment',
+  'axes',
+  'material',
+  'helpers',
+  'uniform',
+  'camera',
+  'frame',
+  'start',
+];
 
 /** The handler of a row, or an error naming the key: a key nobody applies is a bug, not a no-op. */
 export function handlerName(key, row) {
@@ -81,9 +93,12 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
 
   async function applyMesh(key, file) {
     const name = file?.name ?? state.mesh;
-    const loaded = await loading('mesh', name,
+    const loaded = await loading(
+      'mesh',
+      name,
       async () => (!file && (await scene.meshSource?.(state))) || loadMesh(file ?? meshUrl(state.mesh), { tangents }),
-      (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }));
+      (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }),
+    );
     if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
     const { geometry, info } = loaded.value;
     release(mesh.geometry);
@@ -102,9 +117,12 @@ export function createApplier({ scene, viewer, messages, t, state, rows, tangent
     const slot = TEXTURES[key];
     const value = state[key];
     const name = file?.name ?? value;
-    const loaded = await loading(key, name,
+    const loaded = await loading(
+      key,
+      name,
       async () => (file || value !== 'none' ? slot.load(file ?? value, viewer.renderer) : slot.none()),
-      () => messages.show(t(slot.error, { file: name }), { kind: 'error' }));
+      () => messages.show(t(slot.error, { file: name }), { kind: 'error' }),
+    );
     if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
     const texture = loaded.value; // null: no cube map
     // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.

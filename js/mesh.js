@@ -110,10 +110,7 @@ export function fitToUnitSphere(geometry) {
 
   const position = geometry.attributes.position;
   for (let i = 0; i < position.count; i++) {
-    position.setXYZ(i,
-      (position.getX(i) - before.x) * scale,
-      (position.getY(i) - before.y) * scale,
-      (position.getZ(i) - before.z) * scale);
+    position.setXYZ(i, (position.getX(i) - before.x) * scale, (position.getY(i) - before.y) * scale, (position.getZ(i) - before.z) * scale);
   }
 
   position.needsUpdate = true;
@@ -147,7 +144,9 @@ export function sphericalUVs(geometry) {
   const pole = new Uint8Array(position.count);
 
   for (let i = 0; i < position.count; i++) {
-    const x = position.getX(i) - center.x, y = position.getY(i) - center.y, z = position.getZ(i) - center.z;
+    const x = position.getX(i) - center.x,
+      y = position.getY(i) - center.y,
+      z = position.getZ(i) - center.z;
     const length = Math.hypot(x, y, z);
     pole[i] = Math.hypot(x, z) <= POLE * radius ? 1 : 0;
     let u = pole[i] ? 0.5 : Math.atan2(z, -x) / (2 * Math.PI);
@@ -195,7 +194,10 @@ function setUnitNormals(soup, fromFile) {
       const n = attribute ? [attribute.getX(v), attribute.getY(v), attribute.getZ(v)] : [0, 1, 0];
       const length = Math.hypot(...n);
       if (length > 1e-12 && Number.isFinite(length)) {
-        normals.set(n.map((x) => x / length), 3 * i);
+        normals.set(
+          n.map((x) => x / length),
+          3 * i,
+        );
         break;
       }
     }

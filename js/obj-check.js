@@ -49,7 +49,11 @@ export function checkObj(text) {
   }
 
   const counts = { vertices: 0, texcoords: 0, normals: 0 };
-  let faces = 0, triangles = 0, corners = 0, cornersWithUV = 0, cornersWithNormal = 0;
+  let faces = 0,
+    triangles = 0,
+    corners = 0,
+    cornersWithUV = 0,
+    cornersWithNormal = 0;
 
   // OBJLoader first turns \r\n into \n; do the same so that a continuation
   // backslash before \r\n is seen.
@@ -70,7 +74,8 @@ export function checkObj(text) {
     const keyword = tokens[0];
     const where = `OBJ: line ${lineNumber}:`;
 
-    if (Object.hasOwn(ARITY, keyword)) { // not `in`: 'constructor' is in every object
+    if (Object.hasOwn(ARITY, keyword)) {
+      // not `in`: 'constructor' is in every object
       const [needed, names] = ARITY[keyword];
       const values = tokens.slice(1);
       if (values.length < needed || !values.every((value) => NUMBER.test(value))) {
@@ -89,7 +94,9 @@ export function checkObj(text) {
         const cornerLayout = checkCorner(corner, counts, where);
         if (layout === null) layout = cornerLayout;
         else if (cornerLayout !== layout) {
-          throw new Error(`${where} face mixes corner forms ("${cornerTokens[0]}" and "${corner}"); every corner needs the same v, v/vt, v//vn or v/vt/vn form`);
+          throw new Error(
+            `${where} face mixes corner forms ("${cornerTokens[0]}" and "${corner}"); every corner needs the same v, v/vt, v//vn or v/vt/vn form`,
+          );
         }
       }
 

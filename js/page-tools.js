@@ -78,6 +78,11 @@ export function createPageTools({ viewer, scene, pageName, messages, t, reload, 
     loadFile: onFile,
     pickFile: createFilePicker(onFile),
     /** Drops onto the page go to the slots among `controls` (mesh, texture, normalMap). */
-    acceptDrops: (controls) => acceptDrops(document.body, controls.filter((k) => ['mesh', 'texture', 'normalMap'].includes(k)), onFile),
+    acceptDrops: (controls) =>
+      acceptDrops(
+        document.body,
+        controls.filter((k) => ['mesh', 'texture', 'normalMap'].includes(k)),
+        onFile,
+      ),
   };
 }

@@ -32,6 +32,6 @@ export function mergePlugin(plugin, { rows, folders, strings, lesson }) {
     if (!row.lessons || row.lessons.includes(lesson)) offered.push(key);
   }
   Object.assign(folders, plugin.folders ?? {});
-  for (const [lang, table] of Object.entries(plugin.strings ?? {})) Object.assign(strings[lang] ??= {}, table);
+  for (const [lang, table] of Object.entries(plugin.strings ?? {})) Object.assign((strings[lang] ??= {}), table);
   return offered;
 }

@@ -54,7 +54,7 @@ export function createLessonScene({ viewer, sources, rows, state, tangents, t })
     resize: lesson.resize,
     /** The material on the mesh, chosen again after anything that affects the choice. */
     updateMaterial() {
-      mesh.material = debugViews(state.debugView) ?? (failed ? warning : override() ?? material);
+      mesh.material = debugViews(state.debugView) ?? (failed ? warning : (override() ?? material));
       mesh.material.wireframe = state.wireframe;
       material.wireframe = state.wireframe;
       showLegend(state.debugView);

@@ -13,9 +13,7 @@ export function parseInfoLog(log) {
     .filter(Boolean)
     .map((text) => {
       const m = ERROR_LINE.exec(text);
-      return m
-        ? { severity: m[1].toLowerCase(), line: Number(m[2]), message: m[3] }
-        : { severity: 'error', line: null, message: text };
+      return m ? { severity: m[1].toLowerCase(), line: Number(m[2]), message: m[3] } : { severity: 'error', line: null, message: text };
     });
 }
 
@@ -67,7 +65,11 @@ export function captureShaderErrors(renderer, { sources, ids, html, report, line
       // Both stages compiled, so the program failed to link (a varying read in the fragment
       // shader that the vertex shader never declares, say): its log lines name no source line.
       const log = gl.getProgramInfoLog(program).trim();
-      report('link', log, parseInfoLog(log).map((e) => ({ ...e, line: null, htmlLine: null })));
+      report(
+        'link',
+        log,
+        parseInfoLog(log).map((e) => ({ ...e, line: null, htmlLine: null })),
+      );
       return;
     }
     for (const [stage, shader, studentSource, id] of failed) {
@@ -76,9 +78,7 @@ export function captureShaderErrors(renderer, { sources, ids, html, report, line
       const entries = parseInfoLog(gl.getShaderInfoLog(shader) ?? '');
       const done = html().then((text) => {
         const mapped = mapToPage(entries, { prefixLines, tagLine: scriptTagLine(text, id), studentSource });
-        const body = mapped
-          .map((e) => (e.htmlLine ? `${lineWord} ${e.htmlLine}: ${e.message}\n${e.quote}` : e.message))
-          .join('\n\n');
+        const body = mapped.map((e) => (e.htmlLine ? `${lineWord} ${e.htmlLine}: ${e.message}\n${e.quote}` : e.message)).join('\n\n');
         report(stage, body, mapped);
       });
       pending.push(done);

@@ -8,9 +8,7 @@ const DECLARATION = /\b(varying|uniform)\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(
 
 /** The text without comments, with line breaks kept so positions still map to lines. */
 export function stripComments(source) {
-  return source
-    .replace(/\/\*[\s\S]*?\*\//g, (c) => c.replace(/[^\n]/g, ' '))
-    .replace(/\/\/[^\n]*/g, (c) => ' '.repeat(c.length));
+  return source.replace(/\/\*[\s\S]*?\*\//g, (c) => c.replace(/[^\n]/g, ' ')).replace(/\/\/[^\n]*/g, (c) => ' '.repeat(c.length));
 }
 
 /** The varying and uniform declarations of comment-free code: [{ qualifier, name, line }]. */
@@ -38,7 +36,11 @@ export function lintShaders({ vertex, fragment }) {
       if (qualifier === 'uniform' && uses(code[stage], name) < 2) found.push({ stage, line, code: 'uniformUnused', name });
     }
   }
-  const vertexVaryings = new Map(declarations(code.vertex).filter((d) => d.qualifier === 'varying').map((d) => [d.name, d]));
+  const vertexVaryings = new Map(
+    declarations(code.vertex)
+      .filter((d) => d.qualifier === 'varying')
+      .map((d) => [d.name, d]),
+  );
   for (const { qualifier, name, line } of declarations(code.fragment)) {
     if (qualifier !== 'varying') continue;
     const written = vertexVaryings.has(name) && assigned(code.vertex, name);

@@ -16,7 +16,10 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
   const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
   const warnings = []; // lint warnings, as shown: lab.warnings
-  const ownHtml = () => fetch(location.href, { cache: 'no-store' }).then((r) => r.text()).catch(() => '');
+  const ownHtml = () =>
+    fetch(location.href, { cache: 'no-store' })
+      .then((r) => r.text())
+      .catch(() => '');
   let html = ownHtml; // the HTML the sources came from, for their line numbers
 
   const capture = captureShaderErrors(viewer.renderer, {

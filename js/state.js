@@ -56,10 +56,12 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
 
   /** Checks every value first, so one bad key changes nothing. */
   function checked(params) {
-    return Object.fromEntries(Object.entries(params).map(([key, raw]) => {
-      if (!schema.rows[key]) throw new Error(`lab.set: unknown key '${key}' (known: ${Object.keys(schema.rows).join(', ')})`);
-      return [key, schema.read(key, raw)];
-    }));
+    return Object.fromEntries(
+      Object.entries(params).map(([key, raw]) => {
+        if (!schema.rows[key]) throw new Error(`lab.set: unknown key '${key}' (known: ${Object.keys(schema.rows).join(', ')})`);
+        return [key, schema.read(key, raw)];
+      }),
+    );
   }
 
   return {
@@ -73,7 +75,9 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
       const changed = {};
       for (const [key, value] of Object.entries(wanted)) {
         if (schema.rows[key].apply === 'start') continue;
-        const same = value === state[key] || (value !== null && state[key] !== null && schema.rows[key].format(value) === schema.rows[key].format(state[key]));
+        const same =
+          value === state[key] ||
+          (value !== null && state[key] !== null && schema.rows[key].format(value) === schema.rows[key].format(state[key]));
         if (!same || fromFile.has(key)) changed[key] = value;
       }
       return applyAll(changed, options);

@@ -53,7 +53,9 @@ export function computeTangentFrames(geometry) {
   const tLength = new Float64Array(count); // sum of |sdir| over triangles
 
   for (let k = 0; k + 2 < corners; k += 3) {
-    const a = cornerVertex(k), b = cornerVertex(k + 1), c = cornerVertex(k + 2);
+    const a = cornerVertex(k),
+      b = cornerVertex(k + 1),
+      c = cornerVertex(k + 2);
     const frame = triangleDirections(position, uv, a, b, c);
     if (frame === null) continue;
 
@@ -127,8 +129,10 @@ export function computeTangentFrames(geometry) {
 function triangleDirections(position, uv, a, b, c) {
   const e1 = [0, 1, 2].map((j) => position.getComponent(b, j) - position.getComponent(a, j));
   const e2 = [0, 1, 2].map((j) => position.getComponent(c, j) - position.getComponent(a, j));
-  const s1 = uv.getX(b) - uv.getX(a), t1 = uv.getY(b) - uv.getY(a);
-  const s2 = uv.getX(c) - uv.getX(a), t2 = uv.getY(c) - uv.getY(a);
+  const s1 = uv.getX(b) - uv.getX(a),
+    t1 = uv.getY(b) - uv.getY(a);
+  const s2 = uv.getX(c) - uv.getX(a),
+    t2 = uv.getY(c) - uv.getY(a);
 
   const det = s1 * t2 - s2 * t1;
   const uvScale = Math.max(Math.abs(s1), Math.abs(t1), Math.abs(s2), Math.abs(t2));
@@ -183,7 +187,9 @@ function cross3(a, b) {
 function unitNormals(normal) {
   const n = new Float64Array(3 * normal.count);
   for (let v = 0; v < normal.count; v++) {
-    const x = normal.getX(v), y = normal.getY(v), z = normal.getZ(v);
+    const x = normal.getX(v),
+      y = normal.getY(v),
+      z = normal.getZ(v);
     const length = Math.hypot(x, y, z);
     if (length > 0 && Number.isFinite(length)) n.set([x / length, y / length, z / length], 3 * v);
     else n[3 * v + 2] = 1;

@@ -47,14 +47,33 @@ describe('compare.js', () => {
   // [what, maker of the reference, the change, expected: rule or a message]
   const RULES = [
     ['identical, same maker', THIS, (img) => img, 'exact'],
-    ['one pixel 1/255 off, same maker', THIS, (img) => paintBlock(img, 50, 50, 1, [21, 40, 200, 255]), /exact rule \(made by chromium 156\.0\.1\.2 on ANGLE \(SwiftShader Device\), as this run is.*\): 1 pixels \(0\.010%\) differ, by up to 1\/255/],
+    [
+      'one pixel 1/255 off, same maker',
+      THIS,
+      (img) => paintBlock(img, 50, 50, 1, [21, 40, 200, 255]),
+      /exact rule \(made by chromium 156\.0\.1\.2 on ANGLE \(SwiftShader Device\), as this run is.*\): 1 pixels \(0\.010%\) differ, by up to 1\/255/,
+    ],
     ['alpha changed, same maker', THIS, (img) => paintBlock(img, 5, 5, 1, [20, 40, 200, 254]), /exact rule.*1 pixels/],
-    ['an 8x8 block, same maker', THIS, (img) => paintBlock(img, 10, 10, 8, [250, 250, 250, 255]), /exact rule.*64 pixels \(0\.640%\) differ, by up to 230\/255/],
+    [
+      'an 8x8 block, same maker',
+      THIS,
+      (img) => paintBlock(img, 10, 10, 8, [250, 250, 250, 255]),
+      /exact rule.*64 pixels \(0\.640%\) differ, by up to 230\/255/,
+    ],
     ['identical, another browser version', OTHER, (img) => img, 'metric'],
     ['2x2 pixels white (0.04%), another browser version', OTHER, (img) => paintBlock(img, 50, 50, 2, [255, 255, 255, 255]), 'metric'],
-    ['an 8x8 block (0.64%), another browser version', OTHER, (img) => paintBlock(img, 10, 10, 8, [250, 250, 250, 255]),
-      /grading-metric rule \(default limits; reference made by chromium 157\.0\.3\.4 on .*, this run chromium 156\.0\.1\.2 on .*\): 0\.64% of pixels off by more than 8/],
-    ['a uniform 10/255 shift, another renderer', { ...THIS, renderer: 'ANGLE (NVIDIA)' }, (img) => image(100, 100, [30, 50, 210, 255]), /grading-metric rule.*100\.00% of pixels off/],
+    [
+      'an 8x8 block (0.64%), another browser version',
+      OTHER,
+      (img) => paintBlock(img, 10, 10, 8, [250, 250, 250, 255]),
+      /grading-metric rule \(default limits; reference made by chromium 157\.0\.3\.4 on .*, this run chromium 156\.0\.1\.2 on .*\): 0\.64% of pixels off by more than 8/,
+    ],
+    [
+      'a uniform 10/255 shift, another renderer',
+      { ...THIS, renderer: 'ANGLE (NVIDIA)' },
+      () => image(100, 100, [30, 50, 210, 255]),
+      /grading-metric rule.*100\.00% of pixels off/,
+    ],
   ];
   for (const [what, maker, change, expected] of RULES) {
     test(`rule: ${what} -> ${typeof expected === 'string' ? `passes (${expected})` : 'fails'}`, () => {
@@ -65,11 +84,17 @@ describe('compare.js', () => {
         assert.equal(fs.existsSync(path.join(opts.outputDir, 'rule.actual.png')), false);
         return;
       }
-      assert.throws(() => expectMatchesReference(actual, 'rule', opts), (err) => {
-        assert.match(err.message, expected);
-        assert.match(err.message, /rule\.actual\.png[\s\S]*rule\.diff\.png[\s\S]*rebaseline with: npm run references \(or UPDATE=1 npm test\)/);
-        return true;
-      });
+      assert.throws(
+        () => expectMatchesReference(actual, 'rule', opts),
+        (err) => {
+          assert.match(err.message, expected);
+          assert.match(
+            err.message,
+            /rule\.actual\.png[\s\S]*rule\.diff\.png[\s\S]*rebaseline with: npm run references \(or UPDATE=1 npm test\)/,
+          );
+          return true;
+        },
+      );
       assert.ok(fs.readFileSync(path.join(opts.outputDir, 'rule.actual.png')).equals(actual));
       const diff = decodePng(fs.readFileSync(path.join(opts.outputDir, 'rule.diff.png')));
       assert.deepEqual([diff.width, diff.height], [100, 100]);
@@ -87,10 +112,30 @@ describe('compare.js', () => {
 
   // [what, how the committed reference goes stale, message]
   const STALE = [
-    ['no record beside the PNG', (opts) => fs.rmSync(path.join(opts.referencesDir, 'stale.json')), /has no record .*stale\.json of the browser that made it/],
-    ['the PNG replaced without its record', (opts) => fs.writeFileSync(path.join(opts.referencesDir, 'stale.png'), encodePng(image(100, 100, [0, 0, 0, 255]))), /is stale: the PNG was changed without its record/],
-    ['the scene\'s params edited', (opts) => { opts.scene = { ...SCENE, params: { ...SCENE.params, camera: '2,2,4' } }; }, /is stale: the scene's params changed since the reference was made: recorded \{"camera":"2,2,3","mesh":"cube"\}, now \{"camera":"2,2,4","mesh":"cube"\}/],
-    ['the scene moved to another page', (opts) => { opts.scene = { ...SCENE, page: 'envMapping.html' }; }, /is stale: the record is of page phong\.html, the scene is on envMapping\.html/],
+    [
+      'no record beside the PNG',
+      (opts) => fs.rmSync(path.join(opts.referencesDir, 'stale.json')),
+      /has no record .*stale\.json of the browser that made it/,
+    ],
+    [
+      'the PNG replaced without its record',
+      (opts) => fs.writeFileSync(path.join(opts.referencesDir, 'stale.png'), encodePng(image(100, 100, [0, 0, 0, 255]))),
+      /is stale: the PNG was changed without its record/,
+    ],
+    [
+      "the scene's params edited",
+      (opts) => {
+        opts.scene = { ...SCENE, params: { ...SCENE.params, camera: '2,2,4' } };
+      },
+      /is stale: the scene's params changed since the reference was made: recorded \{"camera":"2,2,3","mesh":"cube"\}, now \{"camera":"2,2,4","mesh":"cube"\}/,
+    ],
+    [
+      'the scene moved to another page',
+      (opts) => {
+        opts.scene = { ...SCENE, page: 'envMapping.html' };
+      },
+      /is stale: the record is of page phong\.html, the scene is on envMapping\.html/,
+    ],
   ];
   for (const [what, spoil, message] of STALE) {
     test(`a stale record fails: ${what}`, () => {
@@ -118,7 +163,10 @@ describe('compare.js', () => {
   });
 
   test('without { made } it refuses to choose a rule', () => {
-    assert.throws(() => expectMatchesReference(encodePng(image(4, 4)), 'x', dirs()), /tests\/harness\/record\.js: expectMatchesReference needs \{ made: \{ browser, renderer \} \}/);
+    assert.throws(
+      () => expectMatchesReference(encodePng(image(4, 4)), 'x', dirs()),
+      /tests\/harness\/record\.js: expectMatchesReference needs \{ made: \{ browser, renderer \} \}/,
+    );
   });
 
   test('update writes the reference and its record; REFERENCES_DIR / OUTPUT_DIR env select the folders', (t) => {
@@ -137,11 +185,26 @@ describe('compare.js', () => {
     const record = JSON.parse(fs.readFileSync(path.join(referencesDir, 'sub/created.json'), 'utf8'));
     assert.deepEqual(
       { ...record, pixels: typeof record.pixels },
-      { browser: THIS.browser, renderer: THIS.renderer, page: 'phong.html', params: { camera: '2,2,3', mesh: 'cube' }, size: '16x16', pixels: 'string' },
+      {
+        browser: THIS.browser,
+        renderer: THIS.renderer,
+        page: 'phong.html',
+        params: { camera: '2,2,3', mesh: 'cube' },
+        size: '16x16',
+        pixels: 'string',
+      },
     );
     const written = fs.statSync(pngFile).mtimeMs;
-    assert.equal(expectMatchesReference(png, 'sub/created', { made: THIS, scene: SCENE }).updated, false, 'identical reference and record left untouched');
-    assert.equal(expectMatchesReference(png, 'sub/created', { made: OTHER, scene: SCENE }).updated, true, 'a new browser rewrites the record');
+    assert.equal(
+      expectMatchesReference(png, 'sub/created', { made: THIS, scene: SCENE }).updated,
+      false,
+      'identical reference and record left untouched',
+    );
+    assert.equal(
+      expectMatchesReference(png, 'sub/created', { made: OTHER, scene: SCENE }).updated,
+      true,
+      'a new browser rewrites the record',
+    );
     assert.equal(fs.statSync(pngFile).mtimeMs, written, '...but not the identical PNG');
     assert.equal(JSON.parse(fs.readFileSync(path.join(referencesDir, 'sub/created.json'), 'utf8')).browser, OTHER.browser);
     process.env.UPDATE = '0';
@@ -190,12 +253,20 @@ describe('a stale reference fails', { skip: noBrowser }, () => {
     const opened = await openPage(lab, 'phong.html', { axes: 0, camera: '0,0,14' });
     try {
       const png = await screenshot(opened.page);
-      const opts = { referencesDir: path.join(tmp, 'rim-refs'), outputDir: path.join(tmp, 'rim-out'), made: await madeBy(lab, opened.page), scene: { page: 'phong.html', params: {} } };
+      const opts = {
+        referencesDir: path.join(tmp, 'rim-refs'),
+        outputDir: path.join(tmp, 'rim-out'),
+        made: await madeBy(lab, opened.page),
+        scene: { page: 'phong.html', params: {} },
+      };
       expectMatchesReference(png, 'phong/rim', { ...opts, update: true });
       assert.equal(expectMatchesReference(png, 'phong/rim', opts).rule, 'exact', 'the render itself passes');
       const { image: rimmed, painted } = paintRim(decodePng(png));
       const share = painted / (rimmed.width * rimmed.height);
-      assert.ok(share > 0.0004 && share < 0.0008, `the rim should be about 0.06% of the pixels, like the old one; painted ${painted} (${(100 * share).toFixed(3)}%)`);
+      assert.ok(
+        share > 0.0004 && share < 0.0008,
+        `the rim should be about 0.06% of the pixels, like the old one; painted ${painted} (${(100 * share).toFixed(3)}%)`,
+      );
       assert.throws(() => expectMatchesReference(encodePng(rimmed), 'phong/rim', opts), new RegExp(`exact rule.*: ${painted} pixels`));
     } finally {
       await opened.close();

@@ -41,12 +41,14 @@ test('PNG encode/decode round-trips', () => {
 // Raw requests: fetch() and the URL parser would normalise `..` away before it reached the server.
 function rawGet(port, rawPath) {
   return new Promise((resolve, reject) => {
-    http.get({ host: '127.0.0.1', port, path: rawPath }, (res) => {
-      let body = '';
-      res.setEncoding('utf8');
-      res.on('data', (chunk) => (body += chunk));
-      res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body }));
-    }).on('error', reject);
+    http
+      .get({ host: '127.0.0.1', port, path: rawPath }, (res) => {
+        let body = '';
+        res.setEncoding('utf8');
+        res.on('data', (chunk) => (body += chunk));
+        res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body }));
+      })
+      .on('error', reject);
   });
 }
 
@@ -94,7 +96,13 @@ describe('static-server.js', () => {
   });
 
   test('refuses directory traversal, plain and percent-encoded', async () => {
-    for (const raw of ['/../secret.txt', '/%2e%2e/secret.txt', '/%2E%2E%2Fsecret.txt', '/models/..%2f..%2fsecret.txt', '/..%5csecret.txt']) {
+    for (const raw of [
+      '/../secret.txt',
+      '/%2e%2e/secret.txt',
+      '/%2E%2E%2Fsecret.txt',
+      '/models/..%2f..%2fsecret.txt',
+      '/..%5csecret.txt',
+    ]) {
       const res = await rawGet(server.port, raw);
       assert.equal(res.status, 403, raw);
       assert.doesNotMatch(res.body, /secret outside root/, raw);

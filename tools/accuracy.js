@@ -24,17 +24,21 @@ async function main() {
     },
   });
   for (const [key, allowed] of Object.entries(CHOICES)) {
-    if (!allowed.includes(values[key])) throw new Error(`accuracy/cli: --${key} must be one of ${allowed.join(', ')}, not '${values[key]}'`);
+    if (!allowed.includes(values[key]))
+      throw new Error(`accuracy/cli: --${key} must be one of ${allowed.join(', ')}, not '${values[key]}'`);
   }
   const outDir = path.resolve(values.out);
   const rows = await runAccuracy({ size: values.size, outDir, filter: values.filter, lod: values.lod, texels: values.texels });
   console.log(formatReport(rows));
-  console.log(`\nheatmaps (0 LSB dark, 1 mid, >= 4 bright; legend strip at the bottom) and accuracy.json in ${path.relative(process.cwd(), outDir) || '.'}`);
+  console.log(
+    `\nheatmaps (0 LSB dark, 1 mid, >= 4 bright; legend strip at the bottom) and accuracy.json in ${path.relative(process.cwd(), outDir) || '.'}`,
+  );
 
   const missed = [];
   for (const r of rows.filter((row) => row.scene === 'default')) {
     if (r.page === 'envMapping') {
-      if (r.three.canvas.maxLsb > GOALS.maxLsb) missed.push(`envMapping/default: ${r.three.canvas.maxLsb} LSB from three's envMap material`);
+      if (r.three.canvas.maxLsb > GOALS.maxLsb)
+        missed.push(`envMapping/default: ${r.three.canvas.maxLsb} LSB from three's envMap material`);
     } else if (r.shader.maxLsb > GOALS.maxLsb || r.shader.meanLsb > GOALS.meanLsb) {
       missed.push(`${r.page}/default: max ${r.shader.maxLsb} LSB, mean ${r.shader.meanLsb.toFixed(4)} LSB`);
     }

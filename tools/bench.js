@@ -29,11 +29,22 @@ const frames = Number(args.frames);
 const pages = args.pages.split(',');
 const unknown = pages.filter((p) => !PAGES.includes(p));
 if (!(Number.isInteger(frames) && frames >= 1) || unknown.length) {
-  console.error(`tools/bench.js: ${unknown.length ? `unknown page '${unknown[0]}' (known: ${PAGES.join(', ')})` : `--frames must be a whole number >= 1, got '${args.frames}'`}\n${USAGE}`);
+  console.error(
+    `tools/bench.js: ${unknown.length ? `unknown page '${unknown[0]}' (known: ${PAGES.join(', ')})` : `--frames must be a whole number >= 1, got '${args.frames}'`}\n${USAGE}`,
+  );
   process.exit(2);
 }
 try {
-  console.log(await runBench({ frames, pages, out: path.resolve(args.out), loads: !args['no-loads'], screenshots: !args['no-screenshots'], log: (...a) => console.error('bench:', ...a) }));
+  console.log(
+    await runBench({
+      frames,
+      pages,
+      out: path.resolve(args.out),
+      loads: !args['no-loads'],
+      screenshots: !args['no-screenshots'],
+      log: (...a) => console.error('bench:', ...a),
+    }),
+  );
 } catch (err) {
   console.error(err);
   process.exit(1);

@@ -13,7 +13,9 @@ import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 const USAGE = 'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--scenes FILE]';
 let values;
 try {
-  ({ values } = parseArgs({ options: { engines: { type: 'string' }, scenes: { type: 'string', default: DEFAULT_SCENES }, help: { type: 'boolean', short: 'h' } } }));
+  ({ values } = parseArgs({
+    options: { engines: { type: 'string' }, scenes: { type: 'string', default: DEFAULT_SCENES }, help: { type: 'boolean', short: 'h' } },
+  }));
 } catch (err) {
   console.error(`tools/calibrate.js: ${err.message}\n${USAGE}`);
   process.exit(2);
@@ -25,10 +27,18 @@ if (values.help) {
 try {
   const engines = available(values.engines ? { env: { ENGINES: values.engines } } : {});
   const { size, versions, rows } = await calibrate({ engines, sceneFile: values.scenes, onEngine: (e) => console.error(`${e}: drawn`) });
-  console.log(`${rows.length} renders at ${size}; ${Object.entries(versions).map(([e, v]) => `${e} ${v}`).join(', ')}\n`);
+  console.log(
+    `${rows.length} renders at ${size}; ${Object.entries(versions)
+      .map(([e, v]) => `${e} ${v}`)
+      .join(', ')}\n`,
+  );
   console.log(calibrationTable(rows));
   process.exit(calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length) ? 0 : 1);
 } catch (err) {
-  console.error(err.message.startsWith('tools/') || err.message.startsWith('research/') || err.message.startsWith('infra/') ? err.message : `tools/calibrate.js: ${err.message}`);
+  console.error(
+    err.message.startsWith('tools/') || err.message.startsWith('research/') || err.message.startsWith('infra/')
+      ? err.message
+      : `tools/calibrate.js: ${err.message}`,
+  );
   process.exit(1);
 }

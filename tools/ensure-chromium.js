@@ -5,7 +5,8 @@
 // 2 bad usage, 3 CHROMIUM_PATH is set but not an executable file.
 import { ensureChromium, ChromiumMissing } from '../infra/chromium.js';
 
-const USAGE = 'usage: node tools/ensure-chromium.js   (finds Chromium: CHROMIUM_PATH, else /usr/bin/chromium-headless-shell, else /usr/bin/chromium; as root, installs the headless shell with apt-get)';
+const USAGE =
+  'usage: node tools/ensure-chromium.js   (finds Chromium: CHROMIUM_PATH, else /usr/bin/chromium-headless-shell, else /usr/bin/chromium; as root, installs the headless shell with apt-get)';
 const EXIT = { absent: 1, usage: 2, 'bad-path': 3 };
 
 const args = process.argv.slice(2);

@@ -11,8 +11,17 @@ import { LANGS } from '../course/feedback/i18n.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 import { progressReporter } from '../course/grade/progress.js';
 
-const USAGE = 'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
-const OPTIONS = { out: { type: 'string', default: 'grading' }, scenes: { type: 'string', multiple: true }, jobs: { type: 'string', default: String(os.availableParallelism()) }, timeout: { type: 'string', default: '30' }, worksheet: { type: 'string' }, lang: { type: 'string', default: 'es' }, help: { type: 'boolean', short: 'h' } };
+const USAGE =
+  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
+const OPTIONS = {
+  out: { type: 'string', default: 'grading' },
+  scenes: { type: 'string', multiple: true },
+  jobs: { type: 'string', default: String(os.availableParallelism()) },
+  timeout: { type: 'string', default: '30' },
+  worksheet: { type: 'string' },
+  lang: { type: 'string', default: 'es' },
+  help: { type: 'boolean', short: 'h' },
+};
 const fail = (message, code) => {
   console.error(message.startsWith('tools/') ? message : `tools/grade.js: ${message}`);
   process.exit(code);
@@ -29,15 +38,31 @@ if (v.help) {
   console.error(USAGE);
   process.exit(0);
 }
-if (positionals.length === 0 || !(Number.isInteger(jobs) && jobs >= 1) || !(timeout > 0) || !LANGS.includes(v.lang) || (v.worksheet && path.resolve(v.worksheet) === path.join(out, 'worksheet.csv'))) {
+if (
+  positionals.length === 0 ||
+  !(Number.isInteger(jobs) && jobs >= 1) ||
+  !(timeout > 0) ||
+  !LANGS.includes(v.lang) ||
+  (v.worksheet && path.resolve(v.worksheet) === path.join(out, 'worksheet.csv'))
+) {
   fail(`give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out\n${USAGE}`, 2);
 }
 const started = Date.now();
 const reporter = progressReporter({ tty: process.stderr.isTTY, write: (text) => process.stderr.write(text) });
-const options = { out, sceneFiles: v.scenes ?? [DEFAULT_SCENES], jobs, timeoutMs: timeout * 1000, onProgress: (event) => reporter.update(event) };
+const options = {
+  out,
+  sceneFiles: v.scenes ?? [DEFAULT_SCENES],
+  jobs,
+  timeoutMs: timeout * 1000,
+  onProgress: (event) => reporter.update(event),
+};
 try {
   // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map((m) => import(m)));
+  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(
+    ['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map(
+      (m) => import(m),
+    ),
+  );
   const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
   let rows;
   let moodle;
@@ -50,13 +75,23 @@ try {
     const result = await grade({ opened, ...options });
     const name = (g) => path.basename(g.file);
     rows = result.rows;
-    moodle = { similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }), feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }), notes: [], unmatched: [] };
+    moodle = {
+      similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }),
+      feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }),
+      notes: [],
+      unmatched: [],
+    };
   }
   if (process.stderr.isTTY) process.stderr.write('\n');
   const each = reporter.secondsPerHandin();
-  console.log(`graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${v.out}/grades.csv, ${v.out}/report.html, ${moodle.similarity}`);
+  console.log(
+    `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${v.out}/grades.csv, ${v.out}/report.html, ${moodle.similarity}`,
+  );
   for (const note of moodle.notes) console.log(`note: ${note}`);
-  if (moodle.worksheet) console.log(`worksheet: ${moodle.worksheet} (${moodle.filled} grades filled, ${moodle.kept} left as they were); feedback for Moodle: ${moodle.feedback}`);
+  if (moodle.worksheet)
+    console.log(
+      `worksheet: ${moodle.worksheet} (${moodle.filled} grades filled, ${moodle.kept} left as they were); feedback for Moodle: ${moodle.feedback}`,
+    );
   else console.log(`feedback pages: ${moodle.feedback} (give --worksheet for the zip Moodle uploads)`);
   for (const file of moodle.unmatched) console.log(`not on the worksheet: ${file}`);
 } catch (err) {

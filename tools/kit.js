@@ -37,7 +37,9 @@ try {
     ? null
     : (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir });
   const { dir, zip, files } = await buildKit({ root: REPO_ROOT, out: path.resolve(values.out), renderReferences });
-  console.log(`kit: ${files} files in ${path.relative(process.cwd(), dir) || dir} and ${path.relative(process.cwd(), zip) || zip} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
+  console.log(
+    `kit: ${files} files in ${path.relative(process.cwd(), dir) || dir} and ${path.relative(process.cwd(), zip) || zip} (${((Date.now() - started) / 1000).toFixed(1)} s)`,
+  );
 } catch (err) {
   console.error(err.message.startsWith('tools/') ? err.message : `tools/kit.js: ${err.message}`);
   console.error('tools/kit.js: nothing was written');

@@ -64,7 +64,7 @@ function nodeEntry(pkg) {
     if (target && typeof target === 'object' && condition in target) target = target[condition];
   }
   if (target && typeof target === 'object') target = target.default;
-  return typeof target === 'string' ? target : pkg.module ?? pkg.main ?? 'index.js';
+  return typeof target === 'string' ? target : (pkg.module ?? pkg.main ?? 'index.js');
 }
 
 /**
@@ -77,7 +77,8 @@ export function nodeResolver(root) {
     if (specifier.startsWith('node:') || !/^[@\w]/.test(specifier) || BUILTINS.has(specifier)) return null;
     const dir = path.join(root, 'node_modules', specifier);
     const pkgFile = path.join(dir, 'package.json');
-    if (!fs.existsSync(pkgFile)) throw new Error(`course/kit/closure.js: ${fromFile} imports '${specifier}', not installed in ${root}/node_modules; run npm install`);
+    if (!fs.existsSync(pkgFile))
+      throw new Error(`course/kit/closure.js: ${fromFile} imports '${specifier}', not installed in ${root}/node_modules; run npm install`);
     return path.resolve(dir, nodeEntry(JSON.parse(fs.readFileSync(pkgFile, 'utf8'))));
   };
 }

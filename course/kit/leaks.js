@@ -17,14 +17,19 @@ export const LEAK_RULES = [
   {
     // Blinn-Phong's specular term (section 3): a power whose base is n·h, however it is spelled.
     what: 'the Blinn-Phong specular power of n·h',
-    test: (code) => powBases(code).some((base) => (/\bdot\s*\(/.test(base) && new RegExp(H).test(base))
-      || /\b(n_?[dD]ot_?[hH]|[nN]o[hH]|dot_?[nN][hH]|n_?[hH]|NH|cosNH|cos_?[tT]heta_?[hH])\b/.test(base)),
+    test: (code) =>
+      powBases(code).some(
+        (base) =>
+          (/\bdot\s*\(/.test(base) && new RegExp(H).test(base)) ||
+          /\b(n_?[dD]ot_?[hH]|[nN]o[hH]|dot_?[nN][hH]|n_?[hH]|NH|cosNH|cos_?[tT]heta_?[hH])\b/.test(base),
+      ),
   },
   {
     // The mirror direction (section 4): reflect(), or the reflection written out, I - 2 (n·I) n.
     what: 'reflect( of a view vector (the mirror direction)',
-    test: (code) => /(?<![.\w])reflect\s*\(/.test(code)
-      || /\b2(\.0*)?\s*\*\s*dot\s*\([^()]*\)\s*\*\s*\w+|\bdot\s*\([^()]*\)\s*\*\s*2(\.0*)?\s*\*\s*\w+/.test(code),
+    test: (code) =>
+      /(?<![.\w])reflect\s*\(/.test(code) ||
+      /\b2(\.0*)?\s*\*\s*dot\s*\([^()]*\)\s*\*\s*\w+|\bdot\s*\([^()]*\)\s*\*\s*2(\.0*)?\s*\*\s*\w+/.test(code),
   },
   {
     // The tangent-space normal-map decode (section 5): texel * 2 - 1 (or - 0.5, x 2), and the
@@ -33,9 +38,11 @@ export const LEAK_RULES = [
     test: (code) => {
       const sample = /\btexture(2D)?\s*\(\s*normalMap\b/.test(code);
       const bare = code.replace(/\bnormalize\s*\(\s*(\w+)\s*\)/g, '$1');
-      return (sample && (/\*\s*2(\.0*)?\b|\b2(\.0*)?\s*\*/.test(code) || /-\s*(vec[34]\s*\(\s*)?0?\.50*\b/.test(code)))
-        || /\bmat3\s*\(\s*\w*[tT]\w*\s*,\s*\w*[bB]\w*\s*,\s*\w*[nN]\w*\s*\)/.test(bare)
-        || /\b\w*[tT]\w*\s*\*\s*\w+\.[xr]\s*\+\s*\w*[bB]\w*\s*\*\s*\w+\.[yg]\s*\+\s*\w*[nN]\w*\s*\*\s*\w+\.[zb]\b/.test(bare);
+      return (
+        (sample && (/\*\s*2(\.0*)?\b|\b2(\.0*)?\s*\*/.test(code) || /-\s*(vec[34]\s*\(\s*)?0?\.50*\b/.test(code))) ||
+        /\bmat3\s*\(\s*\w*[tT]\w*\s*,\s*\w*[bB]\w*\s*,\s*\w*[nN]\w*\s*\)/.test(bare) ||
+        /\b\w*[tT]\w*\s*\*\s*\w+\.[xr]\s*\+\s*\w*[bB]\w*\s*\*\s*\w+\.[yg]\s*\+\s*\w*[nN]\w*\s*\*\s*\w+\.[zb]\b/.test(bare)
+      );
     },
   },
 ];
@@ -120,6 +127,8 @@ export function refuseLeaks(files) {
   const leaks = findLeaks(files);
   if (leaks.length === 0) return;
   const list = leaks.map((l) => `  ${l.file}:${l.line}: ${l.what}: ${l.text.slice(0, 100)}`).join('\n');
-  throw new Error(`course/kit/leaks.js: the kit would ship ${leaks.length} answer${leaks.length === 1 ? '' : 's'}; ` +
-    `remove them from those files (or keep that code out of the shipped folders):\n${list}`);
+  throw new Error(
+    `course/kit/leaks.js: the kit would ship ${leaks.length} answer${leaks.length === 1 ? '' : 's'}; ` +
+      `remove them from those files (or keep that code out of the shipped folders):\n${list}`,
+  );
 }

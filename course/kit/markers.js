@@ -31,7 +31,8 @@ export function stripSolutions(source, file = '<page>') {
   lines.forEach((line, index) => {
     const n = index + 1;
     if (BEGIN.test(line)) {
-      if (openedAt !== null) throw new MarkerError(file, n, `BEGIN SOLUTION inside the block opened at line ${openedAt}; blocks cannot nest`);
+      if (openedAt !== null)
+        throw new MarkerError(file, n, `BEGIN SOLUTION inside the block opened at line ${openedAt}; blocks cannot nest`);
       openedAt = n;
     } else if (END.test(line)) {
       if (openedAt === null) throw new MarkerError(file, n, 'END SOLUTION without a BEGIN SOLUTION before it');

@@ -58,7 +58,7 @@ export async function readBulk(file, { bytes = null, listing = null } = {}) {
     const parsed = parseSubmissionSegment(segment);
     if (!inSubmissionFolder(entry.name)) {
       foreign++;
-      skipped.push({ name: entry.name, why: "not in a Moodle submission folder (name_id_assignsubmission_file)" });
+      skipped.push({ name: entry.name, why: 'not in a Moodle submission folder (name_id_assignsubmission_file)' });
       continue;
     }
     if (parsed.plugin !== 'file') {
@@ -66,7 +66,8 @@ export async function readBulk(file, { bytes = null, listing = null } = {}) {
       continue;
     }
     const key = parsed.prefix;
-    if (!bySegment.has(key)) bySegment.set(key, { prefix: key, name: parsed.name, id: parsed.id, plugin: parsed.plugin, files: [], notes: [] });
+    if (!bySegment.has(key))
+      bySegment.set(key, { prefix: key, name: parsed.name, id: parsed.id, plugin: parsed.plugin, files: [], notes: [] });
     const submission = bySegment.get(key);
     const innerPath = inner.length ? inner.join('/') : parsed.rest;
     if (inner.length > MAX_DEPTH + 1) submission.notes.push(`${entry.name} skipped: more than ${MAX_DEPTH} folders deep`);
@@ -99,7 +100,12 @@ export function handinsOf(submission) {
 // A file or folder name of ours made from a name in the zip: Moodle's clean_filename, no
 // leading dots or spaces, short enough for every file system.
 function safePart(name, fallback) {
-  const cleaned = cleanFilename(name).replace(/[\s\u00a0]+/g, ' ').replace(/^[.\s]+/, '').trim().slice(0, 120).trim();
+  const cleaned = cleanFilename(name)
+    .replace(/[\s\u00a0]+/g, ' ')
+    .replace(/^[.\s]+/, '')
+    .trim()
+    .slice(0, 120)
+    .trim();
   return cleaned || fallback;
 }
 
@@ -108,7 +114,9 @@ async function handinBytes(handin) {
   // Loose files become one zip: checked against the hand-in limits before anything is inflated.
   const total = handin.files.reduce((sum, f) => sum + f.entry.size, 0);
   if (handin.files.length > LIMITS.maxEntries || total > LIMITS.maxTotalBytes) {
-    throw new ArchiveError(`the submission's loose files (${handin.files.length}, ${total} bytes) exceed the hand-in limits`, { limit: true });
+    throw new ArchiveError(`the submission's loose files (${handin.files.length}, ${total} bytes) exceed the hand-in limits`, {
+      limit: true,
+    });
   }
   const tree = {};
   for (const f of handin.files) tree[f.path] = await readEntry(f.entry);
@@ -148,7 +156,14 @@ export async function unpackBulk(bulk, dir) {
       }
       written.push(item);
     }
-    if (handins.length === 0) written.push({ file: null, submission, notes: [...submission.notes, `${submission.prefix}: no files to grade`], unread: '', refused: '' });
+    if (handins.length === 0)
+      written.push({
+        file: null,
+        submission,
+        notes: [...submission.notes, `${submission.prefix}: no files to grade`],
+        unread: '',
+        refused: '',
+      });
   }
   return written;
 }

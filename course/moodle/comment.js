@@ -21,11 +21,13 @@ export function severalHtml(count, lang) {
 const UNREAD = {
   es: {
     why: 'el archivo no se pudo leer de la descarga de Moodle del profesor (se dañó en la descarga, no en lo que entregaste)',
-    comment: 'Sin nota todavía: tu archivo no se pudo leer de la descarga de Moodle del profesor (se dañó en la descarga, no en lo que entregaste). El profesor lo revisará contigo.',
+    comment:
+      'Sin nota todavía: tu archivo no se pudo leer de la descarga de Moodle del profesor (se dañó en la descarga, no en lo que entregaste). El profesor lo revisará contigo.',
   },
   en: {
     why: "the file could not be read from the instructor's Moodle download (it was damaged in the download, not in what you handed in)",
-    comment: "No grade yet: your file could not be read from the instructor's Moodle download (it was damaged in the download, not in what you handed in). The instructor will check it with you.",
+    comment:
+      "No grade yet: your file could not be read from the instructor's Moodle download (it was damaged in the download, not in what you handed in). The instructor will check it with you.",
   },
 };
 

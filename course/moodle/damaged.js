@@ -55,7 +55,7 @@ export function damagedDownload(file, why, bytes = null) {
   const first = firstEntryName(bytes ?? headOf(file));
   if (first === null || !inSubmissionFolder(first)) return null;
   return new DamagedDownloadError(
-    `moodle download: ${path.basename(file)} starts as Moodle's "Download all submissions" zip but cannot be read as a whole (${why}): `
-      + 'it was cut short or damaged on the way. Download it again from Moodle and grade that one; nothing was graded and no worksheet written',
+    `moodle download: ${path.basename(file)} starts as Moodle's "Download all submissions" zip but cannot be read as a whole (${why}): ` +
+      'it was cut short or damaged on the way. Download it again from Moodle and grade that one; nothing was graded and no worksheet written',
   );
 }

@@ -11,7 +11,10 @@
 import { WORKSHEET_LANGUAGES } from './strings.js';
 
 // The month names %B writes in Spanish, lower case, as ICU (Intl) spells them.
-const monthNames = (locale) => Array.from({ length: 12 }, (_, m) => new Intl.DateTimeFormat(locale, { month: 'long', timeZone: 'UTC' }).format(Date.UTC(2001, m, 15)).toLowerCase());
+const monthNames = (locale) =>
+  Array.from({ length: 12 }, (_, m) =>
+    new Intl.DateTimeFormat(locale, { month: 'long', timeZone: 'UTC' }).format(Date.UTC(2001, m, 15)).toLowerCase(),
+  );
 const SPANISH_MONTHS = monthNames('es');
 // %A is optional: a language pack's strftimedatetime ('%d de %B de %Y, %H:%M') has none.
 const SPANISH_DATE = /^\s*(?:[\p{L}]+,\s*)?(\d{1,2}) de (\p{L}+) de (\d{4}),\s*(\d{1,2}):(\d{2})\s*$/u;

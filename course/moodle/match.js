@@ -30,7 +30,10 @@ export function targetsOf(submission, people, sheet) {
   const defaultGroup = WORKSHEET_LANGUAGES[sheet.language].defaultGroup;
   if (hasGroups) {
     const byName = people.filter((p) => p.group && moodleNamePart(p.group) === submission.name);
-    if (byName.length && (submission.id === null || !people.some((p) => p.participantId === submission.id && p.group !== byName[0].group))) {
+    if (
+      byName.length &&
+      (submission.id === null || !people.some((p) => p.participantId === submission.id && p.group !== byName[0].group))
+    ) {
       return byName;
     }
   }

@@ -20,6 +20,7 @@
  * and & < > " ` | ' : \ / are removed, "." and ".." become empty.
  */
 export function cleanFilename(name) {
+  // eslint-disable-next-line no-control-regex -- Moodle's clean_filename() drops control characters too
   const cleaned = String(name).replace(/[\u0000-\u001f\u007f&<>"`|':\\/]/gu, '');
   return cleaned === '.' || cleaned === '..' ? '' : cleaned;
 }
@@ -45,7 +46,13 @@ export function parseSubmissionSegment(segment) {
   if (!name || (id !== null && !/^\d+$/.test(id))) return null;
   const rest = parts.slice(at + 2).join('_');
   const prefix = parts.slice(0, at + 2).join('_');
-  return { prefix: rest === '' && parts.length > at + 2 ? `${prefix}_` : prefix, name, id: id === null ? null : Number(id), plugin: type, rest };
+  return {
+    prefix: rest === '' && parts.length > at + 2 ? `${prefix}_` : prefix,
+    name,
+    id: id === null ? null : Number(id),
+    plugin: type,
+    rest,
+  };
 }
 
 /** Whether a download's entry lies in a submission folder, or is a flat file of one ("folders" off). */

@@ -26,7 +26,10 @@ function readSheet(worksheet) {
   try {
     bytes = fs.readFileSync(worksheet);
   } catch (err) {
-    throw new Error(`course/moodle/roundtrip.js: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`);
+    throw new Error(
+      `course/moodle/roundtrip.js: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`,
+      { cause: err },
+    );
   }
   return readWorksheet(bytes);
 }
@@ -47,11 +50,18 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
     } else {
       const { graded } = list[0];
       // A hand-in the grader could not open gets no grade: a 0 is the instructor's decision.
-      fills.set(row.participantId, { grade: graded.rejected ? null : gradeCell(graded.total, row.cells[maxGrade], sheet.language), comment: commentHtml(graded, lang) });
+      fills.set(row.participantId, {
+        grade: graded.rejected ? null : gradeCell(graded.total, row.cells[maxGrade], sheet.language),
+        comment: commentHtml(graded, lang),
+      });
     }
     for (const h of list) {
       const shown = h.submission?.unread ? { ...h.graded, rejected: unreadReason(lang) } : h.graded;
-      pages.push({ fullname: h.person.fullname, participantId: row.participantId, html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang }) });
+      pages.push({
+        fullname: h.person.fullname,
+        participantId: row.participantId,
+        html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang }),
+      });
     }
   }
   const sheetOut = path.join(out, 'worksheet.csv');
@@ -60,7 +70,10 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
   writeFeedbackFiles(pages, { dir: path.join(out, 'feedback'), zipFile, lang });
   const filled = [...fills.values()].filter((f) => f.grade !== null).length;
   return {
-    worksheet: sheetOut, feedback: zipFile, filled, kept: sheet.rows.filter((r) => r.participantId !== null).length - filled,
+    worksheet: sheetOut,
+    feedback: zipFile,
+    filled,
+    kept: sheet.rows.filter((r) => r.participantId !== null).length - filled,
     unmatched: match.unmatched.map((h) => h.graded.file),
   };
 }
@@ -71,11 +84,22 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
  * unmatched, notes }. `opened`: course/grade/handins.js openInputs()'s, when the caller opened
  * the inputs already (tools/grade.js does, to see whether any is a bulk download).
  */
-export async function gradeForMoodle({ inputs, opened = null, out = 'grading', worksheet = null, lang = 'es', root = REPO_ROOT, grade = runGrader, ...options }) {
+export async function gradeForMoodle({
+  inputs,
+  opened = null,
+  out = 'grading',
+  worksheet = null,
+  lang = 'es',
+  root = REPO_ROOT,
+  grade = runGrader,
+  ...options
+}) {
   strings(lang);
   out = path.resolve(out);
   if (worksheet && path.resolve(worksheet) === path.join(out, 'worksheet.csv')) {
-    throw new Error(`course/moodle/roundtrip.js: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`);
+    throw new Error(
+      `course/moodle/roundtrip.js: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`,
+    );
   }
   const sheet = worksheet ? readSheet(worksheet) : null;
   opened ??= await openInputs(inputs, root);
@@ -87,9 +111,12 @@ export async function gradeForMoodle({ inputs, opened = null, out = 'grading', w
   // Each hand-in labelled by its people when the worksheet knows them, else by its folder or file.
   const match = sheet ? matchParticipants(graded, sheet) : null;
   const peopleOf = new Map();
-  for (const [, list] of match?.byParticipant ?? []) for (const h of list) peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
+  for (const [, list] of match?.byParticipant ?? [])
+    for (const h of list)
+      peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
   const byGraded = new Map(graded.map((h) => [h.graded, h]));
-  const label = (g) => (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
+  const label = (g) =>
+    (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
   const similarity = writeSimilarity({ out, graded: result.graded, kit: result.kit, label });
 
   const moodle = { similarity, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };

@@ -52,8 +52,9 @@ export async function expandBulks(opened, dir, kitPages) {
       notes.push(...item.notes);
       if (!item.file) continue;
       if (item.unread) {
-        const why = `could not be read from the download ${download} (${item.unread}): the download is damaged there, not the student's file; `
-          + 'download it again from Moodle, or ask the student for the file; the worksheet leaves its grade to you';
+        const why =
+          `could not be read from the download ${download} (${item.unread}): the download is damaged there, not the student's file; ` +
+          'download it again from Moodle, or ask the student for the file; the worksheet leaves its grade to you';
         notes.push(`${item.submission.prefix}/${path.basename(item.file)}: ${why}`);
         handins.push(refusedHandin(item.file, why));
       } else if (item.refused) {

@@ -32,7 +32,9 @@ function detectLanguage(header) {
   const expected = Object.entries(WORKSHEET_LANGUAGES)
     .map(([lang, names]) => `${lang}: ${REQUIRED_COLUMNS.map((k) => JSON.stringify(names[k])).join(', ')}`)
     .join('; ');
-  return fail(`the header (${cells.map((c) => JSON.stringify(c)).join(', ')}) is not a Moodle grading worksheet's in English or Spanish (needed ${expected}); download it again with "Download grading worksheet" in the assignment's grading actions`);
+  return fail(
+    `the header (${cells.map((c) => JSON.stringify(c)).join(', ')}) is not a Moodle grading worksheet's in English or Spanish (needed ${expected}); download it again with "Download grading worksheet" in the assignment's grading actions`,
+  );
 }
 
 /**
@@ -47,7 +49,9 @@ export function readWorksheet(bytes) {
   try {
     text = new TextDecoder('utf-8', { fatal: true }).decode(buffer.subarray(bom ? 3 : 0));
   } catch {
-    fail('the worksheet is not UTF-8 text; use the CSV Moodle downloads (a spreadsheet may have saved it in another encoding: save it as "CSV UTF-8")');
+    fail(
+      'the worksheet is not UTF-8 text; use the CSV Moodle downloads (a spreadsheet may have saved it in another encoding: save it as "CSV UTF-8")',
+    );
   }
   if (!text.trim()) fail('the worksheet is empty');
   const eol = /\r\n/.test(text) ? '\r\n' : /\n/.test(text) ? '\n' : /\r/.test(text) ? '\r' : '\n';
@@ -55,7 +59,13 @@ export function readWorksheet(bytes) {
   const delimiter = detectDelimiter(firstLine);
   let records;
   try {
-    records = parse(buffer.subarray(bom ? 3 : 0), { delimiter, record_delimiter: eol, relax_column_count: true, skip_empty_lines: false, info: true });
+    records = parse(buffer.subarray(bom ? 3 : 0), {
+      delimiter,
+      record_delimiter: eol,
+      relax_column_count: true,
+      skip_empty_lines: false,
+      info: true,
+    });
   } catch (err) {
     fail(`the worksheet is not valid CSV (${err.message}); download it again from Moodle`);
   }
@@ -64,20 +74,40 @@ export function readWorksheet(bytes) {
   const language = detectLanguage(header);
   const names = WORKSHEET_LANGUAGES[language];
   const column = (key) => header.findIndex((h) => h.trim() === names[key]);
-  const columns = Object.fromEntries(['identifier', 'grade', 'modified', 'maxGrade', 'scale', 'comments', 'group', 'fullname'].map((k) => [k, column(k)]));
+  const columns = Object.fromEntries(
+    ['identifier', 'grade', 'modified', 'maxGrade', 'scale', 'comments', 'group', 'fullname'].map((k) => [k, column(k)]),
+  );
   if (columns.maxGrade < 0) {
-    fail(columns.scale >= 0
-      ? `this assignment is graded on a scale ("${names.scale}" column); the grader's totals are points 0-100, so set the assignment's grade type to Point and download the worksheet again`
-      : `no "${names.maxGrade}" column; download the worksheet again from Moodle`);
+    fail(
+      columns.scale >= 0
+        ? `this assignment is graded on a scale ("${names.scale}" column); the grader's totals are points 0-100, so set the assignment's grade type to Point and download the worksheet again`
+        : `no "${names.maxGrade}" column; download the worksheet again from Moodle`,
+    );
   }
   const offset = bom ? 3 : 0;
   let at = offset + head.info.bytes;
   const rows = body.map(({ record, info }) => {
-    const row = { cells: record, start: at, end: offset + info.bytes, participantId: participantIdOf(record[columns.identifier], names.participant) };
+    const row = {
+      cells: record,
+      start: at,
+      end: offset + info.bytes,
+      participantId: participantIdOf(record[columns.identifier], names.participant),
+    };
     at = row.end;
     return row;
   });
-  return { bytes: buffer, bom, eol, delimiter, quoteAll: /^"/.test(firstLine), language, header, columns, rows, headerEnd: offset + head.info.bytes };
+  return {
+    bytes: buffer,
+    bom,
+    eol,
+    delimiter,
+    quoteAll: /^"/.test(firstLine),
+    language,
+    header,
+    columns,
+    rows,
+    headerEnd: offset + head.info.bytes,
+  };
 }
 
 /**
@@ -98,8 +128,12 @@ export function participantIdOf(cell, prefix) {
  */
 export function gradeCell(total, maxGradeCell, language) {
   const text = String(maxGradeCell ?? '').trim();
-  const sep = text.includes(',') && (!text.includes('.') || text.lastIndexOf(',') > text.lastIndexOf('.')) ? ','
-    : text.includes('.') ? '.' : WORKSHEET_LANGUAGES[language].decimalSeparator;
+  const sep =
+    text.includes(',') && (!text.includes('.') || text.lastIndexOf(',') > text.lastIndexOf('.'))
+      ? ','
+      : text.includes('.')
+        ? '.'
+        : WORKSHEET_LANGUAGES[language].decimalSeparator;
   const other = sep === ',' ? '.' : ',';
   const max = Number(text.split(other).join('').replace(sep, '.'));
   if (!(max > 0)) return null;

@@ -26,7 +26,14 @@ function shaderUnits(sources) {
     for (const [id, shader] of Object.entries(byId)) {
       const text = typeof shader === 'string' ? shader : shader.text;
       const offset = typeof shader === 'string' ? 0 : (shader.firstLine ?? 1) - 1;
-      const units = statements(text).map((s) => ({ norm: s.norm, first: s.first + offset, last: s.last + offset, start: s.start, end: s.end, weight: s.tokens.length }));
+      const units = statements(text).map((s) => ({
+        norm: s.norm,
+        first: s.first + offset,
+        last: s.last + offset,
+        start: s.start,
+        end: s.end,
+        weight: s.tokens.length,
+      }));
       shaders.push({ key: `${page} ${id}`, page, id, text, offset, units });
     }
   }
@@ -61,7 +68,12 @@ export function compareHandins(handins, kitSources, options = {}) {
   for (const p of prepared) {
     for (const s of p.shaders) s.units = s.units.filter((u) => !kit.has(`${s.key}\u0000${u.norm}`));
     // Only a hand-in that wrote something of its own can be identical to another.
-    p.written = p.shaders.some((s) => s.units.length) ? p.shaders.map((s) => `${s.key}\u0000${writtenText(s.text)}`).sort().join('\u0001') : null;
+    p.written = p.shaders.some((s) => s.units.length)
+      ? p.shaders
+          .map((s) => `${s.key}\u0000${writtenText(s.text)}`)
+          .sort()
+          .join('\u0001')
+      : null;
     p.traits = traitsOf(p.shaders, kitTraits);
     for (const t of p.traits) df.set(t, (df.get(t) ?? 0) + 1);
   }
@@ -110,7 +122,8 @@ export function compareHandins(handins, kitSources, options = {}) {
           union += w * Math.max(ca, cb);
           if (fa && fb) {
             const { page, id } = A.bags.get(key).shader;
-            for (let k = 0; k < Math.min(fa.units.length, fb.units.length); k++) shared.push({ page, id, left: fa.units[k], right: fb.units[k] });
+            for (let k = 0; k < Math.min(fa.units.length, fb.units.length); k++)
+              shared.push({ page, id, left: fa.units[k], right: fb.units[k] });
           }
         }
       }
@@ -121,10 +134,21 @@ export function compareHandins(handins, kitSources, options = {}) {
         // The same text has the same statements in the same order: all of them are shown.
         if (identical) {
           const other = new Map(B.shaders.map((s) => [s.key, s]));
-          shared.splice(0, shared.length, ...A.shaders.flatMap((s) => s.units.map((u, n) => ({ page: s.page, id: s.id, left: u, right: other.get(s.key).units[n] }))));
+          shared.splice(
+            0,
+            shared.length,
+            ...A.shaders.flatMap((s) => s.units.map((u, n) => ({ page: s.page, id: s.id, left: u, right: other.get(s.key).units[n] }))),
+          );
         }
         shared.sort((x, y) => x.page.localeCompare(y.page) || x.id.localeCompare(y.id) || x.left.first - y.left.first);
-        pairs.push({ a: A.handin, b: B.handin, score, identical, shared, ...sharedRarities(A.traits, B.traits, df, prepared.length, commonShare) });
+        pairs.push({
+          a: A.handin,
+          b: B.handin,
+          score,
+          identical,
+          shared,
+          ...sharedRarities(A.traits, B.traits, df, prepared.length, commonShare),
+        });
       }
     }
   }
@@ -132,7 +156,10 @@ export function compareHandins(handins, kitSources, options = {}) {
   const same = pairs.filter((p) => p.identical).sort((x, y) => y.weight - x.weight);
   const alike = pairs.filter((p) => !p.identical).sort((x, y) => y.score - x.score);
   return {
-    pairs: [...same, ...alike.slice(0, maxPairs)], ranking,
-    excluded: { kit: kit.size, common: common.size }, identical: same.length, options: { commonShare, minScore },
+    pairs: [...same, ...alike.slice(0, maxPairs)],
+    ranking,
+    excluded: { kit: kit.size, common: common.size },
+    identical: same.length,
+    options: { commonShare, minScore },
   };
 }

@@ -19,7 +19,29 @@ texture2D textureCube texture texture2DLod textureCubeLod textureLod textureGrad
 gl_Position gl_FragColor gl_FragCoord gl_FrontFacing gl_PointCoord gl_PointSize gl_FragData gl_VertexID gl_InstanceID`;
 const KNOWN = new Set(`${KEYWORDS} ${BUILTINS}`.split(/\s+/));
 
-const OPERATORS = ['<<=', '>>=', '++', '--', '&&', '||', '^^', '==', '!=', '<=', '>=', '+=', '-=', '*=', '/=', '%=', '&=', '|=', '^=', '<<', '>>'];
+const OPERATORS = [
+  '<<=',
+  '>>=',
+  '++',
+  '--',
+  '&&',
+  '||',
+  '^^',
+  '==',
+  '!=',
+  '<=',
+  '>=',
+  '+=',
+  '-=',
+  '*=',
+  '/=',
+  '%=',
+  '&=',
+  '|=',
+  '^=',
+  '<<',
+  '>>',
+];
 const NUMBER = /^(?:0[xX][0-9a-fA-F]+|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?)[fFuU]?/;
 const NAME = /^[A-Za-z_]\w*/;
 
@@ -43,13 +65,23 @@ export function tokenize(source, { comments = false } = {}) {
   const text = String(source);
   while (i < text.length) {
     const c = text[i];
-    if (c === '\n') { line++; i++; continue; }
-    if (/\s/.test(c)) { i++; continue; }
+    if (c === '\n') {
+      line++;
+      i++;
+      continue;
+    }
+    if (/\s/.test(c)) {
+      i++;
+      continue;
+    }
     if (text.startsWith('//', i) || text.startsWith('/*', i)) {
       const block = text[i + 1] === '*';
       const end = block ? text.indexOf('*/', i + 2) : text.indexOf('\n', i);
       const stop = end < 0 ? text.length : block ? end + 2 : end;
-      const body = text.slice(i + 2, block && end >= 0 ? end : stop).replace(/\s+/g, ' ').trim();
+      const body = text
+        .slice(i + 2, block && end >= 0 ? end : stop)
+        .replace(/\s+/g, ' ')
+        .trim();
       if (comments && body) tokens.push({ kind: 'comment', text: body, norm: body, line, start: i });
       line += (text.slice(i, stop).match(/\n/g) ?? []).length;
       i = stop;
@@ -59,7 +91,11 @@ export function tokenize(source, { comments = false } = {}) {
     if (c === '#' && /(^|\n)[ \t]*$/.test(text.slice(0, i))) {
       let end = text.indexOf('\n', i);
       if (end < 0) end = text.length;
-      const directive = text.slice(i, end).replace(/\/\/.*$/, '').replace(/\s+/g, ' ').trim();
+      const directive = text
+        .slice(i, end)
+        .replace(/\/\/.*$/, '')
+        .replace(/\s+/g, ' ')
+        .trim();
       tokens.push({ kind: 'directive', text: directive, norm: directive, line, start: i });
       i = end;
       continue;
@@ -100,7 +136,14 @@ export function statements(source) {
   const flush = () => {
     if (current.length) {
       const end = current.at(-1).start + current.at(-1).text.length;
-      out.push({ norm: current.map((t) => t.norm).join(' '), first: current[0].line, last: current.at(-1).line, start: current[0].start, end, tokens: current });
+      out.push({
+        norm: current.map((t) => t.norm).join(' '),
+        first: current[0].line,
+        last: current.at(-1).line,
+        start: current[0].start,
+        end,
+        tokens: current,
+      });
     }
     current = [];
   };

@@ -11,7 +11,9 @@ const KINDS = ['comment', 'name', 'number'];
 
 /** A shader's text as compared for identity: its tokens as written, spacing and comments dropped. */
 export function writtenText(text) {
-  return tokenize(text).map((t) => t.text).join(' ');
+  return tokenize(text)
+    .map((t) => t.text)
+    .join(' ');
 }
 
 /**

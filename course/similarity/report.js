@@ -25,12 +25,15 @@ ul.rare { margin: .2rem 0 .6rem; } ul.rare code { background: #fff3cd; }
 const MAX_ROWS = 60; // shared statements shown per pair
 
 // The statement as the student wrote it (its own text, not the whole line: a line may hold two).
-const written = (text, unit) => String(text).slice(unit.start, unit.end).replace(/\n[ \t]*/g, '\n  ');
+const written = (text, unit) =>
+  String(text)
+    .slice(unit.start, unit.end)
+    .replace(/\n[ \t]*/g, '\n  ');
 const lineLabel = (unit) => (unit.last > unit.first ? `${unit.first}-${unit.last}` : String(unit.first));
 
 function sourceOf(handin, page, id) {
   const shader = handin.sources[page]?.[id];
-  return { text: typeof shader === 'string' ? shader : shader?.text ?? '' };
+  return { text: typeof shader === 'string' ? shader : (shader?.text ?? '') };
 }
 
 const alike = (pair) => (pair.identical ? 'the same shader text' : `${(100 * pair.score).toFixed(0)}% alike`);
@@ -41,7 +44,12 @@ const MAX_RARE = 20;
 function rareList(pair) {
   const rare = pair.rare ?? [];
   if (!rare.length) return pair.identical ? '<p class="note">They share nothing the rest of the class does not write too.</p>' : '';
-  const items = rare.slice(0, MAX_RARE).map((r) => `<li>${KIND_LABELS[r.kind]} <code>${esc(r.text)}</code> <span class="note">(${r.holders === 2 ? 'only these two' : `${r.holders} hand-ins`})</span></li>`);
+  const items = rare
+    .slice(0, MAX_RARE)
+    .map(
+      (r) =>
+        `<li>${KIND_LABELS[r.kind]} <code>${esc(r.text)}</code> <span class="note">(${r.holders === 2 ? 'only these two' : `${r.holders} hand-ins`})</span></li>`,
+    );
   const more = rare.length > MAX_RARE ? `<li class="note">and ${rare.length - MAX_RARE} more</li>` : '';
   return `<p>Shared and rare in the class:</p><ul class="rare">${items.join('')}${more}</ul>`;
 }
@@ -55,10 +63,13 @@ function pairSection(pair, index) {
     last = where;
     const left = sourceOf(pair.a, s.page, s.id);
     const right = sourceOf(pair.b, s.page, s.id);
-    rows.push(`<tr><td class="ln">${lineLabel(s.left)}</td><td>${esc(written(left.text, s.left))}</td>`
-      + `<td class="ln">${lineLabel(s.right)}</td><td>${esc(written(right.text, s.right))}</td></tr>`);
+    rows.push(
+      `<tr><td class="ln">${lineLabel(s.left)}</td><td>${esc(written(left.text, s.left))}</td>` +
+        `<td class="ln">${lineLabel(s.right)}</td><td>${esc(written(right.text, s.right))}</td></tr>`,
+    );
   }
-  const more = pair.shared.length > MAX_ROWS ? `<p class="note">${pair.shared.length - MAX_ROWS} more shared statements not shown.</p>` : '';
+  const more =
+    pair.shared.length > MAX_ROWS ? `<p class="note">${pair.shared.length - MAX_ROWS} more shared statements not shown.</p>` : '';
   return `<h2 id="pair${index + 1}">${index + 1}. ${esc(pair.a.label)} ↔ ${esc(pair.b.label)}: ${alike(pair)}</h2>
 ${rareList(pair)}
 <table class="code"><colgroup><col class="ln"><col><col class="ln"><col></colgroup>
@@ -70,8 +81,11 @@ ${rows.join('\n')}</table>${more}`;
 export function similarityHtml({ pairs, excluded, options }, count) {
   const summary = pairs.length
     ? `<table><tr><th>#</th><th>hand-in</th><th>hand-in</th><th>alike</th></tr>${pairs
-      .map((p, i) => `<tr><td class="num"><a href="#pair${i + 1}">${i + 1}</a></td><td>${esc(p.a.label)}</td><td>${esc(p.b.label)}</td><td class="num"><span class="bar" style="width:${Math.round(80 * p.score)}px"></span>${p.identical ? 'same text' : `${(100 * p.score).toFixed(0)}%`}</td></tr>`)
-      .join('\n')}</table>`
+        .map(
+          (p, i) =>
+            `<tr><td class="num"><a href="#pair${i + 1}">${i + 1}</a></td><td>${esc(p.a.label)}</td><td>${esc(p.b.label)}</td><td class="num"><span class="bar" style="width:${Math.round(80 * p.score)}px"></span>${p.identical ? 'same text' : `${(100 * p.score).toFixed(0)}%`}</td></tr>`,
+        )
+        .join('\n')}</table>`
     : `<p>No pair of hand-ins is ${(100 * options.minScore).toFixed(0)}% alike or more.</p>`;
   return `<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>Práctica 03 — similar hand-ins</title><style>${CSS}</style></head>

@@ -10,8 +10,16 @@ import { similarityHtml } from './report.js';
 
 /** The kit skeleton's shaders, in the shape compareHandins() takes. */
 export function kitSources(kit) {
-  return Object.fromEntries(LESSONS.map((page) => [page, Object.fromEntries(findShaderTags(kit[page]).filter((t) => t.id)
-    .map((t) => [t.id, { text: t.text, firstLine: t.line }]))]));
+  return Object.fromEntries(
+    LESSONS.map((page) => [
+      page,
+      Object.fromEntries(
+        findShaderTags(kit[page])
+          .filter((t) => t.id)
+          .map((t) => [t.id, { text: t.text, firstLine: t.line }]),
+      ),
+    ]),
+  );
 }
 
 /**

@@ -39,9 +39,10 @@ export function heatmapImage(actual, reference, mask) {
   const lsb = lsbMap(actual, reference, mask);
   const out = new Uint8Array(width * (height + LEGEND_HEIGHT) * 4);
   for (let i = 0; i < width * height; i++) {
-    const rgb = lsb[i] < 0
-      ? Array(3).fill(Math.round((actual.data[4 * i] + actual.data[4 * i + 1] + actual.data[4 * i + 2]) / 18))
-      : RAMP[Math.min(RAMP.length - 1, lsb[i])];
+    const rgb =
+      lsb[i] < 0
+        ? Array(3).fill(Math.round((actual.data[4 * i] + actual.data[4 * i + 1] + actual.data[4 * i + 2]) / 18))
+        : RAMP[Math.min(RAMP.length - 1, lsb[i])];
     out.set([...rgb, 255], 4 * i);
   }
   for (let y = height; y < height + LEGEND_HEIGHT; y++) {

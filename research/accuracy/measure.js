@@ -50,7 +50,8 @@ export function minifiedShare(pass, mask, image) {
   const { 'uv.dx': dx, 'uv.dy': dy } = pass.buffers;
   if (!dx || !dy) return null;
   if (image.width * image.height <= 1) return 0;
-  let count = 0, minified = 0;
+  let count = 0,
+    minified = 0;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
     count++;
@@ -73,11 +74,14 @@ export function minifiedShare(pass, mask, image) {
  */
 export async function measurePage(page, { root, texels = 'page', filter = 'mipmap', lod = 'swiftshader' }) {
   const lesson = await page.evaluate(() => window.lab.lesson);
-  const result = await page.evaluate(async (quantities) => {
-    // Packed to the covered pixels (research/page/covered-pixels.js): decodePass gives the same bits.
-    const pass = await window.lab.geometryPass({ quantities, covered: true });
-    return { pass, snapshot: await window.lab.snapshot() };
-  }, passQuantities(lesson, { filter }));
+  const result = await page.evaluate(
+    async (quantities) => {
+      // Packed to the covered pixels (research/page/covered-pixels.js): decodePass gives the same bits.
+      const pass = await window.lab.geometryPass({ quantities, covered: true });
+      return { pass, snapshot: await window.lab.snapshot() };
+    },
+    passQuantities(lesson, { filter }),
+  );
   const pageState = await readPageState(page);
   const scene = sceneFromState(pageState, { root, texels: texels === 'page' ? await readPageTextures(page) : null });
   const pass = decodePass(result.pass);

@@ -34,8 +34,16 @@ export function readPageState(page) {
         lightColors: vectors(uniforms.lightColors),
       },
       textureSizes: { texture: size(uniforms.diffuseTexture), normalMap: size(uniforms.normalMap) },
-      mipmapped: { diffuse: mipmapped(uniforms.diffuseTexture), normalMap: mipmapped(uniforms.normalMap), envMap: mipmapped(uniforms.environmentMap) },
-      filters: { diffuse: filters(uniforms.diffuseTexture), normalMap: filters(uniforms.normalMap), envMap: filters(uniforms.environmentMap) },
+      mipmapped: {
+        diffuse: mipmapped(uniforms.diffuseTexture),
+        normalMap: mipmapped(uniforms.normalMap),
+        envMap: mipmapped(uniforms.environmentMap),
+      },
+      filters: {
+        diffuse: filters(uniforms.diffuseTexture),
+        normalMap: filters(uniforms.normalMap),
+        envMap: filters(uniforms.environmentMap),
+      },
       camera: { position: camera.position.toArray(), fov: camera.fov, aspect: camera.aspect },
     };
   });
@@ -51,7 +59,9 @@ function image(root, key, value, expected) {
   if (value === 'none') return solidImage(NONE[key]);
   const img = cached(`2d:${value}`, () => loadImage(path.join(root, value)));
   if (expected && (expected.width !== img.width || expected.height !== img.height)) {
-    throw new Error(`accuracy/page-state: ${value} is ${img.width}x${img.height} in Node but ${expected.width}x${expected.height} in the page`);
+    throw new Error(
+      `accuracy/page-state: ${value} is ${img.width}x${img.height} in Node but ${expected.width}x${expected.height} in the page`,
+    );
   }
   return img;
 }
@@ -95,7 +105,8 @@ export function sceneFromState({ state, uniforms, textureSizes, mipmapped = {}, 
   const fromFiles = {
     diffuse: textureSizes.texture ? image(root, 'texture', state.texture, textureSizes.texture) : null,
     normalMap: textureSizes.normalMap ? image(root, 'normalMap', state.normalMap, textureSizes.normalMap) : null,
-    envMap: state.envMap && state.envMap !== 'none' ? cached(`cube:${state.envMap}`, () => loadCubeMap(path.join(root, state.envMap))) : null,
+    envMap:
+      state.envMap && state.envMap !== 'none' ? cached(`cube:${state.envMap}`, () => loadCubeMap(path.join(root, state.envMap))) : null,
   };
   const images = texels ? { diffuse: null, normalMap: null, envMap: null, ...texels } : fromFiles;
   for (const [name, image] of Object.entries(images)) {
@@ -110,11 +121,14 @@ export function sceneFromState({ state, uniforms, textureSizes, mipmapped = {}, 
 // three's filter constants (src/constants.js, r187): the two minifying filters the reference
 // models, and LinearFilter for magnification. A 1x1 texture (the stand-ins for "none", a
 // NearestFilter DataTexture) reads its one texel whatever the filter.
-const LINEAR = 1006, LINEAR_MIPMAP_LINEAR = 1008;
+const LINEAR = 1006,
+  LINEAR_MIPMAP_LINEAR = 1008;
 function checkFilters(name, pair, { width, height }) {
   if (!pair || width * height === 1) return;
   const [min, mag] = pair;
   if (![LINEAR, LINEAR_MIPMAP_LINEAR].includes(min) || mag !== LINEAR) {
-    throw new Error(`accuracy/page-state: the '${name}' texture samples with filters ${min}/${mag}; the reference models LinearMipmapLinear or Linear minification with Linear magnification`);
+    throw new Error(
+      `accuracy/page-state: the '${name}' texture samples with filters ${min}/${mag}; the reference models LinearMipmapLinear or Linear minification with Linear magnification`,
+    );
   }
 }

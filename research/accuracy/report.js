@@ -26,8 +26,15 @@ export function formatReport(rows) {
   if (!mirrors.length) return main;
   const three = table(
     ['page', 'scene', 'canvas vs three max', 'mean', '>1 LSB', 'float vs three max', 'mean', 'reference vs three max', 'mean'],
-    mirrors.map((r) => [r.page, r.scene, ...lsb(r.three.canvas), String(r.three.shader.maxLsb), r.three.shader.meanLsb.toFixed(4),
-      String(r.three.reference.maxLsb), r.three.reference.meanLsb.toFixed(4)]),
+    mirrors.map((r) => [
+      r.page,
+      r.scene,
+      ...lsb(r.three.canvas),
+      String(r.three.shader.maxLsb),
+      r.three.shader.meanLsb.toFixed(4),
+      String(r.three.reference.maxLsb),
+      r.three.reference.meanLsb.toFixed(4),
+    ]),
   );
   return `${main}\n\nenvMapping against three.js's MeshPhongMaterial envMap (same page, same cube map):\n${three}`;
 }

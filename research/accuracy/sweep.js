@@ -30,15 +30,23 @@ function readPasses(page, quantities) {
     });
     const strictBefore = lab.state.strictMath;
     try {
-      hidden.forEach((o) => { o.visible = false; });
+      hidden.forEach((o) => {
+        o.visible = false;
+      });
       const first = await lab.geometryPass({ quantities: q, covered: true });
       await lab.set({ strictMath: !strictBefore });
       const second = await lab.geometryPass({ quantities: ['color'] });
       const [loose, strict] = strictBefore ? [second, first] : [first, second];
-      return { pass: { ...first, data: { ...first.data, color: loose.data.color } }, strictColor: strict.data.color, errors: lab.errors.map(String) };
+      return {
+        pass: { ...first, data: { ...first.data, color: loose.data.color } },
+        strictColor: strict.data.color,
+        errors: lab.errors.map(String),
+      };
     } finally {
       await lab.set({ strictMath: strictBefore });
-      hidden.forEach((o) => { o.visible = true; });
+      hidden.forEach((o) => {
+        o.visible = true;
+      });
     }
   }, quantities);
 }

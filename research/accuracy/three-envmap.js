@@ -25,7 +25,9 @@ export async function renderThreeMirror(page) {
       reflectivity: 1,
     });
     let count = 0;
-    scene.traverse((o) => { if (o.isLight && o.visible) count++; });
+    scene.traverse((o) => {
+      if (o.isLight && o.visible) count++;
+    });
     try {
       mesh.material = material;
       const shot = await window.lab.snapshot();

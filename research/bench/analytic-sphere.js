@@ -45,14 +45,21 @@ export function analyticSphere({ width, height, camera, lights, exposure, roughn
 
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, section 5.1.5).
 function closestOnTriangle(p, a, b, c) {
-  const ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  const d1 = dot(ab, ap), d2 = dot(ac, ap);
+  const ab = sub(b, a),
+    ac = sub(c, a),
+    ap = sub(p, a);
+  const d1 = dot(ab, ap),
+    d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return a;
-  const bp = sub(p, b), d3 = dot(ab, bp), d4 = dot(ac, bp);
+  const bp = sub(p, b),
+    d3 = dot(ab, bp),
+    d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return b;
   const vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) return add(a, scale(ab, d1 / (d1 - d3)));
-  const cp = sub(p, c), d5 = dot(ab, cp), d6 = dot(ac, cp);
+  const cp = sub(p, c),
+    d5 = dot(ab, cp),
+    d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return c;
   const vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return add(a, scale(ac, d2 / (d2 - d6)));
@@ -79,6 +86,6 @@ export function sphereDeviation(geometry, { distance = 5, fov = 70, height = 102
     worst = Math.max(worst, 1 - length(closestOnTriangle([0, 0, 0], a, b, c)));
   }
   // A sphere of radius r at distance D fills tan(asin(r / D)) of the half-height tan(fov / 2).
-  const silhouette = (r) => (height / 2) * (r / Math.sqrt(distance * distance - r * r)) / Math.tan((fov * Math.PI) / 360);
+  const silhouette = (r) => ((height / 2) * (r / Math.sqrt(distance * distance - r * r))) / Math.tan((fov * Math.PI) / 360);
   return { radial: worst, pixels: silhouette(1) - silhouette(1 - worst) };
 }

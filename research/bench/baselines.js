@@ -50,11 +50,12 @@ function srgbCopy(THREE, texture) {
 export function buildBaseline(THREE, id, uniforms) {
   const m = uniforms.roughness ? 1 / uniforms.roughness.value : 1;
   const f0 = 4 / (m / 2 + 1);
-  const phong = () => new THREE.MeshPhongMaterial({
-    map: srgbCopy(THREE, uniforms.diffuseTexture?.value),
-    shininess: m,
-    specular: new THREE.Color().setRGB(f0, f0, f0, THREE.LinearSRGBColorSpace),
-  });
+  const phong = () =>
+    new THREE.MeshPhongMaterial({
+      map: srgbCopy(THREE, uniforms.diffuseTexture?.value),
+      shininess: m,
+      specular: new THREE.Color().setRGB(f0, f0, f0, THREE.LinearSRGBColorSpace),
+    });
   switch (id) {
     case 'three-phong':
       return { material: phong(), outputColorSpace: THREE.SRGBColorSpace };
@@ -83,6 +84,11 @@ export function buildBaseline(THREE, id, uniforms) {
         outputColorSpace: THREE.LinearSRGBColorSpace,
       };
     default:
-      throw new Error(`bench/baselines: unknown baseline '${id}' (known: ${Object.values(BASELINES).flat().map((b) => b.id).join(', ')})`);
+      throw new Error(
+        `bench/baselines: unknown baseline '${id}' (known: ${Object.values(BASELINES)
+          .flat()
+          .map((b) => b.id)
+          .join(', ')})`,
+      );
   }
 }

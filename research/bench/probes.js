@@ -15,10 +15,12 @@ const noCurve = (name) => (source) => {
   return re.test(source) ? source.replace(re, (_, head, arg) => `${head}{ return clamp(${arg}, 0.0, 1.0); }`) : null;
 };
 // Steps applied in turn (one that does not apply is skipped); null if none applied.
-const chain = (...steps) => (source) => {
-  const out = steps.reduce((s, step) => step(s) ?? s, source);
-  return out === source ? null : out;
-};
+const chain =
+  (...steps) =>
+  (source) => {
+    const out = steps.reduce((s, step) => step(s) ?? s, source);
+    return out === source ? null : out;
+  };
 
 /**
  * id -> { label, fragment(source) -> source | null (not applicable), defines? }.

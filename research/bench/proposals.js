@@ -7,14 +7,16 @@
 // for every fragment (a select, both operands computed). As an if/else only the fragments whose
 // interpolated normal vanished normalise the face normal; the derivatives themselves stay
 // outside the branch, where GLSL ES 3.00 (section 8.13.1) defines them.
-const TERNARY_NORMAL = /vec3 n = normalLength2 > 1e-12 \? vNormal \* inversesqrt\(normalLength2\)\s*: normalize\(cross\(dFdx\(vPosition\), dFdy\(vPosition\)\)\);/;
+const TERNARY_NORMAL =
+  /vec3 n = normalLength2 > 1e-12 \? vNormal \* inversesqrt\(normalLength2\)\s*: normalize\(cross\(dFdx\(vPosition\), dFdy\(vPosition\)\)\);/;
 const BRANCH_NORMAL = `vec3 faceNormal = cross(dFdx(vPosition), dFdy(vPosition));
   vec3 n;
   if (normalLength2 > 1e-12) n = vNormal * inversesqrt(normalLength2);
   else n = normalize(faceNormal);`;
 
 // normalMapping: the face normal is normalised for every fragment and each fallback is a ?:.
-const FRAME_LINES = /vec3 faceNormal = normalize\(cross\(dFdx\(vPosition\), dFdy\(vPosition\)\)\);\s*vec3 N = [^;]*;\s*vec3 T = [^;]*;\s*vec3 B = [^;]*;/;
+const FRAME_LINES =
+  /vec3 faceNormal = normalize\(cross\(dFdx\(vPosition\), dFdy\(vPosition\)\)\);\s*vec3 N = [^;]*;\s*vec3 T = [^;]*;\s*vec3 B = [^;]*;/;
 const BRANCH_FRAME = `vec3 dpdx = dFdx(vPosition);
   vec3 faceNormal = cross(dpdx, dFdy(vPosition));
   vec3 N, T, B;
@@ -22,9 +24,8 @@ const BRANCH_FRAME = `vec3 dpdx = dFdx(vPosition);
   if (dot(vTangent, vTangent) > 1e-12) T = normalize(vTangent); else T = normalize(dpdx);
   if (dot(vBitangent, vBitangent) > 1e-12) B = normalize(vBitangent); else B = cross(N, T);`;
 
-
-const branchFallback = (s) => (TERNARY_NORMAL.test(s) ? s.replace(TERNARY_NORMAL, BRANCH_NORMAL)
-  : FRAME_LINES.test(s) ? s.replace(FRAME_LINES, BRANCH_FRAME) : null);
+const branchFallback = (s) =>
+  TERNARY_NORMAL.test(s) ? s.replace(TERNARY_NORMAL, BRANCH_NORMAL) : FRAME_LINES.test(s) ? s.replace(FRAME_LINES, BRANCH_FRAME) : null;
 
 // The light loop written out, one block per light, [i] -> [0], [1], ...: SwiftShader runs a
 // loop as a loop (per-lane masks, dynamic indexing of the uniform arrays) where three.js's own
@@ -52,7 +53,7 @@ export const PROPOSALS = {
     label: 'proposal A: derivative fallback as if/else, not ?:',
     fragment: branchFallback,
   },
-  'unrolled': {
+  unrolled: {
     label: 'proposal D: the two lights written out instead of the loop',
     fragment: (s) => unrollLights(s),
   },

@@ -12,21 +12,23 @@ export function markdown(results) {
   const { meta, pages, loads } = results;
   const out = [];
   out.push(`Measured ${meta.date} on ${meta.cpus} CPUs (load average ${meta.loadBefore.map((x) => x.toFixed(1)).join(' ')} at the start,`);
-  out.push(`${meta.loadAfter.map((x) => x.toFixed(1)).join(' ')} at the end), ${meta.browser}, SwiftShader, ${meta.frames} frames per row and size`);
+  out.push(
+    `${meta.loadAfter.map((x) => x.toFixed(1)).join(' ')} at the end), ${meta.browser}, SwiftShader, ${meta.frames} frames per row and size`,
+  );
   out.push('(median; rows alternate frame by frame in one page; each frame is `renderer.render` + a 1-pixel `gl.readPixels`).');
-  out.push('**× base**: median over rounds of the row\'s frame time over the first baseline\'s in the same round. Baseline');
-  out.push('rows draw three.js\'s material alone (FrontSide, nothing else), as a three.js app would; the lesson rows are the page');
+  out.push("**× base**: median over rounds of the row's frame time over the first baseline's in the same round. Baseline");
+  out.push("rows draw three.js's material alone (FrontSide, nothing else), as a three.js app would; the lesson rows are the page");
   out.push('as it is, with or without its flat back-face pass as the page decides (js/material.js; said under each table).');
   out.push('');
   out.push('Error columns, at 1024², as max / mean of |Δ| in 8-bit steps (LSB) per channel, over the pixels whose 3×3');
-  out.push('neighbourhood the lesson\'s mesh covers (silhouettes excluded: multisampling blends them):');
-  out.push('- **vs lesson**: against the lesson\'s own 8-bit output (per fragment, highp, exact sRGB) drawn in the same page;');
-  out.push('- **vs float64**: against the float64 per-pixel reference of the lesson\'s equation (research/reference/page-reference.js,');
-  out.push('  via research/accuracy/measure.js) on the page\'s geometry pass. On the textured pages its mipmap model differs from');
-  out.push('  the GPU\'s where the texture is minified, so the lesson row itself is not 0 there; compare rows with it;');
+  out.push("neighbourhood the lesson's mesh covers (silhouettes excluded: multisampling blends them):");
+  out.push("- **vs lesson**: against the lesson's own 8-bit output (per fragment, highp, exact sRGB) drawn in the same page;");
+  out.push("- **vs float64**: against the float64 per-pixel reference of the lesson's equation (research/reference/page-reference.js,");
+  out.push("  via research/accuracy/measure.js) on the page's geometry pass. On the textured pages its mipmap model differs from");
+  out.push("  the GPU's where the texture is minified, so the lesson row itself is not 0 there; compare rows with it;");
   out.push('- **vs analytic sphere** (phong): against the unit sphere ray-traced in float64 (research/bench/analytic-sphere.js),');
   out.push('  so the tessellation shows; **geometry**: deepest point of the mesh inside the unit sphere, and the');
-  out.push('  silhouette\'s inward shift at 1024².');
+  out.push("  silhouette's inward shift at 1024².");
   out.push('');
   out.push('`mediump` rows are EMULATED fp16 (research/page/fp16-emulation.js: every intermediate rounded through');
   out.push('packHalf2x16/unpackHalf2x16); SwiftShader computes mediump in fp32, so their frame time measures the emulation');
@@ -46,8 +48,15 @@ export function markdown(results) {
         out.push(`| ${r.label} | failed: ${r.failed} |`);
         continue;
       }
-      const cells = [r.label, fixed(r.ms[512]), fixed(r.ratio[512], 2), fixed(r.ms[1024]), fixed(r.ratio[1024], 2),
-        cell(r.error?.vsLesson), cell(r.error?.vsFloat64)];
+      const cells = [
+        r.label,
+        fixed(r.ms[512]),
+        fixed(r.ratio[512], 2),
+        fixed(r.ms[1024]),
+        fixed(r.ratio[1024], 2),
+        cell(r.error?.vsLesson),
+        cell(r.error?.vsFloat64),
+      ];
       if (analytic) cells.push(cell(r.error?.vsAnalytic), geometry(r.geometry));
       out.push(`| ${cells.join(' | ')} |`);
     }

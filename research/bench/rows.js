@@ -23,20 +23,26 @@ const VARIANTS = {
   normalMapping: [
     { id: 'no-mipmaps', label: 'textures without mipmaps', kind: 'variant', spec: { mipmaps: false }, url: { mipmaps: 0 } },
     {
-      id: 'normal-512', label: 'normal map 512 (instead of 1k)', kind: 'texture', uniform: 'normalMap',
-      url: 'data/textures/earthNormalMap_512.png', params: { normalMap: 'data/textures/earthNormalMap_512.png' },
+      id: 'normal-512',
+      label: 'normal map 512 (instead of 1k)',
+      kind: 'texture',
+      uniform: 'normalMap',
+      url: 'data/textures/earthNormalMap_512.png',
+      params: { normalMap: 'data/textures/earthNormalMap_512.png' },
     },
     { id: 'mediump', label: 'mediump (fp16 EMULATED)', kind: 'variant', spec: { precision: 'mediump' }, url: { precision: 'mediump' } },
     { id: 'gamma22', label: 'pow(x, 2.2) instead of exact sRGB', kind: 'variant', spec: { srgb: 'gamma22' }, url: { srgb: 'gamma22' } },
   ],
-  envMapping: [
-    { id: 'no-mipmaps', label: 'cube map without mipmaps', kind: 'variant', spec: { mipmaps: false }, url: { mipmaps: 0 } },
-  ],
+  envMapping: [{ id: 'no-mipmaps', label: 'cube map without mipmaps', kind: 'variant', spec: { mipmaps: false }, url: { mipmaps: 0 } }],
 };
 
 // The page-level proposal (js/material.js): no back-face pass where no back face can show.
 const PAGE_PROPOSALS = [
-  { id: 'proposal-no-back-pass', label: 'proposal C: lesson, back-face pass skipped (camera outside a closed mesh)', kind: 'no-back-faces' },
+  {
+    id: 'proposal-no-back-pass',
+    label: 'proposal C: lesson, back-face pass skipped (camera outside a closed mesh)',
+    kind: 'no-back-faces',
+  },
   { id: 'lesson+back', label: 'lesson with the back-face pass forced on (the page before proposal C)', kind: 'lesson', backFaces: true },
   // A is left out: it measured no gain (research/bench/README.md).
   // B (drop the lessons' !gl_FrontFacing branch) has been taken: the pages no longer have it.
@@ -56,18 +62,37 @@ const FLOORS = [
 export function rowsFor(lesson, fragment) {
   // The built-in alone, as a three.js app draws it (FrontSide, nothing else): the ratio base.
   // The first one also with the page's flat back-face pass, which the lesson rows include.
-  const baselines = BASELINES[lesson].map((b) => ({ id: b.id, label: b.label, kind: 'baseline', baseline: b.id, group: 'baseline', backFaces: false }));
+  const baselines = BASELINES[lesson].map((b) => ({
+    id: b.id,
+    label: b.label,
+    kind: 'baseline',
+    baseline: b.id,
+    group: 'baseline',
+    backFaces: false,
+  }));
   const [first] = BASELINES[lesson];
-  const withBackPass = { id: `${first.id}+back`, label: `${first.label} + a flat back-face pass`, kind: 'baseline', baseline: first.id, group: 'baseline', backFaces: true };
+  const withBackPass = {
+    id: `${first.id}+back`,
+    label: `${first.label} + a flat back-face pass`,
+    kind: 'baseline',
+    baseline: first.id,
+    group: 'baseline',
+    backFaces: true,
+  };
   const applicable = new Set(proposalsFor(fragment));
   return [
     ...baselines,
     withBackPass,
     { id: 'lesson', label: 'lesson: per fragment, highp, exact sRGB', kind: 'lesson', group: 'lesson' },
     ...VARIANTS[lesson].map((v) => ({ ...v, group: 'variant' })),
-    ...proposalsFor(fragment).map((p) => ({ id: `proposal-${p}`, label: PROPOSALS[p].label, kind: 'proposal', proposal: p, group: 'proposal' })),
-    ...PAGE_PROPOSALS
-      .filter((p) => !p.proposal || applicable.has(p.proposal)).map((p) => ({ ...p, group: 'proposal' })),
+    ...proposalsFor(fragment).map((p) => ({
+      id: `proposal-${p}`,
+      label: PROPOSALS[p].label,
+      kind: 'proposal',
+      proposal: p,
+      group: 'proposal',
+    })),
+    ...PAGE_PROPOSALS.filter((p) => !p.proposal || applicable.has(p.proposal)).map((p) => ({ ...p, group: 'proposal' })),
     ...probesFor(fragment).map((p) => ({ id: `probe-${p}`, label: PROBES[p].label, kind: 'probe', probe: p, group: 'probe' })),
     ...FLOORS.map((f) => ({ ...f, group: 'floor' })),
   ];

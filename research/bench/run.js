@@ -38,9 +38,17 @@ async function float64Reference(page) {
     const m = await measurePage(page, { root: REPO_ROOT });
     const mask = new Uint8Array(m.reference.mask.length);
     for (let i = 0; i < mask.length; i++) mask[i] = m.reference.mask[i] && !Number.isNaN(m.reference.values[3 * i]) ? 1 : 0;
-    return { values: m.reference.values, mask, note: `lesson row vs it: max ${m.canvas.maxLsb}, mean ${m.canvas.meanLsb.toFixed(3)} LSB on ${m.canvas.count} pixels` };
+    return {
+      values: m.reference.values,
+      mask,
+      note: `lesson row vs it: max ${m.canvas.maxLsb}, mean ${m.canvas.meanLsb.toFixed(3)} LSB on ${m.canvas.count} pixels`,
+    };
   } catch (error) {
-    return { values: null, mask: null, note: `unavailable (${error.message.split('\n')[0]}); error columns use the lesson's own output only` };
+    return {
+      values: null,
+      mask: null,
+      note: `unavailable (${error.message.split('\n')[0]}); error columns use the lesson's own output only`,
+    };
   }
 }
 
@@ -69,7 +77,10 @@ async function benchPage(lab, lesson, { frames, log }) {
       if (size === ERROR_SIZE) reference = await float64Reference(page);
       const fragment = await page.evaluate(() => window.lab.material.fragmentShader);
       const specs = rowsFor(lesson, fragment);
-      const { rows: built, pageBackFaces } = await page.evaluate(async (s) => (await import('/research/bench/in-page.js')).setup(window.lab, s), specs);
+      const { rows: built, pageBackFaces } = await page.evaluate(
+        async (s) => (await import('/research/bench/in-page.js')).setup(window.lab, s),
+        specs,
+      );
       backFaces = pageBackFaces;
       for (const spec of specs) {
         const failed = built.find((b) => b.id === spec.id)?.error;
@@ -77,7 +88,10 @@ async function benchPage(lab, lesson, { frames, log }) {
         if (failed) rows.get(spec.id).failed = failed;
       }
       const ids = built.filter((b) => !b.error).map((b) => b.id);
-      const times = await page.evaluate(async ({ ids, frames }) => (await import('/research/bench/in-page.js')).time({ ids, frames }), { ids, frames });
+      const times = await page.evaluate(async ({ ids, frames }) => (await import('/research/bench/in-page.js')).time({ ids, frames }), {
+        ids,
+        frames,
+      });
       // Ratio: median over rounds of (row / baseline) in the same round, so load that comes and
       // goes (this machine is shared) cancels between frames drawn moments apart.
       const base = times[specs[0].id];
@@ -98,8 +112,19 @@ async function benchPage(lab, lesson, { frames, log }) {
       const mask = reference.mask ?? notBackground(lessonImage);
       const lessonValues = rgbValues(lessonImage);
       if (lesson === 'phong') {
-        const state = await page.evaluate(() => ({ exposure: window.lab.uniforms.exposure.value, roughness: window.lab.uniforms.roughness.value, camera: window.lab.state.camera }));
-        analytic = analyticSphere({ width: size, height: size, camera: { position: state.camera, fov: 70 }, lights: LIGHTS, exposure: state.exposure, roughness: state.roughness });
+        const state = await page.evaluate(() => ({
+          exposure: window.lab.uniforms.exposure.value,
+          roughness: window.lab.uniforms.roughness.value,
+          camera: window.lab.state.camera,
+        }));
+        analytic = analyticSphere({
+          width: size,
+          height: size,
+          camera: { position: state.camera, fov: 70 },
+          lights: LIGHTS,
+          exposure: state.exposure,
+          roughness: state.roughness,
+        });
       }
       for (const id of ids) {
         const image = id === 'lesson' ? lessonImage : await grab(id);
@@ -121,8 +146,19 @@ async function benchPage(lab, lesson, { frames, log }) {
     baseline: BASELINES[lesson][0].label,
     pageBackFaces: backFaces,
     referenceNote: reference?.note,
-    rows: [...rows.values()].map(({ id, label, group, kind, ms, quartiles: q, ratio, frames: n, error, geometry, failed }) =>
-      ({ id, label, group, kind, ms, quartiles: q, ratio, frames: n, error, geometry, failed })),
+    rows: [...rows.values()].map(({ id, label, group, kind, ms, quartiles: q, ratio, frames: n, error, geometry, failed }) => ({
+      id,
+      label,
+      group,
+      kind,
+      ms,
+      quartiles: q,
+      ratio,
+      frames: n,
+      error,
+      geometry,
+      failed,
+    })),
   };
 }
 
@@ -131,9 +167,22 @@ async function benchPage(lab, lesson, { frames, log }) {
  * PAGES), writes `out`/results.json, RESULTS.md and the results section of `out`/README.md, and
  * resolves to the markdown of the tables.
  */
-export async function runBench({ frames = 31, pages = PAGES, out = path.join(REPO_ROOT, 'research/bench'), loads = true, screenshots = true, log = () => {} } = {}) {
+export async function runBench({
+  frames = 31,
+  pages = PAGES,
+  out = path.join(REPO_ROOT, 'research/bench'),
+  loads = true,
+  screenshots = true,
+  log = () => {},
+} = {}) {
   const lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  const meta = { date: new Date().toISOString().slice(0, 16).replace('T', ' '), cpus: os.cpus().length, loadBefore: os.loadavg(), frames, browser: `Chromium ${lab.version}` };
+  const meta = {
+    date: new Date().toISOString().slice(0, 16).replace('T', ' '),
+    cpus: os.cpus().length,
+    loadBefore: os.loadavg(),
+    frames,
+    browser: `Chromium ${lab.version}`,
+  };
   const results = { meta, pages: [], loads: [] };
   try {
     for (const lesson of pages) results.pages.push(await benchPage(lab, lesson, { frames, log }));
@@ -158,4 +207,3 @@ export async function runBench({ frames = 31, pages = PAGES, out = path.join(REP
   log(`wrote ${path.relative(process.cwd(), path.join(out, 'RESULTS.md'))} and results.json`);
   return text;
 }
-

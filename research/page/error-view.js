@@ -14,7 +14,14 @@ const HEATMAP_LAYER = 31;
 // Colour per error level, 1, 2, 4, ... >= 32 LSB, on a log scale (0 stays black): even 1 LSB,
 // invisible in the picture itself, shows.
 const LEVELS = [1, 2, 4, 8, 16, 32];
-const COLORS = [[0.15, 0.15, 0.75], [0.0, 0.55, 1.0], [0.0, 0.8, 0.35], [1.0, 0.9, 0.0], [1.0, 0.45, 0.0], [1.0, 0.0, 0.35]];
+const COLORS = [
+  [0.15, 0.15, 0.75],
+  [0.0, 0.55, 1.0],
+  [0.0, 0.8, 0.35],
+  [1.0, 0.9, 0.0],
+  [1.0, 0.45, 0.0],
+  [1.0, 0.0, 0.35],
+];
 
 const glslColor = ([r, g, b]) => `vec3(${r.toFixed(3)}, ${g.toFixed(3)}, ${b.toFixed(3)})`;
 
@@ -23,7 +30,9 @@ uniform sampler2D variant;
 vec3 heat(float lsb) {
   if (lsb < 0.5) return vec3(0.0);
   float t = clamp(log2(lsb), 0.0, ${(LEVELS.length - 1).toFixed(1)});
-  ${COLORS.slice(0, -1).map((c, i) => `if (t < ${(i + 1).toFixed(1)}) return mix(${glslColor(c)}, ${glslColor(COLORS[i + 1])}, t - ${i.toFixed(1)});`).join('\n  ')}
+  ${COLORS.slice(0, -1)
+    .map((c, i) => `if (t < ${(i + 1).toFixed(1)}) return mix(${glslColor(c)}, ${glslColor(COLORS[i + 1])}, t - ${i.toFixed(1)});`)
+    .join('\n  ')}
   return ${glslColor(COLORS[COLORS.length - 1])};
 }
 void main() {
@@ -35,13 +44,15 @@ void main() {
 function createLegend(t) {
   const box = document.createElement('div');
   box.className = 'lab-error-legend';
-  box.style.cssText = 'position:fixed;right:8px;bottom:8px;padding:6px 10px;border-radius:4px;background:rgba(20,20,30,.85);' +
+  box.style.cssText =
+    'position:fixed;right:8px;bottom:8px;padding:6px 10px;border-radius:4px;background:rgba(20,20,30,.85);' +
     'color:#eee;font-size:12px;z-index:6;max-width:320px';
   const swatch = (rgb, label) =>
     `<span style="display:inline-flex;align-items:center;gap:3px;margin-right:6px"><span style="width:12px;height:12px;` +
     `background:rgb(${rgb.map((c) => Math.round(255 * c)).join(',')});border:1px solid #888"></span>${label}</span>`;
   box.innerHTML = `<div style="margin-bottom:4px"></div>${swatch([0, 0, 0], '0')}${LEVELS.map((n, i) =>
-    swatch(COLORS[i], i === LEVELS.length - 1 ? `≥${n}` : String(n))).join('')} LSB`;
+    swatch(COLORS[i], i === LEVELS.length - 1 ? `≥${n}` : String(n)),
+  ).join('')} LSB`;
   box.firstChild.textContent = t('errorViewLegend');
   box.hidden = true;
   document.body.appendChild(box);
@@ -81,12 +92,16 @@ export function createErrorView(page, { referenceGeometry }) {
     const saved = { material: mesh.material, geometry: mesh.geometry };
     mesh.material = material;
     mesh.geometry = geometry;
-    mesh.children.forEach((child) => { child.geometry = geometry; });
+    mesh.children.forEach((child) => {
+      child.geometry = geometry;
+    });
     renderer.setRenderTarget(target);
     renderer.render(scene, camera);
     mesh.material = saved.material;
     mesh.geometry = saved.geometry;
-    mesh.children.forEach((child) => { child.geometry = saved.geometry; });
+    mesh.children.forEach((child) => {
+      child.geometry = saved.geometry;
+    });
   }
 
   function draw() {

@@ -28,11 +28,13 @@ ${['int', 'ivec2', 'ivec3', 'ivec4', 'uint', 'uvec2', 'uvec3', 'uvec4'].map((t) 
 
 // Built-ins whose float results are rounded (GLSL ES 3.00, section 8). The relational and
 // boolean ones (lessThan, any, ...) return bools and stay as they are.
-const BUILTINS = new Set(`radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2
+const BUILTINS = new Set(
+  `radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2
 log2 sqrt inversesqrt abs sign floor trunc round roundEven ceil fract mod min max clamp mix step smoothstep length
 distance dot cross normalize faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse
 texture texture2D textureCube textureLod texture2DLod textureCubeLod textureProj textureGrad texelFetch dFdx dFdy
-fwidth strict_pow strict_log strict_log2 strict_min strict_max strict_clamp`.split(/\s+/));
+fwidth strict_pow strict_log strict_log2 strict_min strict_max strict_clamp`.split(/\s+/),
+);
 /** Nearest IEEE half to x (ties to even, with subnormals); +-Infinity past the largest half. */
 export function roundHalf(x) {
   if (!Number.isFinite(x) || x === 0) return x;

@@ -35,10 +35,7 @@ const VARYINGS = {
 };
 const DERIVATIVES = { '': (v) => v, '.dx': (v) => `dFdx(${v})`, '.dy': (v) => `dFdy(${v})` };
 export const GEOMETRY_QUANTITIES = Object.keys(VARYINGS);
-export const QUANTITIES = [
-  ...Object.keys(DERIVATIVES).flatMap((suffix) => GEOMETRY_QUANTITIES.map((q) => q + suffix)),
-  'color',
-];
+export const QUANTITIES = [...Object.keys(DERIVATIVES).flatMap((suffix) => GEOMETRY_QUANTITIES.map((q) => q + suffix)), 'color'];
 
 /** 'uv.dx' -> { varying: 'uv', suffix: '.dx' }. */
 function parse(quantity) {
@@ -106,7 +103,10 @@ export async function geometryPass(lab, { quantities, covered = false } = {}) {
   const wanted = quantities ?? GEOMETRY_QUANTITIES.filter(has);
   for (const q of wanted) {
     if (!QUANTITIES.includes(q)) throw new Error(`geometry-pass: unknown quantity '${q}' (known: ${QUANTITIES.join(', ')})`);
-    if (!has(q)) throw new Error(`geometry-pass: the mesh has no '${attribute(q)}' attribute for '${q}' (only pages that ask for tangents compute them)`);
+    if (!has(q))
+      throw new Error(
+        `geometry-pass: the mesh has no '${attribute(q)}' attribute for '${q}' (only pages that ask for tangents compute them)`,
+      );
   }
   if (!renderer.extensions.has('EXT_color_buffer_float')) {
     throw new Error('geometry-pass: this WebGL context cannot render to float targets (EXT_color_buffer_float missing)');
@@ -145,18 +145,24 @@ export async function geometryPass(lab, { quantities, covered = false } = {}) {
       } else {
         mesh.material = passMaterial(THREE, q);
         mesh.material.wireframe = saved.material.wireframe; // the same primitives as the page
-        mesh.children.forEach((child) => { child.visible = false; });
+        mesh.children.forEach((child) => {
+          child.visible = false;
+        });
         renderer.setClearColor(0x000000, 0);
         // The mesh alone as the root: no background, axes or helpers, its own world matrix.
         renderer.render(mesh, camera);
         mesh.material = saved.material;
-        mesh.children.forEach((child, i) => { child.visible = saved.children[i]; });
+        mesh.children.forEach((child, i) => {
+          child.visible = saved.children[i];
+        });
       }
       buffers[q] = readTarget(renderer, target, width, height);
     }
   } finally {
     mesh.material = saved.material;
-    mesh.children.forEach((child, i) => { child.visible = saved.children[i]; });
+    mesh.children.forEach((child, i) => {
+      child.visible = saved.children[i];
+    });
     renderer.setRenderTarget(saved.target);
     renderer.setClearColor(saved.clearColor, saved.clearAlpha);
     target.dispose();
@@ -192,14 +198,19 @@ export function textureTexels(lab, uniform, { level = 0 } = {}) {
     const raw = new Uint8Array(width * height * 4);
     gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, raw);
     const rows = flip ? new Uint8Array(raw.length) : raw;
-    if (flip) for (let y = 0; y < height; y++) rows.set(raw.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+    if (flip)
+      for (let y = 0; y < height; y++) rows.set(raw.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
     return { width, height, data: toBase64(rows) };
   };
   try {
     // Through three's state cache, so its idea of the bound framebuffer stays true.
     state.bindFramebuffer(gl.FRAMEBUFFER, framebuffer);
     if (texture.isCubeTexture) {
-      return { faces: texture.image.map((image, i) => read(gl.TEXTURE_CUBE_MAP_POSITIVE_X + i, levelSize(image.width), levelSize(image.height), false)) };
+      return {
+        faces: texture.image.map((image, i) =>
+          read(gl.TEXTURE_CUBE_MAP_POSITIVE_X + i, levelSize(image.width), levelSize(image.height), false),
+        ),
+      };
     }
     const { width, height } = texture.image;
     return read(gl.TEXTURE_2D, levelSize(width), levelSize(height), texture.flipY);

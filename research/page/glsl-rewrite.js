@@ -9,9 +9,43 @@
 import { tokenize, TYPES } from './glsl-tokens.js';
 
 const FLOAT_TYPES = new Set(['float', 'vec2', 'vec3', 'vec4', 'mat2', 'mat3', 'mat4']);
-const QUALIFIERS = new Set(['const', 'highp', 'mediump', 'lowp', 'in', 'out', 'inout', 'uniform', 'varying', 'flat', 'smooth', 'invariant', 'precise']);
+const QUALIFIERS = new Set([
+  'const',
+  'highp',
+  'mediump',
+  'lowp',
+  'in',
+  'out',
+  'inout',
+  'uniform',
+  'varying',
+  'flat',
+  'smooth',
+  'invariant',
+  'precise',
+]);
 const ASSIGN = new Set(['=', '+=', '-=', '*=', '/=', '%=', '<<=', '>>=', '&=', '^=', '|=']);
-const BINARY = { '||': 1, '^^': 2, '&&': 3, '|': 4, '^': 5, '&': 6, '==': 7, '!=': 7, '<': 8, '>': 8, '<=': 8, '>=': 8, '<<': 9, '>>': 9, '+': 10, '-': 10, '*': 11, '/': 11, '%': 11 };
+const BINARY = {
+  '||': 1,
+  '^^': 2,
+  '&&': 3,
+  '|': 4,
+  '^': 5,
+  '&': 6,
+  '==': 7,
+  '!=': 7,
+  '<': 8,
+  '>': 8,
+  '<=': 8,
+  '>=': 8,
+  '<<': 9,
+  '>>': 9,
+  '+': 10,
+  '-': 10,
+  '*': 11,
+  '/': 11,
+  '%': 11,
+};
 const ROUNDED_OPS = new Set(['+', '-', '*', '/']);
 
 const isFloatLiteral = (t) => t.type === 'number' && !/^0[xX]/.test(t.text) && /[.eEfF]/.test(t.text) && !/[uU]$/.test(t.text);
@@ -166,8 +200,13 @@ export function rewriteRounding(source, hooks) {
         text += `[${peek().text === ']' ? '' : expression().code}]`;
         expect(']');
       }
-      if (global && (qualifiers.includes('uniform') || qualifiers.includes('varying') || qualifiers.includes('in')) &&
-        FLOAT_TYPES.has(type) && !text.includes('[')) readRounded.add(text);
+      if (
+        global &&
+        (qualifiers.includes('uniform') || qualifiers.includes('varying') || qualifiers.includes('in')) &&
+        FLOAT_TYPES.has(type) &&
+        !text.includes('[')
+      )
+        readRounded.add(text);
       if (peek().text === '=') {
         next();
         constant = global || (isConst && keepConst);
@@ -201,7 +240,8 @@ export function rewriteRounding(source, hooks) {
     if (t.text === 'for') {
       next();
       expect('(');
-      const init = peek().text === ';' ? next().text : isDeclaration() ? declaration({ global: false }) : `${expression().code}${expect(';').text}`;
+      const init =
+        peek().text === ';' ? next().text : isDeclaration() ? declaration({ global: false }) : `${expression().code}${expect(';').text}`;
       const test = peek().text === ';' ? '' : expression().code;
       expect(';');
       const step = peek().text === ')' ? '' : expression().code;
@@ -277,7 +317,12 @@ export function rewriteRounding(source, hooks) {
         next();
       }
       next();
-      out.push(`${tokens.slice(start, i).map((x) => x.text).join(' ')}`);
+      out.push(
+        `${tokens
+          .slice(start, i)
+          .map((x) => x.text)
+          .join(' ')}`,
+      );
       continue;
     }
     // A function definition: [qualifiers] type name ( params ) { body }
@@ -287,7 +332,12 @@ export function rewriteRounding(source, hooks) {
       const start = i;
       while (peek().text !== ')') next();
       next();
-      const header = tokens.slice(start, i).map((x) => x.text).join(' ').replace(/ \( /, '(').replace(/ \)$/, ')');
+      const header = tokens
+        .slice(start, i)
+        .map((x) => x.text)
+        .join(' ')
+        .replace(/ \( /, '(')
+        .replace(/ \)$/, ')');
       if (peek().text === ';') {
         next();
         out.push(`${header};`);

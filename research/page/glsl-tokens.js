@@ -4,14 +4,38 @@
 // 3.8 operators, 4.1.4 and 4.1.5 integer and float literals). Pure, no DOM.
 
 // Basic types (section 4.1) that can start a declaration or a constructor call.
-export const TYPES = new Set(`void bool int uint float vec2 vec3 vec4 bvec2 bvec3 bvec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4
+export const TYPES = new Set(
+  `void bool int uint float vec2 vec3 vec4 bvec2 bvec3 bvec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4
 mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 sampler2D sampler3D samplerCube
 sampler2DShadow samplerCubeShadow sampler2DArray sampler2DArrayShadow isampler2D isampler3D isamplerCube
-isampler2DArray usampler2D usampler3D usamplerCube usampler2DArray`.split(/\s+/));
+isampler2DArray usampler2D usampler3D usamplerCube usampler2DArray`.split(/\s+/),
+);
 
 // Longest first, so '<<=' is not read as '<' '<' '='.
-const OPERATORS = ['<<=', '>>=', '++', '--', '<=', '>=', '==', '!=', '&&', '||', '^^', '+=', '-=', '*=', '/=', '%=',
-  '&=', '^=', '|=', '<<', '>>', ...'+-*/%<>=!~&|^?:;,.()[]{}'];
+const OPERATORS = [
+  '<<=',
+  '>>=',
+  '++',
+  '--',
+  '<=',
+  '>=',
+  '==',
+  '!=',
+  '&&',
+  '||',
+  '^^',
+  '+=',
+  '-=',
+  '*=',
+  '/=',
+  '%=',
+  '&=',
+  '^=',
+  '|=',
+  '<<',
+  '>>',
+  ...'+-*/%<>=!~&|^?:;,.()[]{}',
+];
 const NUMBER = /^(?:0[xX][0-9a-fA-F]+[uU]?|(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?[fFuU]?)/;
 const IDENTIFIER = /^[A-Za-z_]\w*/;
 
@@ -48,7 +72,10 @@ export function tokenize(source) {
     if (atLineStart && rest[0] === '#') {
       // A directive runs to the end of the line, backslash continuations included.
       const m = /^#(?:[^\n\\]|\\\r?\n|\\)*/.exec(rest);
-      const text = m[0].replace(/\\\r?\n/g, ' ').replace(/\/\/.*$/, '').trimEnd();
+      const text = m[0]
+        .replace(/\\\r?\n/g, ' ')
+        .replace(/\/\/.*$/, '')
+        .trimEnd();
       tokens.push({ type: 'pp', text, line });
       line += m[0].split('\n').length - 1;
       rest = rest.slice(m[0].length);

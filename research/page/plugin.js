@@ -25,7 +25,8 @@ function install(host) {
   let referenceSphere = null;
 
   const spec = () => Object.fromEntries(SHADER_KEYS.filter((k) => offered.has(k)).map((k) => [k, state[k]]));
-  const specKey = () => JSON.stringify([spec(), state.strictMath, scene.material.vertexShader, scene.material.fragmentShader, scene.material.defines]);
+  const specKey = () =>
+    JSON.stringify([spec(), state.strictMath, scene.material.vertexShader, scene.material.fragmentShader, scene.material.defines]);
 
   function rebuild() {
     const key = specKey();
@@ -34,7 +35,11 @@ function install(host) {
     current = { key, variant: null };
     if (describeSpec(spec()) !== 'lesson') {
       try {
-        current.variant = buildVariant(scene.material, spec(), { sources: shaders.sources, strictMath: state.strictMath, renderer: viewer.renderer });
+        current.variant = buildVariant(scene.material, spec(), {
+          sources: shaders.sources,
+          strictMath: state.strictMath,
+          renderer: viewer.renderer,
+        });
       } catch (error) {
         messages.show(error.message, { kind: 'error', group: 'variants' });
       }

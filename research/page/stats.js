@@ -26,7 +26,8 @@ export function createStats(page, { label }) {
 
   const box = document.createElement('div');
   box.className = 'lab-stats';
-  box.style.cssText = 'position:fixed;left:50%;top:8px;transform:translateX(-50%);padding:4px 10px;border-radius:4px;' +
+  box.style.cssText =
+    'position:fixed;left:50%;top:8px;transform:translateX(-50%);padding:4px 10px;border-radius:4px;' +
     'background:rgba(20,20,30,.85);color:#cfe;font:12px/1.4 ui-monospace,monospace;z-index:6;cursor:pointer';
   box.title = t('tip_statsReadout');
   box.hidden = true;

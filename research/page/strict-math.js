@@ -26,15 +26,23 @@ ${type} strict_log2(${type} x) { return ${pick('log2(x)', type === 'float' ? 'x 
 ${type} strict_min(${type} a, ${type} c) { return ${pick('min(a, c)', anyNan('a', 'c'))}; }
 ${type} strict_max(${type} a, ${type} c) { return ${pick('max(a, c)', anyNan('a', 'c'))}; }
 ${type} strict_clamp(${type} x, ${type} lo, ${type} hi) { return strict_min(strict_max(x, lo), hi); }
-${type === 'float' ? '' : `${type} strict_min(${type} a, float c) { return strict_min(a, ${type}(c)); }
+${
+  type === 'float'
+    ? ''
+    : `${type} strict_min(${type} a, float c) { return strict_min(a, ${type}(c)); }
 ${type} strict_max(${type} a, float c) { return strict_max(a, ${type}(c)); }
-${type} strict_clamp(${type} x, float lo, float hi) { return strict_clamp(x, ${type}(lo), ${type}(hi)); }`}`;
+${type} strict_clamp(${type} x, float lo, float hi) { return strict_clamp(x, ${type}(lo), ${type}(hi)); }`
+}`;
 }
 
 function boolHelpers() {
   return ['bvec2', 'bvec3', 'bvec4']
-    .map((b) => `${b} strict_or(${b} a, ${b} c) { return notEqual(${b.replace('b', '')}(a) + ${b.replace('b', '')}(c), ${b.replace('b', '')}(0.0)); }
-${b} strict_and(${b} a, ${b} c) { return equal(${b.replace('b', '')}(a) * ${b.replace('b', '')}(c), ${b.replace('b', '')}(1.0)); }`)
+    .map(
+      (
+        b,
+      ) => `${b} strict_or(${b} a, ${b} c) { return notEqual(${b.replace('b', '')}(a) + ${b.replace('b', '')}(c), ${b.replace('b', '')}(0.0)); }
+${b} strict_and(${b} a, ${b} c) { return equal(${b.replace('b', '')}(a) * ${b.replace('b', '')}(c), ${b.replace('b', '')}(1.0)); }`,
+    )
     .join('\n');
 }
 

@@ -18,8 +18,9 @@ const TEXTURE_UNIFORMS = ['diffuseTexture', 'normalMap', 'environmentMap'];
 
 /** What a spec changes, as a short label for the stats readout and the bench ('gouraud+mediump'). */
 export function describeSpec(spec) {
-  const parts = SHADER_KEYS.filter((k) => spec[k] !== undefined && !isDefault(k, spec[k]))
-    .map((k) => (k === 'mipmaps' ? 'no mipmaps' : spec[k]));
+  const parts = SHADER_KEYS.filter((k) => spec[k] !== undefined && !isDefault(k, spec[k])).map((k) =>
+    k === 'mipmaps' ? 'no mipmaps' : spec[k],
+  );
   return parts.length ? parts.join('+') : 'lesson';
 }
 
@@ -85,7 +86,7 @@ export function buildVariant(lesson, spec, { sources, strictMath = false, render
 export function withoutMipmaps(texture, renderer) {
   if (texture.isDataTexture || !texture.generateMipmaps) return texture;
   if (texture.isRenderTargetTexture) {
-    if (!renderer) throw new Error('variants: mipmaps=0 on a cube map needs the renderer (buildVariant\'s renderer option)');
+    if (!renderer) throw new Error("variants: mipmaps=0 on a cube map needs the renderer (buildVariant's renderer option)");
     const copy = copyCubeMap(renderer, texture, { mipmaps: false });
     copy.name = `${texture.name} (no mipmaps)`;
     return copy;
@@ -107,9 +108,15 @@ export function sphereObj(segments) {
   const geometry = new THREE.SphereGeometry(1, segments, segments / 2);
   const lines = [`# three.js r${THREE.REVISION} SphereGeometry(1, ${segments}, ${segments / 2}) (research/page/variants.js)`];
   const { position, uv, normal } = geometry.attributes;
-  for (const [tag, attribute] of [['v', position], ['vt', uv], ['vn', normal]]) {
+  for (const [tag, attribute] of [
+    ['v', position],
+    ['vt', uv],
+    ['vn', normal],
+  ]) {
     for (let i = 0; i < attribute.count; i++) {
-      lines.push(`${tag} ${Array.from(attribute.array.slice(i * attribute.itemSize, (i + 1) * attribute.itemSize), formatNumber).join(' ')}`);
+      lines.push(
+        `${tag} ${Array.from(attribute.array.slice(i * attribute.itemSize, (i + 1) * attribute.itemSize), formatNumber).join(' ')}`,
+      );
     }
   }
   const index = geometry.index.array;

@@ -47,12 +47,7 @@ export function directionToView(camera, d) {
 export function viewMatrixElements(camera) {
   const f = cameraFrame(camera);
   const t = [-dot(f.right, f.position), -dot(f.up, f.position), -dot(f.back, f.position)];
-  return [
-    f.right[0], f.up[0], f.back[0], 0,
-    f.right[1], f.up[1], f.back[1], 0,
-    f.right[2], f.up[2], f.back[2], 0,
-    t[0], t[1], t[2], 1,
-  ];
+  return [f.right[0], f.up[0], f.back[0], 0, f.right[1], f.up[1], f.back[1], 0, f.right[2], f.up[2], f.back[2], 0, t[0], t[1], t[2], 1];
 }
 
 // Half-extents of the image at distance 1 in front of the camera.

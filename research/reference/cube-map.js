@@ -53,7 +53,9 @@ function mirrorRows({ width, height, data }) {
  * @returns {{face: string, s: number, t: number}}
  */
 export function cubeFace([x, y, z]) {
-  const ax = Math.abs(x), ay = Math.abs(y), az = Math.abs(z);
+  const ax = Math.abs(x),
+    ay = Math.abs(y),
+    az = Math.abs(z);
   if (!(ax > 0 || ay > 0 || az > 0)) throw new Error('reference/cube-map: a zero direction selects no face');
   let face, sc, tc, ma;
   if (ax >= ay && ax >= az) {
@@ -93,9 +95,12 @@ function texel(cube, face, i, j, out, weight) {
 export function sampleCube(cube, d) {
   const { face, s, t } = cubeFace(d);
   const { width, height } = cube[face];
-  const x = s * width - 0.5, y = t * height - 0.5;
-  const i0 = Math.floor(x), j0 = Math.floor(y);
-  const a = x - i0, b = y - j0;
+  const x = s * width - 0.5,
+    y = t * height - 0.5;
+  const i0 = Math.floor(x),
+    j0 = Math.floor(y);
+  const a = x - i0,
+    b = y - j0;
   const out = [0, 0, 0];
   texel(cube, face, i0, j0, out, (1 - a) * (1 - b));
   texel(cube, face, i0 + 1, j0, out, a * (1 - b));

@@ -40,7 +40,10 @@ export function renderFlatPolygon({ camera, width, height, corners, shade, margi
   let count = 0;
   for (let y = margin; y < height - margin; y++) {
     for (let x = margin; x < width - margin; x++) {
-      const x0 = x - margin, x1 = x + 1 + margin, y0 = y - margin, y1 = y + 1 + margin;
+      const x0 = x - margin,
+        x1 = x + 1 + margin,
+        y0 = y - margin,
+        y1 = y + 1 + margin;
       if (!(inside[y0 * W + x0] && inside[y0 * W + x1] && inside[y1 * W + x0] && inside[y1 * W + x1])) continue;
       const hit = rayPlane(viewRay(camera, width, height, x, y), plane);
       const rgb = shade(hit.point, x, y);

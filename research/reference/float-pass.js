@@ -28,7 +28,8 @@ function expand(compact, coverage) {
  */
 export function decodePass({ width, height, data, coverage = null, packed = [] }) {
   const mask = coverage ? new Uint8Array(Buffer.from(coverage, 'base64')) : null;
-  if (packed.length && mask?.length !== width * height) throw new Error(`reference/float-pass: the coverage holds ${mask?.length ?? 0} pixels, expected ${width}x${height}`);
+  if (packed.length && mask?.length !== width * height)
+    throw new Error(`reference/float-pass: the coverage holds ${mask?.length ?? 0} pixels, expected ${width}x${height}`);
   const buffers = {};
   for (const [name, base64] of Object.entries(data)) {
     buffers[name] = decodeFloat32(base64);
@@ -67,13 +68,19 @@ export function nonFinite({ width, height, buffers }, mask = null, keep = 5) {
       let bad = false;
       for (let c = 0; c < 4; c++) {
         const x = buffer[4 * i + c];
-        if (Number.isNaN(x)) { entry.nan++; bad = true; }
-        else if (!Number.isFinite(x)) { entry.inf++; bad = true; }
+        if (Number.isNaN(x)) {
+          entry.nan++;
+          bad = true;
+        } else if (!Number.isFinite(x)) {
+          entry.inf++;
+          bad = true;
+        }
       }
       if (!bad) continue;
       entry.pixels++;
       // As strings: JSON (test messages) would print NaN and Infinity as null.
-      if (entry.first.length < keep) entry.first.push({ x: i % width, y: Math.floor(i / width), value: Array.from(buffer.subarray(4 * i, 4 * i + 4), String) });
+      if (entry.first.length < keep)
+        entry.first.push({ x: i % width, y: Math.floor(i / width), value: Array.from(buffer.subarray(4 * i, 4 * i + 4), String) });
     }
     report[name] = entry;
   }
@@ -86,7 +93,8 @@ export function nonFinite({ width, height, buffers }, mask = null, keep = 5) {
  * neighbour on whichever side is covered. Null where neither neighbour is.
  */
 export function screenDerivatives({ width, height }, buffer, mask, i) {
-  const x = i % width, y = Math.floor(i / width);
+  const x = i % width,
+    y = Math.floor(i / width);
   const diff = (j, k) => [0, 1, 2].map((c) => buffer[4 * j + c] - buffer[4 * k + c]);
   const dx = x + 1 < width && mask[i + 1] ? diff(i + 1, i) : x > 0 && mask[i - 1] ? diff(i, i - 1) : null;
   // Rows run top to bottom here, window y bottom to top: "up" is the previous row.

@@ -47,7 +47,14 @@ export function erode(mask, width, height, radius = 1) {
 export function compareOnMask(actual, reference, mask) {
   const { width, height, data } = actual;
   if (reference.length !== width * height * 3) throw new Error('image-diff: reference size does not match the image');
-  let count = 0, maxLsb = 0, sumLsb = 0, maxError = 0, sumError = 0, atOne = 0, overOne = 0, worst = null;
+  let count = 0,
+    maxLsb = 0,
+    sumLsb = 0,
+    maxError = 0,
+    sumError = 0,
+    atOne = 0,
+    overOne = 0,
+    worst = null;
   for (let i = 0; i < width * height; i++) {
     if (!mask[i]) continue;
     count++;
@@ -81,8 +88,10 @@ export function compareOnMask(actual, reference, mask) {
 /** A one-line summary of compareOnMask's result for test diagnostics. */
 export function describeDiff(d) {
   const where = d.worst ? `; worst at (${d.worst.x}, ${d.worst.y}): page ${d.worst.actual} vs reference ${d.worst.reference}` : '';
-  return `${d.count} pixels compared: max |diff| ${d.maxLsb} LSB, mean ${d.meanLsb.toFixed(4)} LSB, ` +
-    `${d.atOne} pixels at 1 LSB, ${d.overOne} over; unrounded error max ${d.maxError.toFixed(3)}, mean ${d.meanError.toFixed(3)}${where}`;
+  return (
+    `${d.count} pixels compared: max |diff| ${d.maxLsb} LSB, mean ${d.meanLsb.toFixed(4)} LSB, ` +
+    `${d.atOne} pixels at 1 LSB, ${d.overOne} over; unrounded error max ${d.maxError.toFixed(3)}, mean ${d.meanError.toFixed(3)}${where}`
+  );
 }
 
 /** RGBA bytes of reference values (rounded); pixels outside `mask` get `outside`. */
@@ -119,7 +128,10 @@ export function diffImage(actual, reference, mask) {
  * channel): a scene that is flat or clipped to white compares little, so tests report it.
  */
 export function rangeOnMask(reference, mask) {
-  let min = Infinity, max = -Infinity, saturated = 0, count = 0;
+  let min = Infinity,
+    max = -Infinity,
+    saturated = 0,
+    count = 0;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
     count++;

@@ -54,9 +54,15 @@ export function insideConvexPolygon(p, corners) {
  * corners of a convex polygon.
  */
 export function orderConvexPolygon(points, normal) {
-  const centre = scale(points.reduce((s, p) => add(s, p), [0, 0, 0]), 1 / points.length);
+  const centre = scale(
+    points.reduce((s, p) => add(s, p), [0, 0, 0]),
+    1 / points.length,
+  );
   // Any in-plane axis u and w = normal x u give an angle for each point.
-  const u = sub(points.find((p) => dot(sub(p, centre), sub(p, centre)) > 0), centre);
+  const u = sub(
+    points.find((p) => dot(sub(p, centre), sub(p, centre)) > 0),
+    centre,
+  );
   const w = cross(normal, u);
   const angle = (p) => Math.atan2(dot(sub(p, centre), w), dot(sub(p, centre), u));
   return [...points].sort((a, b) => angle(a) - angle(b));

@@ -44,7 +44,10 @@ function unitTangentFrame(frag) {
 export function mappedNormal(frame, texel, bumpiness) {
   let nTangent;
   try {
-    nTangent = decodeNormalDirectX(texel.map((x) => 255 * x), bumpiness);
+    nTangent = decodeNormalDirectX(
+      texel.map((x) => 255 * x),
+      bumpiness,
+    );
   } catch {
     return frame.N; // texel exactly 0.5 in every channel: no direction stored, keep N
   }
@@ -98,7 +101,10 @@ export function mirrorLookup(frag) {
 export const LESSON_LOOKUPS = {
   simpleTexture: (frag) => [['diffuse', frag.uv]],
   phong: (frag) => [['diffuse', frag.uv]],
-  normalMapping: (frag) => [['normalMap', frag.uv], ['diffuse', frag.uv]],
+  normalMapping: (frag) => [
+    ['normalMap', frag.uv],
+    ['diffuse', frag.uv],
+  ],
   envMapping: (frag) => {
     const d = mirrorLookup(frag);
     return d ? [['envMap', d]] : [];

@@ -46,8 +46,10 @@ export function mipChain(image) {
   const levels = [image];
   let level = image;
   while (level.width > 1 || level.height > 1) {
-    const width = Math.max(1, level.width >> 1), height = Math.max(1, level.height >> 1);
-    const sx = level.width > 1 ? 2 : 1, sy = level.height > 1 ? 2 : 1;
+    const width = Math.max(1, level.width >> 1),
+      height = Math.max(1, level.height >> 1);
+    const sx = level.width > 1 ? 2 : 1,
+      sy = level.height > 1 ? 2 : 1;
     const data = new Uint8Array(width * height * 4);
     for (let y = 0; y < height; y++) {
       for (let x = 0; x < width; x++) {
@@ -83,7 +85,10 @@ export function lambdaFromRho2(rho2, lod = 'spec') {
 
 /** lambda of a 2D texture from the quad's uv differences (texture coordinates, not texels). */
 export function lambda2D({ width, height }, duvdx, duvdy, lod = 'spec') {
-  const ax = duvdx[0] * width, ay = duvdx[1] * height, bx = duvdy[0] * width, by = duvdy[1] * height;
+  const ax = duvdx[0] * width,
+    ay = duvdx[1] * height,
+    bx = duvdy[0] * width,
+    by = duvdy[1] * height;
   return lambdaFromRho2(Math.max(ax * ax + ay * ay, bx * bx + by * by), lod);
 }
 
@@ -100,7 +105,9 @@ export function lambdaCube(size, d0, dx, dy, lod = 'spec') {
     return rho > 0 ? 0.5 * piecewiseLog2(Math.fround(rho * rho)) : -Infinity;
   }
   const { face } = cubeFace(d0);
-  const [s0, t0] = faceCoords(face, d0), [s1, t1] = faceCoords(face, dx), [s2, t2] = faceCoords(face, dy);
+  const [s0, t0] = faceCoords(face, d0),
+    [s1, t1] = faceCoords(face, dx),
+    [s2, t2] = faceCoords(face, dy);
   return lambdaFromRho2(Math.max((s1 - s0) ** 2 + (t1 - t0) ** 2, (s2 - s0) ** 2 + (t2 - t0) ** 2) * size * size, lod);
 }
 
@@ -110,7 +117,12 @@ const scaleTo = (d, k) => [d[0] * k, d[1] * k, d[2] * k];
 // is another one: the quad's derivatives are taken on one face.
 function faceCoords(face, [x, y, z]) {
   const table = {
-    posx: [-z, -y, x], negx: [z, -y, -x], posy: [x, z, y], negy: [x, -z, -y], posz: [x, -y, z], negz: [-x, -y, -z],
+    posx: [-z, -y, x],
+    negx: [z, -y, -x],
+    posy: [x, z, y],
+    negy: [x, -z, -y],
+    posz: [x, -y, z],
+    negz: [-x, -y, -z],
   };
   const [sc, tc, ma] = table[face];
   return [(sc / ma + 1) / 2, (tc / ma + 1) / 2];
@@ -138,7 +150,10 @@ export function sampleCubeMipmapped(cube, d, lambda) {
   const key = cube.posx.data;
   if (!cubeLevels.has(key)) {
     const faceChains = FACES.map((face) => mipChain(cube[face]));
-    cubeLevels.set(key, faceChains[0].map((_, k) => Object.fromEntries(FACES.map((face, f) => [face, faceChains[f][k]]))));
+    cubeLevels.set(
+      key,
+      faceChains[0].map((_, k) => Object.fromEntries(FACES.map((face, f) => [face, faceChains[f][k]]))),
+    );
   }
   return mixLevels(cubeLevels.get(key), lambda, (level) => sampleCube(level, d));
 }

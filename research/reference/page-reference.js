@@ -41,7 +41,8 @@ import { lambda2D, lambdaCube, sampleMipmapped, sampleCubeMipmapped } from './mi
 export function renderReference({ lesson, pass, scene, filter = 'mipmap', lod = 'swiftshader', margin = 1, only = null }) {
   const shade = LESSON_SHADERS[lesson];
   if (!shade) throw new Error(`reference/page-reference: unknown lesson '${lesson}' (known: ${Object.keys(LESSON_SHADERS).join(', ')})`);
-  if (!['mipmap', 'bilinear'].includes(filter)) throw new Error(`reference/page-reference: filter must be 'mipmap' or 'bilinear', not '${filter}'`);
+  if (!['mipmap', 'bilinear'].includes(filter))
+    throw new Error(`reference/page-reference: filter must be 'mipmap' or 'bilinear', not '${filter}'`);
   const derivatives = filter === 'mipmap' ? LESSON_DERIVATIVES[lesson].flatMap((q) => [`${q}.dx`, `${q}.dy`]) : [];
   const missing = [...LESSON_QUANTITIES[lesson], ...derivatives].filter((q) => !pass.buffers[q]);
   if (missing.length) throw new Error(`reference/page-reference: ${lesson} needs ${missing.join(', ')} from the geometry pass`);
@@ -58,7 +59,9 @@ export function renderReference({ lesson, pass, scene, filter = 'mipmap', lod = 
     frag.texture2D = (name, uv) => {
       const image = imageOf(scene, name);
       const k = call++;
-      return lambdas && image.mipmapped !== false ? sampleMipmapped(image, uv[0], uv[1], lambdaOf(lambdas, k, image)) : sampleBilinear(image, uv[0], uv[1]);
+      return lambdas && image.mipmapped !== false
+        ? sampleMipmapped(image, uv[0], uv[1], lambdaOf(lambdas, k, image))
+        : sampleBilinear(image, uv[0], uv[1]);
     };
     frag.textureCube = (name, d) => {
       const cube = imageOf(scene, name);
@@ -104,13 +107,19 @@ function makeFrag(pass, coverage, i) {
  */
 function laneLambdas(pass, frag, lookups, varyings, lod) {
   const { width, height } = pass;
-  const lx = frag.i % width & 1;
+  const lx = (frag.i % width) & 1;
   const ly = (height - 1 - Math.floor(frag.i / width)) & 1; // window y runs up, rows down
-  const lanes = [[-lx, -ly], [1 - lx, -ly], [-lx, 1 - ly]].map(([ox, oy]) => {
+  const lanes = [
+    [-lx, -ly],
+    [1 - lx, -ly],
+    [-lx, 1 - ly],
+  ].map(([ox, oy]) => {
     const lane = { ...frag };
     for (const q of varyings) {
       const key = KEYS[q];
-      const dx = pass.buffers[`${q}.dx`], dy = pass.buffers[`${q}.dy`], o = 4 * frag.i;
+      const dx = pass.buffers[`${q}.dx`],
+        dy = pass.buffers[`${q}.dy`],
+        o = 4 * frag.i;
       lane[key] = frag[key].map((v, c) => v + ox * dx[o + c] + oy * dy[o + c]);
     }
     return lookups(lane).map(([, coord]) => coord);

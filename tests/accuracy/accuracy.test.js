@@ -17,7 +17,8 @@ import { measureScene } from '../../research/accuracy/run.js';
 import { ACCURACY_SCENES, GOALS } from '../../research/accuracy/scenes.js';
 
 const scene = (page, name) => ACCURACY_SCENES.find((s) => s.page === page && s.name === name);
-const describe = (s) => `max ${s.maxLsb} LSB, mean ${s.meanLsb.toFixed(4)} LSB, ${(100 * s.overOneShare).toFixed(2)}% over 1 LSB (${s.pixels} pixels)` +
+const describe = (s) =>
+  `max ${s.maxLsb} LSB, mean ${s.meanLsb.toFixed(4)} LSB, ${(100 * s.overOneShare).toFixed(2)}% over 1 LSB (${s.pixels} pixels)` +
   (s.worst ? `; worst at (${s.worst.x}, ${s.worst.y}): ${s.worst.actual} vs ${s.worst.reference}` : '');
 
 // size: the goal scenes at the size of tests/pages; the magnified one smaller (it fills the view).
@@ -41,7 +42,9 @@ for (const { page, name, size, minPixels, goal, three, canvasMax } of CASES) {
     try {
       const row = await measureScene(opened, { page, name });
       t.diagnostic(`shader: ${describe(row.shader)}`);
-      t.diagnostic(`canvas: ${describe(row.canvas)}; canvas vs float target: max ${row.msaa.maxLsb} LSB; minified ${row.minified === null ? '-' : `${(100 * row.minified).toFixed(1)}%`}`);
+      t.diagnostic(
+        `canvas: ${describe(row.canvas)}; canvas vs float target: max ${row.msaa.maxLsb} LSB; minified ${row.minified === null ? '-' : `${(100 * row.minified).toFixed(1)}%`}`,
+      );
       t.diagnostic(`heatmaps: ${Object.values(row.heatmaps).join(', ')}`);
       assert.ok(row.shader.pixels >= minPixels, `only ${row.shader.pixels} pixels compared (need >= ${minPixels})`);
       assert.equal(row.undefinedPixels, 0, 'the reference has a value at every covered pixel');
@@ -51,13 +54,18 @@ for (const { page, name, size, minPixels, goal, three, canvasMax } of CASES) {
       }
       if (canvasMax !== undefined) assert.ok(row.canvas.maxLsb <= canvasMax, `canvas: ${describe(row.canvas)}`);
       if (three) {
-        t.diagnostic(`three's envMap: canvas ${describe(row.three.canvas)}; float ${describe(row.three.shader)}; reference vs three ${describe(row.three.reference)}`);
-        assert.equal(row.three.lights, 0, 'nothing but the environment may reach three\'s output');
+        t.diagnostic(
+          `three's envMap: canvas ${describe(row.three.canvas)}; float ${describe(row.three.shader)}; reference vs three ${describe(row.three.reference)}`,
+        );
+        assert.equal(row.three.lights, 0, "nothing but the environment may reach three's output");
         assert.ok(row.three.canvas.maxLsb <= GOALS.maxLsb, `canvas vs three: ${describe(row.three.canvas)}`);
         assert.ok(row.three.shader.maxLsb <= GOALS.maxLsb, `float vs three: ${describe(row.three.shader)}`);
         // The reference's cube-map model (seamless bilinear, SwiftShader's LOD) is not exact
         // at every face edge: a few pixels of a few LSB, measured 3 LSB max, 0.01% over 1.
-        assert.ok(row.three.reference.maxLsb <= 4 && row.three.reference.overOneShare <= 0.001, `reference vs three: ${describe(row.three.reference)}`);
+        assert.ok(
+          row.three.reference.maxLsb <= 4 && row.three.reference.overOneShare <= 0.001,
+          `reference vs three: ${describe(row.three.reference)}`,
+        );
         assert.ok(row.shader.meanLsb <= GOALS.meanLsb, `reference vs page: ${describe(row.shader)}`);
       }
     } finally {

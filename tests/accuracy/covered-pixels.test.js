@@ -6,7 +6,9 @@ import assert from 'node:assert/strict';
 import { packCovered } from '../../research/page/covered-pixels.js';
 import { decodePass } from '../../research/reference/float-pass.js';
 
-const W = 4, H = 3, N = W * H;
+const W = 4,
+  H = 3,
+  N = W * H;
 const COVERED = new Set([1, 2, 5, 6, 10]);
 /** An RGBA buffer: `inside(i)` at covered pixels, `outside(i)` elsewhere. */
 function buffer(inside, outside = () => [0, 0, 0, 0]) {
@@ -24,20 +26,48 @@ const roundTrip = (buffers) => {
 const CASES = [
   {
     name: 'geometry packed, colour whole',
-    buffers: { position: buffer((i) => [i, -i, 0.5, 1]), normal: buffer((i) => [0, NaN, -0, 1]), color: buffer((i) => [i / N, 1, 0, 1], (i) => [0.4, 0.4, 0.5, 1]) },
+    buffers: {
+      position: buffer((i) => [i, -i, 0.5, 1]),
+      normal: buffer(() => [0, NaN, -0, 1]),
+      color: buffer(
+        (i) => [i / N, 1, 0, 1],
+        () => [0.4, 0.4, 0.5, 1],
+      ),
+    },
     packed: ['position', 'normal'],
   },
   {
     name: 'a quantity with -0 outside the coverage is sent whole',
-    buffers: { position: buffer((i) => [i, 1, 2, 1]), 'uv.dx': buffer(() => [1e-3, 0, 0, 1], (i) => (i === 0 ? [-0, 0, 0, 0] : [0, 0, 0, 0])) },
+    buffers: {
+      position: buffer((i) => [i, 1, 2, 1]),
+      'uv.dx': buffer(
+        () => [1e-3, 0, 0, 1],
+        (i) => (i === 0 ? [-0, 0, 0, 0] : [0, 0, 0, 0]),
+      ),
+    },
     packed: ['position'],
   },
   {
     name: 'a NaN outside the coverage is kept',
-    buffers: { position: buffer((i) => [i, 1, 2, 1]), uv: buffer(() => [0.5, 0.5, 0, 1], (i) => (i === 11 ? [NaN, 0, 0, 0] : [0, 0, 0, 0])) },
+    buffers: {
+      position: buffer((i) => [i, 1, 2, 1]),
+      uv: buffer(
+        () => [0.5, 0.5, 0, 1],
+        (i) => (i === 11 ? [NaN, 0, 0, 0] : [0, 0, 0, 0]),
+      ),
+    },
     packed: ['position'],
   },
-  { name: 'colour alone: nothing to pack', buffers: { color: buffer(() => [1, 0, 0, 1], () => [0, 0, 1, 1]) }, packed: [] },
+  {
+    name: 'colour alone: nothing to pack',
+    buffers: {
+      color: buffer(
+        () => [1, 0, 0, 1],
+        () => [0, 0, 1, 1],
+      ),
+    },
+    packed: [],
+  },
 ];
 
 for (const { name, buffers, packed } of CASES) {

@@ -46,7 +46,9 @@ async function check(mutation, params = {}) {
 
 test('strict math: an unclamped pow(dot(n, h), m) in phong.html is NaN in the float colour target with strictMath=1, finite without', async (t) => {
   const r = await check('unclampedPow');
-  t.diagnostic(`${r.covered} front pixels; NaN pixels: ${r.color.pixels} in normal math, ${r.strictColor.pixels} in strict math (first ${JSON.stringify(r.strictColor.first[0])})`);
+  t.diagnostic(
+    `${r.covered} front pixels; NaN pixels: ${r.color.pixels} in normal math, ${r.strictColor.pixels} in strict math (first ${JSON.stringify(r.strictColor.first[0])})`,
+  );
   assert.equal(r.color.nan + r.color.inf, 0, 'without strict math SwiftShader hides the undefined pow: no NaN');
   // Where a light is behind the surface as seen from the camera side, n.h < 0 (and n.l = 0).
   assert.ok(r.strictColor.pixels > 100, `strict math should expose the undefined pow as NaN (${r.strictColor.pixels} pixels)`);
@@ -56,7 +58,11 @@ test('strict math: an unclamped pow(dot(n, h), m) in phong.html is NaN in the fl
 
 test('strict math: the mutation itself is the cause (the same scene on the solution has no NaN in either mode)', async () => {
   // Same mutation helper with a no-op change, so the page is served the same way.
-  const opened = await openMutatedPage(lab, 'phong.html', PARAMS, { line: 'const vec3 cSpec = vec3(1.0);', replacement: 'const vec3 cSpec = vec3(1.0); /* unchanged */', marker: '/* unchanged */' });
+  const opened = await openMutatedPage(lab, 'phong.html', PARAMS, {
+    line: 'const vec3 cSpec = vec3(1.0);',
+    replacement: 'const vec3 cSpec = vec3(1.0); /* unchanged */',
+    marker: '/* unchanged */',
+  });
   try {
     const r = await checkState(opened.page, { root: REPO_ROOT, texels: await readPageTextures(opened.page) });
     assert.equal(r.color.nan + r.strictColor.nan + r.color.inf + r.strictColor.inf, 0);
@@ -67,7 +73,12 @@ test('strict math: the mutation itself is the cause (the same scene on the solut
 
 test('black check: a phong.html that leaves the left half unlit is caught where the float64 reference is lit', async (t) => {
   const r = await check('halfBlack');
-  t.diagnostic(`${r.covered} front pixels, ${r.black.dark} black, ${r.black.count} of them lit in the reference; first ${JSON.stringify(r.black.first[0])}`);
+  t.diagnostic(
+    `${r.covered} front pixels, ${r.black.dark} black, ${r.black.count} of them lit in the reference; first ${JSON.stringify(r.black.first[0])}`,
+  );
   assert.ok(r.black.count > r.covered / 10, `the black detector missed the unlit half (${r.black.count} pixels flagged)`);
-  assert.ok(r.black.first.every(({ x }) => x < 128), 'only the left half is flagged');
+  assert.ok(
+    r.black.first.every(({ x }) => x < 128),
+    'only the left half is flagged',
+  );
 });

@@ -40,13 +40,14 @@ async function pass(page, quantities) {
   return decodePass(await page.evaluate((q) => window.lab.geometryPass({ quantities: q }), quantities));
 }
 
-test('geometry-pass.js: on the plane, positions, normals, uv and dFdx(uv) are the float64 geometry within the rasteriser\'s subpixel grid', async (t) => {
+test("geometry-pass.js: on the plane, positions, normals, uv and dFdx(uv) are the float64 geometry within the rasteriser's subpixel grid", async (t) => {
   const opened = await openPage(lab, 'phong.html', PLANE);
   try {
     const p = await pass(opened.page, ['position', 'normal', 'uv', 'uv.dx', 'uv.dy']);
     const corners = await opened.page.evaluate(() => Array.from(window.lab.mesh.geometry.attributes.position.array));
     const world = Array.from({ length: corners.length / 3 }, (_, i) => corners.slice(3 * i, 3 * i + 3));
-    const xs = world.map((v) => v[0]), ys = world.map((v) => v[1]);
+    const xs = world.map((v) => v[0]),
+      ys = world.map((v) => v[1]);
     const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
     const plane = { point: worldToView(CAMERA, world[0]), normal: directionToView(CAMERA, [0, 0, 1]) };
     const uvAt = (px, py) => {
@@ -54,9 +55,11 @@ test('geometry-pass.js: on the plane, positions, normals, uv and dFdx(uv) are th
       return [(hit[0] - x0) / (x1 - x0), (hit[1] - y0) / (y1 - y0)];
     };
     const coverage = coverageMask(p);
-    let worst = { position: 0, normal: 0, uv: 0, duv: 0 }, covered = 0;
+    const worst = { position: 0, normal: 0, uv: 0, duv: 0 };
+    let covered = 0;
     for (let i = 0; i < W * W; i++) {
-      const px = i % W, py = Math.floor(i / W);
+      const px = i % W,
+        py = Math.floor(i / W);
       const hit = rayPlane(viewRay(CAMERA, W, W, px, py), plane).point;
       const inside = hit[0] > x0 && hit[0] < x1 && hit[1] > y0 && hit[1] < y1;
       const margin = Math.min(hit[0] - x0, x1 - hit[0], hit[1] - y0, y1 - hit[1]);
@@ -73,7 +76,9 @@ test('geometry-pass.js: on the plane, positions, normals, uv and dFdx(uv) are th
       const dx = uvAt(qx + 1, py).map((v, k) => v - uvAt(qx, py)[k]);
       worst.duv = Math.max(worst.duv, err(vec3At(p.buffers['uv.dx'], i).slice(0, 2), dx) / Math.hypot(...dx));
     }
-    t.diagnostic(`${covered} pixels; worst |error|: position ${worst.position.toExponential(2)} (${(worst.position / PIXEL).toFixed(3)} px), normal ${worst.normal.toExponential(2)}, uv ${worst.uv.toExponential(2)}, dFdx(uv) ${(100 * worst.duv).toFixed(3)}% of its length`);
+    t.diagnostic(
+      `${covered} pixels; worst |error|: position ${worst.position.toExponential(2)} (${(worst.position / PIXEL).toFixed(3)} px), normal ${worst.normal.toExponential(2)}, uv ${worst.uv.toExponential(2)}, dFdx(uv) ${(100 * worst.duv).toFixed(3)}% of its length`,
+    );
     assert.ok(covered > 2500);
     // The rasteriser snaps vertices to its subpixel grid (SwiftShader: 1/16 pixel), so the
     // triangle it interpolates over is off by up to 1/32 pixel; the page's fragments see the
@@ -97,13 +102,32 @@ test('page-reference.js: phong from the pass equals phong at the exact ray-plane
     const fromPass = renderReference({ lesson: 'phong', pass: p, scene });
     const camera = { position: [-0.8, -0.8, 1.5], target: [0, 0, 0], fov: 70, aspect: 1 };
     const world = await page.evaluate(() => Array.from(window.lab.mesh.geometry.attributes.position.array));
-    const points = Array.from({ length: world.length / 3 }, (_, i) => world.slice(3 * i, 3 * i + 3)).filter((v, i, all) => all.findIndex((q) => q.join() === v.join()) === i);
+    const points = Array.from({ length: world.length / 3 }, (_, i) => world.slice(3 * i, 3 * i + 3)).filter(
+      (v, i, all) => all.findIndex((q) => q.join() === v.join()) === i,
+    );
     const n = directionToView(camera, [0, 0, 1]);
     const exact = renderFlatPolygon({
-      camera, width: W, height: W, corners: orderConvexPolygon(points.map((v) => worldToView(camera, v)), n),
-      shade: (hit) => srgbEncode3(blinnPhong({ p: hit, n, cDiff: Array(3).fill(srgbDecode(204 / 255)), lights: scene.lights, roughness: scene.roughness, exposure: scene.exposure })),
+      camera,
+      width: W,
+      height: W,
+      corners: orderConvexPolygon(
+        points.map((v) => worldToView(camera, v)),
+        n,
+      ),
+      shade: (hit) =>
+        srgbEncode3(
+          blinnPhong({
+            p: hit,
+            n,
+            cDiff: Array(3).fill(srgbDecode(204 / 255)),
+            lights: scene.lights,
+            roughness: scene.roughness,
+            exposure: scene.exposure,
+          }),
+        ),
     });
-    let worst = 0, count = 0;
+    let worst = 0,
+      count = 0;
     for (let i = 0; i < W * W; i++) {
       if (!exact.mask[i]) continue;
       count++;
@@ -138,9 +162,11 @@ test('geometry-pass.js: the float colour target is the canvas wherever no edge i
     });
     assert.deepEqual(state, { target: null, clear: 0x707080, alpha: 1, material: true, children: [true] });
     // The plane is two triangles: away from their shared diagonal and the border, one fragment per pixel.
-    const canvas = decodePng(after), color = floatToImage(p, p.buffers.color);
+    const canvas = decodePng(after),
+      color = floatToImage(p, p.buffers.color);
     const coverage = coverageMask(p);
-    let differ = 0, compared = 0;
+    let differ = 0,
+      compared = 0;
     for (let y = 2; y < W - 2; y++) {
       for (let x = 2; x < W - 2; x++) {
         const i = y * W + x;
@@ -163,14 +189,26 @@ test('geometry-pass.js: unknown quantities and missing attributes are refused by
   const opened = await openPage(lab, 'phong.html', PLANE);
   try {
     const quantities = ['position', 'normal', 'uv', 'uv.dx', 'uv.dy', 'color'];
-    const [whole, covered] = await opened.page.evaluate((q) => Promise.all([false, true].map((c) => window.lab.geometryPass({ quantities: q, covered: c }))), quantities);
+    const [whole, covered] = await opened.page.evaluate(
+      (q) => Promise.all([false, true].map((c) => window.lab.geometryPass({ quantities: q, covered: c }))),
+      quantities,
+    );
     assert.deepEqual(covered.packed, quantities.slice(0, -1), 'every geometry quantity packed, the colour whole');
     const sent = (r) => Object.values(r.data).reduce((n, b) => n + b.length, 0);
     assert.ok(sent(covered) < 0.6 * sent(whole), `covered sends ${sent(covered)} base64 characters, the whole pass ${sent(whole)}`);
     const [a, b] = [decodePass(whole), decodePass(covered)];
-    for (const q of quantities) assert.ok(Buffer.from(a.buffers[q].buffer).equals(Buffer.from(b.buffers[q].buffer)), `${q}: covered decodes to other bits`);
+    for (const q of quantities)
+      assert.ok(Buffer.from(a.buffers[q].buffer).equals(Buffer.from(b.buffers[q].buffer)), `${q}: covered decodes to other bits`);
 
-    const ask = (q) => opened.page.evaluate((quantities) => window.lab.geometryPass({ quantities }).then(() => 'ok', (e) => e.message), q);
+    const ask = (q) =>
+      opened.page.evaluate(
+        (quantities) =>
+          window.lab.geometryPass({ quantities }).then(
+            () => 'ok',
+            (e) => e.message,
+          ),
+        q,
+      );
     assert.match(await ask(['depth']), /^geometry-pass: unknown quantity 'depth'/);
     assert.match(await ask(['tangent']), /^geometry-pass: the mesh has no 'tangent' attribute/);
     const all = await opened.page.evaluate(() => window.lab.geometryPass().then((r) => r.quantities));
@@ -182,7 +220,8 @@ test('geometry-pass.js: unknown quantities and missing attributes are refused by
 
 const bytes = (t) => ({ width: t.width, height: t.height, data: new Uint8Array(Buffer.from(t.data, 'base64')) });
 const differing = (a, b) => {
-  let n = 0, max = 0;
+  let n = 0,
+    max = 0;
   for (let i = 0; i < a.length; i++) {
     if (i % 4 === 3) continue;
     const d = Math.abs(a[i] - b[i]);
@@ -192,21 +231,34 @@ const differing = (a, b) => {
   return { n, max };
 };
 
-test('textureTexels: the GPU holds pngjs\'s decode of a PNG exactly, a JPEG within 3 of jpeg-js\'s, and the mip levels the reference builds', async (t) => {
+test("textureTexels: the GPU holds pngjs's decode of a PNG exactly, a JPEG within 3 of jpeg-js's, and the mip levels the reference builds", async (t) => {
   const opened = await openPage(lab, 'normalMapping.html', { size: '64x64', ui: 0 });
   try {
-    const read = (uniform, level) => opened.page.evaluate(async ([u, l]) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, u, { level: l }), [uniform, level]);
+    const read = (uniform, level) =>
+      opened.page.evaluate(
+        async ([u, l]) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, u, { level: l }),
+        [uniform, level],
+      );
     const normalMap = bytes(await read('normalMap', 0));
     const png = loadImage(path.join(REPO_ROOT, 'data/textures/earthNormalMap_1k.png'));
     assert.deepEqual(differing(normalMap.data, png.data), { n: 0, max: 0 }, 'PNG: lossless, one decode');
     const earth = bytes(await read('diffuseTexture', 0));
     const jpeg = differing(earth.data, loadImage(path.join(REPO_ROOT, 'data/textures/earthmap1k.jpg')).data);
-    t.diagnostic(`earthmap1k.jpg: Chromium and jpeg-js differ on ${jpeg.n} of ${(earth.data.length * 3) / 4} channels, by at most ${jpeg.max}`);
+    t.diagnostic(
+      `earthmap1k.jpg: Chromium and jpeg-js differ on ${jpeg.n} of ${(earth.data.length * 3) / 4} channels, by at most ${jpeg.max}`,
+    );
     assert.ok(jpeg.max <= 3, 'JPEG decoders agree within the IDCT tolerance');
-    for (const [uniform, level0] of [['normalMap', normalMap], ['diffuseTexture', earth]]) {
+    for (const [uniform, level0] of [
+      ['normalMap', normalMap],
+      ['diffuseTexture', earth],
+    ]) {
       const chain = mipChain(level0);
       for (const level of [1, 2, 5]) {
-        assert.deepEqual(differing(bytes(await read(uniform, level)).data, chain[level].data), { n: 0, max: 0 }, `${uniform} level ${level}`);
+        assert.deepEqual(
+          differing(bytes(await read(uniform, level)).data, chain[level].data),
+          { n: 0, max: 0 },
+          `${uniform} level ${level}`,
+        );
       }
     }
   } finally {
@@ -214,10 +266,14 @@ test('textureTexels: the GPU holds pngjs\'s decode of a PNG exactly, a JPEG with
   }
 });
 
-test('textureTexels: the cube map\'s mip levels are the reference\'s too, face by face', async () => {
+test("textureTexels: the cube map's mip levels are the reference's too, face by face", async () => {
   const opened = await openPage(lab, 'envMapping.html', { size: '64x64', ui: 0 });
   try {
-    const read = (level) => opened.page.evaluate(async (l) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, 'environmentMap', { level: l }), level);
+    const read = (level) =>
+      opened.page.evaluate(
+        async (l) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, 'environmentMap', { level: l }),
+        level,
+      );
     const level0 = (await read(0)).faces.map(bytes);
     const level3 = (await read(3)).faces.map(bytes);
     FACES.forEach((face, k) => assert.deepEqual(differing(level3[k].data, mipChain(level0[k])[3].data), { n: 0, max: 0 }, face));

@@ -39,17 +39,36 @@ const BACK_FACE = [170 / 255, 160 / 255, 0]; // js/material.js's #aaa000, linear
 // a vertex and at a triangle's centroid of the front of the sphere, exactly (to float32).
 const CONDITIONS = [
   { id: 'default', about: 'sphere, default camera: the baseline' },
-  { id: 'light on the surface', lit: true, lights: 'surface', about: 'fixLights, one light on the nearest vertex, one at a front triangle centroid (r = 0 at those pixels)' },
-  { id: 'light inside the mesh', lit: true, lights: 'inside', about: 'fixLights, lights at and near the sphere centre: every front pixel has n.l <= 0' },
+  {
+    id: 'light on the surface',
+    lit: true,
+    lights: 'surface',
+    about: 'fixLights, one light on the nearest vertex, one at a front triangle centroid (r = 0 at those pixels)',
+  },
+  {
+    id: 'light inside the mesh',
+    lit: true,
+    lights: 'inside',
+    about: 'fixLights, lights at and near the sphere centre: every front pixel has n.l <= 0',
+  },
   { id: 'camera very close', params: { camera: [0, 0, 1.015] }, about: '0.015 from the surface, 1.5x the near plane' },
   { id: 'camera very far', params: { camera: [0, 0, 45] }, about: 'near the far plane (50): the sphere a few pixels wide' },
   { id: 'mesh scaled 1e-4', mesh: 'sphere-1e-4', about: 'sphere.obj times 1e-4 before fitting' },
   { id: 'mesh scaled 1e4', mesh: 'teapot-1e4', about: 'teapot.obj times 1e4 before fitting (generated normals and UVs too)' },
   { id: 'collapsed UVs', mesh: 'sphere-collapsed-uvs', about: 'every vt the same point: all UV triangles degenerate, zero uv derivatives' },
-  { id: "sphere's pole", params: { camera: [0, 2.2, 0.001] }, about: 'looking down at the pole, where the UV triangles collapse to a point' },
+  {
+    id: "sphere's pole",
+    params: { camera: [0, 2.2, 0.001] },
+    about: 'looking down at the pole, where the UV triangles collapse to a point',
+  },
   { id: 'mesh without normals', mesh: 'bunny', about: 'bunny.obj has no vn (nor vt): generated smooth normals' },
   { id: 'mesh without UVs', mesh: 'teapot', about: 'teapot.obj has no vt (nor vn): spherical UVs' },
-  { id: 'back faces', params: { camera: [0, 0, 0.5] }, backOnly: true, about: 'camera inside the sphere: only back faces (#aaa000) in view' },
+  {
+    id: 'back faces',
+    params: { camera: [0, 0, 0.5] },
+    backOnly: true,
+    about: 'camera inside the sphere: only back faces (#aaa000) in view',
+  },
 ];
 
 const value = (key, level) => (level === 'min' ? PARAMS[key].min : level === 'max' ? PARAMS[key].max : PARAMS[key].default);
@@ -65,7 +84,11 @@ test('the sweep design: under every condition each slider of each page takes its
       const rows = sliderRows(page, c);
       t.diagnostic(`${page} / ${condition.id}: ${rows.map((r) => JSON.stringify(r)).join(' ')}`);
       for (const key of SLIDERS[page]) {
-        assert.deepEqual(rows.map((r) => r[key]).sort((a, b) => a - b), LEVELS.map((l) => value(key, l)), `${page}, ${condition.id}, ${key}`);
+        assert.deepEqual(
+          rows.map((r) => r[key]).sort((a, b) => a - b),
+          LEVELS.map((l) => value(key, l)),
+          `${page}, ${condition.id}, ${key}`,
+        );
       }
     });
   }
@@ -80,7 +103,11 @@ after(async () => lab?.close());
 
 /** View-space light positions for a lit condition, from the sphere the page shows. */
 function lightsFor(page, kind) {
-  if (kind === 'inside') return [{ position: [0, 0, -5], color: [1, 1, 1] }, { position: [0.3, 0.2, -5.1], color: [0.5, 0.5, 0.6] }];
+  if (kind === 'inside')
+    return [
+      { position: [0, 0, -5], color: [1, 1, 1] },
+      { position: [0.3, 0.2, -5.1], color: [0.5, 0.5, 0.6] },
+    ];
   return page.evaluate(() => {
     const { position, normal } = window.lab.mesh.geometry.attributes;
     const index = window.lab.mesh.geometry.index.array;
@@ -89,16 +116,24 @@ function lightsFor(page, kind) {
     let front = 0;
     for (let v = 1; v < position.count; v++) if (position.getZ(v) > position.getZ(front)) front = v;
     let tri = 0;
-    for (let t = 0; t < index.length; t += 3) if (normal.getZ(index[t]) > 0.7 && index[t] !== front) { tri = t; break; }
+    for (let t = 0; t < index.length; t += 3)
+      if (normal.getZ(index[t]) > 0.7 && index[t] !== front) {
+        tri = t;
+        break;
+      }
     const corners = [0, 1, 2].map((k) => at(index[tri + k]));
     const centroid = [0, 1, 2].map((c) => (corners[0][c] + corners[1][c] + corners[2][c]) / 3);
-    return [{ position: at(front), color: [1, 1, 1] }, { position: centroid, color: [0.5, 0.5, 0.6] }];
+    return [
+      { position: at(front), color: [1, 1, 1] },
+      { position: centroid, color: [0.5, 0.5, 0.6] },
+    ];
   });
 }
 
 function problems(result) {
   const found = [];
-  for (const [q, r] of Object.entries(result.pass)) if (r.nan || r.inf) found.push(`${q}: ${r.nan} NaN, ${r.inf} Inf, first ${JSON.stringify(r.first)}`);
+  for (const [q, r] of Object.entries(result.pass))
+    if (r.nan || r.inf) found.push(`${q}: ${r.nan} NaN, ${r.inf} Inf, first ${JSON.stringify(r.first)}`);
   for (const mode of ['color', 'strictColor']) {
     const r = result[mode];
     if (r.nan || r.inf) found.push(`${mode}: ${r.nan} NaN, ${r.inf} Inf components, first ${JSON.stringify(r.first)}`);
@@ -113,7 +148,9 @@ function problems(result) {
 
 for (const page of Object.keys(SLIDERS)) {
   describe(`${page}.html extremes`, () => {
-    let opened, texels, mesh = 'sphere';
+    let opened,
+      texels,
+      mesh = 'sphere';
     before(async () => {
       opened = await openPage(lab, `${page}.html`, { size: SIZE, ui: 0, axes: 0, normals: 1 });
       texels = await readPageTextures(opened.page);
@@ -123,7 +160,7 @@ for (const page of Object.keys(SLIDERS)) {
     CONDITIONS.forEach((condition, c) => {
       if (condition.lit && !LIT_PAGES.includes(page)) return;
       test(`${condition.id} (${condition.about}) x ${SLIDERS[page].join(', ')} at min/default/max`, async (t) => {
-        const wanted = condition.mesh ? fixtures[condition.mesh] ?? condition.mesh : 'sphere';
+        const wanted = condition.mesh ? (fixtures[condition.mesh] ?? condition.mesh) : 'sphere';
         if (wanted !== mesh) {
           await opened.page.evaluate((m) => window.lab.set({ mesh: m }), wanted);
           mesh = wanted;
@@ -135,7 +172,9 @@ for (const page of Object.keys(SLIDERS)) {
           await opened.page.evaluate((p) => window.lab.set(p), state);
           const result = await checkState(opened.page, { root: REPO_ROOT, texels });
           const where = `state ${JSON.stringify({ mesh, ...state })}`;
-          t.diagnostic(`${JSON.stringify(sliders)}: ${result.covered} front pixels, ${result.black.dark} black ones (strict ${result.strictBlack.dark})`);
+          t.diagnostic(
+            `${JSON.stringify(sliders)}: ${result.covered} front pixels, ${result.black.dark} black ones (strict ${result.strictBlack.dark})`,
+          );
           assert.deepEqual(problems(result), [], where);
           assert.deepEqual(opened.errors(), [], `page errors, ${where}`);
           if (condition.backOnly) {

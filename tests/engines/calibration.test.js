@@ -20,7 +20,12 @@ before(async () => {
   result = await calibrate({ engines: here });
   const out = path.join(REPO_ROOT, 'tests/output/engines');
   fs.mkdirSync(out, { recursive: true });
-  fs.writeFileSync(path.join(out, 'calibration.md'), `${Object.entries(result.versions).map(([e, v]) => `${e} ${v} (${result.renderers[e]})`).join('; ')}\n\n${calibrationTable(result.rows)}\n`);
+  fs.writeFileSync(
+    path.join(out, 'calibration.md'),
+    `${Object.entries(result.versions)
+      .map(([e, v]) => `${e} ${v} (${result.renderers[e]})`)
+      .join('; ')}\n\n${calibrationTable(result.rows)}\n`,
+  );
 });
 
 for (const engine of here) {
@@ -33,6 +38,9 @@ for (const engine of here) {
     // Chromium draws the references itself, so it is held to the grader's limits.
     const sameRenderer = result.renderers[engine] === result.renderers.chromium;
     assert.equal(summary.limits.maxOffShare, sameRenderer ? MAX_OFF_SHARE : OTHER_RENDERER_LIMITS.maxOffShare);
-    assert.ok(result.rows.some((r) => r.engine === engine && !r.correct && r.meant), 'no wrong variant was drawn');
+    assert.ok(
+      result.rows.some((r) => r.engine === engine && !r.correct && r.meant),
+      'no wrong variant was drawn',
+    );
   });
 }

@@ -10,14 +10,29 @@ const CASES = [
   { name: 'both installed, no override', env: {}, files: ALL, expect: ['chromium', 'firefox'] },
   { name: 'no Xvfb: Chromium only', env: {}, files: [FIREFOX_CANDIDATE], expect: ['chromium'] },
   { name: 'no Firefox: Chromium only', env: {}, files: [XVFB], expect: ['chromium'] },
-  { name: 'FIREFOX_PATH elsewhere', env: { FIREFOX_PATH: '/opt/ff/firefox' }, files: ['/opt/ff/firefox', XVFB], expect: ['chromium', 'firefox'] },
+  {
+    name: 'FIREFOX_PATH elsewhere',
+    env: { FIREFOX_PATH: '/opt/ff/firefox' },
+    files: ['/opt/ff/firefox', XVFB],
+    expect: ['chromium', 'firefox'],
+  },
   { name: 'ENGINES=chromium', env: { ENGINES: 'chromium' }, files: ALL, expect: ['chromium'] },
   { name: 'ENGINES=firefox', env: { ENGINES: 'firefox' }, files: ALL, expect: ['firefox'] },
   { name: 'ENGINES in any order, spaces, case', env: { ENGINES: ' Firefox , chromium' }, files: ALL, expect: ['chromium', 'firefox'] },
   { name: 'ENGINES empty: as unset', env: { ENGINES: '' }, files: [], expect: ['chromium'] },
-  { name: 'ENGINES=firefox without Xvfb', env: { ENGINES: 'firefox' }, files: [FIREFOX_CANDIDATE], throws: /ENGINES=firefox: Firefox needs \/usr\/bin\/Xvfb \(apt-get install xvfb\)/ },
+  {
+    name: 'ENGINES=firefox without Xvfb',
+    env: { ENGINES: 'firefox' },
+    files: [FIREFOX_CANDIDATE],
+    throws: /ENGINES=firefox: Firefox needs \/usr\/bin\/Xvfb \(apt-get install xvfb\)/,
+  },
   { name: 'ENGINES=firefox with nothing', env: { ENGINES: 'firefox' }, files: [], throws: /firefox-esr.*and .*xvfb/ },
-  { name: 'unknown engine', env: { ENGINES: 'chromium,webkit' }, files: ALL, throws: /unknown engine "webkit" \(known: chromium, firefox\)/ },
+  {
+    name: 'unknown engine',
+    env: { ENGINES: 'chromium,webkit' },
+    files: ALL,
+    throws: /unknown engine "webkit" \(known: chromium, firefox\)/,
+  },
 ];
 
 for (const { name, env, files, expect, throws } of CASES) {

@@ -27,7 +27,11 @@ let firefox;
 before(async () => {
   if (noFirefox) return;
   // One render worker, as tests/tools/kit.test.js builds its kit.
-  await buildKit({ root: REPO_ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }) });
+  await buildKit({
+    root: REPO_ROOT,
+    out: tmp,
+    renderReferences: (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
+  });
   const { solution } = readKitPages(REPO_ROOT);
   for (const page of LESSONS) {
     const file = path.join(kitDir, page);
@@ -49,11 +53,22 @@ test('firefox: a solved kit passes every public scene of the self-check', { skip
     await page.waitForFunction(() => window.handin !== undefined);
     await page.evaluate(() => window.handin.ready);
     await page.click('#check');
-    await page.waitForFunction((n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'), { timeout: 300_000 }, SCENE_COUNT);
+    await page.waitForFunction(
+      (n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'),
+      { timeout: 300_000 },
+      SCENE_COUNT,
+    );
     const verdicts = await page.$$eval('.scene figcaption', (list) => list.map((f) => f.textContent));
     assert.equal(verdicts.length, SCENE_COUNT);
-    assert.deepEqual(verdicts.filter((v) => !/matches/.test(v)), [], 'scenes that do not match');
-    assert.ok(verdicts.every((v) => /calibrated limit/.test(v)), `Firefox is another renderer, and each verdict says so:\n${verdicts.join('\n')}`);
+    assert.deepEqual(
+      verdicts.filter((v) => !/matches/.test(v)),
+      [],
+      'scenes that do not match',
+    );
+    assert.ok(
+      verdicts.every((v) => /calibrated limit/.test(v)),
+      `Firefox is another renderer, and each verdict says so:\n${verdicts.join('\n')}`,
+    );
   } finally {
     await page.close();
   }

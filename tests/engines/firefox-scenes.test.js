@@ -75,7 +75,8 @@ for (const [page, scenes] of Object.entries(PAGES)) {
       // Every render is kept, to be looked at beside its reference.
       fs.mkdirSync(OUT, { recursive: true });
       fs.writeFileSync(path.join(OUT, `${page}-${scene.name}.firefox.png`), png);
-      if (result.diffs && result.offShare > 0) fs.writeFileSync(path.join(OUT, `${page}-${scene.name}.diff.png`), encodePng(diffImage(reference, result.diffs)));
+      if (result.diffs && result.offShare > 0)
+        fs.writeFileSync(path.join(OUT, `${page}-${scene.name}.diff.png`), encodePng(diffImage(reference, result.diffs)));
       assert.ok(result.pass, `${page} ${scene.name} in Firefox against the Chromium reference: ${result.reason}`);
     });
   }

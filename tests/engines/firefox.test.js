@@ -108,9 +108,17 @@ async function compareScene(t, page, scene, params) {
   const cr = await render(chromium, page, params);
   const reference = PNG.sync.read(cr.png);
   const result = compareImages(reference, image);
-  Object.assign(row, { chromium: { loadMs: cr.loadMs, renderMs: cr.renderMs, md5: md5(reference) }, offShare: result.offShare, meanDiff: result.meanDiff, maxDiff: result.maxDiff, pass: result.pass });
-  t.diagnostic(`${page}/${scene}: off ${(100 * result.offShare).toFixed(3)}%, mean ${result.meanDiff.toFixed(3)}, max ${result.maxDiff}, ` +
-    `load Firefox ${ff.loadMs} ms / Chromium ${cr.loadMs} ms, frame ${ff.renderMs.toFixed(1)} / ${cr.renderMs.toFixed(1)} ms`);
+  Object.assign(row, {
+    chromium: { loadMs: cr.loadMs, renderMs: cr.renderMs, md5: md5(reference) },
+    offShare: result.offShare,
+    meanDiff: result.meanDiff,
+    maxDiff: result.maxDiff,
+    pass: result.pass,
+  });
+  t.diagnostic(
+    `${page}/${scene}: off ${(100 * result.offShare).toFixed(3)}%, mean ${result.meanDiff.toFixed(3)}, max ${result.maxDiff}, ` +
+      `load Firefox ${ff.loadMs} ms / Chromium ${cr.loadMs} ms, frame ${ff.renderMs.toFixed(1)} / ${cr.renderMs.toFixed(1)} ms`,
+  );
   fs.mkdirSync(OUT, { recursive: true });
   fs.writeFileSync(path.join(OUT, `${page}-${scene}-firefox.png`), ff.png);
   fs.writeFileSync(path.join(OUT, `${page}-${scene}-chromium.png`), cr.png);
@@ -124,7 +132,10 @@ for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
     // The default mesh covers about 7% of the canvas; a black or empty frame fails here.
     assert.ok(meshShare(image) > 0.03, `only ${(100 * meshShare(image)).toFixed(2)}% of the pixels differ from the clear colour`);
     if (!result) return t.skip(noChromium);
-    assert.ok(result.offShare <= maxOffShare, `${(100 * result.offShare).toFixed(3)}% of pixels off by more than 8 (limit ${100 * maxOffShare}%)`);
+    assert.ok(
+      result.offShare <= maxOffShare,
+      `${(100 * result.offShare).toFixed(3)}% of pixels off by more than 8 (limit ${100 * maxOffShare}%)`,
+    );
     assert.ok(result.meanDiff <= maxMeanDiff, `mean difference ${result.meanDiff.toFixed(3)} (limit ${maxMeanDiff})`);
   });
 }
@@ -138,21 +149,28 @@ test('firefox: window.labPlugins is set before the page runs (research plugin re
   }
 });
 
-test('firefox: every public scene, measured (ENGINE_SCENES=1)', { skip: noFirefox || (!process.env.ENGINE_SCENES && 'set ENGINE_SCENES=1 to measure every public scene') }, async (t) => {
-  const { pages } = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'handin/scenes.json'), 'utf8'));
-  for (const [page, scenes] of Object.entries(pages)) {
-    for (const { name, params } of scenes) {
-      const { image } = await compareScene(t, page, name, params);
-      assert.ok(meshShare(image) > 0.005, `${page}/${name}: nothing drawn`);
+test(
+  'firefox: every public scene, measured (ENGINE_SCENES=1)',
+  { skip: noFirefox || (!process.env.ENGINE_SCENES && 'set ENGINE_SCENES=1 to measure every public scene') },
+  async (t) => {
+    const { pages } = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'handin/scenes.json'), 'utf8'));
+    for (const [page, scenes] of Object.entries(pages)) {
+      for (const { name, params } of scenes) {
+        const { image } = await compareScene(t, page, name, params);
+        assert.ok(meshShare(image) > 0.005, `${page}/${name}: nothing drawn`);
+      }
     }
-  }
-});
+  },
+);
 
 test('firefox: close() leaves no Xvfb or Firefox running, also when the launch fails', { skip: noFirefox }, async () => {
   assert.equal(running().length, 2, 'the session runs one Xvfb and one Firefox');
   await firefox.close();
   assert.deepEqual(running(), []);
   // A Firefox that cannot start: the Xvfb started for it is stopped before the error surfaces.
-  await assert.rejects(launchFirefox({ executablePath: '/bin/false', timeout: 20_000 }), /infra\/firefox\.js: could not launch \/bin\/false on Xvfb :\d+/);
+  await assert.rejects(
+    launchFirefox({ executablePath: '/bin/false', timeout: 20_000 }),
+    /infra\/firefox\.js: could not launch \/bin\/false on Xvfb :\d+/,
+  );
   assert.deepEqual(running(), []);
 });

@@ -27,7 +27,10 @@ function watchLab() {
     set(lab) {
       value = lab;
       const watch = (window.__labWatch = { setAtMs: performance.now(), ready: 'pending' });
-      Promise.resolve(lab?.ready).then(() => (watch.ready = 'resolved'), () => (watch.ready = 'rejected'));
+      Promise.resolve(lab?.ready).then(
+        () => (watch.ready = 'resolved'),
+        () => (watch.ready = 'rejected'),
+      );
       setTimeout(() => (watch.afterTask = watch.ready), 0);
     },
   });
@@ -75,20 +78,32 @@ for (const engine of Object.keys(WITHOUT_WEBGL)) {
           await page.goto(`${session.baseUrl}/phong.html?lang=${lang}`, { waitUntil: 'load' });
           const seen = await page.evaluate(async () => {
             const lab = window.lab;
-            const reason = await Promise.resolve(lab?.ready).then(() => null, (e) => String(e?.message ?? e));
+            const reason = await Promise.resolve(lab?.ready).then(
+              () => null,
+              (e) => String(e?.message ?? e),
+            );
             const box = document.querySelector('.lab-message.lab-error');
             const rect = box?.getBoundingClientRect();
             const style = box && getComputedStyle(box);
             const top = rect && document.elementFromPoint(rect.left + rect.width / 2, rect.top + rect.height / 2);
             return {
-              exists: Boolean(lab), webgl: lab?.webgl, errors: lab?.errors, reason, watch: window.__labWatch,
+              exists: Boolean(lab),
+              webgl: lab?.webgl,
+              errors: lab?.errors,
+              reason,
+              watch: window.__labWatch,
               text: box?.querySelector('span')?.textContent ?? null,
               rect: rect && { left: rect.left, top: rect.top, right: rect.right, bottom: rect.bottom },
-              shown: Boolean(style && style.display !== 'none' && style.visibility === 'visible' && Number(style.opacity) > 0.9 && box.contains(top)),
-              viewport: [innerWidth, innerHeight], htmlLang: document.documentElement.lang,
+              shown: Boolean(
+                style && style.display !== 'none' && style.visibility === 'visible' && Number(style.opacity) > 0.9 && box.contains(top),
+              ),
+              viewport: [innerWidth, innerHeight],
+              htmlLang: document.documentElement.lang,
             };
           });
-          t.diagnostic(`window.lab set ${seen.watch?.setAtMs.toFixed(0)} ms after navigation start (the page's scripts loading), lab.ready ${seen.watch?.afterTask} within that task`);
+          t.diagnostic(
+            `window.lab set ${seen.watch?.setAtMs.toFixed(0)} ms after navigation start (the page's scripts loading), lab.ready ${seen.watch?.afterTask} within that task`,
+          );
           assert.ok(seen.exists, 'window.lab exists');
           assert.equal(seen.webgl, false);
           assert.equal(seen.watch.afterTask, 'rejected', 'lab.ready had rejected by the end of the task that set window.lab');
@@ -100,13 +115,21 @@ for (const engine of Object.keys(WITHOUT_WEBGL)) {
           assert.deepEqual(seen.errors, [seen.text]);
           assert.equal(seen.reason, seen.text, 'lab.ready rejects with the message shown');
           const { left, top, right, bottom } = seen.rect;
-          assert.ok(left >= 0 && top >= 0 && right <= seen.viewport[0] && bottom <= seen.viewport[1], `the message lies inside the ${seen.viewport.join('x')} window: ${JSON.stringify(seen.rect)}`);
+          assert.ok(
+            left >= 0 && top >= 0 && right <= seen.viewport[0] && bottom <= seen.viewport[1],
+            `the message lies inside the ${seen.viewport.join('x')} window: ${JSON.stringify(seen.rect)}`,
+          );
           assert.ok(seen.shown, 'the message is displayed, opaque, and nothing covers it');
           // three.js reports the failed context on the console itself (WebGLRenderer's constructor);
           // anything else reported would be the page's own trouble.
-          assert.deepEqual(reported.filter((text) => !text.startsWith('console.error: THREE.WebGLRenderer:')), []);
+          assert.deepEqual(
+            reported.filter((text) => !text.startsWith('console.error: THREE.WebGLRenderer:')),
+            [],
+          );
           if (lang === 'es') {
-            const file = process.env.UPDATE ? path.join(REPO_ROOT, `docs/no-webgl-${engine}.png`) : path.join(REPO_ROOT, `tests/output/engines/no-webgl-${engine}.png`);
+            const file = process.env.UPDATE
+              ? path.join(REPO_ROOT, `docs/no-webgl-${engine}.png`)
+              : path.join(REPO_ROOT, `tests/output/engines/no-webgl-${engine}.png`);
             fs.mkdirSync(path.dirname(file), { recursive: true });
             await page.screenshot({ path: file });
           }

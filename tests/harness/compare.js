@@ -37,7 +37,12 @@ export function exactDiffs(a, b) {
   let maxDiff = 0;
   for (let p = 0; p < diffs.length; p++) {
     const i = p * 4;
-    const d = Math.max(Math.abs(a.data[i] - b.data[i]), Math.abs(a.data[i + 1] - b.data[i + 1]), Math.abs(a.data[i + 2] - b.data[i + 2]), Math.abs(a.data[i + 3] - b.data[i + 3]));
+    const d = Math.max(
+      Math.abs(a.data[i] - b.data[i]),
+      Math.abs(a.data[i + 1] - b.data[i + 1]),
+      Math.abs(a.data[i + 2] - b.data[i + 2]),
+      Math.abs(a.data[i + 3] - b.data[i + 3]),
+    );
     diffs[p] = d;
     if (d) differing++;
     if (d > maxDiff) maxDiff = d;
@@ -53,7 +58,9 @@ function show(file) {
 
 function checkName(name) {
   if (typeof name !== 'string' || !/^[\w.-]+(\/[\w.-]+)*$/.test(name) || name.split('/').includes('..')) {
-    throw new Error(`tests/harness/compare.js: reference name ${JSON.stringify(name)} must be like "phong" or "phong/shiny" (letters, digits, . _ -)`);
+    throw new Error(
+      `tests/harness/compare.js: reference name ${JSON.stringify(name)} must be like "phong" or "phong/shiny" (letters, digits, . _ -)`,
+    );
   }
 }
 
@@ -78,12 +85,17 @@ function failWith(message) {
 export function expectMatchesReference(pngBuffer, name, options = {}) {
   checkName(name);
   const dirs = harnessDirs();
-  const { made, scene = null, referencesDir = dirs.referencesDir, outputDir = dirs.outputDir, update = process.env.UPDATE === '1' } = options;
+  const {
+    made,
+    scene = null,
+    referencesDir = dirs.referencesDir,
+    outputDir = dirs.outputDir,
+    update = process.env.UPDATE === '1',
+  } = options;
   checkMade(made);
   // Any other non-empty UPDATE (e.g. UPDATE=missing) only creates references that do not exist yet.
   const envUpdate = process.env.UPDATE;
-  const createMissing = options.createMissing ??
-    ('update' in options ? update : Boolean(update || (envUpdate && envUpdate !== '0')));
+  const createMissing = options.createMissing ?? ('update' in options ? update : Boolean(update || (envUpdate && envUpdate !== '0')));
   const refFile = path.join(referencesDir, `${name}.png`);
   const recordFile = path.join(referencesDir, `${name}.json`);
   const actualFile = path.join(outputDir, `${name}.actual.png`);
@@ -103,7 +115,8 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
     const unchanged = sameSize && exactDiffs(actual, reference).differing === 0;
     if (!unchanged) writeFile(refFile, encodePng(actual));
     const recorded = writeRecord(recordFile, makeRecord(made, scene, actual));
-    if (envUpdate) console.log(`${unchanged ? 'reference unchanged' : 'updated reference'} ${show(refFile)}${recorded ? ' (record written)' : ''}`);
+    if (envUpdate)
+      console.log(`${unchanged ? 'reference unchanged' : 'updated reference'} ${show(refFile)}${recorded ? ' (record written)' : ''}`);
     return { rule: 'update', diffPixels: 0, width, height, updated: !unchanged || recorded };
   }
   if (!reference) failWith(`reference ${show(refFile)} missing: run npm run references (or UPDATE=1 npm test) to create it`);
@@ -128,9 +141,12 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
     const { diffs, differing, maxDiff } = exactDiffs(actual, reference);
     if (differing) {
       const pct = ((100 * differing) / (width * height)).toFixed(3);
-      failed(diffs, 0,
+      failed(
+        diffs,
+        0,
         `"${name}" differs from its reference under the exact rule (made by ${describeMaker(record)}, as this run is; ` +
-          `SwiftShader is deterministic, so every pixel must match): ${differing} pixels (${pct}%) differ, by up to ${maxDiff}/255`);
+          `SwiftShader is deterministic, so every pixel must match): ${differing} pixels (${pct}%) differ, by up to ${maxDiff}/255`,
+      );
     }
     return { rule: 'exact', diffPixels: 0, width, height, updated: false };
   }
@@ -139,14 +155,19 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
   const pair = `${describeMaker(record)} -> ${describeMaker(made)}`;
   if (!warned.has(pair)) {
     warned.add(pair);
-    console.log(`tests/harness/compare.js: references made by ${describeMaker(record)}, this run ${describeMaker(made)}: ` +
-      `compared with the grading metric, which passes changes under 0.1% of the pixels; to compare exactly again, ${REBASELINE}`);
+    console.log(
+      `tests/harness/compare.js: references made by ${describeMaker(record)}, this run ${describeMaker(made)}: ` +
+        `compared with the grading metric, which passes changes under 0.1% of the pixels; to compare exactly again, ${REBASELINE}`,
+    );
   }
   const graded = compareImages(reference, actual);
   if (!graded.pass) {
-    failed(graded.diffs, undefined,
+    failed(
+      graded.diffs,
+      undefined,
       `"${name}" differs from its reference under the grading-metric rule (default limits; ` +
-        `reference made by ${describeMaker(record)}, this run ${describeMaker(made)}): ${graded.reason}`);
+        `reference made by ${describeMaker(record)}, this run ${describeMaker(made)}): ${graded.reason}`,
+    );
   }
   return { rule: 'metric', diffPixels: Math.round(graded.offShare * width * height), width, height, updated: false };
 }

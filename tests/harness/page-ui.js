@@ -27,7 +27,9 @@ export function clickText(page, text) {
 export async function fill(page, selector, value, index = 0) {
   const handle = (await page.$$(selector))[index];
   if (!handle) throw new Error(`tests/harness/page-ui.js: no element ${index} matches ${selector}`);
-  await handle.evaluate((el) => { el.value = ''; });
+  await handle.evaluate((el) => {
+    el.value = '';
+  });
   await handle.type(value);
 }
 
@@ -56,12 +58,19 @@ export async function download(page, dir, action, { timeout = 60_000 } = {}) {
   fs.mkdirSync(dir, { recursive: true });
   const cdp = await page.browser().target().createCDPSession();
   try {
-    await cdp.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir, eventsEnabled: true, browserContextId: page.browserContext().id });
+    await cdp.send('Browser.setDownloadBehavior', {
+      behavior: 'allow',
+      downloadPath: dir,
+      eventsEnabled: true,
+      browserContextId: page.browserContext().id,
+    });
     const began = new Promise((resolve) => cdp.on('Browser.downloadWillBegin', resolve));
-    const done = new Promise((resolve, reject) => cdp.on('Browser.downloadProgress', (e) => {
-      if (e.state === 'completed') resolve(e);
-      if (e.state === 'canceled') reject(new Error('tests/harness/page-ui.js: the browser cancelled the download'));
-    }));
+    const done = new Promise((resolve, reject) =>
+      cdp.on('Browser.downloadProgress', (e) => {
+        if (e.state === 'completed') resolve(e);
+        if (e.state === 'canceled') reject(new Error('tests/harness/page-ui.js: the browser cancelled the download'));
+      }),
+    );
     await action();
     const { suggestedFilename } = await withTimeout(began, timeout, 'tests/harness/page-ui.js: the download to start');
     await withTimeout(done, timeout, `tests/harness/page-ui.js: the download of ${suggestedFilename}`);

@@ -15,7 +15,11 @@ export function pixelHash({ width, height, data }) {
 function canonical(value) {
   if (Array.isArray(value)) return value.map(canonical);
   if (value && typeof value === 'object') {
-    return Object.fromEntries(Object.keys(value).sort().map((k) => [k, canonical(value[k])]));
+    return Object.fromEntries(
+      Object.keys(value)
+        .sort()
+        .map((k) => [k, canonical(value[k])]),
+    );
   }
   return value;
 }
@@ -47,7 +51,7 @@ export function checkMade(made) {
   if (!made || typeof made.browser !== 'string' || typeof made.renderer !== 'string') {
     throw new Error(
       'tests/harness/record.js: expectMatchesReference needs { made: { browser, renderer } }, ' +
-        "what renders this run (tests/harness/made-by.js madeBy(lab, page)); it picks the comparison rule",
+        'what renders this run (tests/harness/made-by.js madeBy(lab, page)); it picks the comparison rule',
     );
   }
 }
@@ -58,7 +62,9 @@ export function readRecord(file) {
   try {
     return JSON.parse(fs.readFileSync(file, 'utf8'));
   } catch (err) {
-    throw new Error(`tests/harness/record.js: ${file} is not valid JSON (${err.message}); rebaseline with npm run references`);
+    throw new Error(`tests/harness/record.js: ${file} is not valid JSON (${err.message}); rebaseline with npm run references`, {
+      cause: err,
+    });
   }
 }
 

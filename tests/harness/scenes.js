@@ -19,10 +19,16 @@ const START_ONLY = ['size', 'ui', 'lang'];
 function checkScene(pagePath, { name, params = {}, fresh = false, coldCheck = false }) {
   const startOnly = START_ONLY.filter((k) => k in params);
   if (startOnly.length && !fresh) {
-    throw new Error(`tests/harness/scenes.js: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`);
+    throw new Error(
+      `tests/harness/scenes.js: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`,
+    );
   }
-  if (![false, true, 'page', 'browser'].includes(fresh)) throw new Error(`tests/harness/scenes.js: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`);
-  if (fresh && coldCheck) throw new Error(`tests/harness/scenes.js: ${pagePath} scene "${name}" is fresh, so it has no warm render to check; drop coldCheck`);
+  if (![false, true, 'page', 'browser'].includes(fresh))
+    throw new Error(
+      `tests/harness/scenes.js: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`,
+    );
+  if (fresh && coldCheck)
+    throw new Error(`tests/harness/scenes.js: ${pagePath} scene "${name}" is fresh, so it has no warm render to check; drop coldCheck`);
 }
 
 /** The checks every rendered scene passes: no NaN speckles, the reference under its rule. */
@@ -120,7 +126,9 @@ export function describeScenes(pagePath, scenes) {
       for (const [when, png] of shots) {
         if (png.equals(cold)) continue;
         const { differing, maxDiff } = exactDiffs(decodePng(png), decodePng(cold));
-        assert.fail(`${page} ${name}: warm (${when}) and cold renders differ: ${differing} pixels, by up to ${maxDiff}/255 (PNG bytes differ too)`);
+        assert.fail(
+          `${page} ${name}: warm (${when}) and cold renders differ: ${differing} pixels, by up to ${maxDiff}/255 (PNG bytes differ too)`,
+        );
       }
     }
   });

@@ -3,8 +3,8 @@
 // (a cosine going to 0) fades smoothly instead.
 import { decodePng } from './compare.js';
 
-const BLACK = 3;      // sum of r+g+b at most this: black
-const LIT = 90;       // every neighbour's sum above this (30 per channel): clearly lit surroundings
+const BLACK = 3; // sum of r+g+b at most this: black
+const LIT = 90; // every neighbour's sum above this (30 per channel): clearly lit surroundings
 
 /** Coordinates of isolated black pixels in a PNG buffer. */
 export function findSpeckles(pngBuffer) {

@@ -80,7 +80,9 @@ function renderBoth(page) {
       linearOutput: renderer.outputColorSpace === THREE.LinearSRGBColorSpace,
       lights: (() => {
         let n = 0;
-        scene.traverse((o) => { if (o.isLight && o.visible) n++; });
+        scene.traverse((o) => {
+          if (o.isLight && o.visible) n++;
+        });
         return n;
       })(),
       cubeTexture: Boolean(uniforms.environmentMap.value?.isCubeTexture),
@@ -93,7 +95,6 @@ function renderBoth(page) {
     return { shots, setup };
   });
 }
-
 
 /** Renders both materials and compares them on the eroded front-face coverage. */
 async function compareWithThree(page, name) {
@@ -116,34 +117,56 @@ async function compareWithThree(page, name) {
   return { setup, diff };
 }
 
-const EXPECTED_SETUP = { emissive: 0, envMapRotation: [0, 0, 0], toneMapping: true, linearOutput: true, lights: 0, cubeTexture: true, renderTargetTexture: true, camera: [0, 0, 5] };
+const EXPECTED_SETUP = {
+  emissive: 0,
+  envMapRotation: [0, 0, 0],
+  toneMapping: true,
+  linearOutput: true,
+  lights: 0,
+  cubeTexture: true,
+  renderTargetTexture: true,
+  camera: [0, 0, 5],
+};
 
-for (const engine of ENGINES) for (const { mesh, minCompared } of MESHES) {
-  test(`${engine === 'chromium' ? '' : `${engine}: `}§4 environment mapping: ${mesh} at the default camera matches three.js's MeshPhongMaterial reflection within ${MAX_LSB} LSB`, async (t) => {
-    const opened = await openPage(engine === 'chromium' ? lab : others[engine], PAGE, { mesh, axes: 0 });
-    try {
-      const { setup, diff } = await compareWithThree(opened.page, engine === 'chromium' ? mesh : `${mesh}-${engine}`);
-      assert.deepEqual(setup, EXPECTED_SETUP, "nothing but the environment may reach three's output, and the view rotation must be the identity");
-      t.diagnostic(describeDiff(diff));
+for (const engine of ENGINES)
+  for (const { mesh, minCompared } of MESHES) {
+    test(`${engine === 'chromium' ? '' : `${engine}: `}§4 environment mapping: ${mesh} at the default camera matches three.js's MeshPhongMaterial reflection within ${MAX_LSB} LSB`, async (t) => {
+      const opened = await openPage(engine === 'chromium' ? lab : others[engine], PAGE, { mesh, axes: 0 });
+      try {
+        const { setup, diff } = await compareWithThree(opened.page, engine === 'chromium' ? mesh : `${mesh}-${engine}`);
+        assert.deepEqual(
+          setup,
+          EXPECTED_SETUP,
+          "nothing but the environment may reach three's output, and the view rotation must be the identity",
+        );
+        t.diagnostic(describeDiff(diff));
 
-      assert.ok(diff.count >= minCompared, `only ${diff.count} pixels compared (need >= ${minCompared}): is the ${mesh} in view?`);
-      assert.ok(diff.maxLsb <= MAX_LSB, `${PAGE} differs from three's reflection by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} ` +
-        `(images in tests/output/lessons/envmap/${mesh}.*.png)`);
-    } finally {
-      await opened.close();
-    }
-  });
-}
+        assert.ok(diff.count >= minCompared, `only ${diff.count} pixels compared (need >= ${minCompared}): is the ${mesh} in view?`);
+        assert.ok(
+          diff.maxLsb <= MAX_LSB,
+          `${PAGE} differs from three's reflection by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} ` +
+            `(images in tests/output/lessons/envmap/${mesh}.*.png)`,
+        );
+      } finally {
+        await opened.close();
+      }
+    });
+  }
 
 // The x flip three.js applies to image cube maps, written into the shader by a student who
 // knows that convention, mirrors the world left to right: on the layer's cube map it must fail
 // this comparison (and without the layer's copy the plain lookup would be the one failing).
 test('§4 mutation check: a page that flips x in the lookup fails the comparison', async (t) => {
-  const opened = await openMutatedPage(lab, PAGE, { mesh: 'sphere', axes: 0 }, {
-    line: 'color = textureCube(environmentMap, r).rgb;',
-    replacement: 'color = textureCube(environmentMap, vec3(-r.x, r.y, r.z)).rgb; /* mutated */',
-    marker: '/* mutated */',
-  });
+  const opened = await openMutatedPage(
+    lab,
+    PAGE,
+    { mesh: 'sphere', axes: 0 },
+    {
+      line: 'color = textureCube(environmentMap, r).rgb;',
+      replacement: 'color = textureCube(environmentMap, vec3(-r.x, r.y, r.z)).rgb; /* mutated */',
+      marker: '/* mutated */',
+    },
+  );
   try {
     const { page } = opened;
     const { diff } = await compareWithThree(page, 'sphere-mutated');

@@ -86,12 +86,18 @@ after(async () => {
 
 const triples = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => flat.slice(3 * i, 3 * i + 3));
 /** The plane's distinct corners in view space, in boundary order (the page's fitted data). */
-const planeCorners = (positions) => orderConvexPolygon(
-  triples(positions).filter((p, i, all) => all.findIndex((q) => q.join() === p.join()) === i).map((p) => worldToView(CAMERA, p)),
-  directionToView(CAMERA, WORLD_FRAME.N),
-);
+const planeCorners = (positions) =>
+  orderConvexPolygon(
+    triples(positions)
+      .filter((p, i, all) => all.findIndex((q) => q.join() === p.join()) === i)
+      .map((p) => worldToView(CAMERA, p)),
+    directionToView(CAMERA, WORLD_FRAME.N),
+  );
 const closeTo = (actual, expected, eps, what) =>
-  assert.ok(actual.every((x, i) => Math.abs(x - expected[i]) <= eps), `${what}: page has [${actual}], the model expects [${expected}]`);
+  assert.ok(
+    actual.every((x, i) => Math.abs(x - expected[i]) <= eps),
+    `${what}: page has [${actual}], the model expects [${expected}]`,
+  );
 
 /** Shows `map` at bumpiness `b` and returns the snapshot with what the page set up. */
 async function render(page, map, b) {
@@ -119,7 +125,11 @@ async function compareAnalytic(page, map, b) {
   closeTo(scene.view, viewMatrixElements(CAMERA), 1e-12, 'view matrix');
   assert.equal(scene.normalMap, `${map}.png`, 'the generated normal map is loaded');
   const bumpiness = uniformValue('bumpiness', b);
-  assert.deepEqual(scene.uniforms, { exposure: uniformValue('exposure', EXPOSURE), roughness: uniformValue('roughness', ROUGHNESS), bumpiness });
+  assert.deepEqual(scene.uniforms, {
+    exposure: uniformValue('exposure', EXPOSURE),
+    roughness: uniformValue('roughness', ROUGHNESS),
+    bumpiness,
+  });
   for (const key of ['T', 'B', 'N']) {
     for (const v of triples(scene.frame[key])) closeTo(v, WORLD_FRAME[key], 1e-6, `plane ${key} attribute`);
   }
@@ -133,9 +143,17 @@ async function compareAnalytic(page, map, b) {
     width: SIZE[0],
     height: SIZE[1],
     corners,
-    shade: (p) => srgbEncode3(blinnPhong({
-      p, n, cDiff, lights: LIGHTS, roughness: uniformValue('roughness', ROUGHNESS), exposure: uniformValue('exposure', EXPOSURE),
-    })),
+    shade: (p) =>
+      srgbEncode3(
+        blinnPhong({
+          p,
+          n,
+          cDiff,
+          lights: LIGHTS,
+          roughness: uniformValue('roughness', ROUGHNESS),
+          exposure: uniformValue('exposure', EXPOSURE),
+        }),
+      ),
   });
   const diff = compareOnMask(image, reference.values, reference.mask);
   return { diff, reference, png, image, n };
@@ -146,9 +164,16 @@ async function compareUpDown(page) {
   const up = await render(page, 'up', 0);
   const down = await render(page, 'down', 0);
   const { mask } = renderFlatPolygon({
-    camera: CAMERA, width: SIZE[0], height: SIZE[1], corners: planeCorners(up.scene.positions), shade: () => [0, 0, 0],
+    camera: CAMERA,
+    width: SIZE[0],
+    height: SIZE[1],
+    corners: planeCorners(up.scene.positions),
+    shade: () => [0, 0, 0],
   });
-  let count = 0, brighter = 0, sumUp = 0, sumDown = 0;
+  let count = 0,
+    brighter = 0,
+    sumUp = 0,
+    sumDown = 0;
   for (let i = 0; i < mask.length; i++) {
     if (!mask[i]) continue;
     const lu = up.image.data[4 * i] + up.image.data[4 * i + 1] + up.image.data[4 * i + 2];
@@ -167,32 +192,37 @@ function save(name, { png, image, reference }) {
   fs.writeFileSync(path.join(OUTPUT, `${name}.diff.png`), encodePng(diffImage(image, reference.values, reference.mask)));
 }
 
-for (const engine of ENGINES) for (const b of BUMPINESS) {
-  test(`${prefix(engine)}§5 normal mapping: one tilted DirectX normal, bumpiness ${b}: every covered pixel within ${MAX_LSB} LSB of the float64 reference`, async (t) => {
-    const opened = await pageOf(engine);
-    const result = await compareAnalytic(opened.page, 'tilted', b);
-    const { diff } = result;
-    save(`tilted-b${b}${engine === 'chromium' ? '' : `-${engine}`}`, result);
-    const range = rangeOnMask(result.reference.values, result.reference.mask);
-    t.diagnostic(`view-space normal [${result.n.map((x) => x.toFixed(4))}]; ${describeDiff(diff)}`);
-    t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)}, ${(100 * range.saturated).toFixed(1)}% saturated`);
-    assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED})`);
-    assert.ok(diff.maxLsb <= MAX_LSB, `${PAGE} differs from the §5 reference by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} (images in ${OUTPUT_REL}/tilted-b${b}.*.png)`);
-  });
-}
+for (const engine of ENGINES)
+  for (const b of BUMPINESS) {
+    test(`${prefix(engine)}§5 normal mapping: one tilted DirectX normal, bumpiness ${b}: every covered pixel within ${MAX_LSB} LSB of the float64 reference`, async (t) => {
+      const opened = await pageOf(engine);
+      const result = await compareAnalytic(opened.page, 'tilted', b);
+      const { diff } = result;
+      save(`tilted-b${b}${engine === 'chromium' ? '' : `-${engine}`}`, result);
+      const range = rangeOnMask(result.reference.values, result.reference.mask);
+      t.diagnostic(`view-space normal [${result.n.map((x) => x.toFixed(4))}]; ${describeDiff(diff)}`);
+      t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)}, ${(100 * range.saturated).toFixed(1)}% saturated`);
+      assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED})`);
+      assert.ok(
+        diff.maxLsb <= MAX_LSB,
+        `${PAGE} differs from the §5 reference by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} (images in ${OUTPUT_REL}/tilted-b${b}.*.png)`,
+      );
+    });
+  }
 
-for (const engine of ENGINES) test(`${prefix(engine)}§5 normal mapping: a map tilted up (DirectX green < 128) is brighter under the upper light than one tilted down, on every pixel`, async (t) => {
-  // The map stores -y (§5), so "up" (+v, +y on the plane) has green below 128. The course's
-  // first light sits up and to the right of the camera (fixLights: view space (50, 50, 100)).
-  assert.ok(MAPS.up[1] < 128 && MAPS.down[1] > 128, `up ${MAPS.up}, down ${MAPS.down}`);
-  const opened = await pageOf(engine);
-  const r = await compareUpDown(opened.page);
-  fs.writeFileSync(path.join(OUTPUT, `up${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.up.png);
-  fs.writeFileSync(path.join(OUTPUT, `down${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.down.png);
-  t.diagnostic(`${r.count} pixels: up brighter on ${r.brighter}; mean up ${r.meanUp.toFixed(1)}, down ${r.meanDown.toFixed(1)}`);
-  assert.ok(r.count >= MIN_COMPARED, `only ${r.count} pixels compared`);
-  assert.equal(r.brighter, r.count, 'the up-tilted normal must face the upper light more on every pixel');
-});
+for (const engine of ENGINES)
+  test(`${prefix(engine)}§5 normal mapping: a map tilted up (DirectX green < 128) is brighter under the upper light than one tilted down, on every pixel`, async (t) => {
+    // The map stores -y (§5), so "up" (+v, +y on the plane) has green below 128. The course's
+    // first light sits up and to the right of the camera (fixLights: view space (50, 50, 100)).
+    assert.ok(MAPS.up[1] < 128 && MAPS.down[1] > 128, `up ${MAPS.up}, down ${MAPS.down}`);
+    const opened = await pageOf(engine);
+    const r = await compareUpDown(opened.page);
+    fs.writeFileSync(path.join(OUTPUT, `up${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.up.png);
+    fs.writeFileSync(path.join(OUTPUT, `down${engine === 'chromium' ? '' : `-${engine}`}.page.png`), r.down.png);
+    t.diagnostic(`${r.count} pixels: up brighter on ${r.brighter}; mean up ${r.meanUp.toFixed(1)}, down ${r.meanDown.toFixed(1)}`);
+    assert.ok(r.count >= MIN_COMPARED, `only ${r.count} pixels compared`);
+    assert.equal(r.brighter, r.count, 'the up-tilted normal must face the upper light more on every pixel');
+  });
 
 // Each mutation removes one §5 rule from the lesson's solution; the checks above must notice.
 const MUTATIONS = [
@@ -213,7 +243,8 @@ for (const mutation of MUTATIONS) {
       for (const b of BUMPINESS) {
         const { diff } = await compareAnalytic(page, 'tilted', b);
         t.diagnostic(`bumpiness ${b}: ${describeDiff(diff)}`);
-        if (mutation.failsAt.includes(b)) assert.ok(diff.maxLsb > MAX_LSB, `bumpiness ${b}: the mutation went unnoticed (max ${diff.maxLsb} LSB)`);
+        if (mutation.failsAt.includes(b))
+          assert.ok(diff.maxLsb > MAX_LSB, `bumpiness ${b}: the mutation went unnoticed (max ${diff.maxLsb} LSB)`);
         else assert.ok(diff.maxLsb <= MAX_LSB, `bumpiness ${b}: the mutation should not matter here (max ${diff.maxLsb} LSB)`);
       }
       const r = await compareUpDown(page);

@@ -88,7 +88,12 @@ function readScene(page) {
       positions: Array.from(position.array),
       normals: Array.from(normal.array),
       matrixWorld: mesh.matrixWorld.elements.slice(),
-      camera: { position: camera.position.toArray(), fov: camera.fov, aspect: camera.aspect, view: camera.matrixWorldInverse.elements.slice() },
+      camera: {
+        position: camera.position.toArray(),
+        fov: camera.fov,
+        aspect: camera.aspect,
+        view: camera.matrixWorldInverse.elements.slice(),
+      },
       exposure: uniforms.exposure.value,
       roughness: uniforms.roughness.value,
       lightPositions: uniforms.lightPositions.value.map((v) => v.toArray()),
@@ -100,60 +105,80 @@ function readScene(page) {
 
 const triples = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => flat.slice(3 * i, 3 * i + 3));
 const closeTo = (actual, expected, eps, what) =>
-  assert.ok(actual.every((x, i) => Math.abs(x - expected[i]) <= eps), `${what}: page has [${actual}], the model expects [${expected}]`);
+  assert.ok(
+    actual.every((x, i) => Math.abs(x - expected[i]) <= eps),
+    `${what}: page has [${actual}], the model expects [${expected}]`,
+  );
 
-for (const engine of ENGINES) for (const { id, name, params } of SCENES) {
-  test(`${engine === 'chromium' ? '' : `${engine}: `}§3 phong: ${name}: every covered pixel within ${MAX_LSB} LSB of the float64 Blinn-Phong formula`, async (t) => {
-    const OUTPUT = outputOf(engine);
-    const state = { exposure: PARAMS.exposure.default, roughness: PARAMS.roughness.default, camera: PARAMS.camera.default.join(','), ...params };
-    const opened = await showScene(engine, params);
-    const scene = await readScene(opened.page);
-    const png = await opened.snapshot();
-    const actual = decodePng(png);
+for (const engine of ENGINES)
+  for (const { id, name, params } of SCENES) {
+    test(`${engine === 'chromium' ? '' : `${engine}: `}§3 phong: ${name}: every covered pixel within ${MAX_LSB} LSB of the float64 Blinn-Phong formula`, async (t) => {
+      const OUTPUT = outputOf(engine);
+      const state = {
+        exposure: PARAMS.exposure.default,
+        roughness: PARAMS.roughness.default,
+        camera: PARAMS.camera.default.join(','),
+        ...params,
+      };
+      const opened = await showScene(engine, params);
+      const scene = await readScene(opened.page);
+      const png = await opened.snapshot();
+      const actual = decodePng(png);
 
-    // The model of the scene; each line checks that the page set up the same thing.
-    const camera = { position: state.camera.split(',').map(Number), target: [0, 0, 0], fov: FOV, aspect: SIZE[0] / SIZE[1] };
-    closeTo(scene.matrixWorld, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], 0, 'mesh transform (the fit is in the vertex data)');
-    closeTo(scene.camera.view, viewMatrixElements(camera), 1e-12, 'view matrix');
-    assert.equal(scene.camera.fov, FOV);
-    assert.equal(scene.camera.aspect, camera.aspect);
-    const exposure = uniformValue('exposure', state.exposure);
-    const roughness = uniformValue('roughness', state.roughness);
-    assert.equal(scene.exposure, exposure, 'exposure uniform = 2^slider (§2)');
-    assert.equal(scene.roughness, roughness, 'roughness uniform = 2^slider = 1/m (§3, footnote 3)');
-    // fixLights: the world positions are the view-space positions, whatever the camera.
-    LIGHTS.forEach((light, i) => {
-      closeTo(scene.lightPositions[i], light.position, 0, `light ${i} position`);
-      closeTo(scene.lightColors[i], light.color, 1e-7, `light ${i} colour`);
+      // The model of the scene; each line checks that the page set up the same thing.
+      const camera = { position: state.camera.split(',').map(Number), target: [0, 0, 0], fov: FOV, aspect: SIZE[0] / SIZE[1] };
+      closeTo(scene.matrixWorld, [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], 0, 'mesh transform (the fit is in the vertex data)');
+      closeTo(scene.camera.view, viewMatrixElements(camera), 1e-12, 'view matrix');
+      assert.equal(scene.camera.fov, FOV);
+      assert.equal(scene.camera.aspect, camera.aspect);
+      const exposure = uniformValue('exposure', state.exposure);
+      const roughness = uniformValue('roughness', state.roughness);
+      assert.equal(scene.exposure, exposure, 'exposure uniform = 2^slider (§2)');
+      assert.equal(scene.roughness, roughness, 'roughness uniform = 2^slider = 1/m (§3, footnote 3)');
+      // fixLights: the world positions are the view-space positions, whatever the camera.
+      LIGHTS.forEach((light, i) => {
+        closeTo(scene.lightPositions[i], light.position, 0, `light ${i} position`);
+        closeTo(scene.lightColors[i], light.color, 1e-7, `light ${i} colour`);
+      });
+      assert.deepEqual(scene.diffuse, [NO_TEXTURE_BYTE, NO_TEXTURE_BYTE, NO_TEXTURE_BYTE, 255], 'texture=none is #cccccc');
+
+      // The plane: its distinct corners (from the page's fitted geometry) and its normal, in view space.
+      const world = triples(scene.positions).filter((p, i, all) => all.findIndex((q) => q.every((x, k) => x === p[k])) === i);
+      const normals = triples(scene.normals);
+      assert.ok(
+        normals.every((n) => n.join() === normals[0].join()),
+        'a flat plane has one normal',
+      );
+      const n = directionToView(camera, normals[0]);
+      const corners = orderConvexPolygon(
+        world.map((p) => worldToView(camera, p)),
+        n,
+      );
+      const cDiff = Array(3).fill(srgbDecode(NO_TEXTURE_BYTE / 255));
+
+      const reference = renderFlatPolygon({
+        camera,
+        width: SIZE[0],
+        height: SIZE[1],
+        corners,
+        shade: (p) => srgbEncode3(blinnPhong({ p, n, cDiff, lights: LIGHTS, roughness, exposure })),
+      });
+      const diff = compareOnMask(actual, reference.values, reference.mask);
+
+      fs.writeFileSync(path.join(OUTPUT, `${id}.page.png`), png);
+      fs.writeFileSync(path.join(OUTPUT, `${id}.reference.png`), encodePng(referenceImage(reference.values, reference.mask, ...SIZE)));
+      fs.writeFileSync(path.join(OUTPUT, `${id}.diff.png`), encodePng(diffImage(actual, reference.values, reference.mask)));
+      const range = rangeOnMask(reference.values, reference.mask);
+      t.diagnostic(describeDiff(diff));
+      t.diagnostic(
+        `reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)} (0..255), ${(100 * range.saturated).toFixed(1)}% of the pixels saturated`,
+      );
+
+      assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED}): is the plane in view?`);
+      assert.ok(
+        diff.maxLsb <= MAX_LSB,
+        `phong.html differs from the §3 formula by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} ` +
+          `(images in ${path.relative(REPO_ROOT, OUTPUT)}/${id}.*.png)`,
+      );
     });
-    assert.deepEqual(scene.diffuse, [NO_TEXTURE_BYTE, NO_TEXTURE_BYTE, NO_TEXTURE_BYTE, 255], 'texture=none is #cccccc');
-
-    // The plane: its distinct corners (from the page's fitted geometry) and its normal, in view space.
-    const world = triples(scene.positions).filter((p, i, all) => all.findIndex((q) => q.every((x, k) => x === p[k])) === i);
-    const normals = triples(scene.normals);
-    assert.ok(normals.every((n) => n.join() === normals[0].join()), 'a flat plane has one normal');
-    const n = directionToView(camera, normals[0]);
-    const corners = orderConvexPolygon(world.map((p) => worldToView(camera, p)), n);
-    const cDiff = Array(3).fill(srgbDecode(NO_TEXTURE_BYTE / 255));
-
-    const reference = renderFlatPolygon({
-      camera,
-      width: SIZE[0],
-      height: SIZE[1],
-      corners,
-      shade: (p) => srgbEncode3(blinnPhong({ p, n, cDiff, lights: LIGHTS, roughness, exposure })),
-    });
-    const diff = compareOnMask(actual, reference.values, reference.mask);
-
-    fs.writeFileSync(path.join(OUTPUT, `${id}.page.png`), png);
-    fs.writeFileSync(path.join(OUTPUT, `${id}.reference.png`), encodePng(referenceImage(reference.values, reference.mask, ...SIZE)));
-    fs.writeFileSync(path.join(OUTPUT, `${id}.diff.png`), encodePng(diffImage(actual, reference.values, reference.mask)));
-    const range = rangeOnMask(reference.values, reference.mask);
-    t.diagnostic(describeDiff(diff));
-    t.diagnostic(`reference spans ${range.min.toFixed(1)}..${range.max.toFixed(1)} (0..255), ${(100 * range.saturated).toFixed(1)}% of the pixels saturated`);
-
-    assert.ok(diff.count >= MIN_COMPARED, `only ${diff.count} pixels compared (need >= ${MIN_COMPARED}): is the plane in view?`);
-    assert.ok(diff.maxLsb <= MAX_LSB, `phong.html differs from the §3 formula by up to ${diff.maxLsb} LSB: ${describeDiff(diff)} ` +
-      `(images in ${path.relative(REPO_ROOT, OUTPUT)}/${id}.*.png)`);
-  });
-}
+  }

@@ -80,7 +80,10 @@ test('an OBJ and an image dropped on the page load into the mesh and the diffuse
       transfer.items.add(new File([await (await fetch('data/meshes/cube.obj')).text()], 'dropped-cube.obj', { type: 'text/plain' }));
       document.body.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
     });
-    await until(page, () => window.lab.meshInfo?.name === 'dropped-cube.obj' && window.lab.uniforms.diffuseTexture.value.name === 'dropped-grid.png');
+    await until(
+      page,
+      () => window.lab.meshInfo?.name === 'dropped-cube.obj' && window.lab.uniforms.diffuseTexture.value.name === 'dropped-grid.png',
+    );
     assert.equal(await page.evaluate(() => window.lab.meshInfo.vertices), 24);
   } finally {
     await opened.close();

@@ -63,7 +63,11 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
     assert.deepEqual(await page.evaluate(() => window.lab.state.camera), camera.split(',').map(Number));
     expectMatchesReference(await screenshot(page), 'phong/reloaded-grid', {
       made: await madeBy(lab, page),
-      scene: { page: 'phong.html', params: { camera }, note: 'a copy of phong.html opened with a shader error, uvgrid.png loaded as my-grid.png, then fixed with Reload shaders (R)' },
+      scene: {
+        page: 'phong.html',
+        params: { camera },
+        note: 'a copy of phong.html opened with a shader error, uvgrid.png loaded as my-grid.png, then fixed with Reload shaders (R)',
+      },
     });
   } finally {
     await opened.close();
@@ -79,7 +83,10 @@ test('a link error (both stages compile, the program does not link) reaches lab.
       const read = (type) => document.querySelector(`script[type="x-shader/${type}"]`).textContent;
       // A varying the fragment shader reads and the vertex shader never declares: each stage
       // compiles on its own; only linking the two finds the missing output.
-      const fragment = read('x-fragment').replace(/void\s+main\s*\(\s*\)\s*\{/, 'varying vec3 vNeverWritten;\nvoid main() {\n  if (vNeverWritten.x > 2.0) discard;');
+      const fragment = read('x-fragment').replace(
+        /void\s+main\s*\(\s*\)\s*\{/,
+        'varying vec3 vNeverWritten;\nvoid main() {\n  if (vNeverWritten.x > 2.0) discard;',
+      );
       const compiled = await window.lab.setShaders({ vertex: read('x-vertex'), fragment });
       return { compiled, shaderErrors: window.lab.shaderErrors.map((e) => ({ ...e })), errors: [...window.lab.errors] };
     });
@@ -147,7 +154,11 @@ for (const lang of ['es', 'en']) {
             })),
           );
           assert.ok(controls.length >= 8, `${pagePath}: only ${controls.length} controls found`);
-          assert.equal(controls.some((c) => c.key in RESEARCH_KEYS), plugins.length > 0, `${pagePath}: research controls only with the plugin`);
+          assert.equal(
+            controls.some((c) => c.key in RESEARCH_KEYS),
+            plugins.length > 0,
+            `${pagePath}: research controls only with the plugin`,
+          );
           for (const { key, name, title } of controls) {
             assert.equal(name, want.name(key), `${pagePath}: label of ${key}`);
             assert.equal(title, want.tip(key), `${pagePath}: tooltip of ${key}`);
@@ -158,7 +169,9 @@ for (const lang of ['es', 'en']) {
           );
           for (const folder of folders) assert.ok(want.folders.has(folder), `${pagePath}: folder '${folder}'`);
           // The box of the page's language is the one shown (checkVisibility: CSSOM View).
-          const tasks = await opened.page.$$eval('.lab-task', (list) => list.filter((t) => t.checkVisibility()).map((t) => t.querySelector('summary')?.innerText));
+          const tasks = await opened.page.$$eval('.lab-task', (list) =>
+            list.filter((t) => t.checkVisibility()).map((t) => t.querySelector('summary')?.innerText),
+          );
           assert.deepEqual(tasks, [lang === 'es' ? 'Qué hacer' : 'What to do']);
         } finally {
           await opened.close();

@@ -25,8 +25,10 @@ after(async () => lab?.close());
 
 /** Per-pixel max |a - b| over r, g, b: { max, differing (pixels), pixels }. */
 function difference(a, b) {
-  const A = decodePng(a), B = decodePng(b);
-  let max = 0, differing = 0;
+  const A = decodePng(a),
+    B = decodePng(b);
+  let max = 0,
+    differing = 0;
   for (let i = 0; i < A.width * A.height; i++) {
     let d = 0;
     for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(A.data[4 * i + c] - B.data[4 * i + c]));
@@ -59,20 +61,40 @@ async function shot(page, params = {}) {
 
 const CASES = [
   // [page, params, check(difference from the lesson, the shot)]
-  ['phong.html', { shading: 'gouraud' }, (d, s) => {
-    assert.equal(s.shown, false, 'Gouraud is its own material');
-    assert.ok(d.max >= 10, `Gouraud should miss the highlight by many LSB, max ${d.max}`);
-  }],
-  ['phong.html', { srgb: 'gamma22' }, (d) => assert.ok(d.max >= 1 && d.max <= 6 && d.differing > 1000, `gamma22: a few LSB over the sphere, got ${JSON.stringify(d)}`)],
-  ['phong.html', { precision: 'mediump' }, (d) => assert.ok(d.max >= 1 && d.max <= 40, `emulated fp16: small differences, got max ${d.max}`)],
-  ['phong.html', { sphereSegments: 64 }, (d, s) => {
-    assert.equal(s.triangles, 3968);
-    assert.equal(d.max, 0, 'the generated 64×32 sphere is the bundled sphere.obj');
-  }],
-  ['phong.html', { sphereSegments: 16 }, (d, s) => {
-    assert.equal(s.triangles, 224);
-    assert.ok(d.max > 50, 'the 16×8 sphere shows its facets at the silhouette');
-  }],
+  [
+    'phong.html',
+    { shading: 'gouraud' },
+    (d, s) => {
+      assert.equal(s.shown, false, 'Gouraud is its own material');
+      assert.ok(d.max >= 10, `Gouraud should miss the highlight by many LSB, max ${d.max}`);
+    },
+  ],
+  [
+    'phong.html',
+    { srgb: 'gamma22' },
+    (d) => assert.ok(d.max >= 1 && d.max <= 6 && d.differing > 1000, `gamma22: a few LSB over the sphere, got ${JSON.stringify(d)}`),
+  ],
+  [
+    'phong.html',
+    { precision: 'mediump' },
+    (d) => assert.ok(d.max >= 1 && d.max <= 40, `emulated fp16: small differences, got max ${d.max}`),
+  ],
+  [
+    'phong.html',
+    { sphereSegments: 64 },
+    (d, s) => {
+      assert.equal(s.triangles, 3968);
+      assert.equal(d.max, 0, 'the generated 64×32 sphere is the bundled sphere.obj');
+    },
+  ],
+  [
+    'phong.html',
+    { sphereSegments: 16 },
+    (d, s) => {
+      assert.equal(s.triangles, 224);
+      assert.ok(d.max > 50, 'the 16×8 sphere shows its facets at the silhouette');
+    },
+  ],
   ['normalMapping.html', { mipmaps: 0 }, (d) => assert.ok(d.max > 10, `no mipmaps: aliasing, max ${d.max}`)],
   ['normalMapping.html', { precision: 'mediump' }, (d) => assert.ok(d.max >= 1, 'emulated fp16 differs')],
   ['envMapping.html', { mipmaps: 0 }, (d) => assert.ok(d.max > 10, `no mipmaps: aliasing, max ${d.max}`)],
@@ -146,7 +168,9 @@ test('fp16 emulation: half rounding, every lesson shader rewritten; gamma22 need
   assert.throws(() => emulateFp16('void main() { gl_FragColor = vec4(1.0 +; }'), /fp16-emulation: line 1/);
   assert.throws(() => withGamma22('void main() {}'), /variant-shaders: srgb=gamma22 needs/);
   const research = createSchema({ ...KEYS, ...RESEARCH_KEYS });
-  const { state, problems, unknown } = research.parse('?shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1&sphereSegments=17');
+  const { state, problems, unknown } = research.parse(
+    '?shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1&sphereSegments=17',
+  );
   assert.deepEqual(unknown, []);
   assert.deepEqual(problems, ["params: sphereSegments must be one of 0, 16, 64, 256, got '17'; '17' ignored"]);
   assert.equal(research.format(state), 'shading=gouraud&precision=mediump&srgb=gamma22&sphereSegments=16&mipmaps=0&errorView=1&stats=1');

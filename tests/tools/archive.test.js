@@ -9,7 +9,18 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import { listZip, readEntry, unsafeName, looksLikeZip, crc32, entryKind, entryName, isFinderMetadata, ArchiveError, LIMITS } from '../../course/grade/archive.js';
+import {
+  listZip,
+  readEntry,
+  unsafeName,
+  looksLikeZip,
+  crc32,
+  entryKind,
+  entryName,
+  isFinderMetadata,
+  ArchiveError,
+  LIMITS,
+} from '../../course/grade/archive.js';
 import { openHandin, listHandins, studentSources } from '../../course/grade/handins.js';
 import { lineMap } from '../../course/grade/page-grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
@@ -23,7 +34,8 @@ const { solution, kit } = readKitPages(ROOT);
 const README = formatReadme({ group: 7, authors: [{ name: 'Ana', hours: '3' }], decisions: 'd', sources: 's' });
 const PAGES = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 
-const zip = (files, opts) => zipSync(Object.fromEntries(Object.entries(files).map(([k, v]) => [k, typeof v === 'string' ? strToU8(v) : v])), opts);
+const zip = (files, opts) =>
+  zipSync(Object.fromEntries(Object.entries(files).map(([k, v]) => [k, typeof v === 'string' ? strToU8(v) : v])), opts);
 
 /** Every file listZip gives, read: { name: bytes }. */
 async function readAll(bytes) {
@@ -107,7 +119,15 @@ for (const [host, flags, raw, expected] of ENTRY_NAMES) {
   });
 }
 
-for (const [name, metadata] of [['__MACOSX/._phong.html', true], ['__MACOSX/p3/phong.html', true], ['p3/._phong.html', true], ['p3/.DS_Store', true], ['p3/phong.html', false], ['MACOSX/phong.html', false], ['.phong.html', false]]) {
+for (const [name, metadata] of [
+  ['__MACOSX/._phong.html', true],
+  ['__MACOSX/p3/phong.html', true],
+  ['p3/._phong.html', true],
+  ['p3/.DS_Store', true],
+  ['p3/phong.html', false],
+  ['MACOSX/phong.html', false],
+  ['.phong.html', false],
+]) {
   test(`isFinderMetadata(${JSON.stringify(name)}) is ${metadata}`, () => assert.equal(isFinderMetadata(name), metadata));
 }
 
@@ -115,17 +135,37 @@ test('listZip and readEntry read what fflate wrote, CRC checked', async () => {
   const bytes = zip({ 'a/phong.html': 'hello', 'b/': new Uint8Array(0), 'c.txt': 'x'.repeat(1000) });
   assert.ok(looksLikeZip(bytes));
   const { entries } = await listZip(bytes);
-  assert.deepEqual(entries.map((e) => e.name), ['a/phong.html', 'c.txt'], 'directories are not files');
+  assert.deepEqual(
+    entries.map((e) => e.name),
+    ['a/phong.html', 'c.txt'],
+    'directories are not files',
+  );
   assert.equal(new TextDecoder().decode(await readEntry(entries[0])), 'hello');
   assert.equal(crc32(strToU8('hello')), 0x3610a686);
 });
 
 const HOSTILE = [
-  { name: 'a zip-slip entry', bytes: () => zip({ '../../evil.html': 'x', 'phong.html': 'p' }), expect: /unsafe entry name "\.\.\/\.\.\/evil\.html".*zip-slip/ },
-  { name: 'a zip-slip entry with DOS backslashes', bytes: () => pythonZip([{ name: '..\\..\\evil.html', bytes: strToU8('x'), system: 0, version: 20, attr: 0x20 }]), expect: /unsafe entry name "\.\.\/\.\.\/evil\.html".*zip-slip/ },
+  {
+    name: 'a zip-slip entry',
+    bytes: () => zip({ '../../evil.html': 'x', 'phong.html': 'p' }),
+    expect: /unsafe entry name "\.\.\/\.\.\/evil\.html".*zip-slip/,
+  },
+  {
+    name: 'a zip-slip entry with DOS backslashes',
+    bytes: () => pythonZip([{ name: '..\\..\\evil.html', bytes: strToU8('x'), system: 0, version: 20, attr: 0x20 }]),
+    expect: /unsafe entry name "\.\.\/\.\.\/evil\.html".*zip-slip/,
+  },
   { name: 'an absolute path', bytes: () => zip({ '/tmp/evil.html': 'x' }), expect: /absolute path/ },
-  { name: 'a zip bomb (declared size over the cap)', bytes: () => zip({ 'phong.html': new Uint8Array(LIMITS.maxEntryBytes + 1) }, { level: 9 }), expect: /unpacks to \d+ bytes.*zip bomb/ },
-  { name: 'too many entries', bytes: () => zip(Object.fromEntries(Array.from({ length: LIMITS.maxEntries + 1 }, (_, i) => [`f${i}`, 'x']))), expect: /entries, more than/ },
+  {
+    name: 'a zip bomb (declared size over the cap)',
+    bytes: () => zip({ 'phong.html': new Uint8Array(LIMITS.maxEntryBytes + 1) }, { level: 9 }),
+    expect: /unpacks to \d+ bytes.*zip bomb/,
+  },
+  {
+    name: 'too many entries',
+    bytes: () => zip(Object.fromEntries(Array.from({ length: LIMITS.maxEntries + 1 }, (_, i) => [`f${i}`, 'x']))),
+    expect: /entries, more than/,
+  },
   { name: 'not a zip at all', bytes: () => strToU8('<html>not a zip</html>'), expect: /not a zip file/ },
 ];
 for (const { name, bytes, expect } of HOSTILE) {
@@ -160,7 +200,10 @@ test('an entry whose bytes do not match its CRC is refused', async () => {
 test('encrypted entries are skipped with their reason', async () => {
   const bytes = zipEncrypted({ 'phong.html': strToU8('p') }, { 'secret.html': strToU8('x') });
   const { entries, skipped } = await listZip(bytes);
-  assert.deepEqual(entries.map((e) => e.name), ['phong.html']);
+  assert.deepEqual(
+    entries.map((e) => e.name),
+    ['phong.html'],
+  );
   assert.deepEqual(skipped, [{ name: 'secret.html', why: 'encrypted' }]);
 });
 
@@ -169,7 +212,10 @@ test('symlinks are skipped, never read: fflate (Unix mode) and zip -y (a real li
   const info = zipWithSymlink({ 'phong.html': strToU8('p') }, 'link', '/etc/passwd');
   for (const bytes of [fflate, info]) {
     const { entries, skipped } = await listZip(bytes);
-    assert.deepEqual(entries.map((e) => e.name), ['phong.html']);
+    assert.deepEqual(
+      entries.map((e) => e.name),
+      ['phong.html'],
+    );
     assert.deepEqual(skipped, [{ name: 'link', why: 'a symbolic link, not a regular file' }]);
   }
 });
@@ -185,9 +231,21 @@ const handinSummary = async (name, bytes) => {
   fs.mkdirSync(path.dirname(file), { recursive: true });
   fs.writeFileSync(file, bytes);
   const h = await openHandin(file, kit);
-  return { rejected: h.rejected, group: h.group, warnings: h.warnings, readme: h.readme?.text, pages: Object.fromEntries(Object.entries(h.pages).map(([p, v]) => [p, v.composed ?? v.problem])) };
+  return {
+    rejected: h.rejected,
+    group: h.group,
+    warnings: h.warnings,
+    readme: h.readme?.text,
+    pages: Object.fromEntries(Object.entries(h.pages).map(([p, v]) => [p, v.composed ?? v.problem])),
+  };
 };
-const expectedHandin = { rejected: '', group: 7, warnings: [], readme: README, pages: Object.fromEntries(PAGES.map((p) => [p, solution[p]])) };
+const expectedHandin = {
+  rejected: '',
+  group: 7,
+  warnings: [],
+  readme: README,
+  pages: Object.fromEntries(PAGES.map((p) => [p, solution[p]])),
+};
 
 for (const [name, bytes] of written) {
   test(`writer ${name}: the same files as written, and as unzip(1) extracts them`, async () => {
@@ -207,13 +265,22 @@ test('the writers really differ where the reader must cope: zip64, data descript
   assert.equal(eocd(at('-fz')), 0xffffffff, 'zip -fz writes a zip64 end record');
   const flags = (bytes) => {
     const count = new DataView(bytes.buffer, bytes.byteOffset).getUint16(bytes.length - 22 + 10, true);
-    return Array.from({ length: count }, (_, i) => centralRecord(bytes, i)).reduce((all, { view, at: where }) => all | view.getUint16(where + 8, true), 0);
+    return Array.from({ length: count }, (_, i) => centralRecord(bytes, i)).reduce(
+      (all, { view, at: where }) => all | view.getUint16(where + 8, true),
+      0,
+    );
   };
   assert.ok(flags(at('streaming')) & 8, 'zip to a pipe writes data descriptors');
   assert.ok(flags(at('Finder')) & 8, 'the Finder stand-in writes data descriptors');
   assert.equal(flags(at('-r (Info')) & 8, 0, 'zip to a file writes none');
   const { ignored } = await listZip(at('Finder'));
-  assert.deepEqual(ignored.sort(), ['__MACOSX/practica03/._README.md', '__MACOSX/practica03/._envMapping.html', '__MACOSX/practica03/._normalMapping.html', '__MACOSX/practica03/._phong.html', 'practica03/.DS_Store']);
+  assert.deepEqual(ignored.sort(), [
+    '__MACOSX/practica03/._README.md',
+    '__MACOSX/practica03/._envMapping.html',
+    '__MACOSX/practica03/._normalMapping.html',
+    '__MACOSX/practica03/._phong.html',
+    'practica03/.DS_Store',
+  ]);
   const raw = new TextDecoder('latin1').decode(at('Windows'));
   assert.match(raw, /practica03\\phong\.html/, 'the Windows stand-in stores backslashes');
 });
@@ -239,18 +306,92 @@ function write(name, bytes) {
 const lessons = (pages = solution) => Object.fromEntries(PAGES.map((p) => [p, pages[p]]));
 
 const HANDINS = [
-  { name: 'the solution', file: 'VID_practica03_Grupo07.zip', bytes: () => zip({ ...lessons(), 'README.md': README }), rejected: '', group: 7, pages: 3 },
-  { name: 'pages in a folder, readme as LEEME.txt', file: 'VID_practica03_Grupo07.zip', bytes: () => zip({ 'p3/phong.html': solution['phong.html'], 'p3/LEEME.txt': README }), rejected: '', pages: 1, problem: /envMapping\.html missing/ },
-  { name: 'a wrong file name (group from the readme)', file: 'practica3-grupo7.zip', bytes: () => zip({ ...lessons(), 'README.md': README }), rejected: '', group: 7, warning: /is not VID_practica03_GrupoNN\.zip/ },
+  {
+    name: 'the solution',
+    file: 'VID_practica03_Grupo07.zip',
+    bytes: () => zip({ ...lessons(), 'README.md': README }),
+    rejected: '',
+    group: 7,
+    pages: 3,
+  },
+  {
+    name: 'pages in a folder, readme as LEEME.txt',
+    file: 'VID_practica03_Grupo07.zip',
+    bytes: () => zip({ 'p3/phong.html': solution['phong.html'], 'p3/LEEME.txt': README }),
+    rejected: '',
+    pages: 1,
+    problem: /envMapping\.html missing/,
+  },
+  {
+    name: 'a wrong file name (group from the readme)',
+    file: 'practica3-grupo7.zip',
+    bytes: () => zip({ ...lessons(), 'README.md': README }),
+    rejected: '',
+    group: 7,
+    warning: /is not VID_practica03_GrupoNN\.zip/,
+  },
   { name: 'an empty zip', file: 'VID_practica03_Grupo01.zip', bytes: () => zip({}), rejected: /empty zip/ },
-  { name: 'only Finder metadata', file: 'VID_practica03_Grupo01.zip', bytes: () => zip({ '__MACOSX/._phong.html': 'junk', '.DS_Store': 'junk' }), rejected: /empty zip/ },
-  { name: 'a zip with no pages', file: 'VID_practica03_Grupo01.zip', bytes: () => zip({ 'notes.txt': 'hi', 'README.md': README }), rejected: /no lesson pages/ },
-  { name: 'a file that is not a zip', file: 'VID_practica03_Grupo01.zip', bytes: () => strToU8('PDF-1.4 not a zip'), rejected: /not a zip file/ },
-  { name: 'two candidates for one page', file: 'VID_practica03_Grupo02.zip', bytes: () => zip({ ...lessons(), 'old/phong.html': kit['phong.html'] }), rejected: '', problem: /phong\.html: 2 candidate pages/ },
-  { name: 'a page without shader tags', file: 'VID_practica03_Grupo03.zip', bytes: () => zip({ ...lessons(), 'phong.html': '<html><body>hola</body></html>' }), rejected: '', problem: /phong\.html: no shader script tags/ },
-  { name: 'JavaScript edits outside the shaders', file: 'VID_practica03_Grupo04.zip', bytes: () => zip({ ...lessons(), 'phong.html': solution['phong.html'].replace("import { startLab } from './js/index.js';", "import { startLab } from './js/index.js';\nwindow.cheat = 1;") }), rejected: '', warning: /phong\.html: changes outside the shaders ignored/ },
-  { name: 'macOS resource forks', file: 'VID_practica03_Grupo05.zip', bytes: () => zip({ ...lessons(), '__MACOSX/._phong.html': 'junk', '._envMapping.html': 'junk' }), rejected: '', pages: 3 },
-  { name: 'a symlink beside the pages', file: 'VID_practica03_Grupo06.zip', bytes: () => zipWithSymlink(Object.fromEntries(PAGES.map((p) => [p, strToU8(solution[p])])), 'README.md', '/etc/passwd'), rejected: '', pages: 3, warning: /README\.md skipped: a symbolic link/ },
+  {
+    name: 'only Finder metadata',
+    file: 'VID_practica03_Grupo01.zip',
+    bytes: () => zip({ '__MACOSX/._phong.html': 'junk', '.DS_Store': 'junk' }),
+    rejected: /empty zip/,
+  },
+  {
+    name: 'a zip with no pages',
+    file: 'VID_practica03_Grupo01.zip',
+    bytes: () => zip({ 'notes.txt': 'hi', 'README.md': README }),
+    rejected: /no lesson pages/,
+  },
+  {
+    name: 'a file that is not a zip',
+    file: 'VID_practica03_Grupo01.zip',
+    bytes: () => strToU8('PDF-1.4 not a zip'),
+    rejected: /not a zip file/,
+  },
+  {
+    name: 'two candidates for one page',
+    file: 'VID_practica03_Grupo02.zip',
+    bytes: () => zip({ ...lessons(), 'old/phong.html': kit['phong.html'] }),
+    rejected: '',
+    problem: /phong\.html: 2 candidate pages/,
+  },
+  {
+    name: 'a page without shader tags',
+    file: 'VID_practica03_Grupo03.zip',
+    bytes: () => zip({ ...lessons(), 'phong.html': '<html><body>hola</body></html>' }),
+    rejected: '',
+    problem: /phong\.html: no shader script tags/,
+  },
+  {
+    name: 'JavaScript edits outside the shaders',
+    file: 'VID_practica03_Grupo04.zip',
+    bytes: () =>
+      zip({
+        ...lessons(),
+        'phong.html': solution['phong.html'].replace(
+          "import { startLab } from './js/index.js';",
+          "import { startLab } from './js/index.js';\nwindow.cheat = 1;",
+        ),
+      }),
+    rejected: '',
+    warning: /phong\.html: changes outside the shaders ignored/,
+  },
+  {
+    name: 'macOS resource forks',
+    file: 'VID_practica03_Grupo05.zip',
+    bytes: () => zip({ ...lessons(), '__MACOSX/._phong.html': 'junk', '._envMapping.html': 'junk' }),
+    rejected: '',
+    pages: 3,
+  },
+  {
+    name: 'a symlink beside the pages',
+    file: 'VID_practica03_Grupo06.zip',
+    bytes: () => zipWithSymlink(Object.fromEntries(PAGES.map((p) => [p, strToU8(solution[p])])), 'README.md', '/etc/passwd'),
+    rejected: '',
+    pages: 3,
+    warning: /README\.md skipped: a symbolic link/,
+  },
 ];
 for (const { name, file, bytes, rejected, group, pages, problem, warning } of HANDINS) {
   test(`openHandin: ${name}`, async () => {
@@ -259,13 +400,24 @@ for (const { name, file, bytes, rejected, group, pages, problem, warning } of HA
     else assert.equal(handin.rejected, '', handin.rejected);
     if (group !== undefined) assert.equal(handin.group, group);
     if (pages !== undefined) assert.equal(Object.values(handin.pages).filter((p) => p.composed).length, pages);
-    if (problem) assert.ok(Object.values(handin.pages).some((p) => problem.test(p.problem ?? '')), JSON.stringify(handin.pages, (k, v) => (k === 'composed' || k === 'changes' ? undefined : v)));
-    if (warning) assert.ok(handin.warnings.some((w) => warning.test(w)), handin.warnings.join('\n'));
+    if (problem)
+      assert.ok(
+        Object.values(handin.pages).some((p) => problem.test(p.problem ?? '')),
+        JSON.stringify(handin.pages, (k, v) => (k === 'composed' || k === 'changes' ? undefined : v)),
+      );
+    if (warning)
+      assert.ok(
+        handin.warnings.some((w) => warning.test(w)),
+        handin.warnings.join('\n'),
+      );
   });
 }
 
 test('openHandin composes ONLY the shader text into the kit page', async () => {
-  const edited = solution['phong.html'].replace("import { startLab } from './js/index.js';", "import { startLab } from './js/index.js';\nwindow.cheat = 1;");
+  const edited = solution['phong.html'].replace(
+    "import { startLab } from './js/index.js';",
+    "import { startLab } from './js/index.js';\nwindow.cheat = 1;",
+  );
   const handin = await openHandin(write('compose/VID_practica03_Grupo09.zip', zip({ 'phong.html': edited, 'README.md': README })), kit);
   const { composed } = handin.pages['phong.html'];
   assert.doesNotMatch(composed, /window\.cheat/);
@@ -277,7 +429,10 @@ test('listHandins walks folders (Moodle nests them) and skips dotfiles', () => {
   write('walk/a/VID_practica03_Grupo01.zip', 'x');
   write('walk/b/c/VID_practica03_Grupo02.zip', 'x');
   write('walk/.DS_Store', 'x');
-  assert.deepEqual(listHandins([dir]).map((f) => path.relative(dir, f)), ['a/VID_practica03_Grupo01.zip', 'b/c/VID_practica03_Grupo02.zip']);
+  assert.deepEqual(
+    listHandins([dir]).map((f) => path.relative(dir, f)),
+    ['a/VID_practica03_Grupo01.zip', 'b/c/VID_practica03_Grupo02.zip'],
+  );
   assert.throws(() => listHandins([path.join(tmp, 'nope')]), /does not exist/);
 });
 
@@ -285,22 +440,44 @@ test('listHandins walks folders (Moodle nests them) and skips dotfiles', () => {
 // gives each tag's line there (tagLines, and lineDelta from the composed page's), and lineMap puts
 // the tags at those lines in the text lab.setShaders counts shaderErrors' lines in.
 const SHIFTS = [
-  { name: 'the kit\'s own layout', edit: (t) => t, delta: { vertex: 0, fragment: 0 } },
-  { name: 'three lines added above the shaders', edit: (t) => t.replace('<body>', '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->'), delta: { vertex: 3, fragment: 3 } },
-  { name: 'a vertex shader two lines longer (the composed page grows with it)', edit: (t) => t.replace('void main() {', 'void main() {\n  // one\n  // two'), delta: { vertex: 0, fragment: 0 } },
-  { name: 'two lines added between the shaders', edit: (t) => t.replace('<script type="x-shader/x-fragment"', '<!-- one -->\n<!-- two -->\n<script type="x-shader/x-fragment"'), delta: { vertex: 0, fragment: 2 } },
+  { name: "the kit's own layout", edit: (t) => t, delta: { vertex: 0, fragment: 0 } },
+  {
+    name: 'three lines added above the shaders',
+    edit: (t) => t.replace('<body>', '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->'),
+    delta: { vertex: 3, fragment: 3 },
+  },
+  {
+    name: 'a vertex shader two lines longer (the composed page grows with it)',
+    edit: (t) => t.replace('void main() {', 'void main() {\n  // one\n  // two'),
+    delta: { vertex: 0, fragment: 0 },
+  },
+  {
+    name: 'two lines added between the shaders',
+    edit: (t) => t.replace('<script type="x-shader/x-fragment"', '<!-- one -->\n<!-- two -->\n<script type="x-shader/x-fragment"'),
+    delta: { vertex: 0, fragment: 2 },
+  },
 ];
 for (const { name, edit, delta } of SHIFTS) {
   test(`openHandin: shader tags at the student's lines, ${name}`, async () => {
     const text = edit(solution['phong.html']);
-    const handin = await openHandin(write(`shift/${name.replace(/\W+/g, '-')}/VID_practica03_Grupo08.zip`, zip({ 'phong.html': text, 'README.md': README })), kit);
+    const handin = await openHandin(
+      write(`shift/${name.replace(/\W+/g, '-')}/VID_practica03_Grupo08.zip`, zip({ 'phong.html': text, 'README.md': README })),
+      kit,
+    );
     const page = handin.pages['phong.html'];
     assert.deepEqual(page.lineDelta, delta);
     const lines = text.split('\n');
-    for (const [stage, type] of [['vertex', 'x-vertex'], ['fragment', 'x-fragment']]) {
+    for (const [stage, type] of [
+      ['vertex', 'x-vertex'],
+      ['fragment', 'x-fragment'],
+    ]) {
       const line = page.tagLines[stage];
       assert.match(lines[line - 1], new RegExp(`type="x-shader/${type}"`), `${stage} tag at line ${line} of the student's file`);
-      assert.match(lineMap(page.tagLines).split('\n')[line - 1], new RegExp(`type="x-shader/${type}"`), `lineMap: ${stage} tag at line ${line}`);
+      assert.match(
+        lineMap(page.tagLines).split('\n')[line - 1],
+        new RegExp(`type="x-shader/${type}"`),
+        `lineMap: ${stage} tag at line ${line}`,
+      );
       assert.deepEqual(studentSources(handin)['phong.html'][`${stage}Shader`], { text: page.shaders[stage], firstLine: line });
     }
   });

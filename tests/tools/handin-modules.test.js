@@ -22,7 +22,13 @@ const PAGE = [
 
 test('findShaderTags: ids, stages, text and the HTML line where the text starts', () => {
   const tags = findShaderTags(PAGE);
-  assert.deepEqual(tags.map((t) => [t.id, t.stage, t.line]), [['vertexShader', 'vertex', 2], ['fragmentShader', 'fragment', 6]]);
+  assert.deepEqual(
+    tags.map((t) => [t.id, t.stage, t.line]),
+    [
+      ['vertexShader', 'vertex', 2],
+      ['fragmentShader', 'fragment', 6],
+    ],
+  );
   assert.equal(tags[0].text, '\nvoid main() {\n}\n');
   assert.equal(PAGE.slice(tags[1].start, tags[1].end), tags[1].text);
 });
@@ -37,7 +43,10 @@ test('blankShaders and replaceShaders touch only the shader tags', () => {
 });
 
 test('outsideShaders: n tags give n + 1 parts, each with the line it starts on', () => {
-  assert.deepEqual(outsideShaders(PAGE).map((p) => p.line), [1, 5, 6]);
+  assert.deepEqual(
+    outsideShaders(PAGE).map((p) => p.line),
+    [1, 5, 6],
+  );
 });
 
 const UNSAFE = [
@@ -56,20 +65,42 @@ for (const { text, why } of UNSAFE) {
 
 const DIFFS = [
   { name: 'same', a: 'x\ny', b: 'x\ny', expect: [] },
-  { name: 'one line changed', a: 'x\ny\nz', b: 'x\nY\nz', expect: [['added', 2], ['removed', 2]] },
+  {
+    name: 'one line changed',
+    a: 'x\ny\nz',
+    b: 'x\nY\nz',
+    expect: [
+      ['added', 2],
+      ['removed', 2],
+    ],
+  },
   { name: 'line added', a: 'x\nz', b: 'x\ny\nz', expect: [['added', 2]] },
   { name: 'line removed', a: 'x\ny\nz', b: 'x\nz', expect: [['removed', 2]] },
 ];
 for (const { name, a, b, expect } of DIFFS) {
   test(`lineChanges: ${name}`, () => {
-    assert.deepEqual(lineChanges(a, b).map((c) => [c.kind, c.line]).sort(), expect.sort());
+    assert.deepEqual(
+      lineChanges(a, b)
+        .map((c) => [c.kind, c.line])
+        .sort(),
+      expect.sort(),
+    );
   });
 }
 
 test('outsideChanges ignores longer shaders and reports edits at the hand-in page line', () => {
-  const student = PAGE.replace('void main() {\n}', 'void main() {\n  // more\n  // lines\n}').replace('startLab({});', 'startLab({ hacked: 1 });');
+  const student = PAGE.replace('void main() {\n}', 'void main() {\n  // more\n  // lines\n}').replace(
+    'startLab({});',
+    'startLab({ hacked: 1 });',
+  );
   const changes = outsideChanges(blankShaders(PAGE), student);
-  assert.deepEqual(changes.map((c) => [c.kind, c.line]), [['added', 9], ['removed', 7]]);
+  assert.deepEqual(
+    changes.map((c) => [c.kind, c.line]),
+    [
+      ['added', 9],
+      ['removed', 7],
+    ],
+  );
   assert.match(describeChanges(changes), /line 9 added or changed; line 7 of the kit removed or changed/);
   assert.deepEqual(outsideChanges(PAGE, PAGE.replace('gl_FragColor = vec4(1.0);', 'gl_FragColor = vec4(0.5);')), []);
 });
@@ -79,14 +110,26 @@ test('lineRanges joins runs', () => {
   assert.equal(lineRanges([2]), 'line 2');
 });
 
-const GOOD = { group: '7', authors: [{ name: 'Ana García', hours: '10,5' }, { name: 'Luis', hours: '8' }], decisions: 'Ninguna.', sources: 'Solo el guion.' };
+const GOOD = {
+  group: '7',
+  authors: [
+    { name: 'Ana García', hours: '10,5' },
+    { name: 'Luis', hours: '8' },
+  ],
+  decisions: 'Ninguna.',
+  sources: 'Solo el guion.',
+};
 const README_CASES = [
   { name: 'complete', fields: GOOD, problems: [] },
   { name: 'no group', fields: { ...GOOD, group: '' }, problems: [/group number/] },
   { name: 'group not a number', fields: { ...GOOD, group: 'siete' }, problems: [/group number/] },
   { name: 'no authors', fields: { ...GOOD, authors: [{ name: '', hours: '' }] }, problems: [/At least one author/] },
   { name: 'author without hours', fields: { ...GOOD, authors: [{ name: 'Ana', hours: '' }] }, problems: [/Ana: hours/] },
-  { name: 'hours not a number', fields: { ...GOOD, authors: [{ name: 'Ana', hours: 'mucho' }] }, problems: [/hours spent must be a number/] },
+  {
+    name: 'hours not a number',
+    fields: { ...GOOD, authors: [{ name: 'Ana', hours: 'mucho' }] },
+    problems: [/hours spent must be a number/],
+  },
   { name: 'hours without a name', fields: { ...GOOD, authors: [{ name: '', hours: '3' }] }, problems: [/Author 1: the name/] },
   { name: 'no decisions', fields: { ...GOOD, decisions: '  ' }, problems: [/Design decisions/] },
   { name: 'no sources', fields: { ...GOOD, sources: '' }, problems: [/Sources consulted/] },
@@ -105,7 +148,15 @@ for (const { name, fields, problems } of README_CASES) {
 test('formatReadme and parseReadme round-trip the fields', () => {
   const text = formatReadme(GOOD);
   assert.match(text, /^# VID práctica 03 — Grupo 07/);
-  assert.deepEqual(parseReadme(text), { group: 7, authors: [{ name: 'Ana García', hours: 10.5 }, { name: 'Luis', hours: 8 }], decisions: 'Ninguna.', sources: 'Solo el guion.' });
+  assert.deepEqual(parseReadme(text), {
+    group: 7,
+    authors: [
+      { name: 'Ana García', hours: 10.5 },
+      { name: 'Luis', hours: 8 },
+    ],
+    decisions: 'Ninguna.',
+    sources: 'Solo el guion.',
+  });
   assert.equal(parseHours('12.5 h'), 12.5);
   assert.ok(Number.isNaN(parseHours('doce')));
 });
@@ -121,7 +172,12 @@ test('hand-in names and groups', () => {
 const lessonPages = () => Object.fromEntries(['phong.html', 'envMapping.html', 'normalMapping.html'].map((p) => [p, PAGE]));
 
 test('buildHandin: exactly the three lesson pages and README.md, named for the group', () => {
-  const { fileName, bytes, problems } = buildHandin({ group: '7', pages: { ...lessonPages(), 'simpleTexture.html': PAGE }, readme: formatReadme(GOOD), manifest: null });
+  const { fileName, bytes, problems } = buildHandin({
+    group: '7',
+    pages: { ...lessonPages(), 'simpleTexture.html': PAGE },
+    readme: formatReadme(GOOD),
+    manifest: null,
+  });
   assert.deepEqual(problems, []);
   assert.equal(fileName, 'VID_practica03_Grupo07.zip');
   const entries = unzipSync(bytes);
@@ -131,7 +187,11 @@ test('buildHandin: exactly the three lesson pages and README.md, named for the g
 
 const REFUSALS = [
   { name: 'a missing page', pages: () => ({ ...lessonPages(), 'phong.html': undefined }), expect: /phong\.html was not found/ },
-  { name: 'a page without shader tags', pages: () => ({ ...lessonPages(), 'phong.html': '<html></html>' }), expect: /phong\.html: the shader tags/ },
+  {
+    name: 'a page without shader tags',
+    pages: () => ({ ...lessonPages(), 'phong.html': '<html></html>' }),
+    expect: /phong\.html: the shader tags/,
+  },
   { name: 'an empty readme', pages: lessonPages, readme: '', expect: /At least one author/ },
   { name: 'a readme for another group', pages: lessonPages, readme: formatReadme({ ...GOOD, group: '8' }), expect: /readme says group 8/ },
 ];
@@ -139,7 +199,10 @@ for (const { name, pages, readme = formatReadme(GOOD), expect } of REFUSALS) {
   test(`buildHandin refuses ${name}`, () => {
     const result = buildHandin({ group: '7', pages: pages(), readme });
     assert.equal(result.bytes, null);
-    assert.ok(result.problems.some((p) => expect.test(p.en)), JSON.stringify(result.problems));
+    assert.ok(
+      result.problems.some((p) => expect.test(p.en)),
+      JSON.stringify(result.problems),
+    );
   });
 }
 

@@ -76,7 +76,10 @@ test('the stripped lesson pages hold no answer', () => {
 test('the kit as built ships no answer, and a formula slipped into js/ stops the build at its line', () => {
   const files = kitFiles(ROOT);
   assert.deepEqual(findLeaks(files), []);
-  assert.ok(![...files.keys()].some((f) => f.startsWith('research/') || f.startsWith('course/grade/') || f.startsWith('course/kit/')), 'no research, grader or kit-builder code');
+  assert.ok(
+    ![...files.keys()].some((f) => f.startsWith('research/') || f.startsWith('course/grade/') || f.startsWith('course/kit/')),
+    'no research, grader or kit-builder code',
+  );
   const tampered = new Map(files);
   tampered.set('js/debug-views.js', `${files.get('js/debug-views.js')}\nconst leak = \`vec3 r = reflect(v, n);\`;\n`);
   const line = String(tampered.get('js/debug-views.js')).split('\n').length - 1;

@@ -16,8 +16,18 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..')
 
 const STRIP_CASES = [
   { name: 'no markers', input: 'a\nb', output: 'a\nb', blocks: 0 },
-  { name: 'one block', input: 'a\n  // TODO x\n  // BEGIN SOLUTION\n  s1\n  s2\n  // END SOLUTION\nb', output: 'a\n  // TODO x\nb', blocks: 1 },
-  { name: 'two blocks', input: '// BEGIN SOLUTION\nx\n// END SOLUTION\nkeep\n// BEGIN SOLUTION\ny\n// END SOLUTION', output: 'keep', blocks: 2 },
+  {
+    name: 'one block',
+    input: 'a\n  // TODO x\n  // BEGIN SOLUTION\n  s1\n  s2\n  // END SOLUTION\nb',
+    output: 'a\n  // TODO x\nb',
+    blocks: 1,
+  },
+  {
+    name: 'two blocks',
+    input: '// BEGIN SOLUTION\nx\n// END SOLUTION\nkeep\n// BEGIN SOLUTION\ny\n// END SOLUTION',
+    output: 'keep',
+    blocks: 2,
+  },
   { name: 'marker with a trailing note', input: 'a\n// BEGIN SOLUTION (section 3)\nx\n// END SOLUTION\nb', output: 'a\nb', blocks: 1 },
 ];
 
@@ -29,20 +39,28 @@ for (const { name, input, output, blocks } of STRIP_CASES) {
 
 const BAD_MARKERS = [
   { name: 'END without BEGIN', input: 'a\n// END SOLUTION', line: 2, message: /END SOLUTION without a BEGIN/ },
-  { name: 'nested BEGIN', input: '// BEGIN SOLUTION\n// BEGIN SOLUTION\n// END SOLUTION', line: 2, message: /cannot nest.*line 1|opened at line 1/ },
+  {
+    name: 'nested BEGIN',
+    input: '// BEGIN SOLUTION\n// BEGIN SOLUTION\n// END SOLUTION',
+    line: 2,
+    message: /cannot nest.*line 1|opened at line 1/,
+  },
   { name: 'never closed', input: 'a\nb\n// BEGIN SOLUTION\nx', line: 3, message: /never closed/ },
   { name: 'malformed marker', input: 'a\n/* BEGIN SOLUTION */\nx', line: 2, message: /malformed marker/ },
 ];
 
 for (const { name, input, line, message } of BAD_MARKERS) {
   test(`stripSolutions refuses ${name}, naming file and line`, () => {
-    assert.throws(() => stripSolutions(input, 'phong.html'), (err) => {
-      assert.ok(err instanceof MarkerError);
-      assert.equal(err.line, line);
-      assert.match(err.message, new RegExp(`^course/kit/markers\\.js: phong\\.html:${line}: `));
-      assert.match(err.message, message);
-      return true;
-    });
+    assert.throws(
+      () => stripSolutions(input, 'phong.html'),
+      (err) => {
+        assert.ok(err instanceof MarkerError);
+        assert.equal(err.line, line);
+        assert.match(err.message, new RegExp(`^course/kit/markers\\.js: phong\\.html:${line}: `));
+        assert.match(err.message, message);
+        return true;
+      },
+    );
   });
 }
 
@@ -61,9 +79,21 @@ test('the repository pages strip cleanly and keep their TODO and placeholder', (
 // it is the kit page but for the shader text, else into the kit page.
 const TAG = (stage, id, text) => `<script type="x-shader/x-${stage}" id="${id}">${text}</script>`;
 const SWAP_CASES = [
-  { name: 'solution blocks inside the shaders only', solution: `<p>a</p>\n${TAG('vertex', 'vertexShader', 'v;\n// BEGIN SOLUTION\nx;\n// END SOLUTION\n')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go()</script>`, expect: true },
-  { name: 'a solution block in the page script', solution: `${TAG('vertex', 'vertexShader', 'v;')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go();\n// BEGIN SOLUTION\nanswer();\n// END SOLUTION\n</script>`, expect: false },
-  { name: 'a solution block around a whole shader tag', solution: `${TAG('vertex', 'vertexShader', 'v;')}\n// BEGIN SOLUTION\n${TAG('fragment', 'fragmentShader', 'f;')}\n// END SOLUTION\n<script>go()</script>`, expect: false },
+  {
+    name: 'solution blocks inside the shaders only',
+    solution: `<p>a</p>\n${TAG('vertex', 'vertexShader', 'v;\n// BEGIN SOLUTION\nx;\n// END SOLUTION\n')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go()</script>`,
+    expect: true,
+  },
+  {
+    name: 'a solution block in the page script',
+    solution: `${TAG('vertex', 'vertexShader', 'v;')}\n${TAG('fragment', 'fragmentShader', 'f;')}\n<script>go();\n// BEGIN SOLUTION\nanswer();\n// END SOLUTION\n</script>`,
+    expect: false,
+  },
+  {
+    name: 'a solution block around a whole shader tag',
+    solution: `${TAG('vertex', 'vertexShader', 'v;')}\n// BEGIN SOLUTION\n${TAG('fragment', 'fragmentShader', 'f;')}\n// END SOLUTION\n<script>go()</script>`,
+    expect: false,
+  },
 ];
 for (const { name, solution, expect } of SWAP_CASES) {
   test(`onlyShadersDiffer: ${name} -> ${expect}`, () => {
@@ -80,7 +110,7 @@ const SPECIFIERS = [
   { name: 'named import', source: "import { a } from './a.js';", expect: ['./a.js'] },
   { name: 'multi-line import', source: "import {\n  a,\n  b,\n} from 'three';", expect: ['three'] },
   { name: 'side-effect import', source: "import './side.js';", expect: ['./side.js'] },
-  { name: 're-export', source: "export * from './x.js';\nexport { y } from \"./y.js\";", expect: ['./x.js', './y.js'] },
+  { name: 're-export', source: 'export * from \'./x.js\';\nexport { y } from "./y.js";', expect: ['./x.js', './y.js'] },
   { name: 'dynamic import of a literal', source: "const m = await import('./lazy.js');", expect: ['./lazy.js'] },
   { name: 'commented-out imports are ignored', source: "// import x from './no.js';\n/* import y from './no2.js'; */", expect: [] },
   { name: 'a plain export is not an import', source: 'export { a, b };\nexport default 3;', expect: [] },
@@ -118,7 +148,11 @@ test('the closure of the lesson pages reaches three.core.js and the addons js/ i
     assert.ok(files.includes(expected), `the kit should ship ${expected}`);
   }
   assert.ok(!files.includes('node_modules/three/build/three.webgpu.js'), 'the kit should not ship three.webgpu.js');
-  assert.deepEqual(files.filter((f) => !f.startsWith('node_modules/')), [], 'only node_modules files are computed: the project files are the shipped tree');
+  assert.deepEqual(
+    files.filter((f) => !f.startsWith('node_modules/')),
+    [],
+    'only node_modules files are computed: the project files are the shipped tree',
+  );
 });
 
 test('importClosure follows inline modules and reports a missing file by name', () => {
@@ -129,10 +163,19 @@ test('importClosure follows inline modules and reports a missing file by name', 
     fs.writeFileSync(path.join(tmp, 'c.js'), 'export const c = 1;\n');
     const page = path.join(tmp, 'p.html');
     const html = '<script type="module">import "./a.js";</script>';
-    const files = importClosure(inlineModules(html).map((source) => ({ file: page, source })), browserResolver(importMapOf(html), tmp));
-    assert.deepEqual(files.map((f) => path.basename(f)), ['a.js', 'b.js', 'c.js']);
+    const files = importClosure(
+      inlineModules(html).map((source) => ({ file: page, source })),
+      browserResolver(importMapOf(html), tmp),
+    );
+    assert.deepEqual(
+      files.map((f) => path.basename(f)),
+      ['a.js', 'b.js', 'c.js'],
+    );
     fs.rmSync(path.join(tmp, 'c.js'));
-    assert.throws(() => importClosure([{ file: path.join(tmp, 'a.js') }], browserResolver({}, tmp)), /c\.js is imported but does not exist/);
+    assert.throws(
+      () => importClosure([{ file: path.join(tmp, 'a.js') }], browserResolver({}, tmp)),
+      /c\.js is imported but does not exist/,
+    );
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }
@@ -173,7 +216,10 @@ test('buildKit with a bad marker fails naming the file and line, and leaves the 
     const begins = phong.map((l, i) => (/BEGIN SOLUTION/.test(l) ? i + 1 : 0)).filter(Boolean);
     fs.mkdirSync(path.join(out, 'practica03-kit'), { recursive: true });
     fs.writeFileSync(path.join(out, 'practica03-kit', 'old.txt'), 'previous kit');
-    await assert.rejects(buildKit({ root, out }), new RegExp(`phong\\.html:${begins[1]}: BEGIN SOLUTION inside the block opened at line ${begins[0]}`));
+    await assert.rejects(
+      buildKit({ root, out }),
+      new RegExp(`phong\\.html:${begins[1]}: BEGIN SOLUTION inside the block opened at line ${begins[0]}`),
+    );
     assert.deepEqual(fs.readdirSync(out), ['practica03-kit'], 'no temporary folder or zip left behind');
     assert.equal(fs.readFileSync(path.join(out, 'practica03-kit', 'old.txt'), 'utf8'), 'previous kit');
   } finally {

@@ -22,16 +22,47 @@ const SIZE = '128x128';
 const MESHES = [{}, { mesh: 'teapot', camera: '0.8,1.0,2.0' }];
 // The research room's options, each alone (README, "Test API").
 const RESEARCH = {
-  phong: [{ shading: 'gouraud' }, { precision: 'mediump' }, { srgb: 'gamma22' }, { sphereSegments: 64 }, { mipmaps: 0 }, { errorView: 1 }, { stats: 1 }, { strictMath: 1 }],
+  phong: [
+    { shading: 'gouraud' },
+    { precision: 'mediump' },
+    { srgb: 'gamma22' },
+    { sphereSegments: 64 },
+    { mipmaps: 0 },
+    { errorView: 1 },
+    { stats: 1 },
+    { strictMath: 1 },
+  ],
   envMapping: [{ mipmaps: 0 }, { stats: 1 }, { strictMath: 1 }, { shading: 'gouraud' }],
-  normalMapping: [{ precision: 'mediump' }, { srgb: 'gamma22' }, { mipmaps: 0 }, { errorView: 1 }, { stats: 1 }, { strictMath: 1 }, { shading: 'gouraud' }],
+  normalMapping: [
+    { precision: 'mediump' },
+    { srgb: 'gamma22' },
+    { mipmaps: 0 },
+    { errorView: 1 },
+    { stats: 1 },
+    { strictMath: 1 },
+    { shading: 'gouraud' },
+  ],
 };
 // The shipped options: every one the README documents, at the ends of the sliders.
 const SHIPPED = [
-  { axes: 0 }, { wireframe: 1 }, { normals: 1 }, { fixLights: 1 }, { showEnvironment: 1 }, { showTangents: 1 },
-  { exposure: 10 }, { exposure: 18 }, { roughness: -16 }, { roughness: 0 }, { bumpiness: -4 }, { bumpiness: 4 },
-  { normalLength: 0.5 }, { texture: 'data/textures/uvgrid.png' }, { texture: 'none' }, { normalMap: 'none' },
-  { lights: '3,3,3,1,1,1' }, { camera: '0,0,2' },
+  { axes: 0 },
+  { wireframe: 1 },
+  { normals: 1 },
+  { fixLights: 1 },
+  { showEnvironment: 1 },
+  { showTangents: 1 },
+  { exposure: 10 },
+  { exposure: 18 },
+  { roughness: -16 },
+  { roughness: 0 },
+  { bumpiness: -4 },
+  { bumpiness: 4 },
+  { normalLength: 0.5 },
+  { texture: 'data/textures/uvgrid.png' },
+  { texture: 'none' },
+  { normalMap: 'none' },
+  { lights: '3,3,3,1,1,1' },
+  { camera: '0,0,2' },
   ...['normals', 'uvs', 'tangents', 'bitangents', 'lightVector'].map((debugView) => ({ debugView })),
 ];
 const LESSONS = Object.keys(RESEARCH);
@@ -96,8 +127,14 @@ async function warm(session, page) {
 const pages = new Map();
 function pagesOf(lesson) {
   if (!pages.has(lesson)) {
-    pages.set(lesson, Promise.all([warm(solution, lesson), warm(kit, lesson)])
-      .then(([answers, kitPage]) => ({ answers, kitPage, tab: reloading(kit, lesson) })));
+    pages.set(
+      lesson,
+      Promise.all([warm(solution, lesson), warm(kit, lesson)]).then(([answers, kitPage]) => ({
+        answers,
+        kitPage,
+        tab: reloading(kit, lesson),
+      })),
+    );
   }
   return pages.get(lesson);
 }
@@ -126,7 +163,10 @@ for (const lesson of LESSONS) {
       // which gives the bytes a page loaded at that address draws (tests/harness/scenes.js's
       // coldCheck proves it on the pages), and here each option's fresh load below must equal it.
       const placeholder = await kitPage.draw({ ...scene, axes: 0 });
-      assert.ok(magentaShare(placeholder) > 0.9, `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`);
+      assert.ok(
+        magentaShare(placeholder) > 0.9,
+        `${lesson} ${JSON.stringify(scene)}: ${(100 * magentaShare(placeholder)).toFixed(1)}% of the mesh magenta`,
+      );
       assert.ok(!compareImages(answer, placeholder).pass, `${lesson} ${JSON.stringify(scene)}: the skeleton draws the solution's picture`);
       placeholders.push(placeholder);
     }
@@ -138,8 +178,14 @@ for (const lesson of LESSONS) {
       const { image, notices } = await tab.load({ ...scene, axes: 0, ...option });
       const [key] = Object.keys(option);
       const what = `${lesson} ${JSON.stringify({ ...scene, ...option })}`;
-      assert.ok(Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0, `${what} draws something other than the placeholder`);
-      assert.ok(notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)), `${what}: no notice naming ${key}: ${notices.join(' | ')}`);
+      assert.ok(
+        Buffer.compare(Buffer.from(image.data), Buffer.from(placeholders[i % MESHES.length].data)) === 0,
+        `${what} draws something other than the placeholder`,
+      );
+      assert.ok(
+        notices.some((n) => n.includes(`${key}=`) && /student kit|kit del estudiante/.test(n)),
+        `${what}: no notice naming ${key}: ${notices.join(' | ')}`,
+      );
     }
   });
 

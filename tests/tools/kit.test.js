@@ -31,7 +31,11 @@ let built;
 before(async () => {
   // One render worker (npm run kit uses two, for the wall clock): the suite is CPU-bound, and a
   // second browser is a launch more for the same three pages.
-  built = await buildKit({ root: ROOT, out: tmp, renderReferences: (dir) => renderReferenceSet({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }) });
+  built = await buildKit({
+    root: ROOT,
+    out: tmp,
+    renderReferences: (dir) => renderReferenceSet({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
+  });
   lab = await startLab({ root: kitDir });
 });
 after(async () => {
@@ -39,23 +43,54 @@ after(async () => {
   fs.rmSync(tmp, { recursive: true, force: true });
 });
 
-const walk = (dir, rel = '') => fs.readdirSync(path.join(dir, rel), { withFileTypes: true })
-  .flatMap((e) => (e.isDirectory() ? walk(dir, path.posix.join(rel, e.name)) : [path.posix.join(rel, e.name)]));
+const walk = (dir, rel = '') =>
+  fs
+    .readdirSync(path.join(dir, rel), { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? walk(dir, path.posix.join(rel, e.name)) : [path.posix.join(rel, e.name)]));
 
 test('the kit folder and zip hold the same files, and none holds solution markers', () => {
   const files = walk(kitDir).sort();
   const entries = unzipSync(fs.readFileSync(built.zip));
-  assert.deepEqual(Object.keys(entries).map((n) => n.slice(KIT_NAME.length + 1)).sort(), files);
+  assert.deepEqual(
+    Object.keys(entries)
+      .map((n) => n.slice(KIT_NAME.length + 1))
+      .sort(),
+    files,
+  );
   for (const [name, bytes] of Object.entries(entries)) {
     if (/\.(html|js|mjs|json|md|css)$/.test(name)) assert.doesNotMatch(strFromU8(bytes), /BEGIN SOLUTION|END SOLUTION/, name);
   }
-  for (const needed of ['README.md', 'simpleTexture.html', 'js/lab.js', 'data/meshes/sphere.obj', 'handin/index.html', 'handin/kit-manifest.json', 'handin/references/phong/default.png', 'node_modules/fflate/esm/browser.js']) {
+  for (const needed of [
+    'README.md',
+    'simpleTexture.html',
+    'js/lab.js',
+    'data/meshes/sphere.obj',
+    'handin/index.html',
+    'handin/kit-manifest.json',
+    'handin/references/phong/default.png',
+    'node_modules/fflate/esm/browser.js',
+  ]) {
     assert.ok(files.includes(needed), `the kit has ${needed}`);
   }
   // The student's tree is the repository's shipped tree: no course/, infra/ or tools/ in it.
   const top = [...new Set(files.map((f) => f.split('/')[0]))].sort();
-  assert.deepEqual(top, ['README.md', 'data', 'envMapping.html', 'handin', 'js', 'node_modules', 'normalMapping.html', 'package.json', 'phong.html', 'simpleTexture.html']);
-  assert.equal(fs.readFileSync(path.join(kitDir, 'simpleTexture.html'), 'utf8'), fs.readFileSync(path.join(ROOT, 'simpleTexture.html'), 'utf8'), 'simpleTexture.html is complete');
+  assert.deepEqual(top, [
+    'README.md',
+    'data',
+    'envMapping.html',
+    'handin',
+    'js',
+    'node_modules',
+    'normalMapping.html',
+    'package.json',
+    'phong.html',
+    'simpleTexture.html',
+  ]);
+  assert.equal(
+    fs.readFileSync(path.join(kitDir, 'simpleTexture.html'), 'utf8'),
+    fs.readFileSync(path.join(ROOT, 'simpleTexture.html'), 'utf8'),
+    'simpleTexture.html is complete',
+  );
 });
 
 const centre = (png) => {
@@ -106,7 +141,13 @@ test('the hand-in page refuses to build with empty fields, saying what to fill i
     await page.click('#build');
     await page.waitForSelector('#problems li', { timeout: 120_000 });
     const text = await problemsText(page);
-    for (const expected of [/Falta el número de grupo/, /group number is missing/, /At least one author/, /Design decisions are missing/, /Sources consulted are missing/]) {
+    for (const expected of [
+      /Falta el número de grupo/,
+      /group number is missing/,
+      /At least one author/,
+      /Design decisions are missing/,
+      /Sources consulted are missing/,
+    ]) {
       assert.match(text, expected);
     }
   } finally {
@@ -151,10 +192,16 @@ test('a solved kit: the self-check matches the references, the zip downloads and
   let zipFile;
   try {
     await page.click('#check');
-    await page.waitForFunction((n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'),
-      { timeout: 240_000 }, Object.values(JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages).flat().length);
+    await page.waitForFunction(
+      (n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'),
+      { timeout: 240_000 },
+      Object.values(JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages).flat().length,
+    );
     const verdicts = await innerTexts(page, '.scene figcaption');
-    assert.ok(verdicts.every((v) => /matches/.test(v)), verdicts.join('\n'));
+    assert.ok(
+      verdicts.every((v) => /matches/.test(v)),
+      verdicts.join('\n'),
+    );
     await fillForm(page, 7);
     const saved = await download(page, path.join(tmp, 'downloads'), () => page.click('#build'), { timeout: 120_000 });
     assert.equal(saved.name, 'VID_practica03_Grupo07.zip');
@@ -167,7 +214,10 @@ test('a solved kit: the self-check matches the references, the zip downloads and
   assert.match(strFromU8(entries['README.md']), /- Ana García: 12\.5 h/);
   const scenes = path.join(tmp, 'scenes.json');
   const one = (name, params = {}) => [{ name, points: 1, params }];
-  fs.writeFileSync(scenes, JSON.stringify({ size: '256x256', pages: { phong: one('default'), envMapping: one('default'), normalMapping: one('default') } }));
+  fs.writeFileSync(
+    scenes,
+    JSON.stringify({ size: '256x256', pages: { phong: one('default'), envMapping: one('default'), normalMapping: one('default') } }),
+  );
   // One hand-in: one render worker (a second would only open pages of its own).
   const { rows } = await grade({ inputs: [zipFile], out: path.join(tmp, 'grading'), sceneFiles: [scenes], jobs: 1 });
   assert.equal(rows[0].total, 100, rows[0].reason);

@@ -26,7 +26,11 @@ const CASES = [
   { name: 'the object a different colour', actual: () => image(64, 64, disc(32, 32, 20, [150, 180, 160])), pass: false },
   { name: 'the object missing (a shader that does not compile)', actual: () => image(64, 64), pass: false },
   // A thin extra feature is only seen from the student's side: both directions are needed.
-  { name: 'an extra one-pixel line', actual: () => image(64, 64, (x, y) => (x === 5 ? [255, 255, 255] : disc(32, 32, 20, [200, 180, 160])(x, y))), pass: false },
+  {
+    name: 'an extra one-pixel line',
+    actual: () => image(64, 64, (x, y) => (x === 5 ? [255, 255, 255] : disc(32, 32, 20, [200, 180, 160])(x, y))),
+    pass: false,
+  },
 ];
 
 for (const { name, actual, pass, off, mean } of CASES) {

@@ -28,9 +28,15 @@ export async function resolve(specifier, context, next) {
 }
 `;
 
-const run = (command, args, env = {}, cwd = repo) => spawnSync(command, args, { cwd, encoding: 'utf8', timeout: 300_000, env: { ...process.env, ...env } });
+const run = (command, args, env = {}, cwd = repo) =>
+  spawnSync(command, args, { cwd, encoding: 'utf8', timeout: 300_000, env: { ...process.env, ...env } });
 // The modules one run of the CLI resolved, as paths inside the copy.
-const resolvedBy = (log) => fs.readFileSync(log, 'utf8').trim().split('\n').map((url) => path.relative(repo, fileURLToPath(url)));
+const resolvedBy = (log) =>
+  fs
+    .readFileSync(log, 'utf8')
+    .trim()
+    .split('\n')
+    .map((url) => path.relative(repo, fileURLToPath(url)));
 
 const runs = {};
 before(() => {
@@ -49,7 +55,10 @@ before(() => {
   const handins = path.join(tmp, 'handins');
   fs.mkdirSync(handins);
   const { solution } = readKitPages(ROOT);
-  fs.writeFileSync(path.join(handins, 'VID_practica03_Grupo01.zip'), zipFiles({ ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'README.md': readmeFor(1) }));
+  fs.writeFileSync(
+    path.join(handins, 'VID_practica03_Grupo01.zip'),
+    zipFiles({ ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'README.md': readmeFor(1) }),
+  );
   fs.writeFileSync(path.join(tmp, 'scenes.json'), JSON.stringify(SCENES));
   fs.writeFileSync(path.join(tmp, 'hooks.mjs'), HOOKS);
   fs.writeFileSync(path.join(tmp, 'register.mjs'), "import { register } from 'node:module';\nregister('./hooks.mjs', import.meta.url);\n");
@@ -59,7 +68,11 @@ before(() => {
     fs.writeFileSync(log, '');
     const env = { NODE_OPTIONS: `--import=${pathToFileURL(path.join(tmp, 'register.mjs'))}`, RESOLVED_LOG: log };
     const out = path.join(tmp, name);
-    runs[name] = { out, log, ...run('npm', ['run', 'grade', '--', handins, '--out', out, '--jobs', '1', '--scenes', path.join(tmp, 'scenes.json'), ...extra], env) };
+    runs[name] = {
+      out,
+      log,
+      ...run('npm', ['run', 'grade', '--', handins, '--out', out, '--jobs', '1', '--scenes', path.join(tmp, 'scenes.json'), ...extra], env),
+    };
   };
   if (runs.install.status !== 0) return;
   grade('plain', []);
@@ -85,10 +98,13 @@ test('npm run grade grades a hand-in with the run-time dependencies alone: exit 
 test('a grading without Moodle input loads no module of course/moodle/', () => {
   const modules = resolvedBy(runs.plain.log);
   assert.ok(modules.includes(path.join('course', 'grade', 'grade.js')), 'the hook saw the grader');
-  assert.deepEqual(modules.filter((m) => m.startsWith(`course${path.sep}moodle${path.sep}`)), []);
+  assert.deepEqual(
+    modules.filter((m) => m.startsWith(`course${path.sep}moodle${path.sep}`)),
+    [],
+  );
 });
 
-test('with --worksheet the CLI goes through the Moodle adapter, which refuses a worksheet not Moodle\'s', () => {
+test("with --worksheet the CLI goes through the Moodle adapter, which refuses a worksheet not Moodle's", () => {
   const { status, stderr, out } = runs.moodle;
   assert.equal(status, 1, stderr);
   assert.match(stderr, /not a Moodle grading worksheet's in English or Spanish/);

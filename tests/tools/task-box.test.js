@@ -27,7 +27,11 @@ const FORBIDDEN = [
 const boxesOf = (html) => [...html.matchAll(/<details class="lab-task"[^>]*>([\s\S]*?)<\/details>/g)].map((m) => m[1]);
 const shadersOf = (html) => [...html.matchAll(/<script type="x-shader\/[^"]*"[^>]*>([\s\S]*?)<\/script>/g)].map((m) => m[1]).join('\n');
 const controlsOf = (html) => [...(html.match(/controls:\s*\[([^\]]*)\]/)?.[1] ?? '').matchAll(/'(\w+)'/g)].map((m) => m[1]);
-const textOf = (fragment) => fragment.replace(/<[^>]+>/g, ' ').replace(/\s+/g, ' ').trim();
+const textOf = (fragment) =>
+  fragment
+    .replace(/<[^>]+>/g, ' ')
+    .replace(/\s+/g, ' ')
+    .trim();
 
 /** What a page's boxes mention that its kit text does not hold: a list of strings, [] when none. */
 export function taskBoxProblems(kitHtml) {
@@ -38,11 +42,14 @@ export function taskBoxProblems(kitHtml) {
     for (const [, code] of box.matchAll(/<code>([\s\S]*?)<\/code>/g)) {
       for (const [token] of code.matchAll(/[A-Za-z_][\w.]*/g)) {
         if (PAGES.includes(token)) continue; // another page of the kit, named by its file
-        for (const name of token.split('.')) if (name && !known(name)) problems.push(`<code>${code}</code>: '${name}' is not in the kit page`);
+        for (const name of token.split('.'))
+          if (name && !known(name)) problems.push(`<code>${code}</code>: '${name}' is not in the kit page`);
       }
     }
     for (const { what, pattern } of FORBIDDEN) {
-      const sentence = textOf(box).split(/(?<=[.;:])\s+/).find((s) => pattern.test(s));
+      const sentence = textOf(box)
+        .split(/(?<=[.;:])\s+/)
+        .find((s) => pattern.test(s));
       if (sentence) problems.push(`mentions ${what}: "${sentence}"`);
     }
   }
@@ -51,7 +58,10 @@ export function taskBoxProblems(kitHtml) {
 
 for (const page of PAGES) {
   test(`${page}: the kit page has its two task boxes (es, en) and they mention only what it holds`, () => {
-    assert.deepEqual([...kit[page].matchAll(/<details class="lab-task" lang="(\w+)"/g)].map((m) => m[1]), ['es', 'en']);
+    assert.deepEqual(
+      [...kit[page].matchAll(/<details class="lab-task" lang="(\w+)"/g)].map((m) => m[1]),
+      ['es', 'en'],
+    );
     assert.deepEqual(taskBoxProblems(kit[page]), []);
   });
 }
@@ -62,19 +72,31 @@ const ENV_ES = '<li>Lee el color con <code>textureCube(environmentMap, r)</code>
 const ENV_EN = '<li>Read the colour with <code>textureCube(environmentMap, r)</code>. <code>exposure</code> is not used here.</li>';
 const FLAGGED = [
   {
-    name: 'a pointer to the solution comment (es)', page: 'envMapping.html', from: ENV_ES, problem: /mentions the solution/,
+    name: 'a pointer to the solution comment (es)',
+    page: 'envMapping.html',
+    from: ENV_ES,
+    problem: /mentions the solution/,
     to: '<li>Lee el color con <code>textureCube(environmentMap, r)</code>; mira el comentario de la solución sobre el eje x de three.js. <code>exposure</code> no se usa aquí.</li>',
   },
   {
-    name: "three.js's x axis (en)", page: 'envMapping.html', from: ENV_EN, problem: /mentions three\.js/,
+    name: "three.js's x axis (en)",
+    page: 'envMapping.html',
+    from: ENV_EN,
+    problem: /mentions three\.js/,
     to: "<li>Read the colour with <code>textureCube(environmentMap, r)</code>, minding three.js's x axis for cube maps. <code>exposure</code> is not used here.</li>",
   },
   {
-    name: 'a name only the solution declares', page: 'envMapping.html', from: ENV_EN, problem: /'normalLength2' is not in the kit page/,
+    name: 'a name only the solution declares',
+    page: 'envMapping.html',
+    from: ENV_EN,
+    problem: /'normalLength2' is not in the kit page/,
     to: '<li>Read the colour with <code>textureCube(environmentMap, r)</code>, guarding <code>normalLength2</code>. <code>exposure</code> is not used here.</li>',
   },
   {
-    name: 'an identifier the page never declares', page: 'phong.html', from: '<code>roughness</code> holds 1/m.', problem: /'shininess' is not in the kit page/,
+    name: 'an identifier the page never declares',
+    page: 'phong.html',
+    from: '<code>roughness</code> holds 1/m.',
+    problem: /'shininess' is not in the kit page/,
     to: '<code>shininess</code> holds 1/m.',
   },
 ];
@@ -83,6 +105,9 @@ for (const { name, page, from, to, problem } of FLAGGED) {
   test(`task boxes: ${page} with ${name} is flagged`, () => {
     assert.equal(kit[page].split(from).length, 2, `"${from}" should be once in the kit ${page}; update this case`);
     const problems = taskBoxProblems(kit[page].replace(from, to));
-    assert.ok(problems.some((p) => problem.test(p)), `expected ${problem} among ${JSON.stringify(problems)}`);
+    assert.ok(
+      problems.some((p) => problem.test(p)),
+      `expected ${problem} among ${JSON.stringify(problems)}`,
+    );
   });
 }

@@ -33,11 +33,19 @@ const UNIFORM_ROWS = {
   bumpiness: ['bumpiness'],
 };
 
-test('the rows name the contract\'s uniforms, each fed by one row', () => {
-  const named = Object.fromEntries(Object.entries(KEYS).map(([key, row]) => [key, uniformsOf(row)]).filter(([, u]) => u.length));
+test("the rows name the contract's uniforms, each fed by one row", () => {
+  const named = Object.fromEntries(
+    Object.entries(KEYS)
+      .map(([key, row]) => [key, uniformsOf(row)])
+      .filter(([, u]) => u.length),
+  );
   assert.deepEqual(named, UNIFORM_ROWS);
   assert.equal(KEYS.lights.define, 'NUM_LIGHTS');
-  assert.deepEqual(Object.keys(KEYS).filter((key) => KEYS[key].define), ['lights'], 'only the lights are arrays');
+  assert.deepEqual(
+    Object.keys(KEYS).filter((key) => KEYS[key].define),
+    ['lights'],
+    'only the lights are arrays',
+  );
 });
 
 const SHADER_VALUES = [
@@ -72,7 +80,11 @@ test('the shipped schema has no research key; with the plugin merged it reads th
   const shipped = createSchema(rows).parse(search);
   assert.deepEqual(shipped.unknown, ['shading', 'strictMath']);
   assert.ok(!Object.keys(RESEARCH_KEYS).some((k) => k in KEYS), 'no research key in js/keys.js');
-  const plugin = { name: 'research', keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([k, r]) => [k, { ...r, apply: () => true }])), install() {} };
+  const plugin = {
+    name: 'research',
+    keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([k, r]) => [k, { ...r, apply: () => true }])),
+    install() {},
+  };
   const offered = mergePlugin(plugin, { rows, folders: { ...FOLDERS }, strings: {}, lesson: 'envMapping' });
   assert.ok(!offered.includes('shading') && offered.includes('mipmaps'), 'envMapping offers mipmaps, not Gouraud');
   const merged = createSchema(rows).parse(search);
@@ -83,7 +95,11 @@ test('the shipped schema has no research key; with the plugin merged it reads th
 
 const BAD_PLUGINS = [
   ['no install', { name: 'x', keys: {} }, /exports default \{ name, keys, install/],
-  ['a key the page has', { name: 'x', keys: { exposure: { apply: () => true } }, install() {} }, /x declares 'exposure', which the page already has/],
+  [
+    'a key the page has',
+    { name: 'x', keys: { exposure: { apply: () => true } }, install() {} },
+    /x declares 'exposure', which the page already has/,
+  ],
   ['a row without apply', { name: 'x', keys: { glow: { default: 0 } }, install() {} }, /x: key 'glow' needs an apply\(key\) function/],
 ];
 for (const [name, plugin, message] of BAD_PLUGINS) {

@@ -20,14 +20,42 @@ const length = (a) => Math.hypot(...a);
 
 test('checkObj counts elements of valid files', () => {
   const cases = [
-    { name: 'faceted cube', text: FACETED_CUBE, want: { vertices: 8, texcoords: 4, normals: 6, faces: 6, triangles: 12, hasUVs: true, hasNormals: true } },
-    { name: 'bare quad', text: QUAD_BARE, want: { vertices: 4, texcoords: 0, normals: 0, faces: 2, triangles: 2, hasUVs: false, hasNormals: false } },
-    { name: 'negative indices, v//vn, CRLF', text: 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nvn 0 0 1\r\nf -3//-1 -2//-1 -1//-1\r\n', want: { vertices: 3, texcoords: 0, normals: 1, faces: 1, triangles: 1, hasUVs: false, hasNormals: true } },
-    { name: 'faces with and without vt', text: 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 2 3\n', want: { vertices: 3, texcoords: 1, normals: 0, faces: 2, triangles: 2, hasUVs: false, hasNormals: false } },
-    { name: 'line continuation, comments, w and colours', text: '# c\nv 0 0 0 1\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0\no thing\nf 1 2 \\\n 3\n', want: { vertices: 3, texcoords: 0, normals: 0, faces: 1, triangles: 1, hasUVs: false, hasNormals: false } },
-    { name: 'statements OBJLoader ignores', text: 'mtllib a.mtl\nvp 0.5\nconstructor 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\ns off\nusemtl m\nf 1 2 3\n', want: { vertices: 3, texcoords: 0, normals: 0, faces: 1, triangles: 1, hasUVs: false, hasNormals: false } },
-    { name: 'pentagon', text: 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 0 0\nf 1 2 3 4 5\n', want: { vertices: 5, texcoords: 0, normals: 0, faces: 1, triangles: 3, hasUVs: false, hasNormals: false } },
- ];
+    {
+      name: 'faceted cube',
+      text: FACETED_CUBE,
+      want: { vertices: 8, texcoords: 4, normals: 6, faces: 6, triangles: 12, hasUVs: true, hasNormals: true },
+    },
+    {
+      name: 'bare quad',
+      text: QUAD_BARE,
+      want: { vertices: 4, texcoords: 0, normals: 0, faces: 2, triangles: 2, hasUVs: false, hasNormals: false },
+    },
+    {
+      name: 'negative indices, v//vn, CRLF',
+      text: 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nvn 0 0 1\r\nf -3//-1 -2//-1 -1//-1\r\n',
+      want: { vertices: 3, texcoords: 0, normals: 1, faces: 1, triangles: 1, hasUVs: false, hasNormals: true },
+    },
+    {
+      name: 'faces with and without vt',
+      text: 'v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1 2 3\n',
+      want: { vertices: 3, texcoords: 1, normals: 0, faces: 2, triangles: 2, hasUVs: false, hasNormals: false },
+    },
+    {
+      name: 'line continuation, comments, w and colours',
+      text: '# c\nv 0 0 0 1\nv 1 0 0 0.5 0.5 0.5\nv 0 1 0\no thing\nf 1 2 \\\n 3\n',
+      want: { vertices: 3, texcoords: 0, normals: 0, faces: 1, triangles: 1, hasUVs: false, hasNormals: false },
+    },
+    {
+      name: 'statements OBJLoader ignores',
+      text: 'mtllib a.mtl\nvp 0.5\nconstructor 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\ns off\nusemtl m\nf 1 2 3\n',
+      want: { vertices: 3, texcoords: 0, normals: 0, faces: 1, triangles: 1, hasUVs: false, hasNormals: false },
+    },
+    {
+      name: 'pentagon',
+      text: 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 0 0\nf 1 2 3 4 5\n',
+      want: { vertices: 5, texcoords: 0, normals: 0, faces: 1, triangles: 3, hasUVs: false, hasNormals: false },
+    },
+  ];
   for (const { name, text, want } of cases) assert.deepEqual(checkObj(text), want, name);
 });
 
@@ -43,7 +71,10 @@ test('checkObj rejects broken files with exact messages', () => {
     [tri + 'vn 0 0 1\nf 1//1 2//1 3//9', 'OBJ: line 5: face refers to normal 9 of 1'],
     [tri + 'f 1/1 2/1 3/1', 'OBJ: line 4: face refers to texture coordinate 1 of 0'],
     [tri + 'f 1 2', 'OBJ: line 4: face has 2 vertices, needs at least 3'],
-    [tri + 'vt 0 0\nf 1/1 2 3/1', 'OBJ: line 5: face mixes corner forms ("1/1" and "2"); every corner needs the same v, v/vt, v//vn or v/vt/vn form'],
+    [
+      tri + 'vt 0 0\nf 1/1 2 3/1',
+      'OBJ: line 5: face mixes corner forms ("1/1" and "2"); every corner needs the same v, v/vt, v//vn or v/vt/vn form',
+    ],
     [tri + 'f 1 2 x', 'OBJ: line 4: face corner "x" is not of the form v, v/vt, v//vn or v/vt/vn (whole numbers)'],
     [tri + 'f 1 2 3.5', 'OBJ: line 4: face corner "3.5" is not of the form v, v/vt, v//vn or v/vt/vn (whole numbers)'],
     [tri + 'f 1/1/1/1 2 3', 'OBJ: line 4: face corner "1/1/1/1" is not of the form v, v/vt, v//vn or v/vt/vn (whole numbers)'],
@@ -60,7 +91,7 @@ test('checkObj rejects broken files with exact messages', () => {
     // the line number is that of the statement's first physical line
     ['v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 \\\n2 7', 'OBJ: line 4: face refers to vertex 7 of 3'],
     ['v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 \\\r\n2 7\r\n', 'OBJ: line 4: face refers to vertex 7 of 3'],
- ];
+  ];
   for (const [text, message] of cases) assert.throws(() => checkObj(text), { message }, JSON.stringify(text));
   assert.throws(() => checkObj(undefined), { message: "OBJ: expected the file's text as a string, got undefined" });
 });
@@ -72,13 +103,17 @@ test('checkObj costs at most about what the OBJLoader parse it guards does (200k
   const text = lines.join('\n');
   // relative to OBJLoader on the same text, best of 3, so a busy machine
   // slows both sides alike
-  const best = (run) => Math.min(...[0, 1, 2].map(() => {
-    const start = performance.now();
-    run();
-    return performance.now() - start;
-  }));
+  const best = (run) =>
+    Math.min(
+      ...[0, 1, 2].map(() => {
+        const start = performance.now();
+        run();
+        return performance.now() - start;
+      }),
+    );
   assert.equal(checkObj(text).faces, 200000);
-  const check = best(() => checkObj(text)), parse = best(() => new OBJLoader().parse(text));
+  const check = best(() => checkObj(text)),
+    parse = best(() => new OBJLoader().parse(text));
   // measured ~0.6x on an idle machine; 2x leaves room for GC under load
   // while still catching anything super-linear
   assert.ok(check < 2 * parse, `checkObj ${check.toFixed(0)} ms vs OBJLoader.parse ${parse.toFixed(0)} ms`);
@@ -99,7 +134,7 @@ test('meshFromObj welds to an indexed geometry without fusing seams', () => {
     // generated UVs: 16 x 7 ring positions, + 7 second copies on the seam,
     // + 16 copies of each pole (one per fan triangle, u = its mean).
     { name: 'three sphere, positions only', text: SPHERE_BARE, vertices: 16 * 7 + 7 + 32, triangles: 16 * 8 * 2 - 32 },
- ];
+  ];
   for (const { name, text, vertices, triangles } of cases) {
     const { geometry, info } = meshFromObj(text);
     assert.ok(geometry.index, `${name}: indexed`);
@@ -121,8 +156,8 @@ test('meshFromObj merges every o/g block into one geometry', () => {
 test('meshFromObj generates UVs / normals for the whole mesh when some corners lack them', () => {
   // block a has vt and vn, block b has neither: OBJLoader gives b no 'uv' at
   // all, so a naive merge fails, and a's half-set UVs would be meaningless.
-  const text = 'o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n' +
-    'o b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n';
+  const text =
+    'o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n' + 'o b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n';
   const { geometry, info } = meshFromObj(text);
   assert.equal(info.generatedUVs, true);
   assert.equal(info.generatedNormals, true);
@@ -149,7 +184,8 @@ test('meshFromObj uses file normals and UVs when every corner has them', () => {
   assert.equal(info.generatedUVs, false);
   // faces are kept in file order, so corner k here is corner k of three's sphere
   for (let k = 0; k < sphere.index.count; k++) {
-    const mine = geometry.index.getX(k), theirs = sphere.index.getX(k);
+    const mine = geometry.index.getX(k),
+      theirs = sphere.index.getX(k);
     assert.ok(Math.abs(geometry.attributes.uv.getX(mine) - sphere.attributes.uv.getX(theirs)) < 1e-7);
     assert.ok(Math.abs(geometry.attributes.uv.getY(mine) - sphere.attributes.uv.getY(theirs)) < 1e-7);
     assert.ok(dot(vec(geometry.attributes.normal, mine), vec(sphere.attributes.normal, theirs)) > 1 - 1e-6);
@@ -161,36 +197,48 @@ test('meshFromObj uses file normals and UVs when every corner has them', () => {
 });
 
 test('missing normals: smooth, unit length, outward on closed convex meshes', () => {
-  for (const [name, text] of [['sphere', SPHERE_BARE], ['sphere with vt', SPHERE_UV_ONLY], ['cube', BARE_CUBE]]) {
+  for (const [name, text] of [
+    ['sphere', SPHERE_BARE],
+    ['sphere with vt', SPHERE_UV_ONLY],
+    ['cube', BARE_CUBE],
+  ]) {
     const { geometry, info } = meshFromObj(text);
     assert.equal(info.generatedNormals, true, name);
     const { position, normal } = geometry.attributes;
     for (let i = 0; i < position.count; i++) {
-      const n = vec(normal, i), p = vec(position, i);
+      const n = vec(normal, i),
+        p = vec(position, i);
       assert.ok(Math.abs(length(n) - 1) < 1e-6, `${name}: unit normal at ${i}`);
       assert.ok(dot(n, p) > 0, `${name}: outward normal at ${i}`);
       if (name.startsWith('sphere')) assert.ok(dot(n, p) / length(p) > 0.98, `${name}: radial normal at ${i}`);
       // smooth: a cube corner leans towards all three faces (not exactly
       // the diagonal: computeVertexNormals weights by triangle area, and a
       // corner touches one or two triangles per face)
-      if (name === 'cube') assert.ok(n.every((c) => Math.abs(c) > 0.3), `${name}: smooth at ${i}: ${n}`);
+      if (name === 'cube')
+        assert.ok(
+          n.every((c) => Math.abs(c) > 0.3),
+          `${name}: smooth at ${i}: ${n}`,
+        );
     }
 
     // smooth across UV seams: vertices split only by uv share one normal
-    for (let i = 0; i < position.count; i++) for (let j = i + 1; j < position.count; j++) {
-      const p = vec(position, i), q = vec(position, j);
-      if (length([p[0] - q[0], p[1] - q[1], p[2] - q[2]]) < 1e-6) {
-        assert.ok(dot(vec(normal, i), vec(normal, j)) > 1 - 1e-6, `${name}: seam normals ${i}/${j}`);
+    for (let i = 0; i < position.count; i++)
+      for (let j = i + 1; j < position.count; j++) {
+        const p = vec(position, i),
+          q = vec(position, j);
+        if (length([p[0] - q[0], p[1] - q[1], p[2] - q[2]]) < 1e-6) {
+          assert.ok(dot(vec(normal, i), vec(normal, j)) > 1 - 1e-6, `${name}: seam normals ${i}/${j}`);
+        }
       }
-    }
   }
 });
 
-test('missing UVs: spherical projection lands like three\'s SphereGeometry', () => {
+test("missing UVs: spherical projection lands like three's SphereGeometry", () => {
   const { geometry, info } = meshFromObj(SPHERE_BARE);
   assert.equal(info.generatedUVs, true);
   for (let k = 0; k < sphere.index.count; k++) {
-    const mine = geometry.index.getX(k), theirs = sphere.index.getX(k);
+    const mine = geometry.index.getX(k),
+      theirs = sphere.index.getX(k);
     for (const c of ['getX', 'getY']) {
       const d = geometry.attributes.uv[c](mine) - sphere.attributes.uv[c](theirs);
       assert.ok(Math.abs(d) < 1e-6, `corner ${k} ${c}: ${d}`);
@@ -200,7 +248,15 @@ test('missing UVs: spherical projection lands like three\'s SphereGeometry', () 
 
 test('sphericalUVs: known directions, seam and pole handling', () => {
   // indexed: one value per vertex, seam cannot be split
-  const points = [[-1, 0, 0, 0, 0.5], [0, 0, 1, 0.25, 0.5], [1, 0, 0, 0.5, 0.5], [0, 0, -1, 0.75, 0.5], [0, 1, 0, 0.5, 1], [0, -1, 0, 0.5, 0], [-1, 1, 0, 0, 0.75]];
+  const points = [
+    [-1, 0, 0, 0, 0.5],
+    [0, 0, 1, 0.25, 0.5],
+    [1, 0, 0, 0.5, 0.5],
+    [0, 0, -1, 0.75, 0.5],
+    [0, 1, 0, 0.5, 1],
+    [0, -1, 0, 0.5, 0],
+    [-1, 1, 0, 0, 0.75],
+  ];
   const g = new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array(points.flatMap((p) => p.slice(0, 3))), 3));
   g.setIndex([0, 1, 2]);
   sphericalUVs(g);
@@ -211,12 +267,43 @@ test('sphericalUVs: known directions, seam and pole handling', () => {
 
   // soup: a triangle across the seam (u 0.99 / 0.01) gets u + 1 on one side,
   // a pole corner gets the mean u of the others.
-  const a = 2 * Math.PI * 0.99, b = 2 * Math.PI * 0.01;
-  const soup = new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array([
-    -Math.cos(a), 0, Math.sin(a), -Math.cos(b), 0, Math.sin(b), 0, 1, 0,
-    -Math.cos(a), 0, Math.sin(a), -Math.cos(b), 0, Math.sin(b), 0, -1, 0,
-    1, 0, 0, 0, 0, 1, 0, 0, -1, // makes the bounding box symmetric about 0
- ]), 3));
+  const a = 2 * Math.PI * 0.99,
+    b = 2 * Math.PI * 0.01;
+  const soup = new BufferGeometry().setAttribute(
+    'position',
+    new BufferAttribute(
+      new Float32Array([
+        -Math.cos(a),
+        0,
+        Math.sin(a),
+        -Math.cos(b),
+        0,
+        Math.sin(b),
+        0,
+        1,
+        0,
+        -Math.cos(a),
+        0,
+        Math.sin(a),
+        -Math.cos(b),
+        0,
+        Math.sin(b),
+        0,
+        -1,
+        0,
+        1,
+        0,
+        0,
+        0,
+        0,
+        1,
+        0,
+        0,
+        -1, // makes the bounding box symmetric about 0
+      ]),
+      3,
+    ),
+  );
   sphericalUVs(soup);
   const us = [0, 1, 2].map((i) => soup.attributes.uv.getX(i));
   assert.ok(Math.abs(us[0] - 0.99) < 1e-5 && Math.abs(us[1] - 1.01) < 1e-5 && Math.abs(us[2] - 1) < 1e-5, `seam us ${us}`);
@@ -233,7 +320,8 @@ test('fit to view: radius 1, centre 0, shape kept, for tiny, huge and offset inp
   const reference = meshFromObj(SPHERE_FULL).geometry;
   // a unit sphere at the origin stays as it is
   for (let k = 0; k < sphere.index.count; k++) {
-    const p = vec(reference.attributes.position, reference.index.getX(k)), q = vec(sphere.attributes.position, sphere.index.getX(k));
+    const p = vec(reference.attributes.position, reference.index.getX(k)),
+      q = vec(sphere.attributes.position, sphere.index.getX(k));
     assert.ok(Math.max(...p.map((x, j) => Math.abs(x - q[j]))) < 1e-6);
   }
 
@@ -242,7 +330,7 @@ test('fit to view: radius 1, centre 0, shape kept, for tiny, huge and offset inp
     { scale: 1e4, offset: [2e4, -1e4, 5e3] },
     { scale: 1, offset: [10, 20, -30] },
     { scale: 2.5, offset: [0, 0, 0] },
- ];
+  ];
   for (const { scale, offset } of cases) {
     const name = `scale ${scale}, offset ${offset}`;
     const text = geometryToObj(sphere, { transform: (p) => p.map((x, j) => x * scale + offset[j]) });
@@ -254,11 +342,15 @@ test('fit to view: radius 1, centre 0, shape kept, for tiny, huge and offset inp
     assert.equal(info.vertices, reference.attributes.position.count, `${name}: vertices`);
     // OBJLoader stores float32, so the input itself is only as precise as
     // 2^-24 of its largest coordinate; the fit cannot be better than that.
-    const precision = 1e-6 + 2 ** -22 * Math.max(...offset.map(Math.abs)) / scale;
+    const precision = 1e-6 + (2 ** -22 * Math.max(...offset.map(Math.abs))) / scale;
     assert.ok(Math.abs(info.scale * scale - 1) < precision, `${name}: info.scale ${info.scale}`);
-    assert.ok(info.center.toArray().every((c, j) => Math.abs(c - offset[j]) < 1e-6 * scale + 1e-6 * Math.abs(offset[j])), `${name}: info.center`);
+    assert.ok(
+      info.center.toArray().every((c, j) => Math.abs(c - offset[j]) < 1e-6 * scale + 1e-6 * Math.abs(offset[j])),
+      `${name}: info.center`,
+    );
     for (let k = 0; k < geometry.index.count; k++) {
-      const p = vec(geometry.attributes.position, geometry.index.getX(k)), q = vec(reference.attributes.position, reference.index.getX(k));
+      const p = vec(geometry.attributes.position, geometry.index.getX(k)),
+        q = vec(reference.attributes.position, reference.index.getX(k));
       assert.ok(Math.max(...p.map((x, j) => Math.abs(x - q[j]))) < 1e-5, `${name}: corner ${k}`);
     }
   }
@@ -273,7 +365,9 @@ test('fitToUnitSphere works on any geometry and refuses a point', () => {
   assert.ok(Math.abs(g.boundingSphere.radius - 1) < 1e-6);
 
   const point = new BufferGeometry().setAttribute('position', new BufferAttribute(new Float32Array([1, 2, 3, 1, 2, 3, 1, 2, 3]), 3));
-  assert.throws(() => fitToUnitSphere(point), { message: 'mesh: cannot scale to view, the bounding sphere has radius 0 — all vertices are at one point or not numbers' });
+  assert.throws(() => fitToUnitSphere(point), {
+    message: 'mesh: cannot scale to view, the bounding sphere has radius 0 — all vertices are at one point or not numbers',
+  });
   assert.throws(() => meshFromObj('v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n'), /^Error: mesh: cannot scale to view/);
   assert.throws(() => meshFromObj('v 0 0 0\nf 1 2 3\n'), { message: 'OBJ: line 2: face refers to vertex 2 of 1' });
 });
@@ -290,6 +384,7 @@ test(`real meshes under data/meshes/ (${files.map((f) => f.name).join(', ') || '
     assert.ok(Math.abs(geometry.boundingSphere.radius - 1) < 1e-6, `${name}: radius`);
     assert.ok(geometry.boundingSphere.center.length() < 1e-6, `${name}: centre`);
     for (const attribute of Object.values(geometry.attributes)) assert.ok(attribute.array.every(Number.isFinite), `${name}: finite`);
-    for (let i = 0; i < info.vertices; i++) assert.ok(Math.abs(length(vec(geometry.attributes.normal, i)) - 1) < 1e-5, `${name}: unit normal ${i}`);
+    for (let i = 0; i < info.vertices; i++)
+      assert.ok(Math.abs(length(vec(geometry.attributes.normal, i)) - 1) < 1e-5, `${name}: unit normal ${i}`);
   }
 });

@@ -47,7 +47,12 @@ for (const [importer, target, rule] of CASES) {
     const root = tree(importer, target);
     try {
       const rooms = fs.readdirSync(root);
-      const { output } = await cruise(rooms, { ruleSet: { forbidden: config.forbidden }, ...config.options, validate: true, baseDir: root });
+      const { output } = await cruise(rooms, {
+        ruleSet: { forbidden: config.forbidden },
+        ...config.options,
+        validate: true,
+        baseDir: root,
+      });
       const names = output.summary.violations.map((v) => v.rule.name);
       assert.deepEqual(names, rule ? [rule] : []);
     } finally {

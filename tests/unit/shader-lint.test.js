@@ -8,10 +8,17 @@ import { PAGES, lessonKey } from '../../js/lessons.js';
 const VS = 'varying vec3 vNormal;\nvarying vec2 vUv;\nvoid main() {\n  vUv = uv;\n  gl_Position = vec4(position, 1.0);\n}';
 
 const CASES = [
-  ['a complete pair has no warning', { vertex: VS, fragment: 'varying vec2 vUv;\nvoid main() { gl_FragColor = vec4(vUv, 0.0, 1.0); }' }, []],
+  [
+    'a complete pair has no warning',
+    { vertex: VS, fragment: 'varying vec2 vUv;\nvoid main() { gl_FragColor = vec4(vUv, 0.0, 1.0); }' },
+    [],
+  ],
   [
     'a varying read but never written',
-    { vertex: VS, fragment: 'varying vec3 vNormal;\nvarying vec2 vUv;\nvoid main() { gl_FragColor = vec4(vNormal + vec3(vUv, 0.0), 1.0); }' },
+    {
+      vertex: VS,
+      fragment: 'varying vec3 vNormal;\nvarying vec2 vUv;\nvoid main() { gl_FragColor = vec4(vNormal + vec3(vUv, 0.0), 1.0); }',
+    },
     [{ stage: 'fragment', line: 1, code: 'varyingNeverWritten', name: 'vNormal' }],
   ],
   [
@@ -21,12 +28,19 @@ const CASES = [
   ],
   [
     'an unused uniform, and a use inside a comment does not count',
-    { vertex: VS, fragment: 'uniform float exposure;\nvarying vec2 vUv;\nvoid main() { // exposure\n  gl_FragColor = vec4(vUv, 0.0, 1.0); }' },
+    {
+      vertex: VS,
+      fragment: 'uniform float exposure;\nvarying vec2 vUv;\nvoid main() { // exposure\n  gl_FragColor = vec4(vUv, 0.0, 1.0); }',
+    },
     [{ stage: 'fragment', line: 1, code: 'uniformUnused', name: 'exposure' }],
   ],
   [
     'array uniforms and compound assignment count',
-    { vertex: 'varying vec3 vSum;\nvoid main() { vSum += vec3(1.0); gl_Position = vec4(0.0); }', fragment: 'uniform vec3 lightPositions[NUM_LIGHTS];\nvarying vec3 vSum;\nvoid main() { gl_FragColor = vec4(vSum + lightPositions[0], 1.0); }' },
+    {
+      vertex: 'varying vec3 vSum;\nvoid main() { vSum += vec3(1.0); gl_Position = vec4(0.0); }',
+      fragment:
+        'uniform vec3 lightPositions[NUM_LIGHTS];\nvarying vec3 vSum;\nvoid main() { gl_FragColor = vec4(vSum + lightPositions[0], 1.0); }',
+    },
     [],
   ],
 ];
@@ -49,12 +63,12 @@ test('the four lesson pages have no lint warning', () => {
   }
 });
 
-test('a driver log maps to the HTML line past three.js\'s prefix', () => {
+test("a driver log maps to the HTML line past three.js's prefix", () => {
   const html = 'a\nb\n<script type="x-shader/x-fragment" id="fs">\nvoid main() {\n  oops;\n}\n</script>';
   const studentSource = '\nvoid main() {\n  oops;\n}\n';
   const entries = parseInfoLog("ERROR: 0:57: 'oops' : undeclared identifier\n");
   const [mapped] = mapToPage(entries, { prefixLines: 54, tagLine: scriptTagLine(html, 'fs'), studentSource });
   assert.equal(mapped.htmlLine, 5);
   assert.equal(html.split('\n')[mapped.htmlLine - 1], '  oops;');
-  assert.match(mapped.quote, /^> 5 \|   oops;$/m);
+  assert.match(mapped.quote, /^> 5 \| {3}oops;$/m);
 });

@@ -16,7 +16,17 @@ const CASES = [
   ['a black pixel inside a lit surface is a speckle', image([150, 120, 90], [[4, 4, [0, 0, 0]]]), [[4, 4]]],
   ['a lit surface alone has none', image([150, 120, 90]), []],
   ['a black pixel in a dark region is shading, not a speckle', image([20, 15, 10], [[4, 4, [0, 0, 0]]]), []],
-  ['two adjacent black pixels are a shape, not a speckle', image([150, 120, 90], [[4, 4, [0, 0, 0]], [5, 4, [0, 0, 0]]]), []],
+  [
+    'two adjacent black pixels are a shape, not a speckle',
+    image(
+      [150, 120, 90],
+      [
+        [4, 4, [0, 0, 0]],
+        [5, 4, [0, 0, 0]],
+      ],
+    ),
+    [],
+  ],
 ];
 
 for (const [name, png, expected] of CASES) {

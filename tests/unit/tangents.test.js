@@ -13,7 +13,12 @@ const unit = (a) => a.map((x) => x / Math.hypot(...a));
 
 function frame(geometry, i) {
   const { tangent, bitangent, normal } = geometry.attributes;
-  return { T: vec(tangent, i), B: vec(bitangent, i), N: unit(vec(normal, i)), w: Math.sign(dot(cross(unit(vec(normal, i)), vec(tangent, i)), vec(bitangent, i))) };
+  return {
+    T: vec(tangent, i),
+    B: vec(bitangent, i),
+    N: unit(vec(normal, i)),
+    w: Math.sign(dot(cross(unit(vec(normal, i)), vec(tangent, i)), vec(bitangent, i))),
+  };
 }
 
 function assertOrthonormal(geometry, name, tolerance = 1e-5) {
@@ -46,19 +51,25 @@ function triangles(positions, uvs, normal = [0, 0, 1], index = null) {
 // UV sphere whose poles are ONE shared vertex each: the u directions of the
 // pole fan point all around and cancel exactly (the classic NaN case).
 function poleFanSphere(w = 12, h = 6) {
-  const positions = [[0, 1, 0]], uvs = [[0.5, 1]], index = [];
-  for (let iy = 1; iy < h; iy++) for (let ix = 0; ix <= w; ix++) {
-    const phi = 2 * Math.PI * ix / w, theta = Math.PI * iy / h;
-    positions.push([-Math.cos(phi) * Math.sin(theta), Math.cos(theta), Math.sin(phi) * Math.sin(theta)]);
-    uvs.push([ix / w, 1 - iy / h]);
-  }
+  const positions = [[0, 1, 0]],
+    uvs = [[0.5, 1]],
+    index = [];
+  for (let iy = 1; iy < h; iy++)
+    for (let ix = 0; ix <= w; ix++) {
+      const phi = (2 * Math.PI * ix) / w,
+        theta = (Math.PI * iy) / h;
+      positions.push([-Math.cos(phi) * Math.sin(theta), Math.cos(theta), Math.sin(phi) * Math.sin(theta)]);
+      uvs.push([ix / w, 1 - iy / h]);
+    }
 
   positions.push([0, -1, 0]);
   uvs.push([0.5, 0]);
-  const ring = (iy, ix) => 1 + (iy - 1) * (w + 1) + ix, bottom = positions.length - 1;
+  const ring = (iy, ix) => 1 + (iy - 1) * (w + 1) + ix,
+    bottom = positions.length - 1;
   for (let ix = 0; ix < w; ix++) {
     index.push(0, ring(1, ix), ring(1, ix + 1));
-    for (let iy = 1; iy < h - 1; iy++) index.push(ring(iy, ix), ring(iy + 1, ix), ring(iy + 1, ix + 1), ring(iy, ix), ring(iy + 1, ix + 1), ring(iy, ix + 1));
+    for (let iy = 1; iy < h - 1; iy++)
+      index.push(ring(iy, ix), ring(iy + 1, ix), ring(iy + 1, ix + 1), ring(iy, ix), ring(iy + 1, ix + 1), ring(iy, ix + 1));
     index.push(ring(h - 1, ix), bottom, ring(h - 1, ix + 1));
   }
 
@@ -81,7 +92,7 @@ test('frames are orthonormal on sphere, cube, torus and loaded meshes', () => {
     ['OBJ sphere with generated uv/normals', meshFromObj(geometryToObj(sphere(), { uv: false, normal: false })).geometry],
     ['OBJ torus with generated uvs', meshFromObj(geometryToObj(torus(), { uv: false })).geometry],
     ...dataMeshes().map(({ name, text }) => [`data/meshes/${name}.obj`, meshFromObj(text).geometry]),
- ];
+  ];
   for (const [name, geometry] of cases) {
     assert.equal(computeTangentFrames(geometry), geometry, `${name}: returns the geometry`);
     assertOrthonormal(geometry, name);
@@ -98,10 +109,16 @@ test('meshFromObj({ tangents: true }) adds the frames', () => {
 test('tangent follows increasing u, bitangent increasing v (analytic surfaces)', () => {
   const cases = [
     // SphereGeometry: P(u, v) with phi = 2 pi u, so dP/du ~ (z, 0, -x); v grows upward.
-    { name: 'sphere', geometry: sphere(), dPdu: ([x, , z]) => [z, 0, -x], dPdv: () => [0, 1, 0], skip: ([x, , z]) => Math.hypot(x, z) < 0.2 },
+    {
+      name: 'sphere',
+      geometry: sphere(),
+      dPdu: ([x, , z]) => [z, 0, -x],
+      dPdv: () => [0, 1, 0],
+      skip: ([x, , z]) => Math.hypot(x, z) < 0.2,
+    },
     // TorusGeometry: u runs around the main ring (about z), v around the tube.
     { name: 'torus', geometry: torus(), dPdu: ([x, y]) => [-y, x, 0], dPdv: null, skip: () => false },
- ];
+  ];
   for (const { name, geometry, dPdu, dPdv, skip } of cases) {
     computeTangentFrames(geometry);
     const reference = geometry.clone();
@@ -126,22 +143,86 @@ test('tangent follows increasing u, bitangent increasing v (analytic surfaces)',
   const { position, uv } = box.attributes;
   for (let k = 0; k < box.index.count; k += 3) {
     const [a, b, c] = [0, 1, 2].map((j) => box.index.getX(k + j));
-    const e1 = vec(position, b).map((x, j) => x - vec(position, a)[j]), e2 = vec(position, c).map((x, j) => x - vec(position, a)[j]);
-    const s1 = uv.getX(b) - uv.getX(a), t1 = uv.getY(b) - uv.getY(a), s2 = uv.getX(c) - uv.getX(a), t2 = uv.getY(c) - uv.getY(a);
+    const e1 = vec(position, b).map((x, j) => x - vec(position, a)[j]),
+      e2 = vec(position, c).map((x, j) => x - vec(position, a)[j]);
+    const s1 = uv.getX(b) - uv.getX(a),
+      t1 = uv.getY(b) - uv.getY(a),
+      s2 = uv.getX(c) - uv.getX(a),
+      t2 = uv.getY(c) - uv.getY(a);
     const dPdu = unit(e1.map((x, j) => (t2 * x - t1 * e2[j]) / (s1 * t2 - s2 * t1)));
     for (const v of [a, b, c]) assert.ok(dot(frame(box, v).T, dPdu) > 0.9999, `box triangle ${k / 3} vertex ${v}`);
   }
 });
 
 test('handedness: mirrored UVs give w = -1, B still along increasing v', () => {
-  const quad = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]];
+  const quad = [
+    [0, 0, 0],
+    [1, 0, 0],
+    [1, 1, 0],
+    [0, 1, 0],
+  ];
   const cases = [
-    { name: 'plain', uvs: [[0, 0], [1, 0], [1, 1], [0, 1]], T: [1, 0, 0], B: [0, 1, 0], w: 1 },
-    { name: 'u mirrored', uvs: [[1, 0], [0, 0], [0, 1], [1, 1]], T: [-1, 0, 0], B: [0, 1, 0], w: -1 },
-    { name: 'v mirrored', uvs: [[0, 1], [1, 1], [1, 0], [0, 0]], T: [1, 0, 0], B: [0, -1, 0], w: -1 },
-    { name: 'rotated 180 deg', uvs: [[1, 1], [0, 1], [0, 0], [1, 0]], T: [-1, 0, 0], B: [0, -1, 0], w: 1 },
-    { name: 'rotated 90 deg', uvs: [[0, 1], [0, 0], [1, 0], [1, 1]], T: [0, 1, 0], B: [-1, 0, 0], w: 1 },
- ];
+    {
+      name: 'plain',
+      uvs: [
+        [0, 0],
+        [1, 0],
+        [1, 1],
+        [0, 1],
+      ],
+      T: [1, 0, 0],
+      B: [0, 1, 0],
+      w: 1,
+    },
+    {
+      name: 'u mirrored',
+      uvs: [
+        [1, 0],
+        [0, 0],
+        [0, 1],
+        [1, 1],
+      ],
+      T: [-1, 0, 0],
+      B: [0, 1, 0],
+      w: -1,
+    },
+    {
+      name: 'v mirrored',
+      uvs: [
+        [0, 1],
+        [1, 1],
+        [1, 0],
+        [0, 0],
+      ],
+      T: [1, 0, 0],
+      B: [0, -1, 0],
+      w: -1,
+    },
+    {
+      name: 'rotated 180 deg',
+      uvs: [
+        [1, 1],
+        [0, 1],
+        [0, 0],
+        [1, 0],
+      ],
+      T: [-1, 0, 0],
+      B: [0, -1, 0],
+      w: 1,
+    },
+    {
+      name: 'rotated 90 deg',
+      uvs: [
+        [0, 1],
+        [0, 0],
+        [1, 0],
+        [1, 1],
+      ],
+      T: [0, 1, 0],
+      B: [-1, 0, 0],
+      w: 1,
+    },
+  ];
   for (const { name, uvs, T, B, w } of cases) {
     const g = computeTangentFrames(triangles(quad, uvs, [0, 0, 1], [0, 1, 2, 0, 2, 3]));
     for (let i = 0; i < 4; i++) {
@@ -156,7 +237,7 @@ test('handedness: mirrored UVs give w = -1, B still along increasing v', () => {
   const plane = new PlaneGeometry(2, 1, 4, 1).toNonIndexed();
   const { position, uv } = plane.attributes;
   for (let k = 0; k < position.count; k += 3) {
-    if ((position.getX(k) + position.getX(k + 1) + position.getX(k + 2)) < 0) for (let j = k; j < k + 3; j++) uv.setX(j, 1 - uv.getX(j));
+    if (position.getX(k) + position.getX(k + 1) + position.getX(k + 2) < 0) for (let j = k; j < k + 3; j++) uv.setX(j, 1 - uv.getX(j));
   }
 
   computeTangentFrames(plane);
@@ -167,18 +248,87 @@ test('handedness: mirrored UVs give w = -1, B still along increasing v', () => {
 });
 
 test('degenerate UVs, zero area, t along n and poles never give NaN or zero vectors', () => {
-  const tri = [[0, 0, 0], [1, 0, 0], [0, 1, 0]];
+  const tri = [
+    [0, 0, 0],
+    [1, 0, 0],
+    [0, 1, 0],
+  ];
   const cases = [
-    { name: 'all three UVs equal', g: triangles(tri, [[0.3, 0.3], [0.3, 0.3], [0.3, 0.3]]) },
-    { name: 'collinear UVs', g: triangles(tri, [[0, 0], [0.5, 0.5], [1, 1]]) },
-    { name: 'all UVs zero, normal along x', g: triangles([[0, 0, 0], [0, 1, 0], [0, 0, 1]], [[0, 0], [0, 0], [0, 0]], [1, 0, 0]) },
-    { name: 'zero-area triangle', g: triangles([[1, 1, 1], [1, 1, 1], [1, 1, 1]], [[0, 0], [1, 0], [0, 1]]) },
-    { name: 'normal parallel to dP/du', g: triangles(tri, [[0, 0], [1, 0], [0, 1]], [1, 0, 0]) },
-    { name: 'zero normal attribute', g: triangles(tri, [[0, 0], [1, 0], [0, 1]], [0, 0, 0]) },
+    {
+      name: 'all three UVs equal',
+      g: triangles(tri, [
+        [0.3, 0.3],
+        [0.3, 0.3],
+        [0.3, 0.3],
+      ]),
+    },
+    {
+      name: 'collinear UVs',
+      g: triangles(tri, [
+        [0, 0],
+        [0.5, 0.5],
+        [1, 1],
+      ]),
+    },
+    {
+      name: 'all UVs zero, normal along x',
+      g: triangles(
+        [
+          [0, 0, 0],
+          [0, 1, 0],
+          [0, 0, 1],
+        ],
+        [
+          [0, 0],
+          [0, 0],
+          [0, 0],
+        ],
+        [1, 0, 0],
+      ),
+    },
+    {
+      name: 'zero-area triangle',
+      g: triangles(
+        [
+          [1, 1, 1],
+          [1, 1, 1],
+          [1, 1, 1],
+        ],
+        [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+        ],
+      ),
+    },
+    {
+      name: 'normal parallel to dP/du',
+      g: triangles(
+        tri,
+        [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+        ],
+        [1, 0, 0],
+      ),
+    },
+    {
+      name: 'zero normal attribute',
+      g: triangles(
+        tri,
+        [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+        ],
+        [0, 0, 0],
+      ),
+    },
     { name: 'pole-fan sphere', g: poleFanSphere() },
     { name: 'three sphere (pole per segment)', g: sphere() },
     { name: 'OBJ sphere, generated UVs', g: meshFromObj(geometryToObj(sphere(), { uv: false })).geometry },
- ];
+  ];
   for (const { name, g } of cases) {
     computeTangentFrames(g);
     // a zero normal has no frame to be orthogonal to: the code uses +z
@@ -187,7 +337,13 @@ test('degenerate UVs, zero area, t along n and poles never give NaN or zero vect
   }
 
   // the fallback is deterministic: axis least aligned with n, projected
-  const flat = computeTangentFrames(triangles(tri, [[0.3, 0.3], [0.3, 0.3], [0.3, 0.3]]));
+  const flat = computeTangentFrames(
+    triangles(tri, [
+      [0.3, 0.3],
+      [0.3, 0.3],
+      [0.3, 0.3],
+    ]),
+  );
   assert.deepEqual(vec(flat.attributes.tangent, 0), [1, 0, 0]);
 
   // poles specifically: the pole vertices of the fan sphere
@@ -199,12 +355,24 @@ test('degenerate UVs, zero area, t along n and poles never give NaN or zero vect
   }
 });
 
-test('a vertex touched only by a degenerate triangle borrows its neighbours\' tangent', () => {
+test("a vertex touched only by a degenerate triangle borrows its neighbours' tangent", () => {
   // quad 0-1-2-3 with UVs turned 90 degrees (T = +y, B = -x), plus a sliver
   // 3-2-4 whose UVs are collinear: vertex 4 has no UV direction of its own,
   // so it follows vertices 2 and 3 (+y), not the axis fallback (+x for +z).
-  const positions = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0.5, 2, 0]];
-  const uvs = [[0, 1], [0, 0], [1, 0], [1, 1], [1, 0.5]];
+  const positions = [
+    [0, 0, 0],
+    [1, 0, 0],
+    [1, 1, 0],
+    [0, 1, 0],
+    [0.5, 2, 0],
+  ];
+  const uvs = [
+    [0, 1],
+    [0, 0],
+    [1, 0],
+    [1, 1],
+    [1, 0.5],
+  ];
   const index = [0, 1, 2, 0, 2, 3, 3, 2, 4];
   const g = computeTangentFrames(triangles(positions, uvs, [0, 0, 1], index));
   assertOrthonormal(g, 'sliver');
@@ -214,7 +382,14 @@ test('a vertex touched only by a degenerate triangle borrows its neighbours\' ta
   assert.equal(w, 1);
 
   // ...with mirrored neighbours it inherits w = -1 too
-  const mirrored = computeTangentFrames(triangles(positions, uvs.map(([u, v]) => [1 - u, v]), [0, 0, 1], index));
+  const mirrored = computeTangentFrames(
+    triangles(
+      positions,
+      uvs.map(([u, v]) => [1 - u, v]),
+      [0, 0, 1],
+      index,
+    ),
+  );
   assert.equal(frame(mirrored, 2).w, -1);
   assert.equal(frame(mirrored, 4).w, -1);
 });
@@ -222,5 +397,7 @@ test('a vertex touched only by a degenerate triangle borrows its neighbours\' ta
 test('computeTangentFrames says what is missing', () => {
   const g = new BoxGeometry();
   g.deleteAttribute('uv');
-  assert.throws(() => computeTangentFrames(g), { message: 'tangents: geometry needs position, normal and uv attributes (load it with meshFromObj from js/mesh.js)' });
+  assert.throws(() => computeTangentFrames(g), {
+    message: 'tangents: geometry needs position, normal and uv attributes (load it with meshFromObj from js/mesh.js)',
+  });
 });

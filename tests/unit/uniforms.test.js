@@ -39,7 +39,10 @@ test('the table covers every page of the course', () => {
 });
 
 for (const [page, expected] of Object.entries(PAGE_UNIFORMS)) {
-  for (const [form, pages] of [['solution', solution], ['kit', kit]]) {
+  for (const [form, pages] of [
+    ['solution', solution],
+    ['kit', kit],
+  ]) {
     test(`${page} (${form}): the uniforms its shaders declare, NUM_LIGHTS only with the lights`, () => {
       const { material } = createLessonMaterial({ sources: sourcesOf(pages[page]), rows: KEYS });
       assert.deepEqual(names(material), expected.uniforms);

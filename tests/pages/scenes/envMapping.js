@@ -8,6 +8,11 @@ export const SCENES = [
   { name: 'bunny', section: '§4 meshes', params: { mesh: 'bunny', camera: '0,0.5,2.5' } },
   { name: 'cube', section: '§4 meshes', params: { mesh: 'cube', camera: '2.5,2,3.5' } },
   { name: 'plane', section: '§4 meshes', params: { mesh: 'plane', camera: '0.6,0.5,1.8' } },
-  { name: 'torus-show-environment', section: '§4 what is reflected', params: { mesh: 'torus', showEnvironment: 1, camera: '0,2,4' }, coldCheck: true },
+  {
+    name: 'torus-show-environment',
+    section: '§4 what is reflected',
+    params: { mesh: 'torus', showEnvironment: 1, camera: '0,2,4' },
+    coldCheck: true,
+  },
   { name: 'exposure-ignored', section: '§4 exposure has no effect', params: { exposure: 18 } },
 ];

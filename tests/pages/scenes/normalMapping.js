@@ -13,7 +13,11 @@ export const SCENES = [
   { name: 'roughness-min', section: '§5 m = 65536', params: { roughness: -16 } },
   { name: 'roughness-max-exposure-max', section: '§5 extremes', params: { roughness: 0, exposure: 18 } },
   { name: 'exposure-min', section: '§5 exposure 2^10', params: { exposure: 10 } },
-  { name: 'torus-grid', section: '§5 tangents on another mesh', params: { mesh: 'torus', texture: 'data/textures/uvgrid.png', camera: '0,3,4' } },
+  {
+    name: 'torus-grid',
+    section: '§5 tangents on another mesh',
+    params: { mesh: 'torus', texture: 'data/textures/uvgrid.png', camera: '0,3,4' },
+  },
   { name: 'cube', section: '§5 meshes', params: { mesh: 'cube', camera: '2.5,2,3.5' } },
   { name: 'bunny-generated-uvs', section: '§5 meshes without UVs get tangents too', params: { mesh: 'bunny', camera: '0,0.5,2.5' } },
   { name: 'teapot-generated-uvs', section: '§5 meshes', params: { mesh: 'teapot', camera: '1,1.5,2.5' } },
