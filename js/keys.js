@@ -28,8 +28,11 @@ const lightList = {
       return { position: n.slice(0, 3), color: n.slice(3) };
     }),
   format: (v) => v.map((l) => [...l.position, ...l.color].join(',')).join(';'),
-  check: (v) => v === null || (Array.isArray(v) && v.length > 0 && v.every((l) =>
-    [l.position, l.color].every((p) => Array.isArray(p) && p.length === 3 && p.every(Number.isFinite)))),
+  check: (v) =>
+    v === null ||
+    (Array.isArray(v) &&
+      v.length > 0 &&
+      v.every((l) => [l.position, l.color].every((p) => Array.isArray(p) && p.length === 3 && p.every(Number.isFinite)))),
   expected: 'a non-empty list of { position: [x, y, z], color: [r, g, b] }',
 };
 /** WxH in pixels, e.g. 512x512: the one parser of the size parameter (the tools import it). */
@@ -46,6 +49,13 @@ const size = {
 };
 
 const label = (en, es) => ({ en, es });
+// A whole number from `min` up (the inspector's statement and iteration).
+const integer = (min) => ({
+  parse: Number,
+  format: (v) => String(v),
+  check: (v) => Number.isInteger(v) && v >= min,
+  expected: `a whole number from ${min}`,
+});
 
 /** The uniforms a row feeds: its `uniform`, one name or a list of them (the lights). */
 export const uniformsOf = (row) => (row.uniform === undefined ? [] : [row.uniform].flat());
@@ -61,82 +71,263 @@ export const toUniform = (row, value) => (row.log2 ? 2 ** value : value);
 // (3, footnote 3), bumpiness (5).
 export const KEYS = {
   lights: {
-    ...lightList, default: null, uniform: ['lightPositions', 'lightColors'], define: 'NUM_LIGHTS', apply: 'lights', folder: null,
+    ...lightList,
+    default: null,
+    uniform: ['lightPositions', 'lightColors'],
+    define: 'NUM_LIGHTS',
+    apply: 'lights',
+    folder: null,
   },
   mesh: {
-    ...text, default: 'sphere', apply: 'mesh', folder: 'model',
+    ...text,
+    default: 'sphere',
+    apply: 'mesh',
+    folder: 'model',
     label: label('Mesh', 'Malla'),
-    tip: label('The OBJ mesh drawn with your shaders (fitted to a sphere of radius 1).', 'La malla OBJ que se dibuja con tus shaders (ajustada a una esfera de radio 1).'),
+    tip: label(
+      'The OBJ mesh drawn with your shaders (fitted to a sphere of radius 1).',
+      'La malla OBJ que se dibuja con tus shaders (ajustada a una esfera de radio 1).',
+    ),
   },
   texture: {
-    ...text, default: 'none', uniform: 'diffuseTexture', apply: 'texture', folder: 'textures',
+    ...text,
+    default: 'none',
+    uniform: 'diffuseTexture',
+    apply: 'texture',
+    folder: 'textures',
     label: label('Diffuse texture', 'Textura difusa'),
-    tip: label('The image bound to uniform sampler2D diffuseTexture (stored in sRGB).', 'La imagen asignada a uniform sampler2D diffuseTexture (guardada en sRGB).'),
+    tip: label(
+      'The image bound to uniform sampler2D diffuseTexture (stored in sRGB).',
+      'La imagen asignada a uniform sampler2D diffuseTexture (guardada en sRGB).',
+    ),
   },
   normalMap: {
-    ...text, default: 'none', uniform: 'normalMap', apply: 'texture', folder: 'textures',
+    ...text,
+    default: 'none',
+    uniform: 'normalMap',
+    apply: 'texture',
+    folder: 'textures',
     label: label('Normal map', 'Mapa de normales'),
-    tip: label('The image bound to uniform sampler2D normalMap (tangent space, green down).', 'La imagen asignada a uniform sampler2D normalMap (espacio tangente, verde hacia abajo).'),
+    tip: label(
+      'The image bound to uniform sampler2D normalMap (tangent space, green down).',
+      'La imagen asignada a uniform sampler2D normalMap (espacio tangente, verde hacia abajo).',
+    ),
   },
   envMap: {
-    ...text, default: 'none', uniform: 'environmentMap', apply: 'texture', folder: 'textures',
+    ...text,
+    default: 'none',
+    uniform: 'environmentMap',
+    apply: 'texture',
+    folder: 'textures',
     label: label('Environment map', 'Mapa de entorno'),
     tip: label('The cube map bound to uniform samplerCube environmentMap.', 'El cube map asignado a uniform samplerCube environmentMap.'),
   },
   showEnvironment: {
-    ...bool, default: false, apply: 'environment', folder: 'view',
+    ...bool,
+    default: false,
+    apply: 'environment',
+    folder: 'view',
     label: label('Show environment', 'Mostrar entorno'),
-    tip: label('Draws the cube map behind the mesh, fixed to the camera like the reflection.', 'Dibuja el cube map detrás de la malla, fijo a la cámara como el reflejo.'),
+    tip: label(
+      'Draws the cube map behind the mesh, fixed to the camera like the reflection.',
+      'Dibuja el cube map detrás de la malla, fijo a la cámara como el reflejo.',
+    ),
   },
   axes: {
-    ...bool, default: true, apply: 'axes', folder: 'view',
+    ...bool,
+    default: true,
+    apply: 'axes',
+    folder: 'view',
     label: label('Show axes', 'Mostrar ejes'),
     tip: label('World axes: x red, y green, z blue, length 1.5.', 'Ejes del mundo: x rojo, y verde, z azul, longitud 1.5.'),
   },
   wireframe: {
-    ...bool, default: false, apply: 'material', folder: 'view',
+    ...bool,
+    default: false,
+    apply: 'material',
+    folder: 'view',
     label: label('Wireframe', 'Alambre (wireframe)'),
-    tip: label('Draws the triangles\' edges only.', 'Dibuja sólo las aristas de los triángulos.'),
+    tip: label("Draws the triangles' edges only.", 'Dibuja sólo las aristas de los triángulos.'),
   },
   normals: {
-    ...bool, default: false, apply: 'helpers', folder: 'view',
+    ...bool,
+    default: false,
+    apply: 'helpers',
+    folder: 'view',
     label: label('Show normals', 'Mostrar normales'),
-    tip: label('Draws each vertex normal (attribute normal) as a yellow line.', 'Dibuja la normal de cada vértice (attribute normal) como una línea amarilla.'),
+    tip: label(
+      'Draws each vertex normal (attribute normal) as a yellow line.',
+      'Dibuja la normal de cada vértice (attribute normal) como una línea amarilla.',
+    ),
   },
   showTangents: {
-    ...bool, default: false, apply: 'helpers', folder: 'view',
+    ...bool,
+    default: false,
+    apply: 'helpers',
+    folder: 'view',
     label: label('Show tangents', 'Mostrar tangentes'),
-    tip: label('Draws each vertex tangent (attribute tangent) as a cyan line.', 'Dibuja la tangente de cada vértice (attribute tangent) como una línea cian.'),
+    tip: label(
+      'Draws each vertex tangent (attribute tangent) as a cyan line.',
+      'Dibuja la tangente de cada vértice (attribute tangent) como una línea cian.',
+    ),
   },
   normalLength: {
-    ...number, default: 0.3, min: 0.02, max: 0.5, apply: 'helpers', folder: 'view',
+    ...number,
+    default: 0.3,
+    min: 0.02,
+    max: 0.5,
+    apply: 'helpers',
+    folder: 'view',
     label: label('Normal length', 'Longitud de normales'),
     tip: label('Length of the normal and tangent lines.', 'Longitud de las líneas de normales y tangentes.'),
   },
   fixLights: {
-    ...bool, default: false, apply: 'frame', folder: 'view',
+    ...bool,
+    default: false,
+    apply: 'frame',
+    folder: 'view',
     label: label('Fix lights to camera', 'Fijar luces a la cámara'),
-    tip: label('Uses the lights\' world positions as view-space positions: the lights move with the camera.', 'Usa las posiciones de las luces en el mundo como posiciones en espacio de cámara: las luces se mueven con la cámara.'),
+    tip: label(
+      "Uses the lights' world positions as view-space positions: the lights move with the camera.",
+      'Usa las posiciones de las luces en el mundo como posiciones en espacio de cámara: las luces se mueven con la cámara.',
+    ),
   },
   debugView: {
-    ...text, default: 'none', apply: 'material', folder: 'view',
+    ...text,
+    default: 'none',
+    apply: 'material',
+    folder: 'view',
     label: label('Debug view', 'Vista de depuración'),
-    tip: label('Shows a value as colour instead of your shader, which is left untouched.', 'Muestra un valor como color en lugar de tu shader, que no se modifica.'),
+    tip: label(
+      'Shows a value as colour instead of your shader, which is left untouched.',
+      'Muestra un valor como color en lugar de tu shader, que no se modifica.',
+    ),
   },
   exposure: {
-    ...number, default: 14, min: 10, max: 18, log2: true, uniform: 'exposure', apply: 'uniform', folder: 'shading',
+    ...number,
+    default: 14,
+    min: 10,
+    max: 18,
+    log2: true,
+    uniform: 'exposure',
+    apply: 'uniform',
+    folder: 'shading',
     label: label('Exposure (log2)', 'Exposición (log2)'),
-    tip: label('uniform float exposure = 2^value: scales the light before to_sRGB.', 'uniform float exposure = 2^valor: escala la luz antes de to_sRGB.'),
+    tip: label(
+      'uniform float exposure = 2^value: scales the light before to_sRGB.',
+      'uniform float exposure = 2^valor: escala la luz antes de to_sRGB.',
+    ),
   },
   roughness: {
-    ...number, default: -8, min: -16, max: 0, log2: true, uniform: 'roughness', apply: 'uniform', folder: 'shading',
+    ...number,
+    default: -8,
+    min: -16,
+    max: 0,
+    log2: true,
+    uniform: 'roughness',
+    apply: 'uniform',
+    folder: 'shading',
     label: label('Roughness (log2)', 'Rugosidad (log2)'),
-    tip: label('uniform float roughness = 2^value, which holds 1/m (m: Blinn-Phong exponent).', 'uniform float roughness = 2^valor, que contiene 1/m (m: exponente de Blinn-Phong).'),
+    tip: label(
+      'uniform float roughness = 2^value, which holds 1/m (m: Blinn-Phong exponent).',
+      'uniform float roughness = 2^valor, que contiene 1/m (m: exponente de Blinn-Phong).',
+    ),
   },
   bumpiness: {
-    ...number, default: 0, min: -4, max: 4, log2: true, uniform: 'bumpiness', apply: 'uniform', folder: 'shading',
+    ...number,
+    default: 0,
+    min: -4,
+    max: 4,
+    log2: true,
+    uniform: 'bumpiness',
+    apply: 'uniform',
+    folder: 'shading',
     label: label('Bumpiness (log2)', 'Relieve (log2)'),
-    tip: label('uniform float bumpiness = 2^value: multiplies the normal map\'s x and y.', 'uniform float bumpiness = 2^valor: multiplica x e y del mapa de normales.'),
+    tip: label(
+      "uniform float bumpiness = 2^value: multiplies the normal map's x and y.",
+      'uniform float bumpiness = 2^valor: multiplica x e y del mapa de normales.',
+    ),
+  },
+  // The inspector (js/inspector/): a variable of the student's fragment shader shown as colour,
+  // as the handout's debugging advice says. Applied by the inspector, which lab.js lets finish
+  // (it loads the parser on first use) before the frame; 'frame' is the schema's name for a key
+  // read when drawing.
+  inspect: {
+    ...text,
+    default: '',
+    apply: 'frame',
+    folder: 'inspect',
+    label: label('Variable', 'Variable'),
+    tip: label(
+      'A variable of your fragment shader, shown over the mesh as colour; your shader is not changed.',
+      'Una variable de tu fragment shader, mostrada como color sobre la malla; tu shader no se modifica.',
+    ),
+  },
+  inspectAt: {
+    ...integer(0),
+    default: 0,
+    apply: 'frame',
+    folder: 'inspect',
+    label: label('After statement', 'Tras la sentencia'),
+    tip: label(
+      'The statement after which the value is taken (the last one that sets it by default).',
+      'La sentencia tras la que se toma el valor (por defecto, la última que la asigna).',
+    ),
+  },
+  inspectIteration: {
+    ...integer(-1),
+    default: -1,
+    apply: 'frame',
+    folder: 'inspect',
+    label: label('Loop iteration', 'Iteración del bucle'),
+    tip: label(
+      'Inside a loop: the value in that iteration only (the loop index equals it); "every" keeps the last.',
+      'Dentro de un bucle: el valor sólo en esa iteración (cuando el índice vale eso); "todas" deja la última.',
+    ),
+  },
+  inspectAs: {
+    ...choice(['auto', 'raw', 'length', 'x', 'y', 'z', 'w']),
+    default: 'auto',
+    apply: 'frame',
+    folder: 'inspect',
+    valueLabels: {
+      auto: label('0.5 + 0.5·v (vectors), scale (floats)', '0.5 + 0.5·v (vectores), escala (floats)'),
+      raw: label('v as RGB, clamped to [0, 1]', 'v como RGB, recortado a [0, 1]'),
+      length: label('length |v| as a float', 'longitud |v| como float'),
+      x: label('x', 'x'),
+      y: label('y', 'y'),
+      z: label('z', 'z'),
+      w: label('w', 'w'),
+    },
+    label: label('Show as', 'Mostrar como'),
+    tip: label(
+      'How the value becomes colour: a vector as 0.5 + 0.5·v or raw, its length or one component on the signed scale.',
+      'Cómo se convierte el valor en color: un vector como 0.5 + 0.5·v o tal cual, su longitud o una componente en la escala con signo.',
+    ),
+  },
+  inspectRange: {
+    ...text,
+    default: 'auto',
+    apply: 'frame',
+    folder: 'inspect',
+    check: (v) => v === 'auto' || (Number(v) > 0 && Number.isFinite(Number(v))),
+    expected: "'auto' or a positive number R (the scale runs from -R to R)",
+    label: label('Scale range ±R', 'Rango de la escala ±R'),
+    tip: label(
+      'auto: from the values on screen; a number R fixes the scale to -R … R.',
+      'auto: según los valores en pantalla; un número R fija la escala a -R … R.',
+    ),
+  },
+  watch: {
+    ...bool,
+    default: true,
+    apply: 'frame',
+    folder: 'tools',
+    label: label('Watch the file', 'Vigilar el fichero'),
+    tip: label(
+      "Reloads the shaders when you save this page's file (checked twice a second while the tab is visible).",
+      'Recarga los shaders cuando guardas el fichero de esta página (lo mira dos veces por segundo mientras la pestaña está visible).',
+    ),
   },
   camera: { ...vector, default: [0, 0, 5], length: 3, apply: 'camera', folder: null },
   size: { ...size, default: null, apply: 'start', folder: null },
@@ -150,5 +341,6 @@ export const FOLDERS = {
   textures: label('Textures', 'Texturas'),
   view: label('View', 'Vista'),
   shading: label('Shading', 'Sombreado'),
+  inspect: label('Inspect', 'Inspeccionar'),
   tools: label('Tools', 'Herramientas'),
 };

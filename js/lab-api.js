@@ -7,9 +7,10 @@ import * as THREE from 'three';
 /**
  * config: the page's startLab config; viewer, scene, shaders, control, messages: the page's
  * parts (js/viewer.js, js/scene.js, js/shaders.js, js/state.js, js/messages.js); state: the
- * page state; extend(plugin): js/lab.js's; loadFile(slot, file): js/page-tools.js's.
+ * page state; extend(plugin): js/lab.js's; loadFile(slot, file): js/page-tools.js's; inspector:
+ * js/inspector/inspector.js's.
  */
-export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile }) {
+export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile, inspector }) {
   return {
     /** Assets loaded and on the GPU, shaders compiled, first frame drawn (settles even when a shader fails). */
     ready: null,
@@ -35,6 +36,17 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     setShaders: (sources, options) => shaders.set(sources, options),
     /** Installs a plugin (js/plugins.js) into the running page; settles after its keys are applied. */
     extend,
+    /**
+     * The inspector (README, "Inspector"): with no argument, a Promise of { variables, chosen,
+     * error, scale, survey }; with a variable id or name, or { variable, at, iteration, as, range },
+     * chooses it (as lab.set of the inspect keys; '' or null: none) and settles after the frame.
+     */
+    async inspect(spec) {
+      if (spec !== undefined) await control.set(inspectParams(spec));
+      return inspector.report();
+    },
+    /** The chosen variable's value at CSS pixel (x, y) of the canvas and the layer's inputs there. */
+    probe: async (x, y) => inspector.probe(x, y),
     get debugViews() {
       return scene.debugViews;
     },
@@ -57,6 +69,13 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     material: scene.material,
     THREE,
   };
+}
+
+/** lab.inspect's argument as the inspect keys (a name alone: its last statement, every iteration). */
+function inspectParams(spec) {
+  if (spec === null || typeof spec === 'string') return { inspect: spec ?? '', inspectAt: 0, inspectIteration: -1 };
+  const { variable = '', at = 0, iteration = -1, as = 'auto', range = 'auto' } = spec;
+  return { inspect: variable, inspectAt: at, inspectIteration: iteration, inspectAs: as, inspectRange: String(range) };
 }
 
 /**

@@ -16,6 +16,7 @@ import { createPanel } from './panel.js';
 import { createPageTools } from './page-tools.js';
 import { requestedPlugins, mergePlugin } from './plugins.js';
 import { createLabApi, labWithoutWebGL } from './lab-api.js';
+import { createPageInspector, watchByDefault } from './inspector/page.js';
 
 /**
  * config: { lesson: 'phong' | …, controls: [state keys], defaults: {state}, tangents: bool,
@@ -28,13 +29,18 @@ export function startLab(config) {
   const strings = {}; // plugins' strings, by language
   const schema = createSchema(rows);
   const search = location.search; // kept: a plugin installed later reads its keys from it
-  const pageDefaults = config.defaults ?? {};
+  // Watching the file is on for a student's tab, off for tools and frames (js/inspector/watch.js).
+  const pageDefaults = { watch: watchByDefault(), ...config.defaults };
   const { state } = schema.parse(search, pageDefaults);
   const lang = pickLanguage(state.lang, navigator.languages ?? []);
   const t = translator(lang, strings);
   document.documentElement.lang = lang;
   document.body.classList.toggle('lab-no-ui', !state.ui);
-  const pageName = location.pathname.split('/').pop().replace(/\.html?$/, '') || 'lab';
+  const pageName =
+    location.pathname
+      .split('/')
+      .pop()
+      .replace(/\.html?$/, '') || 'lab';
   const messages = createMessages(document.body, { dismissLabel: t('dismiss') });
 
   let viewer;
@@ -49,24 +55,54 @@ export function startLab(config) {
   const tangents = Boolean(config.tangents);
   const scene = createLessonScene({ viewer, sources, rows, state, tangents, t });
   const shaders = createShaders({
-    ids, sources, scene, viewer, messages, t, pageName, reapply: (keys) => control.applyKeys(keys, { draw: false }),
+    ids,
+    sources,
+    scene,
+    viewer,
+    messages,
+    t,
+    pageName,
+    reapply: (keys) => control.applyKeys(keys, { draw: false }),
   });
-  const apply = createApplier({ scene, viewer, messages, t, state, rows, tangents });
   let panel = null;
-  const control = createStateControl({ schema, state, pageDefaults, apply, after: () => panel?.refresh(), render: () => viewer.requestRender() });
-  const tools = createPageTools({
-    viewer, scene, pageName, messages, t, reload: () => shaders.reload(),
-    setCamera: (camera) => control.set({ camera }), loadFile: (slot, file) => control.loadFile(slot, file),
+  const inspecting = createPageInspector({ viewer, scene, shaders, messages, state, t, panel: () => panel });
+  const applyRow = createApplier({ scene, viewer, messages, t, state, rows, tangents });
+  const apply = (key, file) => (inspecting.handles(key) ? inspecting.apply(key) : applyRow(key, file));
+  const control = createStateControl({
+    schema,
+    state,
+    pageDefaults,
+    apply,
+    after: () => panel?.refresh(),
+    render: () => viewer.requestRender(),
   });
-  const shown = [...config.controls];
+  const tools = createPageTools({
+    viewer,
+    scene,
+    pageName,
+    messages,
+    t,
+    reload: () => shaders.reload(),
+    setCamera: (camera) => control.set({ camera }),
+    loadFile: (slot, file) => control.loadFile(slot, file),
+  });
+  const shown = [...config.controls, 'watch'];
 
   function buildPanel() {
     panel?.destroy();
     if (!state.ui) return;
     panel = createPanel({
-      rows, folders, keys: shown, state, lang, t, actions: tools.actions, debugViews: scene.debugViews,
+      rows,
+      folders,
+      keys: shown,
+      state,
+      lang,
+      t,
+      actions: tools.actions,
+      debugViews: scene.debugViews,
       onChange: (key, value) => control.set({ [key]: value }),
       onLoad: tools.pickFile,
+      inspector: inspecting.panelOptions,
     });
   }
 
@@ -84,7 +120,18 @@ export function startLab(config) {
     buildPanel();
   };
 
-  const lab = createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile: tools.loadFile });
+  const lab = createLabApi({
+    config,
+    viewer,
+    scene,
+    shaders,
+    control,
+    messages,
+    state,
+    extend,
+    loadFile: tools.loadFile,
+    inspector: inspecting.inspector,
+  });
   lab.ready = (async () => {
     for (const plugin of await requestedPlugins()) await install(plugin);
     const { problems, unknown } = schema.parse(search, pageDefaults);

@@ -13,7 +13,9 @@ const ACTIONS = ['reloadShaders', 'frameMesh', 'screenshot', 'handin'];
 const LOADERS = { mesh: 'loadObj', texture: 'loadTexture', normalMap: 'loadNormalMap' };
 const LISTS = { texture: TEXTURES, normalMap: NORMAL_MAPS, envMap: CUBE_MAPS };
 
-function choices(key, row, { t, lang, debugViews }) {
+function choices(key, row, { t, lang, debugViews, inspectChoices }) {
+  const offered = inspectChoices?.(key);
+  if (offered) return offered;
   if (key === 'debugView') return Object.fromEntries(debugViews.map((v) => [t(`view_${v}`), v]));
   if (key === 'mesh') return Object.fromEntries(MESHES.map((m) => [m, m]));
   if (row.values) return Object.fromEntries(row.values.map((v) => [row.valueLabels?.[v]?.[lang] ?? String(v), v]));
@@ -21,8 +23,11 @@ function choices(key, row, { t, lang, debugViews }) {
 }
 
 function addControl(folder, key, row, state, options) {
+  if (options.inspectChoices?.(key)) return folder.add(state, key, choices(key, row, options));
   if (row.min !== undefined) return folder.add(state, key, row.min, row.max, row.log2 ? 0.1 : 0.01);
   if (typeof row.default === 'boolean') return folder.add(state, key);
+  // A text row with nothing to choose from is a text field (the inspector's range).
+  if (!row.values && !LISTS[key] && key !== 'mesh' && key !== 'debugView') return folder.add(state, key);
   return folder.add(state, key, choices(key, row, options));
 }
 
@@ -31,12 +36,18 @@ function addControl(folder, key, row, state, options) {
  * keys: the keys this page shows; lang, t: the language and translator; onChange(key, value)
  * when a control asks for a value; onLoad(key) when a loader button is pressed; actions: the tools'
  * functions; debugViews: the views the page offers. Every control has a tooltip.
+ * inspector: { keys, choices(key) (a key's dropdown, or null), status (an element shown in the
+ * folder), onOpen() } (js/inspector/): its folder is on every page, closed until opened or a
+ * variable is chosen, and its dropdowns follow the shader (setChoices).
  */
-export function createPanel({ rows, folders, keys, state, lang, t, onChange, onLoad, actions, debugViews }) {
+export function createPanel({ rows, folders, keys, state, lang, t, onChange, onLoad, actions, debugViews, inspector = null }) {
   const gui = new GUI({ title: document.title });
   const shown = { ...state };
   const listed = new Set(keys);
   if (debugViews.length > 1) listed.add('debugView');
+  for (const key of inspector?.keys ?? []) if (rows[key]) listed.add(key);
+  const inspectChoices = inspector?.choices;
+  const folderOf = {};
   const label = (controller, name, title, tip) => {
     controller.name(title);
     controller.domElement.dataset.key = name;
@@ -53,13 +64,24 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
         label(folder.add(actions, key), key, t(key), t(`tip_${key}`));
         continue;
       }
-      const row = rows[key];
-      const controller = addControl(folder, key, row, shown, { t, lang, debugViews });
-      label(controller, key, row.label[lang] ?? row.label.en, row.tip[lang] ?? row.tip.en);
-      controller.onChange((value) => onChange(key, value));
+      folderOf[key] = folder;
+      addRow(folder, key);
       const loader = LOADERS[key];
       if (loader) label(folder.add({ [loader]: () => onLoad(key) }, loader), loader, t(loader), t(`tip_${loader}`));
     }
+    if (folderName === 'inspect' && inspector) {
+      folder.$children.appendChild(inspector.status);
+      if (!state.inspect) folder.close();
+      folder.onOpenClose((f) => !f._closed && inspector.onOpen());
+    }
+  }
+
+  function addRow(folder, key) {
+    const row = rows[key];
+    const controller = addControl(folder, key, row, shown, { t, lang, debugViews, inspectChoices });
+    label(controller, key, row.label[lang] ?? row.label.en, row.tip[lang] ?? row.tip.en);
+    controller.onChange((value) => onChange(key, value));
+    return controller;
   }
 
   return {
@@ -67,6 +89,16 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
     refresh() {
       Object.assign(shown, state);
       gui.controllersRecursive().forEach((c) => c.updateDisplay());
+    },
+    /** Rebuilds the inspector's controls, in row order, with the dropdowns it offers now. */
+    setChoices() {
+      const keys = (inspector?.keys ?? []).filter((k) => folderOf[k]);
+      if (keys.length === 0) return;
+      const folder = folderOf[keys[0]];
+      for (const c of [...folder.controllers]) if (keys.includes(c.property)) c.destroy();
+      Object.assign(shown, state);
+      for (const key of keys) addRow(folder, key);
+      folder.$children.appendChild(inspector.status);
     },
     destroy: () => gui.destroy(),
   };

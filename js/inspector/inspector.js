@@ -1,0 +1,228 @@
+// "Inspect any variable": the handout's debugging advice ("Consideraciones adicionales:
+// Debugging": show the values you doubt as colour) for the student's own variables. The page's
+// fragment shader is parsed (lazily: the parser is loaded the first time the inspector is used),
+// a copy captures the chosen variable (js/inspector/instrument.js), and the mesh wears that copy
+// instead of the lesson material while a variable is chosen. The copy's compile errors are the
+// inspector's: they never reach lab.shaderErrors. With no variable chosen nothing of this runs,
+// so the lesson's picture is the same bytes as without the inspector.
+
+import * as THREE from 'three';
+import { MARK, MODES } from './glsl.js';
+import { analyse, instrument } from './instrument.js';
+import { describeVariables } from './variables.js';
+import { captureOf, showOf, scaleOf, valueOf } from './choice.js';
+import { createPasses } from './passes.js';
+
+let parserLoad = null;
+/** The parser, imported on first use (it is most of a megabyte: not on every page load). */
+export const loadParser = () => (parserLoad ??= import('@shaderfrog/glsl-parser'));
+
+/**
+ * viewer, scene, shaders: the page's (js/viewer.js, js/scene.js, js/shaders.js); state: the page
+ * state; onChange(): called when the variable list, the choice, the survey or an error change.
+ */
+export function createInspector({ viewer, scene, shaders, state, onChange = () => {} }) {
+  const { renderer } = viewer;
+  const passes = createPasses({ viewer, mesh: scene.mesh });
+  const own = {
+    labInspectMode: { value: MODES.colour },
+    labInspectShow: { value: 0 },
+    labInspectPick: { value: 0 },
+    labInspectSize: { value: 1 },
+    labInspectRange: { value: 1 },
+  };
+  const material = new THREE.ShaderMaterial({ side: THREE.FrontSide });
+  let parser = null;
+  let built = null; // { variable, point } of the copy the material holds
+  let tried = null; // { fragment, version, key } of the last build, whether it worked or not
+  let variables = { fragment: null, list: [] };
+  let active = false;
+  let error = null; // the build's: the parser, a variable not there, the copy's compile errors
+  let colourError = null; // the colouring's: a component the variable does not have
+  let survey = null;
+
+  // Route compile errors: a program holding the capture is the inspector's, any other the lesson's.
+  const lessonHandler = renderer.debug.onShaderError;
+  renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
+    if (!gl.getShaderSource(fragmentShader)?.includes(MARK)) return lessonHandler?.(gl, program, vertexShader, fragmentShader);
+    const logs = [vertexShader, fragmentShader]
+      .filter((s) => !gl.getShaderParameter(s, gl.COMPILE_STATUS))
+      .map((s) => gl.getShaderInfoLog(s));
+    error = `inspector: the copy of your shader with the capture did not compile: ${(logs.join('\n') || gl.getProgramInfoLog(program)).trim()}`;
+    return undefined;
+  };
+  scene.setOverride(() => (active ? material : null));
+
+  /** The variables of the fragment shader on the page now (parsed once per text). */
+  function listed() {
+    const fragment = shaders.sources.fragment;
+    if (variables.fragment !== fragment) {
+      try {
+        variables = { fragment, list: analyse(parser, fragment).variables };
+      } catch (e) {
+        variables = { fragment, list: [] };
+        error = e.message;
+      }
+    }
+    return variables.list;
+  }
+
+  const signature = () => ({ fragment: shaders.sources.fragment, version: scene.material.version, key: JSON.stringify(captureOf(state)) });
+
+  function setActive(on) {
+    if (active === on) return;
+    active = on;
+    scene.updateMaterial();
+  }
+
+  /** Builds the copy for the current state and sources, and compiles it; false if it cannot. */
+  function rebuild() {
+    tried = signature();
+    const { fragment } = tried;
+    built = null;
+    error = null;
+    listed();
+    try {
+      const made = instrument(parser, fragment, captureOf(state));
+      material.vertexShader = scene.material.vertexShader;
+      material.fragmentShader = made.source;
+      material.defines = { ...scene.material.defines };
+      material.uniforms = { ...scene.material.uniforms, ...own };
+      material.wireframe = state.wireframe;
+      material.needsUpdate = true;
+      built = { variable: made.variable, point: made.point };
+      passes.trial(material);
+    } catch (e) {
+      error = e.message;
+    }
+    setActive(built !== null && error === null && !scene.failed);
+    onChange();
+    return built !== null;
+  }
+
+  /** Sets the colouring uniforms from the state; an impossible component is an error shown. */
+  function colouring() {
+    const { show, pick } = showOf(built.variable, state.inspectAs);
+    own.labInspectShow.value = show;
+    own.labInspectPick.value = pick;
+    own.labInspectSize.value = built.variable.size;
+  }
+
+  // Each frame while a variable is shown: follow new sources (Reload, lab.setShaders, a new
+  // number of lights), survey the view, and set the scale from it before the frame is drawn.
+  viewer.onBeforeRender(() => {
+    if (!state.inspect || !parser || scene.failed) return setActive(false);
+    const now = signature();
+    const stale = !tried || Object.keys(now).some((k) => now[k] !== tried[k]);
+    if (stale) rebuild();
+    if (!built || error) return setActive(false);
+    try {
+      colouring();
+      colourError = null;
+    } catch (e) {
+      colourError = e.message;
+      setActive(false);
+      onChange();
+      return undefined;
+    }
+    setActive(true);
+    own.labInspectRange.value = 1;
+    survey = passes.survey(material);
+    own.labInspectRange.value = scaleOf(state.inspectRange, survey);
+    onChange();
+    return undefined;
+  });
+
+  let pending = null; // the keys of one lab.set are applied together: one build for them all
+
+  return {
+    /**
+     * The handler of the inspect keys: loads the parser when a variable is chosen, builds the
+     * copy; false when the chosen variable is not in the shader.
+     */
+    apply() {
+      pending ??= Promise.resolve().then(async () => {
+        pending = null;
+        if (!state.inspect) {
+          setActive(false);
+          error = null;
+          colourError = null;
+          onChange();
+          return true;
+        }
+        parser ??= await loadParser();
+        const now = signature();
+        if (tried && built && Object.keys(now).every((k) => now[k] === tried[k])) return true;
+        return rebuild();
+      });
+      return pending;
+    },
+    /** The variables listed so far, without loading the parser ([] before it is loaded). */
+    get list() {
+      return parser ? describeVariables(listed()) : [];
+    },
+    /** The variables of the shader on the page (loads the parser). */
+    async variables() {
+      parser ??= await loadParser();
+      return describeVariables(listed());
+    },
+    /** What is shown: { variables, chosen, error, scale, survey } (lab.inspect()'s answer). */
+    async report() {
+      const list = await this.variables();
+      const chosen =
+        active && built
+          ? {
+              id: built.variable.id,
+              type: built.variable.type,
+              point: describeVariables([built.variable])[0].points[built.variable.points.indexOf(built.point)],
+              iteration: state.inspectIteration,
+              as: state.inspectAs,
+              range: state.inspectRange,
+            }
+          : null;
+      return {
+        variables: list,
+        chosen,
+        error: error ?? colourError,
+        scale: active ? own.labInspectRange.value : null,
+        survey: active ? survey : null,
+      };
+    },
+    /** The value at CSS pixel (x, y) of the canvas and the layer's inputs there (lab.probe). */
+    probe(x, y) {
+      const found = passes.probe(active ? material : null, x, y);
+      const variable = active ? built.variable : null;
+      return {
+        x,
+        y,
+        covered: found.covered,
+        reached: found.reached,
+        variable: variable?.id ?? null,
+        type: variable?.type ?? null,
+        value: variable && found.reached ? valueOf(variable, found.value) : null,
+        inputs: found.inputs,
+      };
+    },
+    get active() {
+      return active;
+    },
+    get error() {
+      return error ?? colourError;
+    },
+    get built() {
+      return active ? built : null;
+    },
+    get survey() {
+      return active ? survey : null;
+    },
+    /** R of the signed scale -R..R in use. */
+    get scale() {
+      return active ? own.labInspectRange.value : null;
+    },
+    /** The statements of the chosen variable where a capture can go (for the panel). */
+    points: () => (built ? describeVariables([built.variable])[0].points : []),
+    get loaded() {
+      return parser !== null;
+    },
+  };
+}

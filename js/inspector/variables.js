@@ -1,0 +1,237 @@
+// The variables of a fragment shader a student may doubt, read from its syntax tree
+// (@shaderfrog/glsl-parser, parsed with includeLocation): the locals of each function and loop,
+// the function parameters, the varyings and the shader's own uniforms, each with the statements
+// that set it (a declaration with a value, an assignment `=`, `+=`, `.xy *=`, `++`). The handout's
+// debugging advice ("Consideraciones adicionales: Debugging") is to show such a value as colour;
+// js/inspector/instrument.js inserts the capture after one of these statements.
+// Pure: no DOM, so Node tests run it on the lessons' shaders.
+
+// Types the inspector can show: base type and number of components. Matrices, samplers and
+// structs have no colour of their own and are left out of the list.
+const TYPES = {
+  float: ['float', 1],
+  vec2: ['float', 2],
+  vec3: ['float', 3],
+  vec4: ['float', 4],
+  int: ['int', 1],
+  ivec2: ['int', 2],
+  ivec3: ['int', 3],
+  ivec4: ['int', 4],
+  bool: ['bool', 1],
+  bvec2: ['bool', 2],
+  bvec3: ['bool', 3],
+  bvec4: ['bool', 4],
+};
+
+const typeName = (specified) => specified?.specifier?.specifier?.token ?? specified?.specifier?.token ?? null;
+const qualifiersOf = (specified) => (specified?.qualifiers ?? []).map((q) => q.token ?? q.qualifier?.token).filter(Boolean);
+const textOf = (source, node) => source.slice(node.location.start.offset, node.location.end.offset).trim().replace(/\s+/g, ' ');
+
+/** The variable an assignment or ++/-- writes: the identifier under swizzles and indices. */
+function target(expression) {
+  let node = expression;
+  while (node && node.type !== 'identifier') {
+    if (node.type === 'field_selection' || node.type === 'postfix' || node.type === 'unary' || node.type === 'group')
+      node = node.expression ?? node.left;
+    else return null;
+  }
+  return node?.identifier ?? null;
+}
+
+/** The name an expression statement sets, if it is an assignment or an increment. */
+function assigned(expression) {
+  if (!expression) return null;
+  if (expression.type === 'assignment') return target(expression.left);
+  if (expression.type === 'postfix' && /^(\+\+|--)$/.test(expression.postfix?.literal ?? '')) return target(expression.expression);
+  if (expression.type === 'unary' && /^(\+\+|--)$/.test(expression.operator?.literal ?? '')) return target(expression.expression);
+  return null;
+}
+
+/**
+ * The variables of `ast` (parsed from `source`), in the order they are declared: [{ id, name,
+ * type, base, size, kind ('uniform' | 'varying' | 'parameter' | 'loop index' | 'local'), scope
+ * ('global', a function's name, or 'for' inside a loop), array (its length's text, or null), line,
+ * points: [{ line, text, loop }] }]. A point is a place its value can be captured: after a
+ * statement that sets it, or on entry (uniforms and varyings on entry to main, a parameter on
+ * entry to its function, a loop index at the top of each iteration); `loop` is the index of the
+ * innermost loop around it, when that loop declares one. Each point also holds `list` and `at`,
+ * where in this tree a capture goes (js/inspector/instrument.js).
+ */
+export function listVariables(ast, source) {
+  const variables = [];
+  const ids = new Map(); // id -> how many so far, so a second loop's `l` is 'for 2.l'
+  const globals = [];
+  let mainBody = null;
+
+  function add(name, specified, { kind, scope, array = null, line }) {
+    const type = typeName(specified);
+    if (!TYPES[type]) return null;
+    const base = scope === 'global' ? name : `${scope}.${name}`;
+    const seen = ids.get(base) ?? 0;
+    ids.set(base, seen + 1);
+    const variable = {
+      id: seen ? `${base}#${seen + 1}` : base,
+      name,
+      type,
+      base: TYPES[type][0],
+      size: TYPES[type][1],
+      kind,
+      scope,
+      array,
+      line,
+      points: [],
+    };
+    variables.push(variable);
+    return variable;
+  }
+
+  function declare(list, blocks, context, statement) {
+    const qualifiers = qualifiersOf(list.specified_type);
+    for (const d of list.declarations ?? []) {
+      const array = d.quantifier?.[0]?.expression ? textOf(source, d.quantifier[0].expression) : null;
+      const kind =
+        context.scope === 'global'
+          ? qualifiers.includes('uniform')
+            ? 'uniform'
+            : qualifiers.some((q) => q === 'varying' || q === 'in')
+              ? 'varying'
+              : null
+          : 'local';
+      if (!kind || (qualifiers.includes('const') && context.scope === 'global')) continue;
+      const variable = add(d.identifier.identifier, list.specified_type, {
+        kind,
+        scope: context.scope,
+        array,
+        line: d.identifier.location.start.line,
+      });
+      if (!variable) continue;
+      blocks[blocks.length - 1].set(variable.name, variable);
+      if (kind !== 'local') globals.push(variable);
+      else if (d.initializer && statement) variable.points.push(point(statement, context, source));
+    }
+  }
+
+  const lookup = (blocks, name) => {
+    for (let i = blocks.length - 1; i >= 0; i--) if (blocks[i].has(name)) return blocks[i].get(name);
+    return null;
+  };
+
+  function point({ node, list, at }, context) {
+    return { line: node.location.start.line, text: textOf(source, node), loop: context.loop, list, at };
+  }
+
+  // Walks the statements of one block; `context`: { scope, loop }.
+  function block(statements, blocks, context) {
+    blocks.push(new Map());
+    statements.forEach((node, index) => statement(node, { list: statements, at: index + 1 }, blocks, context));
+    blocks.pop();
+  }
+
+  function statement(node, place, blocks, context) {
+    if (!node) return;
+    switch (node.type) {
+      case 'declaration_statement':
+        if (node.declaration?.type === 'declarator_list') declare(node.declaration, blocks, context, { node, ...place });
+        return;
+      case 'expression_statement': {
+        const name = assigned(node.expression);
+        const variable = name && lookup(blocks, name);
+        // Only where a statement can follow it: a braced block's list, not `if (c) x = 1.0;`.
+        if (variable && place.list && variable.kind !== 'uniform') variable.points.push(point({ node, ...place }, context));
+        return;
+      }
+      case 'compound_statement':
+        block(node.statements, blocks, context);
+        return;
+      case 'if_statement':
+        statement(node.body, {}, blocks, context);
+        // `else` is [keyword, statement] in the tree.
+        statement(
+          [node.else].flat().find((n) => n && n.type !== 'keyword'),
+          {},
+          blocks,
+          context,
+        );
+        return;
+      case 'for_statement':
+      case 'while_statement':
+      case 'do_statement':
+        loop(node, blocks, context);
+        return;
+      default:
+    }
+  }
+
+  function loop(node, blocks, context) {
+    const loops = (context.loops ?? 0) + 1;
+    const inner = { scope: loops === 1 && context.scope !== 'for' ? 'for' : context.scope, loop: null, loops };
+    blocks.push(new Map());
+    const init = node.init?.type === 'declarator_list' ? node.init : null;
+    const index = init?.declarations?.[0]?.identifier?.identifier ?? null;
+    const body = node.body?.type === 'compound_statement' ? node.body : null;
+    if (init) {
+      const variable = add(index, init.specified_type, { kind: 'loop index', scope: inner.scope, line: init.location.start.line });
+      if (variable) {
+        blocks[blocks.length - 1].set(index, variable);
+        if (body)
+          variable.points.push({
+            line: body.location.start.line,
+            text: `${index} (top of each iteration)`,
+            loop: index,
+            list: body.statements,
+            at: 0,
+            entry: true,
+          });
+      }
+    }
+    inner.loop = index;
+    if (body) block(body.statements, blocks, inner);
+    else statement(node.body, {}, blocks, inner);
+    blocks.pop();
+  }
+
+  const top = [new Map()];
+  for (const node of ast.program) {
+    if (node.type === 'declaration_statement' && node.declaration?.type === 'declarator_list')
+      declare(node.declaration, top, { scope: 'global' });
+    if (node.type !== 'function' || !node.body) continue;
+    const scope = node.prototype.header.name.identifier;
+    const blocks = [...top, new Map()];
+    const body = node.body.statements;
+    if (scope === 'main') mainBody = body;
+    for (const p of node.prototype.parameters ?? []) {
+      if (!p.identifier) continue;
+      const variable = add(p.identifier.identifier, p, { kind: 'parameter', scope, line: p.identifier.location.start.line });
+      if (!variable) continue;
+      blocks[blocks.length - 1].set(variable.name, variable);
+      variable.points.push({
+        line: node.body.location.start.line,
+        text: `${variable.name} (on entry to ${scope})`,
+        loop: null,
+        list: body,
+        at: 0,
+        entry: true,
+      });
+    }
+    block(body, blocks, { scope, loop: null });
+  }
+  // Uniforms and varyings hold one value through the whole shader: read it on entry to main.
+  if (mainBody) {
+    for (const v of globals)
+      v.points.push({ line: v.line, text: `${v.name} (on entry to main)`, loop: null, list: mainBody, at: 0, entry: true });
+  }
+  return variables.filter((v) => v.points.length > 0);
+}
+
+/** The variable `wanted` names: its id ('main.n', 'for.l', 'vUv'), else the first of that name. */
+export function findVariable(variables, wanted) {
+  return variables.find((v) => v.id === wanted) ?? variables.find((v) => v.name === wanted) ?? null;
+}
+
+/** What the list gives a tool or a test (lab.inspect()): the variables without tree references. */
+export function describeVariables(variables) {
+  return variables.map(({ points, ...v }) => ({
+    ...v,
+    points: points.map(({ line, text, loop, entry = false }) => ({ line, text, loop, entry })),
+  }));
+}
