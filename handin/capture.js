@@ -11,7 +11,7 @@ export const PNG_PREFIX = 'data:image/png;base64,';
 /** 'WxH' -> { width, height }: the one parser of the `size` parameter outside js/ (js/keys.js's). */
 export function parseSize(size) {
   const match = /^(\d+)x(\d+)$/.exec(String(size));
-  if (!match) throw new Error(`handin/capture.js: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
+  if (!match) throw new Error(`capture: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
   return { width: Number(match[1]), height: Number(match[2]) };
 }
 

@@ -24,11 +24,11 @@ try {
     },
   }));
 } catch (err) {
-  console.error(`handin/cli.js: ${err.message}\n${USAGE}`);
+  console.error(`hand-in: ${err.message}\n${USAGE}`);
   process.exit(2);
 }
 if (values.help || !values.group || !values.readme) {
-  console.error(values.help ? USAGE : `handin/cli.js: --group and --readme are required\n${USAGE}`);
+  console.error(values.help ? USAGE : `hand-in: --group and --readme are required\n${USAGE}`);
   process.exit(values.help ? 0 : 2);
 }
 
@@ -37,7 +37,7 @@ let readme;
 try {
   readme = fs.readFileSync(values.readme, 'utf8');
 } catch (err) {
-  console.error(`handin/cli.js: cannot read the readme ${values.readme}: ${err.code ?? err.message}\n${USAGE}`);
+  console.error(`hand-in: cannot read the readme ${values.readme}: ${err.code ?? err.message}\n${USAGE}`);
   process.exit(2);
 }
 const pages = {};
@@ -49,9 +49,9 @@ const manifestFile = path.join(dir, 'handin/kit-manifest.json');
 const manifest = fs.existsSync(manifestFile) ? JSON.parse(fs.readFileSync(manifestFile, 'utf8')) : null;
 
 const { fileName, bytes, problems, warnings } = buildHandin({ group: values.group, pages, readme, manifest });
-if (warnings.length) console.error(`handin/cli.js: warnings:\n${warnings.map(say).join('\n')}`);
+if (warnings.length) console.error(`hand-in: warnings:\n${warnings.map(say).join('\n')}`);
 if (problems.length) {
-  console.error(`handin/cli.js: no zip written; fix these first:\n${problems.map(say).join('\n')}`);
+  console.error(`hand-in: no zip written; fix these first:\n${problems.map(say).join('\n')}`);
   process.exit(1);
 }
 const outFile = path.join(path.resolve(values.out ?? dir), fileName);

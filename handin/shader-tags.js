@@ -83,7 +83,7 @@ export function replaceShaders(kitHtml, sources) {
   let at = 0;
   for (const tag of findShaderTags(kitHtml)) {
     if (typeof sources[tag.id] !== 'string') {
-      throw new Error(`handin/shader-tags.js: no text for the shader tag id="${tag.id}"; pass every id of the kit page`);
+      throw new Error(`shader tags: no text for the shader tag id="${tag.id}"; pass every id of the kit page`);
     }
     out += kitHtml.slice(at, tag.start) + sources[tag.id];
     at = tag.end;

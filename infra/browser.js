@@ -42,7 +42,7 @@ const CLOSE_LIMIT_MS = 10_000;
 export async function launchBrowser({ executablePath = findChromium(), args = CHROMIUM_ARGS } = {}) {
   if (!executablePath) {
     throw new Error(
-      `infra/browser.js: Chromium not found at ${chromiumCandidate()}; ` +
+      `browser: Chromium not found at ${chromiumCandidate()}; ` +
         'run `node tools/ensure-chromium.js` (npm test does this first), ' +
         '`sudo apt-get install chromium-headless-shell`, or set CHROMIUM_PATH',
     );
@@ -52,7 +52,7 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
     return await puppeteer.launch({ executablePath, args, headless: 'shell', defaultViewport: null, timeout: LAUNCH_TIMEOUT_MS });
   } catch (err) {
     throw new Error(
-      `infra/browser.js: could not launch ${executablePath}: ${err.message.split('\n')[0]}\n` +
+      `browser: could not launch ${executablePath}: ${err.message.split('\n')[0]}\n` +
         `Check that \`${executablePath} --headless --no-sandbox --version\` works; reinstall it with apt-get (chromium-headless-shell or chromium).`,
       { cause: err },
     );
@@ -89,7 +89,7 @@ const versionOf = async (browser) => (await browser.version()).split('/').pop();
  */
 export async function startLab({ engine = 'chromium', root = REPO_ROOT, plugins = [], browser: shared = null, ...launchOptions } = {}) {
   if (engine !== 'chromium' && engine !== 'firefox')
-    throw new Error(`infra/browser.js: unknown engine "${engine}" (known: chromium, firefox)`);
+    throw new Error(`browser: unknown engine "${engine}" (known: chromium, firefox)`);
   const server = await startServer({ root, port: 0 });
   const started = Date.now();
   let browser = shared;

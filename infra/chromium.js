@@ -42,7 +42,7 @@ export function findChromium(env = process.env, executable = isExecutable) {
 /** Why ensureChromium found no Chromium; `code` says which way (tools/ensure-chromium.js's exit codes). */
 export class ChromiumMissing extends Error {
   constructor(code, message) {
-    super(`infra/chromium.js: ${message}`);
+    super(`chromium: ${message}`);
     this.name = 'ChromiumMissing';
     this.code = code; // 'bad-path': CHROMIUM_PATH is not executable; 'absent': none found or installed
   }

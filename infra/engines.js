@@ -32,6 +32,6 @@ export function engines({ env = process.env, fileExists = exists } = {}) {
     .filter(Boolean);
   if (!wanted.length) return ENGINES.filter((engine) => !missing(engine, { env, fileExists }));
   const problems = wanted.map((engine) => missing(engine, { env, fileExists })).filter(Boolean);
-  if (problems.length) throw new Error(`infra/engines.js: ENGINES=${env.ENGINES}: ${problems.join('; ')}`);
+  if (problems.length) throw new Error(`engines: ENGINES=${env.ENGINES}: ${problems.join('; ')}`);
   return ENGINES.filter((engine) => wanted.includes(engine));
 }

@@ -82,7 +82,7 @@ export function startXvfb({ screen = '1280x1024x24' } = {}) {
     const fail = (why) => {
       clearTimeout(timer);
       stopChild(child).then(() =>
-        reject(new Error(`infra/firefox.js: Xvfb ${why}${stderr ? `:\n${stderr}` : ''}\nInstall it with \`apt-get install xvfb\`.`)),
+        reject(new Error(`firefox: Xvfb ${why}${stderr ? `:\n${stderr}` : ''}\nInstall it with \`apt-get install xvfb\`.`)),
       );
     };
     const timer = setTimeout(() => fail(`gave no display within ${XVFB_TIMEOUT_MS / 1000} s`), XVFB_TIMEOUT_MS);
@@ -112,7 +112,7 @@ export async function launchFirefox({
   timeout = LAUNCH_TIMEOUT_MS,
 } = {}) {
   if (!executablePath) {
-    throw new Error(`infra/firefox.js: Firefox not found at ${FIREFOX_CANDIDATE}; \`apt-get install firefox-esr\` or set FIREFOX_PATH`);
+    throw new Error(`firefox: Firefox not found at ${FIREFOX_CANDIDATE}; \`apt-get install firefox-esr\` or set FIREFOX_PATH`);
   }
   const xvfb = headless ? null : await startXvfb();
   const env = { ...process.env };
@@ -135,7 +135,7 @@ export async function launchFirefox({
   } catch (err) {
     await xvfb?.stop();
     throw new Error(
-      `infra/firefox.js: could not launch ${executablePath}${xvfb ? ` on Xvfb ${xvfb.display}` : ' headless'}: ${err.message.split('\n')[0]}\n` +
+      `firefox: could not launch ${executablePath}${xvfb ? ` on Xvfb ${xvfb.display}` : ' headless'}: ${err.message.split('\n')[0]}\n` +
         `Check that \`${executablePath} --version\` works (apt-get install firefox-esr).`,
       { cause: err },
     );
@@ -157,7 +157,7 @@ export async function launchFirefox({
     version = await browser.version();
   } catch (err) {
     await close();
-    throw new Error(`infra/firefox.js: ${executablePath} started but did not answer over WebDriver BiDi: ${err.message.split('\n')[0]}`, {
+    throw new Error(`firefox: ${executablePath} started but did not answer over WebDriver BiDi: ${err.message.split('\n')[0]}`, {
       cause: err,
     });
   }

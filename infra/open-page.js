@@ -69,12 +69,12 @@ export async function openLabPage(browser, url, { plugins = [], timeout = READY_
     const collected = collectPageErrors(page, { consoleErrors });
     let seen = 0;
     const capture = async (request = {}, ms = timeout) => {
-      const result = await withTimeout(page.evaluate(captureLab, request), ms, `infra/open-page.js: ${url}: ${describe(request)}`);
+      const result = await withTimeout(page.evaluate(captureLab, request), ms, `open-page: ${url}: ${describe(request)}`);
       const pageErrors = collected.slice(seen);
       seen = collected.length;
       return { ...result, pageErrors };
     };
-    await withTimeout(page.goto(url, { waitUntil: 'load', timeout: 0 }), timeout, `infra/open-page.js: load ${url}`);
+    await withTimeout(page.goto(url, { waitUntil: 'load', timeout: 0 }), timeout, `open-page: load ${url}`);
     const left = Math.max(1, timeout - (Date.now() - started));
     const first = await capture({ snapshot: false, waitMs: left }, left + 1000);
     return { page, context: page.browserContext(), url, first, loadMs: Date.now() - started, errors: () => [...collected], capture, close };
@@ -115,14 +115,14 @@ export async function openPage(
   try {
     opened = await openLabPage(lab.browser, url, { plugins, timeout });
   } catch (err) {
-    throw new Error(`infra/open-page.js: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`, { cause: err });
+    throw new Error(`open-page: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`, { cause: err });
   }
   const { page, context, first, close } = opened;
   const fail = async (message, hint = '') => {
     await close();
     const collected = opened.errors();
     const errs = collected.length ? `\nerrors reported by the page:\n${formatErrors(collected)}` : '';
-    throw new Error(`infra/open-page.js: ${url}: ${message}${errs}${hint}`);
+    throw new Error(`open-page: ${url}: ${message}${errs}${hint}`);
   };
   if (!first.started) await fail('while waiting for window.lab to be defined (did the page script fail to load or throw?)');
   if (first.failure && !allowErrors) await fail(`while waiting for await window.lab.ready: ${first.failure}`);
@@ -140,7 +140,7 @@ export async function openPage(
     labErrors,
     capture: opened.capture,
     close,
-    snapshot: () => withTimeout(screenshot(page), timeout, `infra/open-page.js: ${url}: lab.snapshot()`),
+    snapshot: () => withTimeout(screenshot(page), timeout, `open-page: ${url}: lab.snapshot()`),
     reset: (next) => page.evaluate((p) => window.lab.reset(p), urlValues(next)),
   };
 }
@@ -152,7 +152,7 @@ export async function screenshot(page) {
   const dataUrl = await page.evaluate(() => window.lab.snapshot());
   if (typeof dataUrl !== 'string' || !dataUrl.startsWith(PNG_PREFIX)) {
     throw new Error(
-      `infra/open-page.js: window.lab.snapshot() must resolve to a PNG data URL (${PNG_PREFIX}...), ` +
+      `open-page: window.lab.snapshot() must resolve to a PNG data URL (${PNG_PREFIX}...), ` +
         `got ${typeof dataUrl === 'string' ? JSON.stringify(dataUrl.slice(0, 40)) : typeof dataUrl}`,
     );
   }

@@ -10,14 +10,14 @@ export function decodePng(buf) {
     const { width, height, data } = PNG.sync.read(buf);
     return { width, height, data };
   } catch (err) {
-    throw new Error(`infra/png.js: not a valid PNG (${err.message}); pass the Buffer of a PNG file or of lab.snapshot()`, { cause: err });
+    throw new Error(`png: not a valid PNG (${err.message}); pass the Buffer of a PNG file or of lab.snapshot()`, { cause: err });
   }
 }
 
 /** Encodes RGBA pixels ({ width, height, data }) as a PNG Buffer. */
 export function encodePng({ width, height, data }) {
   if (!data || data.length !== width * height * 4) {
-    throw new Error(`infra/png.js: encodePng needs ${width}x${height}x4 = ${width * height * 4} bytes of RGBA data, got ${data?.length}`);
+    throw new Error(`png: encodePng needs ${width}x${height}x4 = ${width * height * 4} bytes of RGBA data, got ${data?.length}`);
   }
   // Paeth on every row at zlib's default level: a quarter of the time of pngjs's default (every
   // filter tried per row, level 9) for a file within 1% of its size (measured on the references).

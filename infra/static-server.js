@@ -118,11 +118,11 @@ async function handle(root, req, res) {
  */
 export function startServer({ root, port = 0, host = '127.0.0.1' } = {}) {
   if (!root) {
-    return Promise.reject(new Error('infra/static-server.js: startServer needs { root }, the folder to serve'));
+    return Promise.reject(new Error('static server: startServer needs { root }, the folder to serve'));
   }
   const absRoot = path.resolve(root);
   if (!fs.existsSync(absRoot) || !fs.statSync(absRoot).isDirectory()) {
-    return Promise.reject(new Error(`infra/static-server.js: root ${absRoot} is not a folder; pass the folder to serve`));
+    return Promise.reject(new Error(`static server: root ${absRoot} is not a folder; pass the folder to serve`));
   }
   const server = http.createServer((req, res) => {
     handle(absRoot, req, res).catch((err) => {

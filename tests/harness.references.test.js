@@ -165,7 +165,7 @@ describe('compare.js', () => {
   test('without { made } it refuses to choose a rule', () => {
     assert.throws(
       () => expectMatchesReference(encodePng(image(4, 4)), 'x', dirs()),
-      /tests\/harness\/record\.js: expectMatchesReference needs \{ made: \{ browser, renderer \} \}/,
+      /harness record: expectMatchesReference needs \{ made: \{ browser, renderer \} \}/,
     );
   });
 

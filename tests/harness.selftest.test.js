@@ -186,7 +186,7 @@ lab.ready = new Promise((resolve) => requestAnimationFrame(() => {
 
   test('openPage fails on console errors and failed requests unless allowErrors', async () => {
     await assert.rejects(openPage(lab, 'noisy.html'), (err) => {
-      assert.match(err.message, /infra\/open-page\.js: .*noisy\.html/);
+      assert.match(err.message, /open-page: .*noisy\.html/);
       assert.match(err.message, /console\.error: boom/);
       assert.match(err.message, /HTTP 404: .*missing\.png/);
       return true;

@@ -22,7 +22,7 @@ try {
     },
   }));
 } catch (err) {
-  console.error(`tools/bench.js: ${err.message}\n${USAGE}`);
+  console.error(`bench: ${err.message}\n${USAGE}`);
   process.exit(2);
 }
 const frames = Number(args.frames);
@@ -30,7 +30,7 @@ const pages = args.pages.split(',');
 const unknown = pages.filter((p) => !PAGES.includes(p));
 if (!(Number.isInteger(frames) && frames >= 1) || unknown.length) {
   console.error(
-    `tools/bench.js: ${unknown.length ? `unknown page '${unknown[0]}' (known: ${PAGES.join(', ')})` : `--frames must be a whole number >= 1, got '${args.frames}'`}\n${USAGE}`,
+    `bench: ${unknown.length ? `unknown page '${unknown[0]}' (known: ${PAGES.join(', ')})` : `--frames must be a whole number >= 1, got '${args.frames}'`}\n${USAGE}`,
   );
   process.exit(2);
 }

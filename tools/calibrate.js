@@ -17,7 +17,7 @@ try {
     options: { engines: { type: 'string' }, scenes: { type: 'string', default: DEFAULT_SCENES }, help: { type: 'boolean', short: 'h' } },
   }));
 } catch (err) {
-  console.error(`tools/calibrate.js: ${err.message}\n${USAGE}`);
+  console.error(`calibrate: ${err.message}\n${USAGE}`);
   process.exit(2);
 }
 if (values.help) {
@@ -35,10 +35,6 @@ try {
   console.log(calibrationTable(rows));
   process.exit(calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length) ? 0 : 1);
 } catch (err) {
-  console.error(
-    err.message.startsWith('tools/') || err.message.startsWith('research/') || err.message.startsWith('infra/')
-      ? err.message
-      : `tools/calibrate.js: ${err.message}`,
-  );
+  console.error(`calibrate: ${err.message}`);
   process.exit(1);
 }

@@ -23,7 +23,7 @@ const OPTIONS = {
   help: { type: 'boolean', short: 'h' },
 };
 const fail = (message, code) => {
-  console.error(message.startsWith('tools/') ? message : `tools/grade.js: ${message}`);
+  console.error(`grade: ${message}`);
   process.exit(code);
 };
 let args;

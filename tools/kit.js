@@ -18,7 +18,7 @@ try {
     },
   }));
 } catch (err) {
-  console.error(`tools/kit.js: ${err.message}\n${USAGE}`);
+  console.error(`kit: ${err.message}\n${USAGE}`);
   process.exit(2);
 }
 if (values.help) {
@@ -41,7 +41,7 @@ try {
     `kit: ${files} files in ${path.relative(process.cwd(), dir) || dir} and ${path.relative(process.cwd(), zip) || zip} (${((Date.now() - started) / 1000).toFixed(1)} s)`,
   );
 } catch (err) {
-  console.error(err.message.startsWith('tools/') ? err.message : `tools/kit.js: ${err.message}`);
-  console.error('tools/kit.js: nothing was written');
+  console.error(`kit: ${err.message}`);
+  console.error('kit: nothing was written');
   process.exit(1);
 }

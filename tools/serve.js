@@ -10,7 +10,7 @@ const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..
 const DEFAULT_PORT = 8000;
 
 function usageError(message) {
-  console.error(`tools/serve.js: ${message}`);
+  console.error(`serve: ${message}`);
   console.error('usage: npm start [-- --port N]   (or PORT=N npm start)');
   process.exit(2);
 }
@@ -49,11 +49,11 @@ async function main() {
     server = await startServer({ root: REPO_ROOT, port });
   } catch (err) {
     if (err.code === 'EADDRINUSE') {
-      console.error(`tools/serve.js: port ${port} is already in use (another server running?).`);
+      console.error(`serve: port ${port} is already in use (another server running?).`);
       console.error('Stop it, or pick another port: PORT=8001 npm start   or   npm start -- --port 8001');
       process.exit(2);
     }
-    console.error(`tools/serve.js: could not start the server on port ${port}: ${err.message}`);
+    console.error(`serve: could not start the server on port ${port}: ${err.message}`);
     process.exit(1);
   }
   // Print localhost, not 127.0.0.1: it is the address students type and the one the lessons mention.

@@ -51,7 +51,7 @@ export function browserResolver(importMap, mapBase) {
       .sort((a, b) => b.length - a.length)[0];
     if (prefix) return path.resolve(mapBase, imports[prefix] + specifier.slice(prefix.length));
     throw new Error(
-      `course/kit/closure.js: ${fromFile} imports '${specifier}', which the page's import map does not map; ` +
+      `closure: ${fromFile} imports '${specifier}', which the page's import map does not map; ` +
         'add it to the import map or import it by a relative path',
     );
   };
@@ -78,7 +78,7 @@ export function nodeResolver(root) {
     const dir = path.join(root, 'node_modules', specifier);
     const pkgFile = path.join(dir, 'package.json');
     if (!fs.existsSync(pkgFile))
-      throw new Error(`course/kit/closure.js: ${fromFile} imports '${specifier}', not installed in ${root}/node_modules; run npm install`);
+      throw new Error(`closure: ${fromFile} imports '${specifier}', not installed in ${root}/node_modules; run npm install`);
     return path.resolve(dir, nodeEntry(JSON.parse(fs.readFileSync(pkgFile, 'utf8'))));
   };
 }
@@ -103,7 +103,7 @@ export function importClosure(entries, resolve) {
       try {
         text = fs.readFileSync(file, 'utf8');
       } catch {
-        throw new Error(`course/kit/closure.js: ${file} is imported but does not exist; run npm install (or fix the import)`);
+        throw new Error(`closure: ${file} is imported but does not exist; run npm install (or fix the import)`);
       }
     }
     for (const spec of importSpecifiers(text)) {

@@ -128,7 +128,7 @@ export function refuseLeaks(files) {
   if (leaks.length === 0) return;
   const list = leaks.map((l) => `  ${l.file}:${l.line}: ${l.what}: ${l.text.slice(0, 100)}`).join('\n');
   throw new Error(
-    `course/kit/leaks.js: the kit would ship ${leaks.length} answer${leaks.length === 1 ? '' : 's'}; ` +
+    `leaks: the kit would ship ${leaks.length} answer${leaks.length === 1 ? '' : 's'}; ` +
       `remove them from those files (or keep that code out of the shipped folders):\n${list}`,
   );
 }

@@ -12,7 +12,7 @@ const MENTION = /(BEGIN|END)\s+SOLUTION/i;
 /** Error for a bad marker, naming the file and line so the author can go straight to it. */
 export class MarkerError extends Error {
   constructor(file, line, message) {
-    super(`course/kit/markers.js: ${file}:${line}: ${message}`);
+    super(`markers: ${file}:${line}: ${message}`);
     this.file = file;
     this.line = line;
   }

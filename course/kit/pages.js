@@ -21,7 +21,7 @@ export function readKitPages(root) {
     try {
       text = fs.readFileSync(file, 'utf8');
     } catch {
-      throw new Error(`course/kit/pages.js: ${file} is missing; the kit needs all of ${PAGES.join(', ')}`);
+      throw new Error(`pages: ${file} is missing; the kit needs all of ${PAGES.join(', ')}`);
     }
     const stripped = stripSolutions(text, page);
     solution[page] = text;

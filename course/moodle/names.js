@@ -70,7 +70,7 @@ export function inSubmissionFolder(entryName) {
  */
 export function feedbackFolder(fullname, participantId) {
   if (!Number.isInteger(participantId) || participantId < 0) {
-    throw new Error(`course/moodle/names.js: a participant id is a whole number, got ${JSON.stringify(participantId)}`);
+    throw new Error(`names: a participant id is a whole number, got ${JSON.stringify(participantId)}`);
   }
   const name = moodleNamePart(fullname).trim() || 'Participant';
   return `${name}_${participantId}_assignfeedback_file`;

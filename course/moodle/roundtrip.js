@@ -27,7 +27,7 @@ function readSheet(worksheet) {
     bytes = fs.readFileSync(worksheet);
   } catch (err) {
     throw new Error(
-      `course/moodle/roundtrip.js: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`,
+      `roundtrip: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`,
       { cause: err },
     );
   }
@@ -98,7 +98,7 @@ export async function gradeForMoodle({
   out = path.resolve(out);
   if (worksheet && path.resolve(worksheet) === path.join(out, 'worksheet.csv')) {
     throw new Error(
-      `course/moodle/roundtrip.js: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`,
+      `roundtrip: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`,
     );
   }
   const sheet = worksheet ? readSheet(worksheet) : null;

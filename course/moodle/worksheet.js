@@ -15,7 +15,7 @@ export class WorksheetError extends Error {}
 
 const BOM = [0xef, 0xbb, 0xbf];
 const fail = (message) => {
-  throw new WorksheetError(`course/moodle/worksheet.js: ${message}`);
+  throw new WorksheetError(`worksheet: ${message}`);
 };
 
 function detectDelimiter(firstLine) {

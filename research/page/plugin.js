@@ -76,7 +76,7 @@ function install(host) {
 
   async function apply(key) {
     if (!offered.has(key) && !isDefault(key, state[key])) {
-      messages.show(`research/page/plugin.js: ${key}=${state[key]} is not offered on ${lesson}; ignored`, { kind: 'notice' });
+      messages.show(`research plugin: ${key}=${state[key]} is not offered on ${lesson}; ignored`, { kind: 'notice' });
       return true;
     }
     if (key === 'strictMath') shaders.compile();

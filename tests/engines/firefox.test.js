@@ -170,7 +170,7 @@ test('firefox: close() leaves no Xvfb or Firefox running, also when the launch f
   // A Firefox that cannot start: the Xvfb started for it is stopped before the error surfaces.
   await assert.rejects(
     launchFirefox({ executablePath: '/bin/false', timeout: 20_000 }),
-    /infra\/firefox\.js: could not launch \/bin\/false on Xvfb :\d+/,
+    /firefox: could not launch \/bin\/false on Xvfb :\d+/,
   );
   assert.deepEqual(running(), []);
 });

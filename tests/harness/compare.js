@@ -59,7 +59,7 @@ function show(file) {
 function checkName(name) {
   if (typeof name !== 'string' || !/^[\w.-]+(\/[\w.-]+)*$/.test(name) || name.split('/').includes('..')) {
     throw new Error(
-      `tests/harness/compare.js: reference name ${JSON.stringify(name)} must be like "phong" or "phong/shiny" (letters, digits, . _ -)`,
+      `harness compare: reference name ${JSON.stringify(name)} must be like "phong" or "phong/shiny" (letters, digits, . _ -)`,
     );
   }
 }
@@ -156,7 +156,7 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
   if (!warned.has(pair)) {
     warned.add(pair);
     console.log(
-      `tests/harness/compare.js: references made by ${describeMaker(record)}, this run ${describeMaker(made)}: ` +
+      `harness compare: references made by ${describeMaker(record)}, this run ${describeMaker(made)}: ` +
         `compared with the grading metric, which passes changes under 0.1% of the pixels; to compare exactly again, ${REBASELINE}`,
     );
   }

@@ -9,7 +9,7 @@ import { withTimeout } from '../../infra/timeout.js';
 /** The innerText of the `index`-th element matching `selector`; fails naming the selector when there is none. */
 export async function innerText(page, selector, index = 0) {
   const texts = await innerTexts(page, selector);
-  if (index >= texts.length) throw new Error(`tests/harness/page-ui.js: no element ${index} matches ${selector} (${texts.length} do)`);
+  if (index >= texts.length) throw new Error(`harness page-ui: no element ${index} matches ${selector} (${texts.length} do)`);
   return texts[index];
 }
 
@@ -26,7 +26,7 @@ export function clickText(page, text) {
 /** Types `value` into the `index`-th element matching `selector`, after emptying it (as a user who selects all and types). */
 export async function fill(page, selector, value, index = 0) {
   const handle = (await page.$$(selector))[index];
-  if (!handle) throw new Error(`tests/harness/page-ui.js: no element ${index} matches ${selector}`);
+  if (!handle) throw new Error(`harness page-ui: no element ${index} matches ${selector}`);
   await handle.evaluate((el) => {
     el.value = '';
   });
@@ -68,12 +68,12 @@ export async function download(page, dir, action, { timeout = 60_000 } = {}) {
     const done = new Promise((resolve, reject) =>
       cdp.on('Browser.downloadProgress', (e) => {
         if (e.state === 'completed') resolve(e);
-        if (e.state === 'canceled') reject(new Error('tests/harness/page-ui.js: the browser cancelled the download'));
+        if (e.state === 'canceled') reject(new Error('harness page-ui: the browser cancelled the download'));
       }),
     );
     await action();
-    const { suggestedFilename } = await withTimeout(began, timeout, 'tests/harness/page-ui.js: the download to start');
-    await withTimeout(done, timeout, `tests/harness/page-ui.js: the download of ${suggestedFilename}`);
+    const { suggestedFilename } = await withTimeout(began, timeout, 'harness page-ui: the download to start');
+    await withTimeout(done, timeout, `harness page-ui: the download of ${suggestedFilename}`);
     return { name: suggestedFilename, file: path.join(dir, suggestedFilename) };
   } finally {
     await cdp.detach().catch(() => {});

@@ -50,7 +50,7 @@ export function makeRecord(made, scene, image) {
 export function checkMade(made) {
   if (!made || typeof made.browser !== 'string' || typeof made.renderer !== 'string') {
     throw new Error(
-      'tests/harness/record.js: expectMatchesReference needs { made: { browser, renderer } }, ' +
+      'harness record: expectMatchesReference needs { made: { browser, renderer } }, ' +
         'what renders this run (tests/harness/made-by.js madeBy(lab, page)); it picks the comparison rule',
     );
   }
@@ -62,7 +62,7 @@ export function readRecord(file) {
   try {
     return JSON.parse(fs.readFileSync(file, 'utf8'));
   } catch (err) {
-    throw new Error(`tests/harness/record.js: ${file} is not valid JSON (${err.message}); rebaseline with npm run references`, {
+    throw new Error(`harness record: ${file} is not valid JSON (${err.message}); rebaseline with npm run references`, {
       cause: err,
     });
   }

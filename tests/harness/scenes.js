@@ -20,15 +20,15 @@ function checkScene(pagePath, { name, params = {}, fresh = false, coldCheck = fa
   const startOnly = START_ONLY.filter((k) => k in params);
   if (startOnly.length && !fresh) {
     throw new Error(
-      `tests/harness/scenes.js: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`,
+      `harness scenes: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`,
     );
   }
   if (![false, true, 'page', 'browser'].includes(fresh))
     throw new Error(
-      `tests/harness/scenes.js: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`,
+      `harness scenes: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`,
     );
   if (fresh && coldCheck)
-    throw new Error(`tests/harness/scenes.js: ${pagePath} scene "${name}" is fresh, so it has no warm render to check; drop coldCheck`);
+    throw new Error(`harness scenes: ${pagePath} scene "${name}" is fresh, so it has no warm render to check; drop coldCheck`);
 }
 
 /** The checks every rendered scene passes: no NaN speckles, the reference under its rule. */
@@ -51,7 +51,7 @@ export function describeScenes(pagePath, scenes) {
   const page = pagePath.replace(/\.html$/, '');
   for (const scene of scenes) checkScene(pagePath, scene);
   const checked = scenes.filter((s) => s.coldCheck);
-  assert.ok(checked.length > 0, `tests/harness/scenes.js: mark at least one ${pagePath} scene coldCheck: true`);
+  assert.ok(checked.length > 0, `harness scenes: mark at least one ${pagePath} scene coldCheck: true`);
   let lab;
   let made;
   let warm = null; // the shared page, or null after a failure (the next scene opens a new one)

@@ -56,7 +56,7 @@ for (const { name, input, line, message } of BAD_MARKERS) {
       (err) => {
         assert.ok(err instanceof MarkerError);
         assert.equal(err.line, line);
-        assert.match(err.message, new RegExp(`^course/kit/markers\\.js: phong\\.html:${line}: `));
+        assert.match(err.message, new RegExp(`^markers: phong\\.html:${line}: `));
         assert.match(err.message, message);
         return true;
       },
@@ -127,7 +127,7 @@ test('browserResolver maps bare names and prefixes through the import map, and r
   assert.equal(resolve('three', '/kit/js/a.js'), '/kit/nm/three.js');
   assert.equal(resolve('three/addons/controls/O.js', '/kit/js/a.js'), '/kit/nm/jsm/controls/O.js');
   assert.equal(resolve('./b.js', '/kit/js/a.js'), '/kit/js/b.js');
-  assert.throws(() => resolve('lodash', '/kit/js/a.js'), /course\/kit\/closure\.js: .*'lodash'.*import map/);
+  assert.throws(() => resolve('lodash', '/kit/js/a.js'), /closure: .*'lodash'.*import map/);
 });
 
 test('the closure of the lesson pages reaches three.core.js and the addons js/ imports, nothing unrelated', () => {
