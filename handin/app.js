@@ -8,6 +8,7 @@ import { describeChanges } from './line-diff.js';
 import { compareImages, diffImage, limitsFor } from './metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
 import { parseSize, describeShaderError } from './capture.js';
+import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from './signature.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -45,10 +46,12 @@ const compiles = (compiled) => !compiled.failure && compiled.shaderErrors.length
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
-  const state = { manifest: null, scenes: null, madeBy: null, compiled: {} };
-  // made-by.json says which renderer drew the references (course/grade/references.js).
-  const ready = Promise.all(['kit-manifest.json', 'scenes.json', 'references/made-by.json'].map((f) => loadJson(new URL(f, HERE))))
-    .then(([manifest, scenes, madeBy]) => Object.assign(state, { manifest, scenes, madeBy }));
+  const state = { manifest: null, scenes: null, madeBy: null, mistakes: null, compiled: {} };
+  // made-by.json says which renderer drew the references, mistakes.json the known mistakes'
+  // signatures (course/grade/references.js; handin/signature.js).
+  const ready = Promise.all(
+    ['kit-manifest.json', 'scenes.json', 'references/made-by.json', 'references/mistakes.json'].map((f) => loadJson(new URL(f, HERE))),
+  ).then(([manifest, scenes, madeBy, mistakes]) => Object.assign(state, { manifest, scenes, madeBy, mistakes }));
   const size = () => state.scenes?.size ?? DEFAULT_SIZE;
   const dims = () => parseSize(size());
 
@@ -70,18 +73,32 @@ export function startHandin(doc = document) {
     if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
     else if (!compiles(compiled)) {
       box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
-      for (const e of compiled.shaderErrors) box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
+      for (const e of compiled.shaderErrors)
+        box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
     } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
     for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
     if (changes?.length) {
-      box.append(el('p', { className: 'warn', textContent: `Cambios fuera de los shaders (se ignoran al corregir) · Changes outside the shaders (ignored when grading): ${describeChanges(changes)}` }));
+      box.append(
+        el('p', {
+          className: 'warn',
+          textContent: `Cambios fuera de los shaders (se ignoran al corregir) · Changes outside the shaders (ignored when grading): ${describeChanges(changes)}`,
+        }),
+      );
     }
     return box;
   }
 
   async function selfCheck(page, box, frame) {
     const table = el('div', { className: 'scenes' });
-    box.append(el('p', { className: 'legend', textContent: 'Referencia · Reference — tu render · yours — diferencias en rojo · differences in red' }), table);
+    box.append(
+      el('p', {
+        className: 'legend',
+        textContent: 'Referencia · Reference — tu render · yours — diferencias en rojo · differences in red',
+      }),
+      table,
+    );
+    const checked = []; // { name, pass, cells } per scene: what the known mistakes are compared with
+    let limits = {};
     for (const scene of state.scenes?.pages?.[lessonKey(page)] ?? []) {
       const compiled = state.compiled[page];
       const result = scene.name === compiled.firstScene ? compiled : await frame.capture(scene.params);
@@ -96,19 +113,32 @@ export function startHandin(doc = document) {
         // GPU, another browser) to the limits calibrated across renderers (metric.js).
         const renderer = result.renderer ?? compiled.renderer;
         const other = !(state.madeBy?.renderer && renderer === state.madeBy.renderer);
-        const cmp = compareImages(reference, mine, limitsFor(state.madeBy?.renderer, renderer));
-        row.append(el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }), el('img', { src: result.png, alt: 'yours', title: 'Tu render · Yours' }));
-        if (cmp.diffs) row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
-        const limit = other ? '; otro renderizador que las referencias, límite calibrado · a renderer other than the references\', calibrated limit' : '';
+        limits = limitsFor(state.madeBy?.renderer, renderer);
+        const cmp = compareImages(reference, mine, limits);
+        checked.push({ name: scene.name, pass: cmp.pass, cells: cmp.pass ? null : cellDiffs(reference, mine) });
+        row.append(
+          el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }),
+          el('img', { src: result.png, alt: 'yours', title: 'Tu render · Yours' }),
+        );
+        if (cmp.diffs)
+          row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
+        const limit = other
+          ? "; otro renderizador que las referencias, límite calibrado · a renderer other than the references', calibrated limit"
+          : '';
         verdict = cmp.pass
           ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%${limit})`
           : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels${limit}`;
         row.classList.add(cmp.pass ? 'good' : 'bad');
       } catch (err) {
         verdict = `sin imagen de referencia o sin render · no reference image or no render (${err.message})`;
+        checked.push({ name: scene.name, pass: false, cells: null });
       }
       row.append(el('figcaption', { textContent: `${scene.name}: ${verdict}` }));
     }
+    // Which known mistake a failing page looks like, under the same limits as its scenes.
+    const entries = decodeSignatures(state.mistakes?.pages?.[lessonKey(page)]);
+    const lines = entries.length ? lookalikeLines(lookalikes({ entries, results: checked, limits })) : [];
+    if (lines.length) box.append(el('ul', { className: 'lookalike' }, ...lines.map(both)));
   }
 
   async function check({ full }) {
@@ -161,26 +191,41 @@ export function startHandin(doc = document) {
     for (const page of LESSONS) {
       const c = state.compiled[page];
       if (c && !compiles(c)) {
-        found.push({ es: `${page}: el shader no compila; corrige los errores indicados arriba.`, en: `${page}: the shader does not compile; fix the errors listed above.` });
+        found.push({
+          es: `${page}: el shader no compila; corrige los errores indicados arriba.`,
+          en: `${page}: the shader does not compile; fix the errors listed above.`,
+        });
       }
     }
     const readme = found.length ? '' : formatReadme(form);
-    const handin = found.length ? { problems: found, warnings: [] } : buildHandin({ group: form.group, pages, readme, manifest: state.manifest });
+    const handin = found.length
+      ? { problems: found, warnings: [] }
+      : buildHandin({ group: form.group, pages, readme, manifest: state.manifest });
     if (handin.problems.length) {
-      problems.append(el('p', { className: 'bad', textContent: 'No se ha creado el zip · The zip was not built:' }), el('ul', {}, ...handin.problems.map(both)));
+      problems.append(
+        el('p', { className: 'bad', textContent: 'No se ha creado el zip · The zip was not built:' }),
+        el('ul', {}, ...handin.problems.map(both)),
+      );
       return null;
     }
     if (handin.warnings.length) problems.append(el('ul', { className: 'warn' }, ...handin.warnings.map(both)));
-    const link = el('a', { href: URL.createObjectURL(new Blob([handin.bytes], { type: 'application/zip' })), download: handin.fileName, textContent: handin.fileName });
+    const link = el('a', {
+      href: URL.createObjectURL(new Blob([handin.bytes], { type: 'application/zip' })),
+      download: handin.fileName,
+      textContent: handin.fileName,
+    });
     problems.append(el('p', { className: 'good' }, '✓ Zip creado · Zip built: ', link));
     link.click();
     return handin.fileName;
   }
 
   function addAuthor() {
-    const row = el('div', { className: 'author' },
+    const row = el(
+      'div',
+      { className: 'author' },
       el('input', { className: 'author-name', placeholder: 'Nombre y apellidos · Full name', type: 'text' }),
-      el('input', { className: 'author-hours', placeholder: 'Horas · Hours', type: 'text', inputMode: 'decimal', size: 6 }));
+      el('input', { className: 'author-hours', placeholder: 'Horas · Hours', type: 'text', inputMode: 'decimal', size: 6 }),
+    );
     $('#authors').append(row);
   }
 

@@ -7,7 +7,8 @@ const STRINGS = {
   es: {
     title: 'Práctica 03 — corrección automática',
     total: (t) => `Nota automática: ${t} / 100`,
-    totalNote: 'Cada escena se compara con la imagen de la solución; la escena cuenta si como mucho el 0,1 % de los píxeles difiere en más de 8/255. El profesor revisa y puede ajustar la nota.',
+    totalNote:
+      'Cada escena se compara con la imagen de la solución; la escena cuenta si como mucho el 0,1 % de los píxeles difiere en más de 8/255. El profesor revisa y puede ajustar la nota.',
     page: (page, score, got, of) => `${page}: ${score} / 100 (${got} de ${of} puntos)`,
     failing: 'Fallan',
     pixelsOff: (pct) => `${pct} de píxeles distintos`,
@@ -33,11 +34,18 @@ const STRINGS = {
     compileErrors: 'Errores de compilación (en las líneas de tu archivo)',
     authors: 'Autores',
     generated: (date) => `Generado el ${date}.`,
+    quote: (name) => `«${name}»`,
+    either: ' o ',
+    looksLike: (names) => `Parece un error conocido: ${names}`,
+    looksLikeScene: (names) => `Coincide con ${names}`,
+    noKnownMistake: 'No coincide con ningún error conocido del catálogo',
+    diagnosis: 'Diagnóstico',
   },
   en: {
     title: 'Práctica 03 — automatic grading',
     total: (t) => `Automatic grade: ${t} / 100`,
-    totalNote: 'Each scene is compared with the solution\'s image; a scene counts when at most 0.1% of its pixels differ by more than 8/255. The instructor reviews and may adjust the grade.',
+    totalNote:
+      "Each scene is compared with the solution's image; a scene counts when at most 0.1% of its pixels differ by more than 8/255. The instructor reviews and may adjust the grade.",
     page: (page, score, got, of) => `${page}: ${score} / 100 (${got} of ${of} points)`,
     failing: 'Failing',
     pixelsOff: (pct) => `${pct} of pixels off`,
@@ -63,13 +71,35 @@ const STRINGS = {
     compileErrors: 'Compile errors (at the lines of your file)',
     authors: 'Authors',
     generated: (date) => `Generated on ${date}.`,
+    quote: (name) => `“${name}”`,
+    either: ' or ',
+    looksLike: (names) => `Looks like a known mistake: ${names}`,
+    looksLikeScene: (names) => `Matches ${names}`,
+    noKnownMistake: 'No known mistake of the catalogue matches',
+    diagnosis: 'Diagnosis',
   },
 };
 
 /** The strings of one language; an unknown one is an error naming the known ones. */
 export function strings(lang) {
-  if (!STRINGS[lang]) throw new Error(`course/feedback/i18n.js: language must be one of ${LANGS.join(', ')}, got ${JSON.stringify(lang)}`);
+  if (!STRINGS[lang]) throw new Error(`i18n: language must be one of ${LANGS.join(', ')}, got ${JSON.stringify(lang)}`);
   return STRINGS[lang];
+}
+
+/**
+ * The mistakes a diagnosis (course/grade/diagnosis.js) names, in `lang`: `«a»`, `«a» + «b»` for a
+ * pair, joined by "or" when several match alike.
+ */
+export function mistakeNames(diagnosis, lang) {
+  const t = strings(lang);
+  return diagnosis.matches.map((pair) => pair.map((m) => t.quote(m.name[lang])).join(' + ')).join(t.either);
+}
+
+/** What to check for each mistake a diagnosis names, once each, in `lang`. */
+export function mistakeAdvice(diagnosis, lang) {
+  const seen = new Map();
+  for (const m of diagnosis.matches.flat()) seen.set(m.id, m.what[lang]);
+  return [...seen.values()];
 }
 
 /** A number as the language writes it: 83.3 -> "83,3" in Spanish. */

@@ -1,10 +1,12 @@
 // The feedback page a student gets back (through Moodle, or handed out): one self-contained
 // HTML file per hand-in (no external file: the images the grader wrote to grading/images/ are
 // inlined as data URLs, the style is inline), in Spanish or English. Per lesson page: the score, the
-// compile errors as the grader reported them, and per scene the reference, the student's
-// render and the difference side by side. Everything from the hand-in is escaped.
+// compile errors as the grader reported them, the known mistake the page matches and what to check
+// (course/grade/diagnosis.js), and per scene the reference, the student's render and the
+// difference side by side, a failing one saying which mistake it matches. Everything from the
+// hand-in is escaped.
 import fs from 'node:fs';
-import { strings, formatNumber, formatPercent } from './i18n.js';
+import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 import { commentLines } from './summary.js';
 import { escapeHtml as esc } from '../grade/report.js';
 
@@ -27,6 +29,8 @@ figure img, .missing { width: 220px; height: 220px; border: 1px solid #bbb; back
 .missing { display: flex; align-items: center; justify-content: center; background: #eee; color: #999; border-style: dashed; }
 pre { background: #272822; color: #f8f8f2; padding: .6rem .8rem; border-radius: 6px; overflow-x: auto; font-size: 12.5px; }
 .warn { background: #fff6d5; border-left: 4px solid #d6a300; padding: .3rem .6rem; margin: .3rem 0; font-size: 13px; }
+.diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .4rem .8rem; margin: .5rem 0; }
+.diagnosis p { margin: .2rem 0; } .matches { color: #2b3f9e; font-size: 13px; margin-top: .3rem; }
 `;
 
 function dataUrl(file) {
@@ -40,13 +44,35 @@ function figure(file, caption, t) {
   return `<figure>${body}<figcaption>${esc(caption)}</figcaption></figure>`;
 }
 
-function sceneBlock(scene, t, lang) {
+function sceneBlock(scene, t, lang, diagnosis) {
   const badge = scene.pass ? `<span class="badge pass">${esc(t.pass)}</span>` : `<span class="badge fail">${esc(t.fail)}</span>`;
-  const detail = scene.offShare !== null && scene.offShare !== undefined ? t.pixelsOff(formatPercent(scene.offShare, lang))
-    : scene.trouble || scene.result === 'timed out' ? t.trouble : scene.result === 'shader does not compile' ? t.notCompiled : scene.pass ? '' : scene.result;
+  const detail =
+    scene.offShare !== null && scene.offShare !== undefined
+      ? t.pixelsOff(formatPercent(scene.offShare, lang))
+      : scene.trouble || scene.result === 'timed out'
+        ? t.trouble
+        : scene.result === 'shader does not compile'
+          ? t.notCompiled
+          : scene.pass
+            ? ''
+            : scene.result;
   return `<section class="scene"><h3>${esc(scene.name)} ${badge} <span class="note">${esc(t.points)}: ${formatNumber(scene.points, lang)}${detail ? ` · ${esc(detail)}` : ''}</span></h3>
 ${scene.note ? `<div class="note">${esc(scene.note)}</div>` : ''}
-<div class="images">${figure(scene.images?.reference, t.reference, t)}${figure(scene.images?.student, t.student, t)}${figure(scene.images?.diff, t.difference, t)}</div></section>`;
+<div class="images">${figure(scene.images?.reference, t.reference, t)}${figure(scene.images?.student, t.student, t)}${figure(scene.images?.diff, t.difference, t)}</div>${
+    diagnosis?.matches.length && diagnosis.scenes.includes(scene.name)
+      ? `<div class="matches">${esc(t.looksLikeScene(mistakeNames(diagnosis, lang)))}</div>`
+      : ''
+  }</section>`;
+}
+
+// The page's diagnosis: the mistake it matches and what to check, or that none matches.
+function diagnosisBlock(diagnosis, t, lang) {
+  if (!diagnosis) return '';
+  if (!diagnosis.matches.length) return `<div class="diagnosis"><p>${esc(t.noKnownMistake)}.</p></div>`;
+  const advice = mistakeAdvice(diagnosis, lang)
+    .map((a) => `<p>${esc(a)}</p>`)
+    .join('');
+  return `<div class="diagnosis"><p><b>${esc(t.looksLike(mistakeNames(diagnosis, lang)))}</b></p>${advice}</div>`;
 }
 
 function pageBlock(page, result, t, lang) {
@@ -55,7 +81,8 @@ function pageBlock(page, result, t, lang) {
     ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
     : '';
   const problem = result.problem ? `<div class="warn">${esc(result.problem)}</div>` : '';
-  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${result.scenes.map((s) => sceneBlock(s, t, lang)).join('\n')}`;
+  const scenes = result.scenes.map((s) => sceneBlock(s, t, lang, result.diagnosis)).join('\n');
+  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(result.diagnosis, t, lang)}${scenes}`;
 }
 
 /**
@@ -64,10 +91,18 @@ function pageBlock(page, result, t, lang) {
  */
 export function feedbackHtml({ graded, people = [], lang, date = new Date().toISOString().slice(0, 10) }) {
   const t = strings(lang);
-  const summary = commentLines(graded, lang, { onPage: !graded.rejected }).map((line) => `<p>${esc(line)}</p>`).join('');
-  const pages = graded.rejected ? '' : Object.entries(graded.pages).map(([page, result]) => pageBlock(page, result, t, lang)).join('\n');
+  const summary = commentLines(graded, lang, { onPage: !graded.rejected })
+    .map((line) => `<p>${esc(line)}</p>`)
+    .join('');
+  const pages = graded.rejected
+    ? ''
+    : Object.entries(graded.pages)
+        .map(([page, result]) => pageBlock(page, result, t, lang))
+        .join('\n');
   const warnings = (graded.warnings ?? []).map((w) => `<div class="warn">${esc(w)}</div>`).join('');
-  const total = graded.rejected ? '' : `<div class="total">${esc(t.total(formatNumber(graded.total, lang)))}</div><p class="note">${esc(t.totalNote)}</p>`;
+  const total = graded.rejected
+    ? ''
+    : `<div class="total">${esc(t.total(formatNumber(graded.total, lang)))}</div><p class="note">${esc(t.totalNote)}</p>`;
   return `<!DOCTYPE html>
 <html lang="${lang}"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <title>${esc(t.title)}</title><style>${CSS}</style></head>

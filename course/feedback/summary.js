@@ -1,10 +1,11 @@
 // What one graded hand-in got, in a few lines a student reads: the total, then per lesson page
 // its points, the scenes that failed and why, and the compile errors at their lines. Built from
 // the grader's results (course/grade/page-grade.js: pages[page].scenes[] with pass, offShare and
-// trouble; shaderErrors as { stage, line, message }), never from the words of its messages. The
+// trouble; shaderErrors as { stage, line, message }; the known mistake the page matches,
+// course/grade/diagnosis.js), never from the words of its messages. The
 // feedback page (course/feedback/page.js) shows them above the scenes; Moodle's worksheet
 // comment (course/moodle/comment.js) is the same lines.
-import { strings, formatNumber, formatPercent } from './i18n.js';
+import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 
 const MAX_SCENES = 5; // failing scenes named per page; the feedback page lists them all
 const MAX_ERRORS = 2; // compile errors quoted per page
@@ -18,6 +19,13 @@ function sceneWhy(scene, t, lang) {
   // `trouble`: the grader's flag for a scene that hung or crashed twice (course/grade/page-grade.js).
   if (scene.trouble || scene.result === 'timed out') return t.trouble;
   return null;
+}
+
+/** The diagnosis of a failing page as a sentence or two: the mistake named and what to check. */
+function diagnosisText(diagnosis, t, lang) {
+  if (!diagnosis) return '';
+  if (!diagnosis.matches.length) return `. ${t.noKnownMistake}`;
+  return `. ${t.looksLike(mistakeNames(diagnosis, lang))}. ${mistakeAdvice(diagnosis, lang).join(' ')}`;
 }
 
 /** The page's compile errors as { stage, line, message }: the grader's structured ones when it keeps them. */
@@ -52,6 +60,7 @@ export function commentLines(graded, lang, { onPage = false } = {}) {
         line += `. ${t.failing}: ${named.join(', ')}`;
       }
       if (untried.length) line += `. ${t.skipped}: ${untried.map((s) => s.name).join(', ')}`;
+      line += diagnosisText(result.diagnosis, t, lang);
     }
     lines.push(`${line}.`.replace(/\.\.$/, '.'));
   }

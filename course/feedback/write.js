@@ -15,6 +15,7 @@ export const FEEDBACK_NAMES = { es: 'practica03-retroalimentacion.html', en: 'pr
 export function writeFeedbackPages({ dir, graded, lang, people }) {
   fs.rmSync(dir, { recursive: true, force: true });
   fs.mkdirSync(dir, { recursive: true });
-  for (const g of graded) fs.writeFileSync(path.join(dir, `${g.id}-${FEEDBACK_NAMES[lang]}`), feedbackHtml({ graded: g, people: people(g), lang }));
+  for (const g of graded)
+    fs.writeFileSync(path.join(dir, `${g.id}-${FEEDBACK_NAMES[lang]}`), feedbackHtml({ graded: g, people: people(g), lang }));
   return dir;
 }

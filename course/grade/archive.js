@@ -75,7 +75,13 @@ const S_IFMT = 0o170000;
 const S_IFREG = 0o100000;
 const S_IFDIR = 0o040000;
 const DOS_DIRECTORY = 0x10;
-const OTHER_TYPES = { [0o010000]: 'a fifo', [0o020000]: 'a character device', [0o060000]: 'a block device', [0o120000]: 'a symbolic link', [0o140000]: 'a socket' };
+const OTHER_TYPES = {
+  [0o010000]: 'a fifo',
+  [0o020000]: 'a character device',
+  [0o060000]: 'a block device',
+  [0o120000]: 'a symbolic link',
+  [0o140000]: 'a socket',
+};
 
 /** The entry's name as unzip would extract it: decoded, and DOS backslashes made separators. */
 export function entryName({ versionMadeBy, generalPurposeBitFlag, fileNameRaw, extraFields }) {
@@ -85,7 +91,9 @@ export function entryName({ versionMadeBy, generalPurposeBitFlag, fileNameRaw, e
     try {
       new TextDecoder('utf-8', { fatal: true }).decode(fileNameRaw);
       utf8 = true;
-    } catch { /* not UTF-8: CP437 as the spec says */ }
+    } catch {
+      /* not UTF-8: CP437 as the spec says */
+    }
   }
   // Bit 11 or a valid Info-ZIP Unicode Path field (0x7075) win; strict: backslashes kept.
   const name = yauzl.getFileNameLowLevel(generalPurposeBitFlag | (utf8 ? 0x800 : 0), fileNameRaw, extraFields, true);
@@ -181,10 +189,13 @@ export async function listZip(bytes, limits = LIMITS) {
       }
       const size = raw.uncompressedSize;
       if (size > limits.maxEntryBytes) {
-        throw overLimit(`entry ${JSON.stringify(name)} unpacks to ${size} bytes, more than the ${limits.maxEntryBytes} allowed (zip bomb?)`);
+        throw overLimit(
+          `entry ${JSON.stringify(name)} unpacks to ${size} bytes, more than the ${limits.maxEntryBytes} allowed (zip bomb?)`,
+        );
       }
       total += size;
-      if (total > limits.maxTotalBytes) throw overLimit(`entries unpack to more than the ${limits.maxTotalBytes} bytes allowed in total (zip bomb?)`);
+      if (total > limits.maxTotalBytes)
+        throw overLimit(`entries unpack to more than the ${limits.maxTotalBytes} bytes allowed in total (zip bomb?)`);
       if (isFinderMetadata(name)) {
         ignored.push(name);
         continue;

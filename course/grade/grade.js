@@ -17,6 +17,8 @@ import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { renderReferences } from './references.js';
 import { gradePage } from './page-grade.js';
 import { totalScore, gradesCsv } from './score.js';
+import { reasonOf } from './reason.js';
+import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -44,8 +46,16 @@ async function gradeHandin(ctx, worker, handin, id) {
       const composedFile = path.join(dir, page);
       if (prepared.composed) fs.writeFileSync(composedFile, prepared.composed);
       graded.pages[page] = await gradePage({
-        worker, page, prepared, composedFile, id, out: ctx.out, kitUrl: lessonUrl(`${ctx.server.url}/${ctx.mounts[page]}`, page, ctx.scenes.size),
-        scenes: ctx.scenes.pages[lessonKey(page)], references: ctx.references[page],
+        worker,
+        page,
+        prepared,
+        composedFile,
+        id,
+        out: ctx.out,
+        kitUrl: lessonUrl(`${ctx.server.url}/${ctx.mounts[page]}`, page, ctx.scenes.size),
+        scenes: ctx.scenes.pages[lessonKey(page)],
+        references: ctx.references[page],
+        diagnose: ctx.diagnosis && (({ scenes, images }) => ctx.diagnosis.diagnose({ page, scenes, images, worker })),
       });
     }
     graded.total = totalScore(Object.fromEntries(Object.entries(graded.pages).map(([p, r]) => [p, r.score])));
@@ -65,45 +75,48 @@ function writeControl(work, solution, lessons) {
 
 /** Throws unless the control passed every scene: then a grade would say more about the grader. */
 function checkControl(control, lessons) {
-  const failed = control.rejected ? [control.rejected] : lessons.flatMap((page) => (control.pages[page]?.scenes ?? [])
-    .filter((s) => !s.pass).map((s) => `${page} ${s.name}: ${s.result}`));
+  const failed = control.rejected
+    ? [control.rejected]
+    : lessons.flatMap((page) => (control.pages[page]?.scenes ?? []).filter((s) => !s.pass).map((s) => `${page} ${s.name}: ${s.result}`));
   if (failed.length) {
     throw new Error(
-      `course/grade/grade.js: the control (the solution's own pages graded as a hand-in) fails ${failed.join('; ')}; ` +
+      `grade: the control (the solution's own pages graded as a hand-in) fails ${failed.join('; ')}; ` +
         'no grades written. A timeout means the machine was too busy (grade again, or raise --timeout); anything else is a grader bug',
     );
   }
 }
 
-function reasonOf(graded) {
-  if (graded.rejected) return graded.rejected;
-  const parts = [];
-  for (const [page, r] of Object.entries(graded.pages)) {
-    if (r.problem) parts.push(r.problem);
-    else if (r.compileErrors.length) parts.push(`${page}: shader does not compile`);
-    const troubled = r.scenes.filter((s) => s.trouble);
-    if (troubled.length) parts.push(`${page}: ${troubled.map((s) => s.name).join(', ')} ${troubled[0].result}`);
-  }
-  return [...parts, ...graded.warnings].join('; ');
-}
-
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot })
- * -> { rows, graded, control, restarts, renders, seconds, kit }. `opened` is openInputs()'s
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose })
+ * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
  * composed pages, and removes it. `timeoutMs` bounds a step that runs a student's shaders
  * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
+ * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
+ * `diagnosis` returns what it drew); no grade depends on it.
  */
 export async function grade({
-  inputs, opened, out = 'grading', sceneFiles = [DEFAULT_SCENES], jobs = os.availableParallelism(), timeoutMs = RENDER_TIMEOUT_MS,
-  root = REPO_ROOT, onProgress = () => {}, launch, workRoot = os.tmpdir(),
+  inputs,
+  opened,
+  out = 'grading',
+  sceneFiles = [DEFAULT_SCENES],
+  jobs = os.availableParallelism(),
+  timeoutMs = RENDER_TIMEOUT_MS,
+  root = REPO_ROOT,
+  onProgress = () => {},
+  launch,
+  workRoot = os.tmpdir(),
+  diagnose = true,
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
-  const { pages: { kit, solution }, handins } = opened ?? (await openInputs(inputs, root));
+  const {
+    pages: { kit, solution },
+    handins,
+  } = opened ?? (await openInputs(inputs, root));
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
@@ -122,18 +135,27 @@ export async function grade({
     const kitPages = lessons.filter((p) => mounts[p] === 'kit');
     if (kitPages.length) {
       fs.mkdirSync(path.join(work, 'kit'));
-      server.mount('kit', Object.fromEntries(kitPages.map((p) => {
-        fs.writeFileSync(path.join(work, 'kit', p), kit[p]);
-        return [p, path.join(work, 'kit', p)];
-      })));
+      server.mount(
+        'kit',
+        Object.fromEntries(
+          kitPages.map((p) => {
+            fs.writeFileSync(path.join(work, 'kit', p), kit[p]);
+            return [p, path.join(work, 'kit', p)];
+          }),
+        ),
+      );
     }
     // Each worker opens the pages it lacks now, so the start-up is over before the first hand-in.
-    await Promise.all(workers.map((w) => w.warm(lessons.map((p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size)))));
+    const kitUrl = (p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size);
+    await Promise.all(workers.map((w) => w.warm(lessons.map(kitUrl))));
+    // The catalogue of known mistakes, drawn once on the pages the hand-ins will be drawn on.
+    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) : null;
+    await diagnosis?.render(workers);
     const graded = new Array(handins.length);
     let done = 0;
     let control = null;
     onProgress({ done, total: handins.length, file: null, elapsedMs: Date.now() - started });
-    const ctx = { server, kit, scenes, references, out, work, lessons, mounts };
+    const ctx = { server, kit, scenes, references, out, work, lessons, mounts, diagnosis };
     // The control goes last, so it is drawn on pages that already graded others: a state one
     // hand-in left behind would show in it.
     const queue = [...handins, await openHandin(writeControl(work, solution, lessons), kit)];
@@ -148,14 +170,17 @@ export async function grade({
     });
     checkControl(control, lessons);
     const rows = graded.map((g) => ({
-      file: g.file, group: g.group, total: g.total, reason: g.reason,
+      file: g.file,
+      group: g.group,
+      total: g.total,
+      reason: g.reason,
       pages: Object.fromEntries(LESSONS.map((p) => [lessonKey(p), g.pages[p]?.score ?? 0])),
     }));
     const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
     fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit };
+    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit, diagnosis: diagnosis?.stats ?? null };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

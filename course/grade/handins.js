@@ -28,10 +28,10 @@ export function listHandins(inputs) {
   };
   for (const input of inputs) {
     const stat = fs.lstatSync(input, { throwIfNoEntry: false });
-    if (!stat) throw new Error(`course/grade/handins.js: ${input} does not exist; pass hand-in zips or folders of them`);
+    if (!stat) throw new Error(`handins: ${input} does not exist; pass hand-in zips or folders of them`);
     if (stat.isDirectory()) walk(input, 1);
     else if (stat.isFile()) found.push(input);
-    else throw new Error(`course/grade/handins.js: ${input} is neither a file nor a folder`);
+    else throw new Error(`handins: ${input} is neither a file nor a folder`);
   }
   return [...new Set(found.map((f) => path.resolve(f)))];
 }
@@ -121,7 +121,9 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
       }
       anyPage = true;
       if (candidates.length > 1) {
-        result.pages[page] = { problem: `${page}: ${candidates.length} candidate pages (${candidates.map((c) => c.name).join(', ')}); hand in one` };
+        result.pages[page] = {
+          problem: `${page}: ${candidates.length} candidate pages (${candidates.map((c) => c.name).join(', ')}); hand in one`,
+        };
         continue;
       }
       const [entry] = candidates;
@@ -132,16 +134,21 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
     }
     if (!anyPage) bundle(bytes, listing);
     if (!anyPage && several) {
-      throw new ArchiveError('several hand-ins in one zip, not one hand-in: npm run grade unpacks Moodle\'s "Download all submissions" zip; unzip any other and grade the hand-ins inside');
+      throw new ArchiveError(
+        'several hand-ins in one zip, not one hand-in: npm run grade unpacks Moodle\'s "Download all submissions" zip; unzip any other and grade the hand-ins inside',
+      );
     }
     if (!anyPage) throw new ArchiveError(`no lesson pages in the zip (expected ${LESSONS.join(', ')})`);
-    const readme = files.filter((e) => README_PATTERN.test(basename(e.name))).sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
+    const readme = files
+      .filter((e) => README_PATTERN.test(basename(e.name)))
+      .sort((a, b) => a.name.split('/').length - b.name.split('/').length)[0];
     if (readme) {
       const text = decode(await readEntry(readme));
       result.readme = { name: readme.name, text, fields: parseReadme(text) };
       const readmeGroup = result.readme.fields.group;
       if (result.group === null && readmeGroup !== null) result.group = readmeGroup;
-      else if (readmeGroup !== null && readmeGroup !== result.group) result.warnings.push(`readme says group ${readmeGroup}, file name says ${result.group}`);
+      else if (readmeGroup !== null && readmeGroup !== result.group)
+        result.warnings.push(`readme says group ${readmeGroup}, file name says ${result.group}`);
     } else {
       result.warnings.push('no readme (README.md with authors, hours, design decisions and sources)');
     }
@@ -156,7 +163,17 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
 export async function openHandins(files, kitPages) {
   const handins = [];
   for (const file of files) {
-    handins.push(await openHandin(file, kitPages).catch((err) => ({ file, group: null, rejected: '', warnings: [], pages: {}, readme: null, crashed: err.message.split('\n')[0] })));
+    handins.push(
+      await openHandin(file, kitPages).catch((err) => ({
+        file,
+        group: null,
+        rejected: '',
+        warnings: [],
+        pages: {},
+        readme: null,
+        crashed: err.message.split('\n')[0],
+      })),
+    );
   }
   return handins;
 }

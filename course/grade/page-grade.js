@@ -30,15 +30,34 @@ const addNew = (list, items) => {
 };
 
 /**
- * gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile }) ->
- * { problem, compileErrors (text), shaderErrors, otherErrors, lintWarnings, scenes, score, trouble }.
- * `prepared` is course/grade/handins.js's page; `trouble` says a step failed twice (an endless
- * loop, a crash): that page wants a look by hand.
+ * gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) ->
+ * { problem, compileErrors (text), shaderErrors, otherErrors, lintWarnings, scenes, score, trouble,
+ * diagnosis }. `prepared` is course/grade/handins.js's page; `trouble` says a step failed twice (an
+ * endless loop, a crash): that page wants a look by hand. `diagnose({ scenes, images })`, given
+ * the scene results and the student's decoded renders, resolves to the page's `diagnosis`
+ * (course/grade/diagnosis.js); the images are not kept.
  */
-export async function gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile }) {
-  const result = { problem: prepared.problem ?? '', compileErrors: [], shaderErrors: [], otherErrors: [], lintWarnings: [], scenes: [], score: 0, trouble: '' };
+export async function gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) {
+  const result = {
+    problem: prepared.problem ?? '',
+    compileErrors: [],
+    shaderErrors: [],
+    otherErrors: [],
+    lintWarnings: [],
+    scenes: [],
+    score: 0,
+    trouble: '',
+    diagnosis: null,
+  };
   result.scenes = scenes.map((scene) => ({
-    name: scene.name, points: scene.points, note: scene.note, pass: false, result: '', trouble: false, offShare: null, meanDiff: null,
+    name: scene.name,
+    points: scene.points,
+    note: scene.note,
+    pass: false,
+    result: '',
+    trouble: false,
+    offShare: null,
+    meanDiff: null,
     images: { reference: references[scene.name].file },
   }));
   if (prepared.problem) {
@@ -46,7 +65,13 @@ export async function gradePage({ worker, page, prepared, scenes, references, ou
     return result;
   }
   const job = {
-    kind: 'handin', page, kitUrl, shaders: prepared.shaders, html: lineMap(prepared.tagLines), composedFile, lineDelta: prepared.lineDelta,
+    kind: 'handin',
+    page,
+    kitUrl,
+    shaders: prepared.shaders,
+    html: lineMap(prepared.tagLines),
+    composedFile,
+    lineDelta: prepared.lineDelta,
   };
   const rendered = await worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure) });
   const { compile } = rendered;
@@ -60,22 +85,25 @@ export async function gradePage({ worker, page, prepared, scenes, references, ou
   }
   result.trouble = rendered.trouble ?? (compile?.failure ? `not graded: ${compile.failure} — check this hand-in by hand` : '');
   const verb = result.trouble.startsWith('timed out') ? 'timed out' : 'failed';
+  const images = {};
   for (const [i, entry] of result.scenes.entries()) {
     const got = rendered.scenes[i];
     if (compile && !compiles(compile)) entry.result = 'shader does not compile';
     else if (got?.trouble || (compile?.failure && i === 0)) Object.assign(entry, { result: got?.trouble ?? result.trouble, trouble: true });
     else if (!got) entry.result = `skipped: an earlier scene of this page ${verb} twice`;
     else if (!got.png) entry.result = got.failure ?? 'no image';
-    else compare(entry, got, references[entry.name].image, path.join(out, 'images', id, lessonKey(page)));
+    else images[entry.name] = compare(entry, got, references[entry.name].image, path.join(out, 'images', id, lessonKey(page)));
     if (got?.pageErrors) addNew(result.otherErrors, got.pageErrors);
   }
   result.score = pageScore(result.scenes);
+  if (diagnose && compile && compiles(compile) && !result.trouble) result.diagnosis = await diagnose({ scenes: result.scenes, images });
   return result;
 }
 
-// The scene's images on disk and its verdict.
+// The scene's images on disk and its verdict; returns the student's image, decoded.
 function compare(entry, got, reference, dir) {
-  const comparison = compareImages(reference, decodePng(got.png));
+  const image = decodePng(got.png);
+  const comparison = compareImages(reference, image);
   entry.images.student = path.join(dir, `${entry.name}.png`);
   fs.mkdirSync(dir, { recursive: true });
   fs.writeFileSync(entry.images.student, got.png);
@@ -85,4 +113,5 @@ function compare(entry, got, reference, dir) {
   }
   Object.assign(entry, { pass: comparison.pass, offShare: comparison.offShare, meanDiff: comparison.meanDiff });
   entry.result = comparison.pass ? 'pass' : comparison.reason;
+  return image;
 }

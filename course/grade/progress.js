@@ -19,7 +19,8 @@ export function progressReporter({ tty = false, write, now = () => Date.now() })
       done = event.done;
       const spent = (now() - started) / 1000;
       const last = event.file ? `, last ${event.file.split(/[\\/]/).pop()}: ${event.total100}` : '';
-      const left = event.done > 0 && event.done < event.total ? `, about ${clock((spent / event.done) * (event.total - event.done))} left` : '';
+      const left =
+        event.done > 0 && event.done < event.total ? `, about ${clock((spent / event.done) * (event.total - event.done))} left` : '';
       const line = `grading: ${event.done}/${event.total} hand-ins${last}${left}`;
       write(tty ? `\r\x1b[K${line}` : `${line}\n`);
     },

@@ -2,12 +2,17 @@
 // same render workers as the hand-ins (course/grade/render.js: one warm page per lesson, a
 // scene per lab.reset), so a correct hand-in matches to the byte. The grader renders them at
 // the start of every run; the kit builder renders the public scenes into the kit for the
-// hand-in page's self-check.
+// hand-in page's self-check, with the signatures of the known mistakes (handin/signature.js).
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { LESSONS, lessonKey } from '../../js/lessons.js';
 import { decodePng } from '../../infra/png.js';
 import { describeShaderError } from '../../handin/capture.js';
+import { compareImages } from '../../handin/metric.js';
+import { cellDiffs, encodeCells, CELL } from '../../handin/signature.js';
+import { readKitPages } from '../kit/pages.js';
+import { createDiagnosis } from './diagnosis.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
 import { startGradeServer } from './server.js';
 import { loadScenes } from './scenes.js';
@@ -22,7 +27,7 @@ function problemOf(rendered, scenes) {
   if (compile.failure || reported.length) return compile.failure ?? reported.join('; ');
   for (const [i, scene] of scenes.entries()) {
     const r = rendered.scenes[i];
-    const trouble = !r?.png ? r?.failure ?? 'no image' : [...r.errors, ...r.pageErrors].join('; ');
+    const trouble = !r?.png ? (r?.failure ?? 'no image') : [...r.errors, ...r.pageErrors].join('; ');
     if (trouble) return `scene ${scene.name}: ${trouble}`;
   }
   return '';
@@ -30,6 +35,30 @@ function problemOf(rendered, scenes) {
 
 /** The record beside the references of what drew them: { renderer } (handin/app.js reads it). */
 export const MADE_BY = 'made-by.json';
+
+/** The known mistakes' signatures beside the references (handin/signature.js; handin/app.js reads it). */
+export const SIGNATURES = 'mistakes.json';
+
+const round = (x) => Number(x.toPrecision(4));
+
+/**
+ * The signatures file of the catalogue's drawn entries (course/grade/diagnosis.js drawn()):
+ * { cell, pages: { phong: [{ id, name, what, scenes: { scene: { offShare, meanDiff, cells } } }] } }.
+ * Names and what to check, numbers: never an entry's edits or images.
+ */
+export function signatureFile(drawn, references) {
+  const pages = {};
+  for (const { mistake, images } of drawn) {
+    const scenes = {};
+    for (const [name, image] of Object.entries(images)) {
+      const reference = references[mistake.page][name].image;
+      const { offShare, meanDiff } = compareImages(reference, image);
+      scenes[name] = { offShare: round(offShare), meanDiff: round(meanDiff), cells: encodeCells(cellDiffs(reference, image)) };
+    }
+    (pages[lessonKey(mistake.page)] ??= []).push({ id: mistake.id, name: mistake.name, what: mistake.what, scenes });
+  }
+  return { cell: CELL, pages };
+}
 
 /**
  * Renders every scene of `lessons` from the solution pages, mounted as /ref/ on `server`, into
@@ -47,7 +76,7 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
       const rendered = await worker.renderPage({ kind: 'reference', url: lessonUrl(`${server.url}/ref`, page, scenes.size) }, list);
       const problem = problemOf(rendered, list);
       if (problem) {
-        throw new Error(`course/grade/references.js: the solution's ${page} fails: ${problem}; fix the solution page or the scene file`);
+        throw new Error(`references: the solution's ${page} fails: ${problem}; fix the solution page or the scene file`);
       }
       fs.mkdirSync(dir, { recursive: true });
       fs.writeFileSync(path.join(dir, MADE_BY), `${JSON.stringify({ renderer: rendered.compile.renderer })}\n`);
@@ -70,18 +99,27 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
 
 /**
  * Renders the scenes of `sceneFiles` from the solution pages of `root` into `dir`, with
- * browsers and a server of their own (the kit builder's self-check images). Returns the scene count.
+ * browsers and a server of their own (the kit builder's self-check images), and the known
+ * mistakes' signatures into `dir`/mistakes.json (drawn on the same pages). Returns the scene count.
  */
 export async function renderReferenceSet({ root, sceneFiles, dir, jobs = 2, timeoutMs = REFERENCE_TIMEOUT_MS }) {
   const scenes = loadScenes(sceneFiles);
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   const server = await startGradeServer({ root });
   const workers = createWorkers({ jobs, server, size: scenes.size, timeoutMs });
+  const work = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-signatures-'));
   try {
-    const refs = await renderReferences({ workers, server, root, scenes, lessons, dir });
+    const refs = await renderReferences({ workers, server, root, scenes, lessons, dir, keep: true });
+    const { solution, kit } = readKitPages(root);
+    // The mistakes are transforms of the solution page, so they are drawn on it.
+    const kitUrl = (p) => lessonUrl(`${server.url}/ref`, p, scenes.size);
+    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl });
+    await diagnosis.render(workers);
+    fs.writeFileSync(path.join(dir, SIGNATURES), `${JSON.stringify(signatureFile(await diagnosis.drawn(), refs))}\n`);
     return Object.values(refs).reduce((n, page) => n + Object.keys(page).length, 0);
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();
+    fs.rmSync(work, { recursive: true, force: true });
   }
 }

@@ -48,8 +48,14 @@ export function troubleText(error) {
 
 /** The in-page report of one capture, without the PNG: what the grader keeps of a compile. */
 const report = (r) => ({
-  errors: r.errors, pageErrors: r.pageErrors, shaderErrors: r.shaderErrors, warnings: r.warnings, compiled: r.compiled,
-  failure: r.failure, contextLost: r.contextLost, renderer: r.renderer,
+  errors: r.errors,
+  pageErrors: r.pageErrors,
+  shaderErrors: r.shaderErrors,
+  warnings: r.warnings,
+  compiled: r.compiled,
+  failure: r.failure,
+  contextLost: r.contextLost,
+  renderer: r.renderer,
 });
 
 /**
@@ -133,7 +139,8 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       return r;
     },
   };
-  const pageOf = (job) => (job.kind === 'reference' ? job.url : swapSupported ? job.kitUrl : lessonUrl(`${server.url}/${id}`, job.page, size));
+  const pageOf = (job) =>
+    job.kind === 'reference' ? job.url : swapSupported ? job.kitUrl : lessonUrl(`${server.url}/${id}`, job.page, size);
 
   async function scene(job, params, budget) {
     const r = await (await toFront(pages.get(pageOf(job)).opened)).capture({ params }, budget);
@@ -221,10 +228,12 @@ export function createWorkers({ jobs, ...options }) {
 /** Runs `work(item, index, worker)` over items, each worker taking the next item when it is free. */
 export async function runWorkers(items, workers, work) {
   let next = 0;
-  await Promise.all(workers.map(async (worker) => {
-    while (next < items.length) {
-      const i = next++;
-      await work(items[i], i, worker);
-    }
-  }));
+  await Promise.all(
+    workers.map(async (worker) => {
+      while (next < items.length) {
+        const i = next++;
+        await work(items[i], i, worker);
+      }
+    }),
+  );
 }

@@ -1,10 +1,12 @@
 // report.html: one page for the instructor (and, section by section, for each group): the
 // grades table, then per hand-in the readme's authors and hours, the warnings, the shader
-// compile errors at their HTML lines, and per scene the reference, the student's render and
-// the difference side by side. Everything from a hand-in is escaped: it is hostile input.
+// compile errors at their HTML lines, the known mistake a failing page matches
+// (course/grade/diagnosis.js), and per scene the reference, the student's render and the
+// difference side by side. Everything from a hand-in is escaped: it is hostile input.
 import path from 'node:path';
 import { lessonKey } from '../../js/lessons.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
+import { matchText } from './reason.js';
 
 /** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */
 export const escapeHtml = (value) =>
@@ -28,6 +30,7 @@ pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: p
 .images img { width: 160px; height: 160px; image-rendering: pixelated; border: 1px solid #bbb; background: #707080; }
 .missing { width: 160px; height: 160px; display: flex; align-items: center; justify-content: center; border: 1px dashed #bbb; color: #999; }
 .note { color: #666; font-size: 12px; }
+.diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .3rem .6rem; margin: .3rem 0; }
 `;
 
 function image(file, out, caption) {
@@ -39,18 +42,32 @@ function image(file, out, caption) {
 const pct = (x) => (x === null || x === undefined ? '' : `${(100 * x).toFixed(2)}%`);
 const num = (x) => (x === null || x === undefined ? '' : x.toFixed(2));
 
+// The known mistake a failing page matches, with what the student is told to check.
+function diagnosisBox(d) {
+  if (!d) return '';
+  if (!d.matches.length) return `<div class="diagnosis">No known mistake matches (failing: ${esc(d.scenes.join(', '))}).</div>`;
+  const what = [...new Map(d.matches.flat().map((m) => [m.id, m.what.en])).values()]
+    .map((w) => `<div class="note">${esc(w)}</div>`)
+    .join('');
+  return `<div class="diagnosis">Matches ${esc(matchText(d))} on ${esc(d.scenes.join(', '))}.${what}</div>`;
+}
+
 function pageSection(page, r, out) {
   const rows = r.scenes
-    .map((s) => `<tr><td>${esc(s.name)}<div class="note">${esc(s.note)}</div></td><td class="num">${s.points}</td>
+    .map(
+      (s) => `<tr><td>${esc(s.name)}<div class="note">${esc(s.note)}</div></td><td class="num">${s.points}</td>
 <td class="${s.pass ? 'pass' : s.trouble ? 'trouble' : 'fail'}">${esc(s.pass ? 'pass' : s.result || 'fail')}</td>
 <td class="num">${pct(s.offShare)}</td><td class="num">${num(s.meanDiff)}</td>
-<td><div class="images">${image(s.images.reference, out, 'reference')}${image(s.images.student, out, 'student')}${image(s.images.diff, out, 'difference')}</div></td></tr>`)
+<td><div class="images">${image(s.images.reference, out, 'reference')}${image(s.images.student, out, 'student')}${image(s.images.diff, out, 'difference')}</div></td></tr>`,
+    )
     .join('\n');
-  const errors = r.compileErrors.length ? `<p class="fail">Shader compile errors:</p>${r.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}` : '';
+  const errors = r.compileErrors.length
+    ? `<p class="fail">Shader compile errors:</p>${r.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
+    : '';
   const other = r.otherErrors.length ? r.otherErrors.map((e) => `<div class="warn">${esc(e)}</div>`).join('') : '';
   const problem = r.problem ? `<div class="rejected">${esc(r.problem)}</div>` : '';
   const lint = (r.lintWarnings ?? []).length ? `<p>Shader warnings:</p>${r.lintWarnings.map((w) => `<pre>${esc(w)}</pre>`).join('')}` : '';
-  return `<h3>${esc(page)}: ${r.score} / 100</h3>${problem}${errors}${lint}${other}
+  return `<h3>${esc(page)}: ${r.score} / 100</h3>${problem}${errors}${lint}${other}${diagnosisBox(r.diagnosis)}
 <table><tr><th>scene</th><th>points</th><th>result</th><th>pixels off</th><th>mean diff</th><th>reference · student · difference</th></tr>
 ${rows}</table>`;
 }
@@ -68,8 +85,12 @@ function readmeSection(readme) {
 export function reportHtml({ graded, scenes, out, lessons, restarts = 0 }) {
   const keys = lessons.map(lessonKey);
   const summary = graded
-    .map((g) => `<tr><td><a href="#${g.id}">${esc(g.file)}</a></td><td class="num">${esc(g.group ?? '')}</td><td class="num"><b>${g.total}</b></td>
-${lessons.map((p) => `<td class="num">${g.pages[p]?.score ?? 0}</td>`).join('')}<td>${esc(g.reason)}</td></tr>`)
+    .map(
+      (
+        g,
+      ) => `<tr><td><a href="#${g.id}">${esc(g.file)}</a></td><td class="num">${esc(g.group ?? '')}</td><td class="num"><b>${g.total}</b></td>
+${lessons.map((p) => `<td class="num">${g.pages[p]?.score ?? 0}</td>`).join('')}<td>${esc(g.reason)}</td></tr>`,
+    )
     .join('\n');
   const sections = graded
     .map((g) => {

@@ -16,7 +16,7 @@ const RESERVED = ['size', 'ui', 'lang'];
 /** Checks a parsed scene file; returns { size, pages: { phong: [{ name, points, params, note }] } }. */
 export function validateScenes(data, file = '<scenes>') {
   const fail = (where, what) => {
-    throw new Error(`course/grade/scenes.js: ${file}: ${where}: ${what}`);
+    throw new Error(`scenes: ${file}: ${where}: ${what}`);
   };
   if (!data || typeof data !== 'object') fail('top level', 'must be an object { "size": "256x256", "pages": { ... } }');
   if (!/^\d+x\d+$/.test(data.size ?? '')) fail('size', 'must be WIDTHxHEIGHT, e.g. "256x256"');
@@ -58,7 +58,7 @@ export function loadScenes(files = [DEFAULT_SCENES]) {
     try {
       data = JSON.parse(fs.readFileSync(file, 'utf8'));
     } catch (err) {
-      throw new Error(`course/grade/scenes.js: cannot read scene file ${file}: ${err.message}`);
+      throw new Error(`scenes: cannot read scene file ${file}: ${err.message}`, { cause: err });
     }
     const scenes = validateScenes(data, file);
     if (!merged) {
@@ -66,12 +66,12 @@ export function loadScenes(files = [DEFAULT_SCENES]) {
       continue;
     }
     if (scenes.size !== merged.size) {
-      throw new Error(`course/grade/scenes.js: ${file} has size ${scenes.size} but ${files[0]} has ${merged.size}; use one size`);
+      throw new Error(`scenes: ${file} has size ${scenes.size} but ${files[0]} has ${merged.size}; use one size`);
     }
     for (const [page, list] of Object.entries(scenes.pages)) {
       const have = new Set((merged.pages[page] ?? []).map((s) => s.name));
       const clash = list.find((s) => have.has(s.name));
-      if (clash) throw new Error(`course/grade/scenes.js: ${file}: scene ${page}/${clash.name} is already defined by an earlier file; rename it`);
+      if (clash) throw new Error(`scenes: ${file}: scene ${page}/${clash.name} is already defined by an earlier file; rename it`);
       merged.pages[page] = [...(merged.pages[page] ?? []), ...list];
     }
   }

@@ -30,7 +30,13 @@ export const CSV_COLUMNS = ['file', 'group', 'total', ...LESSONS.map(lessonKey),
  * after OWASP's "CSV Injection").
  */
 export function gradesCsv(rows) {
-  const records = rows.map((row) => [row.file, row.group ?? '', row.total, ...LESSONS.map((p) => row.pages[lessonKey(p)] ?? 0), row.reason]);
+  const records = rows.map((row) => [
+    row.file,
+    row.group ?? '',
+    row.total,
+    ...LESSONS.map((p) => row.pages[lessonKey(p)] ?? 0),
+    row.reason,
+  ]);
   // quote_record_delimiter: a cell holding a lone CR is quoted too (spreadsheets end a row there).
   return stringify([CSV_COLUMNS, ...records], { record_delimiter: 'unix', quote_record_delimiter: true, escape_formulas: true });
 }

@@ -28,7 +28,8 @@ export function startGradeServer({ root }) {
     const file = rest.join('/');
     let filePath = mounts.get(id)?.[file];
     if (!filePath) {
-      if (!SHARED.some((prefix) => file.startsWith(prefix)) || !(id === SHARED_ID || mounts.has(id))) return fail(404, `404 Not Found: ${target.decoded}`);
+      if (!SHARED.some((prefix) => file.startsWith(prefix)) || !(id === SHARED_ID || mounts.has(id)))
+        return fail(404, `404 Not Found: ${target.decoded}`);
       // The lab's own files are the same for every hand-in: send each page's /<id>/js/... to
       // one URL, /shared/js/..., that the browser caches, instead of loading three.js again
       // for every render. A composed page itself is never cached (its path is reused).
@@ -42,7 +43,9 @@ export function startGradeServer({ root }) {
     const stat = await fs.promises.stat(filePath).catch(() => null);
     if (!stat?.isFile()) return fail(404, `404 Not Found: ${target.decoded}`);
     res.writeHead(200, { 'Content-Type': mimeType(filePath), 'Content-Length': stat.size, 'Cache-Control': cache });
-    fs.createReadStream(filePath).on('error', () => res.destroy()).pipe(res);
+    fs.createReadStream(filePath)
+      .on('error', () => res.destroy())
+      .pipe(res);
   });
   return new Promise((resolve, reject) => {
     server.once('error', reject);
@@ -51,7 +54,8 @@ export function startGradeServer({ root }) {
       resolve({
         url: `http://127.0.0.1:${port}`,
         mount(id, pages) {
-          if (!/^[\w-]+$/.test(id) || id === SHARED_ID) throw new Error(`course/grade/server.js: mount id ${JSON.stringify(id)} must be letters, digits, _ or -`);
+          if (!/^[\w-]+$/.test(id) || id === SHARED_ID)
+            throw new Error(`server: mount id ${JSON.stringify(id)} must be letters, digits, _ or -`);
           mounts.set(id, pages);
         },
         unmount(id) {

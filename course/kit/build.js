@@ -35,7 +35,9 @@ export function reachedFiles(root, kitPages) {
   const pageMap = importMapOf(kitPages['phong.html']);
   const lab = importClosure(
     [
-      ...walk(root, 'js').filter((f) => f.endsWith('.js')).map((f) => ({ file: path.join(root, f) })),
+      ...walk(root, 'js')
+        .filter((f) => f.endsWith('.js'))
+        .map((f) => ({ file: path.join(root, f) })),
       ...PAGES.flatMap((p) => inlineModules(kitPages[p]).map((source) => ({ file: path.join(root, p), source }))),
     ],
     browserResolver(pageMap, root),
@@ -49,9 +51,15 @@ export function reachedFiles(root, kitPages) {
   // The hand-in CLI runs under Node, which finds fflate through its package.json.
   const cli = importClosure([{ file: path.join(root, 'handin/cli.js') }], nodeResolver(root));
   const files = new Set([...lab, ...handin, ...cli].map(rel));
-  // Each package's licence and package.json travel with its files (MIT asks for the notice;
-  // Node needs package.json to resolve the CLI's import of fflate).
-  for (const pkg of new Set([...files].filter((f) => f.startsWith('node_modules/')).map((f) => f.split('/')[1]))) {
+  // Each package's licence and package.json travel with its files (MIT and ISC ask for the
+  // notice, which a package without a LICENSE file gives only in package.json; Node needs
+  // package.json to resolve the CLI's import of fflate). A scoped package is two folders deep.
+  const packageOf = (f) =>
+    f
+      .split('/')
+      .slice(1, f.split('/')[1].startsWith('@') ? 3 : 2)
+      .join('/');
+  for (const pkg of new Set([...files].filter((f) => f.startsWith('node_modules/')).map(packageOf))) {
     for (const name of fs.readdirSync(path.join(root, 'node_modules', pkg))) {
       if (name === 'package.json' || /^licen[cs]e/i.test(name)) files.add(`node_modules/${pkg}/${name}`);
     }
@@ -80,15 +88,19 @@ export function kitFiles(root = REPO_ROOT) {
   for (const f of reachedFiles(root, kit)) files.set(f, fs.readFileSync(path.join(root, f)));
   files.set('handin/kit-manifest.json', `${JSON.stringify(kitManifest(kit), null, 2)}\n`);
   files.set('README.md', studentReadme({ lessons: LESSONS }));
-  files.set('package.json', `${JSON.stringify({ name: KIT_NAME, private: true, type: 'module', scripts: { handin: 'node handin/cli.js' } }, null, 2)}\n`);
+  files.set(
+    'package.json',
+    `${JSON.stringify({ name: KIT_NAME, private: true, type: 'module', scripts: { handin: 'node handin/cli.js' } }, null, 2)}\n`,
+  );
   refuseLeaks(files);
   return files;
 }
 
 /**
  * Builds the kit into `out` (default dist/): `out`/practica03-kit/ and practica03-kit.zip.
- * `renderReferences(dir)` (optional, async) writes the self-check images into `dir` before the
- * kit is moved into place. Returns { dir, zip, files: count }.
+ * `renderReferences(dir)` (optional, async) writes the self-check images (and the known mistakes'
+ * signatures) into `dir` before the kit is moved into place; what it wrote goes through the same
+ * leak check as the rest of the kit. Returns { dir, zip, files: count }.
  */
 export async function buildKit({ root = REPO_ROOT, out = path.join(root, 'dist'), renderReferences = null } = {}) {
   const files = kitFiles(root);
@@ -101,9 +113,14 @@ export async function buildKit({ root = REPO_ROOT, out = path.join(root, 'dist')
       fs.mkdirSync(path.dirname(path.join(tmp, name)), { recursive: true });
       fs.writeFileSync(path.join(tmp, name), content);
     }
-    if (renderReferences) await renderReferences(path.join(tmp, 'handin/references'));
+    if (renderReferences) {
+      await renderReferences(path.join(tmp, 'handin/references'));
+      refuseLeaks(new Map(walk(tmp, 'handin/references').map((f) => [f, fs.readFileSync(path.join(tmp, f))])));
+    }
     const entries = {};
-    for (const name of walk(tmp, '.').map((f) => path.posix.normalize(f)).sort()) {
+    for (const name of walk(tmp, '.')
+      .map((f) => path.posix.normalize(f))
+      .sort()) {
       entries[`${KIT_NAME}/${name}`] = new Uint8Array(fs.readFileSync(path.join(tmp, name)));
     }
     const zipTmp = path.join(tmp, '..', `.${KIT_NAME}.zip.tmp`);

@@ -1,5 +1,5 @@
 // Calibrating the grading metric (handin/metric.js) on every browser engine: the solution,
-// its correct rewrites and every wrong variant (course/grade/variants.js), drawn on the public
+// its correct rewrites (course/grade/variants.js) and every known mistake (course/mistakes/), drawn on the public
 // scenes (handin/scenes.json) in each engine and compared with the references a student's
 // self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
@@ -8,26 +8,34 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
-import { openPage } from '../../infra/open-page.js';
-import { startFirefoxLab, openFirefoxPage } from '../../infra/firefox.js';
-import { captureLab, parseSize, PNG_PREFIX } from '../../handin/capture.js';
+import { openPage, pngBytes } from '../../infra/open-page.js';
+import { ENGINES } from '../../infra/engines.js';
+import { parseSize } from '../../handin/capture.js';
 import { decodePng } from '../../infra/png.js';
 import { compareImages, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 import { shaderSources } from '../../handin/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { VARIANTS, applyEdits } from '../../course/grade/variants.js';
-
-const SESSIONS = {
-  chromium: { start: () => startLab(), open: (s, page, params) => openPage(s, page, params) },
-  firefox: { start: () => startFirefoxLab(), open: (s, page, params) => openFirefoxPage(s, page, params) },
-};
+import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
+import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 
 /** The candidates of one lesson page: the solution, then its variants, each with its HTML. */
 export function candidates(page, root = REPO_ROOT) {
   const solution = fs.readFileSync(path.join(root, page), 'utf8');
   return [
     { name: 'solution', correct: true, fails: [], html: solution },
-    ...VARIANTS.filter((v) => v.page === page).map((v) => ({ name: v.name, correct: v.fails.length === 0, fails: v.fails, html: applyEdits(solution, v.edits, `${page}, ${v.name}`) })),
+    ...CORRECT_REWRITES.filter((v) => v.page === page).map((v) => ({
+      name: v.name,
+      correct: true,
+      fails: [],
+      html: applyEdits(solution, v.edits, `${page}, ${v.name}`),
+    })),
+    // A mistake's `catches` are the scenes meant to catch it in every engine.
+    ...MISTAKES.filter((m) => m.page === page).map((m) => ({
+      name: m.id,
+      correct: false,
+      fails: m.catches,
+      html: withMistakes(solution, [m]),
+    })),
   ];
 }
 
@@ -38,15 +46,15 @@ async function drawAll(opened, page, scenes, root) {
   for (const candidate of candidates(page, root)) {
     const sources = shaderSources(candidate.html);
     const shaders = { vertex: sources.vertexShader, fragment: sources.fragmentShader, html: candidate.html };
-    const compiled = await opened.page.evaluate(captureLab, { shaders, snapshot: false });
+    const compiled = await opened.capture({ shaders, snapshot: false });
     if (compiled.failure || compiled.shaderErrors.length) {
-      throw new Error(`research/bench/calibration.js: ${page} ${candidate.name} does not compile: ${compiled.failure ?? compiled.shaderErrors[0].message}`);
+      throw new Error(`calibration: ${page} ${candidate.name} does not compile: ${compiled.failure ?? compiled.shaderErrors[0].message}`);
     }
     renderer = compiled.renderer;
     for (const scene of scenes) {
-      const r = await opened.page.evaluate(captureLab, { params: scene.params });
-      if (!r.png) throw new Error(`research/bench/calibration.js: ${page} ${candidate.name} ${scene.name}: ${r.failure ?? 'no image'}`);
-      drawn.push({ candidate, scene, image: decodePng(Buffer.from(r.png.slice(PNG_PREFIX.length), 'base64')) });
+      const r = await opened.capture({ params: scene.params });
+      if (!r.png) throw new Error(`calibration: ${page} ${candidate.name} ${scene.name}: ${r.failure ?? 'no image'}`);
+      drawn.push({ candidate, scene, image: decodePng(pngBytes(r.png)) });
     }
   }
   return { renderer, drawn };
@@ -69,14 +77,13 @@ export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SC
   const versions = {};
   const renderers = {};
   for (const engine of order) {
-    const how = SESSIONS[engine];
-    if (!how) throw new Error(`research/bench/calibration.js: unknown engine "${engine}" (known: ${Object.keys(SESSIONS).join(', ')})`);
-    const session = await how.start();
+    if (!ENGINES.includes(engine)) throw new Error(`calibration: unknown engine "${engine}" (known: ${ENGINES.join(', ')})`);
+    const session = await startLab({ engine });
     try {
-      versions[engine] = session.version ?? session.browser?.version?.() ?? '';
+      versions[engine] = session.version;
       for (const [key, list] of Object.entries(scenes.pages)) {
         const page = `${key}.html`;
-        const opened = await how.open(session, page, params);
+        const opened = await openPage(session, page, params);
         try {
           const { renderer, drawn } = await drawAll(opened, page, list, root);
           renderers[engine] = renderer;
@@ -86,7 +93,18 @@ export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SC
             if (engine === 'chromium' && candidate.name === 'solution') references[id] = image;
             if (!engines.includes(engine)) continue;
             const c = compareImages(references[id], image, limits);
-            rows.push({ engine, page: key, scene: scene.name, candidate: candidate.name, correct: candidate.correct, meant: candidate.fails.includes(scene.name), offShare: c.offShare, meanDiff: c.meanDiff, limits, pass: c.pass });
+            rows.push({
+              engine,
+              page: key,
+              scene: scene.name,
+              candidate: candidate.name,
+              correct: candidate.correct,
+              meant: candidate.fails.includes(scene.name),
+              offShare: c.offShare,
+              meanDiff: c.meanDiff,
+              limits,
+              pass: c.pass,
+            });
           }
         } finally {
           await opened.close();
@@ -109,12 +127,33 @@ export function calibrationSummary(rows) {
     const mine = rows.filter((r) => r.engine === engine);
     const correct = mine.filter((r) => r.correct);
     const wrong = mine.filter((r) => !r.correct && r.meant);
-    const maxCorrect = worst(correct, (r) => r.offShare, (a, b) => a > b);
-    const minWrong = worst(wrong, (r) => r.offShare, (a, b) => a < b);
-    const maxCorrectMean = worst(correct, (r) => r.meanDiff, (a, b) => a > b);
-    const minWrongMean = worst(wrong, (r) => r.meanDiff, (a, b) => a < b);
+    const maxCorrect = worst(
+      correct,
+      (r) => r.offShare,
+      (a, b) => a > b,
+    );
+    const minWrong = worst(
+      wrong,
+      (r) => r.offShare,
+      (a, b) => a < b,
+    );
+    const maxCorrectMean = worst(
+      correct,
+      (r) => r.meanDiff,
+      (a, b) => a > b,
+    );
+    const minWrongMean = worst(
+      wrong,
+      (r) => r.meanDiff,
+      (a, b) => a < b,
+    );
     return {
-      engine, limits: mine[0].limits, maxCorrect, minWrong, maxCorrectMean, minWrongMean,
+      engine,
+      limits: mine[0].limits,
+      maxCorrect,
+      minWrong,
+      maxCorrectMean,
+      minWrongMean,
       correctFailing: correct.filter((r) => !r.pass),
       wrongPassing: wrong.filter((r) => r.pass),
     };
@@ -128,14 +167,18 @@ export function calibrationTable(rows) {
   const lines = [
     `| engine | largest off-share, correct | smallest off-share, wrong (scenes meant to catch it) | limit | margin below / above | largest mean diff, correct | smallest mean diff, wrong | limit |`,
     '|---|---|---|---:|---|---|---|---:|',
-    ...summary.map(({ limits, ...s }) => `| ${s.engine} | ${percent(s.maxCorrect.offShare)} (${name(s.maxCorrect)}) | ${percent(s.minWrong.offShare)} (${name(s.minWrong)}) | ${percent(limits.maxOffShare)} | ` +
-      `${s.maxCorrect.offShare ? `${(limits.maxOffShare / s.maxCorrect.offShare).toFixed(1)}×` : '∞'} / ${(s.minWrong.offShare / limits.maxOffShare).toFixed(1)}× | ` +
-      `${s.maxCorrectMean.meanDiff.toFixed(3)} (${name(s.maxCorrectMean)}) | ${s.minWrongMean.meanDiff.toFixed(3)} (${name(s.minWrongMean)}) | ${limits.maxMeanDiff} |`),
+    ...summary.map(
+      ({ limits, ...s }) =>
+        `| ${s.engine} | ${percent(s.maxCorrect.offShare)} (${name(s.maxCorrect)}) | ${percent(s.minWrong.offShare)} (${name(s.minWrong)}) | ${percent(limits.maxOffShare)} | ` +
+        `${s.maxCorrect.offShare ? `${(limits.maxOffShare / s.maxCorrect.offShare).toFixed(1)}×` : '∞'} / ${(s.minWrong.offShare / limits.maxOffShare).toFixed(1)}× | ` +
+        `${s.maxCorrectMean.meanDiff.toFixed(3)} (${name(s.maxCorrectMean)}) | ${s.minWrongMean.meanDiff.toFixed(3)} (${name(s.minWrongMean)}) | ${limits.maxMeanDiff} |`,
+    ),
   ];
   for (const s of summary) {
-    for (const r of s.correctFailing) lines.push(`- ${s.engine}: correct ${name(r)} FAILS: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
-    for (const r of s.wrongPassing) lines.push(`- ${s.engine}: wrong ${name(r)} PASSES: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
+    for (const r of s.correctFailing)
+      lines.push(`- ${s.engine}: correct ${name(r)} FAILS: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
+    for (const r of s.wrongPassing)
+      lines.push(`- ${s.engine}: wrong ${name(r)} PASSES: ${percent(r.offShare)} off, mean ${r.meanDiff.toFixed(3)}`);
   }
   return lines.join('\n');
 }
-

@@ -1,8 +1,9 @@
 // The grading benchmark (npm run bench:grading, tools/bench-grading.js): a class of hand-ins
-// built from the solution and from the rewrites the metric was tuned on (course/grade/variants.js:
-// wrong ones and correct ones), graded with each --jobs, timed. It reports seconds per hand-in
-// and per render, the start-up (browsers, references) apart from the per-hand-in cost, the
-// projection for 100 hand-ins, and the load average, since a busy machine is slower.
+// built from the solution, each known mistake alone (course/mistakes/) and each correct rewrite
+// (course/grade/variants.js), graded with each --jobs, timed. It reports seconds per hand-in
+// and per render, the start-up (browsers, references, the catalogue) apart from the per-hand-in
+// cost, the projection for 100 hand-ins, and the load average, since a busy machine is slower;
+// and the confusion table of the diagnosis: what each hand-in's pages were named as.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -10,22 +11,37 @@ import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../js/lessons.js';
-import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { sampleTreeCpu } from './process-cpu.js';
 
-/** Writes `count` hand-ins into `dir`: the solution, then each variant in turn, over and over. */
+/**
+ * The kinds of hand-in a class is made of: { name, page (the one it changes, or null), mistake
+ * (its catalogue id, or null), html(solution page) }: the solution, each mistake, each correct rewrite.
+ */
+export const CLASS_KINDS = [
+  { name: 'solution', page: null, mistake: null, html: (text) => text },
+  ...MISTAKES.map((m) => ({ name: m.id, page: m.page, mistake: m.id, html: (text) => withMistakes(text, [m]) })),
+  ...CORRECT_REWRITES.map((c) => ({
+    name: c.name,
+    page: c.page,
+    mistake: null,
+    html: (text) => applyEdits(text, c.edits, `${c.page}, ${c.name}`),
+  })),
+];
+
+/** Writes `count` hand-ins into `dir`: each of CLASS_KINDS in turn, over and over. */
 export function buildClass(dir, count, root = REPO_ROOT) {
   const { solution } = readKitPages(root);
-  const kinds = [{ name: 'solution', page: null, edits: [] }, ...VARIANTS];
   fs.mkdirSync(dir, { recursive: true });
   const made = [];
   for (let i = 0; i < count; i++) {
-    const kind = kinds[i % kinds.length];
+    const kind = CLASS_KINDS[i % CLASS_KINDS.length];
     const group = 100 + i;
-    const pages = Object.fromEntries(LESSONS.map((p) => [p, p === kind.page ? applyEdits(solution[p], kind.edits, `${p}, ${kind.name}`) : solution[p]]));
+    const pages = Object.fromEntries(LESSONS.map((p) => [p, p === kind.page ? kind.html(solution[p]) : solution[p]]));
     const file = path.join(dir, `VID_practica03_Grupo${group}.zip`);
     fs.writeFileSync(file, zipFiles({ ...pages, 'README.md': readmeFor(group) }));
-    made.push({ file, kind: kind.name });
+    made.push({ file, kind });
   }
   return made;
 }
@@ -40,11 +56,18 @@ export function buildClass(dir, count, root = REPO_ROOT) {
  * grader and its browsers (process-cpu.js), which the machine's other work does not inflate, and
  * idleProjection100 what 100 hand-ins would take if the machine did nothing else.
  */
-export async function benchGrading({ count = 20, jobsList = [1, 2], sceneFiles = [DEFAULT_SCENES], work = os.tmpdir(), onLine = () => {} } = {}) {
+export async function benchGrading({
+  count = CLASS_KINDS.length,
+  jobsList = [1, 2],
+  sceneFiles = [DEFAULT_SCENES],
+  work = os.tmpdir(),
+  onLine = () => {},
+} = {}) {
   const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-grading-'));
   try {
     const dir = path.join(tmp, 'handins');
-    buildClass(dir, count);
+    const made = buildClass(dir, count);
+    let confusion = null;
     const perScenes = Object.values(loadScenes(sceneFiles).pages).reduce((n, list) => n + list.length, 0);
     const rows = [];
     for (const jobs of jobsList) {
@@ -54,7 +77,11 @@ export async function benchGrading({ count = 20, jobsList = [1, 2], sceneFiles =
       let startup = null;
       let cpuStartup = null;
       const result = await grade({
-        inputs: [dir], out: path.join(tmp, `out-${jobs}`), sceneFiles, jobs, workRoot: tmp,
+        inputs: [dir],
+        out: path.join(tmp, `out-${jobs}`),
+        sceneFiles,
+        jobs,
+        workRoot: tmp,
         onProgress: ({ done }) => {
           if (done === 0) [startup, cpuStartup] = [(Date.now() - started) / 1000, cpu.read()];
         },
@@ -65,28 +92,96 @@ export async function benchGrading({ count = 20, jobsList = [1, 2], sceneFiles =
       load.push(os.loadavg()[0]);
       const perHandin = (seconds - startup) / count;
       // Renders after the start-up: the hand-ins' and the control's (the references are start-up).
-      const perRender = (seconds - startup) / (result.renders - perScenes);
+      // The catalogue's entries are drawn in the start-up; pairs, when needed, with the hand-ins.
+      const afterStartup = result.renders - perScenes - (result.diagnosis?.entryRenders ?? 0);
+      const perRender = (seconds - startup) / afterStartup;
       const row = {
-        jobs, handins: count, renders: result.renders, seconds, startup, perHandin, perRender, workerPerRender: perRender * jobs,
-        projection100: startup + 100 * perHandin, cpuSeconds, cpuPerHandin, cpuPerRender: (cpuSeconds - cpuStartup) / (result.renders - perScenes),
+        jobs,
+        handins: count,
+        renders: result.renders,
+        seconds,
+        startup,
+        perHandin,
+        perRender,
+        workerPerRender: perRender * jobs,
+        projection100: startup + 100 * perHandin,
+        cpuSeconds,
+        cpuPerHandin,
+        cpuPerRender: (cpuSeconds - cpuStartup) / afterStartup,
         // On an idle machine with `jobs` cores the CPU time would be the wall time, shared out.
-        idleProjection100: (cpuStartup + 100 * cpuPerHandin) / Math.min(jobs, os.availableParallelism()), load,
+        idleProjection100: (cpuStartup + 100 * cpuPerHandin) / Math.min(jobs, os.availableParallelism()),
+        load,
+        pairsDrawn: result.diagnosis?.pairs ?? 0,
+        catalogueSeconds: result.diagnosis?.renderSeconds ?? 0,
       };
+      confusion ??= confusionOf(made, result.graded);
       rows.push(row);
       onLine(row);
     }
-    return rows;
+    return { rows, confusion };
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }
+}
+
+const named = (page) => (page?.diagnosis?.matches ?? []).map((m) => m.map((x) => x.id).join(' + '));
+
+/**
+ * One row per kind of hand-in (its first in the class): { kind, page, expected, score, failing,
+ * named (on its page), elsewhere (names given to its other pages), right }. Right: a mistake is
+ * named as itself (alone, or beside an entry drawing the same images), a correct page as nothing,
+ * and every other page of the hand-in as nothing.
+ */
+export function confusionOf(made, graded) {
+  const rows = [];
+  for (const kind of CLASS_KINDS) {
+    const i = made.findIndex((m) => m.kind === kind);
+    if (i < 0) continue;
+    const g = graded[i];
+    const page = kind.page ?? LESSONS[0];
+    const mine = g.pages[page];
+    const elsewhere = LESSONS.filter((p) => p !== page).flatMap((p) => named(g.pages[p]).map((n) => `${p}: ${n}`));
+    const names = named(mine);
+    const right =
+      elsewhere.length === 0 &&
+      (kind.mistake ? names.includes(kind.mistake) && names.every((n) => !n.includes(' + ')) : mine.diagnosis === null);
+    rows.push({
+      kind: kind.name,
+      page,
+      expected: kind.mistake ?? 'nothing',
+      score: mine.score,
+      failing: mine.scenes.filter((s) => !s.pass).map((s) => s.name),
+      named: names,
+      elsewhere,
+      right,
+    });
+  }
+  return rows;
+}
+
+/** The confusion table as Markdown (course/grade/README.md, "Diagnosis"). */
+export function confusionTable(rows) {
+  return [
+    '| hand-in | page | score | failing public scenes | named as | other pages named | right |',
+    '|---|---|---:|---|---|---|---|',
+    ...rows.map(
+      (r) =>
+        `| ${r.kind} | ${r.page} | ${r.score} | ${r.failing.join(', ') || '—'} | ${r.named.join(' or ') || 'nothing'} | ${r.elsewhere.join('; ') || '—'} | ${r.right ? 'yes' : '**no**'} |`,
+    ),
+    '',
+    `${rows.filter((r) => r.right).length} of ${rows.length} named right.`,
+  ].join('\n');
 }
 
 /** The results as a Markdown table (course/grade/README.md, "Time limit and parallel renders"). */
 export function gradingTable(rows) {
   const f = (x, d = 1) => x.toFixed(d);
   return [
-    '| --jobs | hand-ins | renders | total s | start-up s | s per hand-in | s per render (wall) | s per render (worker) | projected for 100 | CPU s per hand-in | CPU s per render | 100 on an idle machine | load average (1 min) before → after |',
-    '|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|',
-    ...rows.map((r) => `| ${r.jobs} | ${r.handins} | ${r.renders} | ${f(r.seconds)} | ${f(r.startup)} | ${f(r.perHandin, 2)} | ${f(r.perRender, 3)} | ${f(r.workerPerRender, 3)} | ${f(r.projection100, 0)} s | ${f(r.cpuPerHandin, 2)} | ${f(r.cpuPerRender, 3)} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`),
+    '| --jobs | hand-ins | renders | pairs drawn | total s | start-up s (catalogue) | s per hand-in | s per render (wall) | s per render (worker) | projected for 100 | CPU s per hand-in | CPU s per render | 100 on an idle machine | load average (1 min) before → after |',
+    '|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|',
+    ...rows.map(
+      (r) =>
+        `| ${r.jobs} | ${r.handins} | ${r.renders} | ${r.pairsDrawn} | ${f(r.seconds)} | ${f(r.startup)} (${f(r.catalogueSeconds)}) | ${f(r.perHandin, 2)} | ${f(r.perRender, 3)} | ${f(r.workerPerRender, 3)} | ${f(r.projection100, 0)} s | ${f(r.cpuPerHandin, 2)} | ${f(r.cpuPerRender, 3)} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`,
+    ),
   ].join('\n');
 }

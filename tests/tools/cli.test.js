@@ -116,7 +116,7 @@ for (const { name, data, expect } of BAD_SCENES) {
   test(`validateScenes refuses ${name}`, () => {
     assert.throws(
       () => validateScenes(data, 'bad.json'),
-      (err) => /^course\/grade\/scenes\.js: bad\.json: /.test(err.message) && expect.test(err.message),
+      (err) => /^scenes: bad\.json: /.test(err.message) && expect.test(err.message),
     );
   });
 }

@@ -15,7 +15,7 @@ import { grade } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../js/lessons.js';
-import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-busy-'));
@@ -23,13 +23,16 @@ const inputs = path.join(tmp, 'inputs');
 const { solution } = readKitPages(ROOT);
 
 // The solution, then one hand-in per correct rewrite (the rewritten page with the other two solved).
-const CORRECT = [{ name: 'solution', edits: {} }, ...VARIANTS.filter((v) => v.fails.length === 0).map((v) => ({ name: v.name, edits: { [v.page]: v.edits } }))];
+const CORRECT = [{ name: 'solution', edits: {} }, ...CORRECT_REWRITES.map((v) => ({ name: v.name, edits: { [v.page]: v.edits } }))];
 
 // The endless loop goes in the middle lesson, envMapping: phong is drawn before it on the same
 // browser, and normalMapping (the page that scored 66.7) after it, on the browser started to
 // replace the hung one, cold and under load. Looping in phong also drew envMapping there, for
 // 12 more CPU-seconds of the file's 110 and nothing the normalMapping page does not show.
-const LOOP = ['gl_FragColor = vec4(color, 1.0);', 'float x = 1.0; while (x > 0.0) { x += 1.0; color += vec3(1e-6); }\n  gl_FragColor = vec4(color, 1.0);'];
+const LOOP = [
+  'gl_FragColor = vec4(color, 1.0);',
+  'float x = 1.0; while (x > 0.0) { x += 1.0; color += vec3(1e-6); }\n  gl_FragColor = vec4(color, 1.0);',
+];
 const LOOPING = `VID_practica03_Grupo${50 + CORRECT.length}.zip`;
 // Of the public scenes, the default of each page and the one that scored 66.7 under load
 // (normalMapping bumpiness-max): what is under test is the load, not the scenes, which
@@ -42,14 +45,28 @@ const runs = [];
 before(async () => {
   fs.mkdirSync(inputs);
   const all = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8'));
-  const pages = Object.fromEntries(Object.entries(BUSY_SCENES).map(([page, names]) => [page, all.pages[page].filter((s) => names.includes(s.name))]));
-  assert.deepEqual(Object.values(pages).map((l) => l.length), Object.values(BUSY_SCENES).map((l) => l.length), 'a scene named here is missing from handin/scenes.json');
+  const pages = Object.fromEntries(
+    Object.entries(BUSY_SCENES).map(([page, names]) => [page, all.pages[page].filter((s) => names.includes(s.name))]),
+  );
+  assert.deepEqual(
+    Object.values(pages).map((l) => l.length),
+    Object.values(BUSY_SCENES).map((l) => l.length),
+    'a scene named here is missing from handin/scenes.json',
+  );
   fs.writeFileSync(SCENES, JSON.stringify({ ...all, pages }));
   CORRECT.forEach((c, i) => {
-    const pages = Object.fromEntries(LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]));
-    fs.writeFileSync(path.join(inputs, `VID_practica03_Grupo${String(50 + i)}.zip`), zipFiles({ ...pages, 'README.md': readmeFor(50 + i) }));
+    const pages = Object.fromEntries(
+      LESSONS.map((p) => [p, c.edits[p] ? applyEdits(solution[p], c.edits[p], `${p}, ${c.name}`) : solution[p]]),
+    );
+    fs.writeFileSync(
+      path.join(inputs, `VID_practica03_Grupo${String(50 + i)}.zip`),
+      zipFiles({ ...pages, 'README.md': readmeFor(50 + i) }),
+    );
   });
-  const looping = { ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])), 'envMapping.html': applyEdits(solution['envMapping.html'], [LOOP], 'endless loop') };
+  const looping = {
+    ...Object.fromEntries(LESSONS.map((p) => [p, solution[p]])),
+    'envMapping.html': applyEdits(solution['envMapping.html'], [LOOP], 'endless loop'),
+  };
   fs.writeFileSync(path.join(inputs, LOOPING), zipFiles({ ...looping, 'README.md': readmeFor(50 + CORRECT.length) }));
   // One spinning process per core, as another test run or a build would, from the moment the
   // first grading has its pages warm (onProgress with done 0) to the end: every hand-in, the
@@ -63,11 +80,18 @@ before(async () => {
   // Both gradings at once: each loads the machine for the other too, and their waits on the
   // endless loop overlap. A short limit, so the loop costs little; a correct render over it is
   // tried again.
-  runs.push(...await Promise.all(['first', 'second'].map(async (run) => {
-    const out = path.join(tmp, run);
-    const onProgress = ({ done }) => done === 0 && spin();
-    return { out, result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 3_000, workRoot: tmp, onProgress }) };
-  })));
+  runs.push(
+    ...(await Promise.all(
+      ['first', 'second'].map(async (run) => {
+        const out = path.join(tmp, run);
+        const onProgress = ({ done }) => done === 0 && spin();
+        return {
+          out,
+          result: await grade({ inputs: [inputs], out, sceneFiles: [SCENES], jobs: 2, timeoutMs: 3_000, workRoot: tmp, onProgress }),
+        };
+      }),
+    )),
+  );
 });
 
 after(() => {
@@ -87,6 +111,7 @@ for (const [i, c] of CORRECT.entries()) {
       assert.deepEqual(row.pages, { phong: 100, envMapping: 100, normalMapping: 100 }, `${row.file}: ${row.reason}`);
       assert.equal(row.total, 100);
       assert.equal(row.reason, '');
+      for (const page of LESSONS) assert.equal(result.graded[i].pages[page].diagnosis, null, `${page}: a correct page is given no mistake`);
     }
   });
 }

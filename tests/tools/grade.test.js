@@ -1,7 +1,7 @@
-// The grader end to end, in Chromium: the solution, the starter kit, wrong
-// and equivalent variants of the solution, and a hostile corpus, all built here and graded in
-// ONE run (--jobs 2: two render workers, a browser each) on two scenes per page, so the browser
-// work stays small.
+// The grader end to end, in Chromium: the solution, the starter kit, known mistakes (alone and
+// a pair) and equivalent rewrites of the solution, and a hostile corpus, all built here and graded
+// in ONE run (--jobs 2: two render workers, a browser each) on two scenes per page, so the browser
+// work stays small; each failing page is named by the mistake it matches (course/grade/diagnosis.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -16,7 +16,12 @@ import { createRenderWorker } from '../../course/grade/render.js';
 import { progressReporter } from '../../course/grade/progress.js';
 import { CSV_COLUMNS } from '../../course/grade/score.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { VARIANTS, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
+import { commentLines } from '../../course/feedback/summary.js';
+import { feedbackHtml } from '../../course/feedback/page.js';
+import { strings } from '../../course/feedback/i18n.js';
+import { lessonKey } from '../../js/lessons.js';
 import { LIMITS } from '../../course/grade/archive.js';
 import { WRITERS } from '../fixtures/zip-writers.js';
 
@@ -49,32 +54,112 @@ function edit(page, edits, name) {
   return applyEdits(solution[page], edits, `${page}, variant ${name}`);
 }
 
-const swap = (page, from, to) => edit(page, [[from, to]], `corpus ${page}`);
+// The known mistakes this two-scene set can catch (`fails`: those of their `catches` in it; the
+// rest fail only public scenes beyond it, tests/tools/mistakes.test.js), then the correct rewrites.
+const sceneNames = (page) => SCENES.pages[lessonKey(page)].map((s) => s.name);
+const VARIANTS = [
+  ...MISTAKES.map((m) => ({
+    name: m.id,
+    page: m.page,
+    mistake: m,
+    fails: m.catches.filter((s) => sceneNames(m.page).includes(s)),
+    html: withMistakes(solution[m.page], [m]),
+  })).filter((v) => v.fails.length),
+  ...CORRECT_REWRITES.map((c) => ({ name: c.name, page: c.page, fails: [], html: edit(c.page, c.edits, c.name) })),
+];
+// Two mistakes in one page, which no single entry matches: the grader draws the pair.
+const PAIR = [mistake('phong-texture-not-decoded'), mistake('phong-output-not-encoded')];
+const PAIR_FILE = 'VID_practica03_Grupo29.zip';
+
+// The hostile corpus edits anywhere in a page (the catalogue's edits stay inside the shaders).
+const swap = (page, from, to) => {
+  if (!solution[page].includes(from)) throw new Error(`grade.test.js: "${from}" is no longer in ${page}; update the corpus`);
+  return solution[page].split(from).join(to);
+};
 const readme = (group) => readmeFor(group);
 const zip = zipFiles;
-const pages3 = (pages) => ({ 'phong.html': pages['phong.html'], 'envMapping.html': pages['envMapping.html'], 'normalMapping.html': pages['normalMapping.html'] });
+const pages3 = (pages) => ({
+  'phong.html': pages['phong.html'],
+  'envMapping.html': pages['envMapping.html'],
+  'normalMapping.html': pages['normalMapping.html'],
+});
 const LOOP = 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);';
 const PROOF = 'zip-slip-proof.html';
-const BROKEN = () => swap('phong.html', 'float m = 1.0 / roughness;', 'float m = 1.0 / roughness').replace('<body>', '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->');
+const BROKEN = () =>
+  swap('phong.html', 'float m = 1.0 / roughness;', 'float m = 1.0 / roughness').replace(
+    '<body>',
+    '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->',
+  );
 
 // file name -> { bytes, expect }; `expect` is checked against the hand-in's row and results.
 const CORPUS = {
   'VID_practica03_Grupo01.zip': { bytes: () => zip({ ...pages3(solution), 'README.md': readme(1) }), total: 100 },
-  'VID_practica03_Grupo02.zip': { bytes: () => zip({ ...pages3(kit), 'README.md': readme(2) }), pages: { phong: 0, envMapping: 0, normalMapping: 0 } },
-  'VID_practica03_Grupo30.zip': { bytes: () => zip({ ...pages3(solution), [`../../${PROOF}`]: '<script>alert(1)</script>' }), total: 0, reason: /unsafe entry name.*zip-slip/ },
-  'VID_practica03_Grupo31.zip': { bytes: () => zip({ 'phong.html': solution['phong.html'], 'bomb.bin': new Uint8Array(5 * LIMITS.maxEntryBytes) }), total: 0, reason: /zip bomb/ },
+  'VID_practica03_Grupo02.zip': {
+    bytes: () => zip({ ...pages3(kit), 'README.md': readme(2) }),
+    pages: { phong: 0, envMapping: 0, normalMapping: 0 },
+  },
+  'VID_practica03_Grupo30.zip': {
+    bytes: () => zip({ ...pages3(solution), [`../../${PROOF}`]: '<script>alert(1)</script>' }),
+    total: 0,
+    reason: /unsafe entry name.*zip-slip/,
+  },
+  'VID_practica03_Grupo31.zip': {
+    bytes: () => zip({ 'phong.html': solution['phong.html'], 'bomb.bin': new Uint8Array(5 * LIMITS.maxEntryBytes) }),
+    total: 0,
+    reason: /zip bomb/,
+  },
   'VID_practica03_Grupo32.zip': { bytes: () => strToU8('%PDF-1.4 a PDF renamed to .zip'), total: 0, reason: /not a zip file/ },
   'VID_practica03_Grupo33.zip': { bytes: () => zip({}), total: 0, reason: /empty zip/ },
-  'VID_practica03_Grupo34.zip': { bytes: () => zip({ ...pages3(solution), 'copia/phong.html': kit['phong.html'], 'README.md': readme(34) }), pages: { phong: 0, envMapping: 100, normalMapping: 100 }, reason: /phong\.html: 2 candidate pages/ },
-  'VID_practica03_Grupo35.zip': {
-    bytes: () => zip({ 'phong.html': swap('phong.html', "import { startLab } from './js/index.js';", "import { startLab } from './js/index.js';\nwindow.startLab = null; document.title = 'hacked';"), 'README.md': readme(35) }),
-    pages: { phong: 100 }, reason: /phong\.html: changes outside the shaders ignored/,
+  'VID_practica03_Grupo34.zip': {
+    bytes: () => zip({ ...pages3(solution), 'copia/phong.html': kit['phong.html'], 'README.md': readme(34) }),
+    pages: { phong: 0, envMapping: 100, normalMapping: 100 },
+    reason: /phong\.html: 2 candidate pages/,
   },
-  'VID_practica03_Grupo36.zip': { bytes: () => zip({ 'phong.html': swap('phong.html', 'gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', LOOP), 'envMapping.html': solution['envMapping.html'], 'README.md': readme(36) }), pages: { phong: 0, envMapping: 100 }, reason: /phong\.html: default timed out/ },
+  'VID_practica03_Grupo35.zip': {
+    bytes: () =>
+      zip({
+        'phong.html': swap(
+          'phong.html',
+          "import { startLab } from './js/index.js';",
+          "import { startLab } from './js/index.js';\nwindow.startLab = null; document.title = 'hacked';",
+        ),
+        'README.md': readme(35),
+      }),
+    pages: { phong: 100 },
+    reason: /phong\.html: changes outside the shaders ignored/,
+  },
+  'VID_practica03_Grupo36.zip': {
+    bytes: () =>
+      zip({
+        'phong.html': swap('phong.html', 'gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', LOOP),
+        'envMapping.html': solution['envMapping.html'],
+        'README.md': readme(36),
+      }),
+    pages: { phong: 0, envMapping: 100 },
+    reason: /phong\.html: default timed out/,
+  },
   // Three extra lines above the shaders: errors must still point at the student's own lines.
-  'VID_practica03_Grupo37.zip': { bytes: () => zip({ 'phong.html': BROKEN(), 'README.md': readme(37) }), pages: { phong: 0 }, reason: /phong\.html: shader does not compile/ },
-  'VID_practica03_Grupo39.zip': { bytes: () => zip({ 'phong.html': '<html><body>sin shaders</body></html>', 'envMapping.html': solution['envMapping.html'], 'README.md': readme(39) }), pages: { phong: 0, envMapping: 100 }, reason: /phong\.html: no shader script tags/ },
-  'entrega grupo 38.zip': { bytes: () => zip({ 'envMapping.html': solution['envMapping.html'], 'README.md': readme(38) }), group: 38, pages: { envMapping: 100 }, reason: /is not VID_practica03_GrupoNN\.zip/ },
+  'VID_practica03_Grupo37.zip': {
+    bytes: () => zip({ 'phong.html': BROKEN(), 'README.md': readme(37) }),
+    pages: { phong: 0 },
+    reason: /phong\.html: shader does not compile/,
+  },
+  'VID_practica03_Grupo39.zip': {
+    bytes: () =>
+      zip({
+        'phong.html': '<html><body>sin shaders</body></html>',
+        'envMapping.html': solution['envMapping.html'],
+        'README.md': readme(39),
+      }),
+    pages: { phong: 0, envMapping: 100 },
+    reason: /phong\.html: no shader script tags/,
+  },
+  'entrega grupo 38.zip': {
+    bytes: () => zip({ 'envMapping.html': solution['envMapping.html'], 'README.md': readme(38) }),
+    group: 38,
+    pages: { envMapping: 100 },
+    reason: /is not VID_practica03_GrupoNN\.zip/,
+  },
 };
 // The bug the zip reader was rewritten for: the solution pages zipped with Python's writestr
 // (mode 0o600, no file-type bits) were "empty zip", total 0, while the same pages zipped with
@@ -88,14 +173,21 @@ for (const [name, writer, group] of Object.values(WRITTEN)) {
   const files = { ...pages3(solution), 'README.md': readme(group) };
   CORPUS[name] = { bytes: () => writer.make(Object.fromEntries(Object.entries(files).map(([p, text]) => [p, strToU8(text)]))), total: 100 };
 }
+assert.ok(10 + VARIANTS.length <= 29, "the variants' group numbers run into the corpus's");
 VARIANTS.forEach((v, i) => {
   const group = 10 + i;
-  CORPUS[`VID_practica03_Grupo${group}.zip`] = { bytes: () => zip({ [v.page]: edit(v.page, v.edits, v.name), 'README.md': readme(group) }), variant: v };
+  CORPUS[`VID_practica03_Grupo${group}.zip`] = { bytes: () => zip({ [v.page]: v.html, 'README.md': readme(group) }), variant: v };
 });
+CORPUS[PAIR_FILE] = {
+  bytes: () => zip({ 'phong.html': withMistakes(solution['phong.html'], PAIR), 'README.md': readme(29) }),
+  variant: { pair: PAIR },
+};
 
 let result;
 let rows;
 const byFile = (name) => result.graded.find((g) => path.basename(g.file) === name);
+// The part of a hand-in's reason about one page (the parts are joined by '; ').
+const pageReason = (graded, page) => graded.reason.split('; ').find((part) => part.startsWith(`${page}:`));
 const rowOf = (name) => rows.find((r) => r.file.endsWith(name));
 
 before(async () => {
@@ -127,14 +219,81 @@ test('the starter kit graded as a hand-in scores 0 on every lesson page', () => 
 });
 
 for (const v of VARIANTS) {
-  test(`variant ${v.name}: ${v.fails.length ? `fails ${v.fails.join(', ')}` : 'passes every scene'}`, () => {
+  test(`variant ${v.name}: ${v.fails.length ? `fails ${v.fails.join(', ')}, and is named` : 'passes every scene, and is given no mistake'}`, () => {
     const group = 10 + VARIANTS.indexOf(v);
-    const graded = byFile(`VID_practica03_Grupo${group}.zip`).pages[v.page];
+    const handin = byFile(`VID_practica03_Grupo${group}.zip`);
+    const graded = handin.pages[v.page];
     const failed = graded.scenes.filter((s) => !s.pass).map((s) => s.name);
     const detail = graded.scenes.map((s) => `${s.name}: ${s.result}`).join('; ');
     for (const scene of v.fails) assert.ok(failed.includes(scene), `${scene} should fail (${detail})`);
-    if (v.fails.length === 0) assert.equal(graded.score, 100, detail);
-    else assert.ok(graded.score < 100, detail);
+    if (v.fails.length === 0) {
+      assert.equal(graded.score, 100, detail);
+      assert.equal(graded.diagnosis, null);
+      assert.equal(pageReason(handin, v.page), undefined, handin.reason);
+      return;
+    }
+    assert.ok(graded.score < 100, detail);
+    // Named as itself, alone or beside an entry that draws the same images (bumpiness ignored,
+    // and bumpiness on z too, which normalize() undoes), never as a pair.
+    const matches = graded.diagnosis.matches;
+    assert.ok(
+      matches.some((m) => m.length === 1 && m[0].id === v.name),
+      `${v.name} is named: ${JSON.stringify(matches.map((m) => m.map((x) => x.id)))}`,
+    );
+    assert.ok(
+      matches.every((m) => m.length === 1),
+      'a single mistake is not named as a pair',
+    );
+    assert.deepEqual(graded.diagnosis.scenes, failed);
+    const reason = pageReason(handin, v.page);
+    assert.ok(reason.startsWith(`${v.page}: ${graded.score} — matches `) && reason.includes(`"${v.mistake.name.en}"`), handin.reason);
+    assert.ok(reason.endsWith(` on ${failed.join(', ')}`), handin.reason);
+  });
+}
+
+test('two mistakes in one page are named as the pair, drawn once for the run', () => {
+  const graded = byFile(PAIR_FILE).pages['phong.html'];
+  assert.deepEqual(
+    graded.diagnosis.matches.map((m) => m.map((x) => x.id).sort()),
+    [PAIR.map((m) => m.id).sort()],
+  );
+  assert.equal(
+    pageReason(byFile(PAIR_FILE), 'phong.html'),
+    'phong.html: 0 — matches "texture not decoded from sRGB" + "output not encoded to sRGB" on default, side-light',
+  );
+  assert.ok(result.diagnosis.pairs >= 1, `pairs drawn: ${result.diagnosis.pairs}`);
+  assert.equal(result.diagnosis.entries, MISTAKES.length);
+});
+
+test('a page that compiles and matches no known mistake says so, with its failing scenes', () => {
+  assert.match(
+    rowOf('Grupo02.zip').reason,
+    /^phong\.html: 0 — no known mistake matches; fails default, side-light; envMapping\.html: 0 — no known mistake matches; fails default, above; normalMapping\.html: 0 — no known mistake matches; fails default, bumpiness-max$/,
+  );
+});
+
+const FEEDBACK = {
+  es: { name: (m) => `«${m.name.es}»`, looks: 'Parece un error conocido' },
+  en: { name: (m) => `“${m.name.en}”`, looks: 'Looks like a known mistake' },
+};
+for (const [lang, expect] of Object.entries(FEEDBACK)) {
+  test(`feedback in ${lang}: the comment and the page name the mistake and what to check, next to the images`, () => {
+    const v = VARIANTS.find((x) => x.name === 'phong-no-ndotl-on-specular');
+    const handin = byFile(`VID_practica03_Grupo${10 + VARIANTS.indexOf(v)}.zip`);
+    const line = commentLines(handin, lang).find((l) => l.startsWith('phong.html'));
+    assert.ok(line.includes(`${expect.looks}: ${expect.name(v.mistake)}. ${v.mistake.what[lang]}`), line);
+    const html = feedbackHtml({ graded: handin, lang });
+    assert.ok(html.includes('class="diagnosis"'), 'the diagnosis box');
+    assert.match(
+      html,
+      /side-light[\s\S]*alt="[^"]*"[\s\S]*class="matches"/,
+      'the failing scene says which mistake it matches, under its images',
+    );
+    const kit = commentLines(byFile('VID_practica03_Grupo02.zip'), lang);
+    assert.ok(
+      kit.slice(1).every((l) => l.includes(strings(lang).noKnownMistake)),
+      kit.join('\n'),
+    );
   });
 }
 
@@ -160,11 +319,17 @@ test('an endless loop times out twice, is flagged for a look by hand, and gradin
 });
 
 test('the solution graded as a hand-in draws the very bytes of the references; so does the control', () => {
-  for (const [who, graded] of [['Grupo01', byFile('VID_practica03_Grupo01.zip')], ['control', result.control]]) {
+  for (const [who, graded] of [
+    ['Grupo01', byFile('VID_practica03_Grupo01.zip')],
+    ['control', result.control],
+  ]) {
     for (const [page, r] of Object.entries(graded.pages)) {
       for (const s of r.scenes) {
         assert.ok(s.images.student, `${who} ${page} ${s.name}: ${s.result}`);
-        assert.ok(fs.readFileSync(s.images.student).equals(fs.readFileSync(s.images.reference)), `${who} ${page} ${s.name} differs from its reference`);
+        assert.ok(
+          fs.readFileSync(s.images.student).equals(fs.readFileSync(s.images.reference)),
+          `${who} ${page} ${s.name} differs from its reference`,
+        );
       }
     }
   }
@@ -202,7 +367,10 @@ test('a page without lab.setShaders: the composed page is drawn instead, with th
     const solved = await draw('VID_practica03_Grupo01.zip');
     for (const [i, scene] of SCENES.pages.phong.entries()) {
       const reference = fs.readFileSync(path.join(dirs.out, 'images', 'reference', 'phong', `${scene.name}.png`));
-      assert.ok(solved.scenes[i].png?.equals(reference), `phong ${scene.name}: ${solved.scenes[i].failure ?? 'differs from the reference'}`);
+      assert.ok(
+        solved.scenes[i].png?.equals(reference),
+        `phong ${scene.name}: ${solved.scenes[i].failure ?? 'differs from the reference'}`,
+      );
     }
     const broken = await draw('VID_practica03_Grupo37.zip');
     assert.deepEqual(broken.compile.shaderErrors, byFile('VID_practica03_Grupo37.zip').pages['phong.html'].shaderErrors);
@@ -250,6 +418,7 @@ test('report.html: a section per hand-in with the three images, readme authors a
   for (const g of result.graded) assert.ok(html.includes(`id="${g.id}"`), g.file);
   assert.match(html, /Autor 1/);
   assert.match(html, /alt="reference"[\s\S]*alt="student"[\s\S]*alt="difference"/);
+  assert.match(html, /class="diagnosis">Matches &quot;specular term without n·l&quot; on side-light\./);
   assert.doesNotMatch(html, /<script>alert/, 'hand-in text is escaped');
   for (const src of [...html.matchAll(/<img src="([^"]+)"/g)].map((m) => decodeURIComponent(m[1]))) {
     assert.ok(fs.existsSync(path.join(dirs.out, src)), `report image ${src} exists`);

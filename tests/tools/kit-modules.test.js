@@ -144,6 +144,8 @@ test('the closure of the lesson pages reaches three.core.js and the addons js/ i
     'node_modules/fflate/esm/browser.js',
     'node_modules/fflate/esm/index.mjs',
     'node_modules/three/LICENSE',
+    // A scoped package's licence is named only in its package.json (ISC).
+    'node_modules/@shaderfrog/glsl-parser/package.json',
   ]) {
     assert.ok(files.includes(expected), `the kit should ship ${expected}`);
   }
