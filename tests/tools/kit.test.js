@@ -1,7 +1,9 @@
 // The starter kit and the hand-in page, in Chromium: the kit is
 // built once into a temporary folder, served by a plain static server (as python3 -m
 // http.server would), its pages load without errors and show the placeholder, and a student
-// who solved the lab fills the hand-in page, downloads the zip, and it grades 100.
+// who solved the lab fills the hand-in page, downloads the zip, and it grades 100; last, the
+// self-check names the known mistake a failing page looks like (handin/signature.js), from the
+// signatures the kit ships beside its references, and says nothing of a correct page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -10,11 +12,13 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync, strFromU8 } from 'fflate';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
-import { renderReferenceSet } from '../../course/grade/references.js';
+import { renderReferenceSet, SIGNATURES } from '../../course/grade/references.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
+import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
 import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
+import { lessonKey } from '../../js/lessons.js';
 import { startLab } from '../../infra/browser.js';
 import { openPage, screenshot, labContext } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
@@ -25,6 +29,16 @@ const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-kit-test-'));
 const kitDir = path.join(tmp, KIT_NAME);
 const LESSON_PAGES = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 const { solution } = readKitPages(ROOT);
+const KIT_LIMIT_BYTES = 3 * 1024 * 1024;
+// page -> the mistake made in it (null: solved), and what the self-check must say of it.
+const PAGES = {
+  'phong.html': {
+    mistake: mistake('phong-no-ndotl-on-specular'),
+    says: [/Looks like a known mistake: “specular term without n·l”/, /Parece un error conocido: «término especular sin n·l»/],
+  },
+  'envMapping.html': { mistake: null, says: [] },
+  'normalMapping.html': { mistake: mistake('normal-no-green-flip'), says: [/“green not flipped”/, /DirectX/] },
+};
 let lab;
 let built;
 
@@ -222,4 +236,45 @@ test('a solved kit: the self-check matches the references, the zip downloads and
   const { rows } = await grade({ inputs: [zipFile], out: path.join(tmp, 'grading'), sceneFiles: [scenes], jobs: 1 });
   assert.equal(rows[0].total, 100, rows[0].reason);
   assert.equal(rows[0].group, 7);
+});
+
+test("the kit ships each mistake's signature on its page's public scenes, never its edits, and stays under 3 MB", () => {
+  const file = JSON.parse(fs.readFileSync(path.join(kitDir, 'handin/references', SIGNATURES), 'utf8'));
+  const text = JSON.stringify(file);
+  const scenes = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages;
+  for (const m of MISTAKES) {
+    const entry = file.pages[lessonKey(m.page)].find((e) => e.id === m.id);
+    assert.ok(entry, `${m.id} has a signature`);
+    assert.deepEqual(Object.keys(entry.scenes).sort(), scenes[lessonKey(m.page)].map((s) => s.name).sort());
+    for (const [, to] of m.edits) if (to.trim().length > 8) assert.ok(!text.includes(to.trim()), `${m.id}: its code is not shipped`);
+  }
+  const size = fs.statSync(built.zip).size;
+  assert.ok(size < KIT_LIMIT_BYTES, `the kit zip is ${size} bytes`);
+});
+
+test('the self-check names the known mistake a failing page looks like, and says nothing of a correct one', async () => {
+  for (const [page, { mistake: m }] of Object.entries(PAGES)) {
+    const file = path.join(kitDir, page);
+    fs.writeFileSync(
+      file,
+      replaceShaders(fs.readFileSync(file, 'utf8'), shaderSources(m ? withMistakes(solution[page], [m]) : solution[page])),
+    );
+  }
+  const { page, close } = await openHandinPage();
+  try {
+    await page.click('#check');
+    const count = Object.values(JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages).flat().length;
+    await page.waitForFunction(
+      (n) => document.querySelectorAll('.scene figcaption').length === n && !document.querySelector('#status li'),
+      { timeout: 240_000 },
+      count,
+    );
+    for (const [name, { says }] of Object.entries(PAGES)) {
+      const text = (await innerTexts(page, `#page-${lessonKey(name)} .lookalike`)).join('\n');
+      if (!says.length) assert.equal(text, '', `${name} is correct: nothing is said`);
+      for (const expected of says) assert.match(text, expected, name);
+    }
+  } finally {
+    await close();
+  }
 });
