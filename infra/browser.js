@@ -88,8 +88,7 @@ const versionOf = async (browser) => (await browser.version()).split('/').pop();
  * @returns {Promise<{ server, browser, baseUrl, engine, version, display, plugins, launchMs, close(): Promise<void> }>}
  */
 export async function startLab({ engine = 'chromium', root = REPO_ROOT, plugins = [], browser: shared = null, ...launchOptions } = {}) {
-  if (engine !== 'chromium' && engine !== 'firefox')
-    throw new Error(`browser: unknown engine "${engine}" (known: chromium, firefox)`);
+  if (engine !== 'chromium' && engine !== 'firefox') throw new Error(`browser: unknown engine "${engine}" (known: chromium, firefox)`);
   const server = await startServer({ root, port: 0 });
   const started = Date.now();
   let browser = shared;

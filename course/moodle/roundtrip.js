@@ -26,10 +26,9 @@ function readSheet(worksheet) {
   try {
     bytes = fs.readFileSync(worksheet);
   } catch (err) {
-    throw new Error(
-      `roundtrip: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`,
-      { cause: err },
-    );
+    throw new Error(`roundtrip: cannot read the worksheet ${worksheet} (${err.code}); download it with "Download grading worksheet"`, {
+      cause: err,
+    });
   }
   return readWorksheet(bytes);
 }
@@ -97,9 +96,7 @@ export async function gradeForMoodle({
   strings(lang);
   out = path.resolve(out);
   if (worksheet && path.resolve(worksheet) === path.join(out, 'worksheet.csv')) {
-    throw new Error(
-      `roundtrip: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`,
-    );
+    throw new Error(`roundtrip: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`);
   }
   const sheet = worksheet ? readSheet(worksheet) : null;
   opened ??= await openInputs(inputs, root);

@@ -19,14 +19,10 @@ const START_ONLY = ['size', 'ui', 'lang'];
 function checkScene(pagePath, { name, params = {}, fresh = false, coldCheck = false }) {
   const startOnly = START_ONLY.filter((k) => k in params);
   if (startOnly.length && !fresh) {
-    throw new Error(
-      `harness scenes: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`,
-    );
+    throw new Error(`harness scenes: ${pagePath} scene "${name}" sets ${startOnly.join(', ')}, which lab.reset keeps; mark it fresh: true`);
   }
   if (![false, true, 'page', 'browser'].includes(fresh))
-    throw new Error(
-      `harness scenes: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`,
-    );
+    throw new Error(`harness scenes: ${pagePath} scene "${name}": fresh is true, 'page' or 'browser', got ${JSON.stringify(fresh)}`);
   if (fresh && coldCheck)
     throw new Error(`harness scenes: ${pagePath} scene "${name}" is fresh, so it has no warm render to check; drop coldCheck`);
 }
