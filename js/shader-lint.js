@@ -2,9 +2,18 @@
 // that usually mean a half-finished lesson: a varying the fragment shader reads that the vertex
 // shader never writes, a varying written and never read, a uniform declared and never used.
 // A text scan, not a parser: comments are removed first, and a name counts as used when it
-// appears anywhere outside its own declaration.
+// appears anywhere outside its own declaration. It runs on every page open and every Reload, so
+// it stays a few regular expressions: the project's GLSL parser (js/glsl-parse.js) is a
+// half-megabyte module that takes longer to load and to read two lesson shaders than the rest of
+// a page open spends in script, and a student who never inspects a variable never needs it. The
+// declarations read here are held equal to the parser's on the lessons' shaders
+// (tests/unit/glsl-readers.test.js).
 
-const DECLARATION = /\b(varying|uniform)\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+)\s*(?:\[[^\]]*\])?\s*;/g;
+// A varying or uniform declaration (GLSL ES 1.00, section 4.3): qualifier, optional precision,
+// type, then one or more names, each with an optional array size, up to the ';'.
+const DECLARATION =
+  /\b(varying|uniform)\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+(\w+\s*(?:\[[^\]]*\])?(?:\s*,\s*\w+\s*(?:\[[^\]]*\])?)*)\s*;/g;
+const NAME = /(\w+)\s*(?:\[[^\]]*\])?/g;
 
 /** The text without comments, with line breaks kept so positions still map to lines. */
 export function stripComments(source) {
@@ -13,11 +22,14 @@ export function stripComments(source) {
 
 /** The varying and uniform declarations of comment-free code: [{ qualifier, name, line }]. */
 export function declarations(code) {
-  return [...code.matchAll(DECLARATION)].map((m) => ({
-    qualifier: m[1],
-    name: m[2],
-    line: code.slice(0, m.index).split('\n').length,
-  }));
+  return [...code.matchAll(DECLARATION)].flatMap((m) => {
+    const start = m.index + m[0].lastIndexOf(m[2]);
+    return [...m[2].matchAll(NAME)].map((n) => ({
+      qualifier: m[1],
+      name: n[1],
+      line: code.slice(0, start + n.index).split('\n').length,
+    }));
+  });
 }
 
 const uses = (code, name) => (code.match(new RegExp(`\\b${name}\\b`, 'g')) ?? []).length;

@@ -1,23 +1,25 @@
 // A small GLSL ES tokenizer for comparing hand-ins: comments and whitespace dropped, numbers in
 // one spelling, and every name a student chose replaced by one placeholder, so a copy that was
 // renamed, re-indented and re-commented reads the same as its original. Names GLSL itself
-// defines (keywords, types, built-in functions and variables, GLSL ES 1.00 and 3.00, sections 3.6
-// and 8 of the specifications) are kept: they are the code's structure, not its author's taste.
-// (research/page/glsl-tokens.js is research code; course/ does not import it.) Used by
-// course/similarity/compare.js.
+// defines are kept: they are the code's structure, not its author's taste. The built-in
+// functions and variables are the project's GLSL parser's own tables (@shaderfrog/glsl-parser,
+// the names it knows without a declaration); the keywords and types are GLSL ES 1.00 and 3.00,
+// section 3.6 of the specifications. Used by course/similarity/compare.js.
+//
+// A tokenizer, not the parser's tree: a hand-in is compared as it was handed in, and one that
+// does not compile (a missing ';', a half-written TODO) is as much a copy as one that does; the
+// parser refuses such a text outright (tests/unit/glsl-readers.test.js).
+
+import { BUILT_INS, FN_BUILT_INS } from '@shaderfrog/glsl-parser/parser/grammar.js';
 
 const KEYWORDS = `attribute const uniform varying in out inout centroid flat smooth layout invariant
 break continue do for while if else switch case default return discard struct precision highp mediump lowp
 void bool int uint float vec2 vec3 vec4 bvec2 bvec3 bvec4 ivec2 ivec3 ivec4 uvec2 uvec3 uvec4
 mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4
 sampler2D samplerCube sampler3D sampler2DShadow true false`;
-const BUILTINS = `radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2
-sqrt inversesqrt abs sign floor trunc round roundEven ceil fract mod modf min max clamp mix step smoothstep
-isnan isinf length distance dot cross normalize faceforward reflect refract matrixCompMult outerProduct
-transpose determinant inverse lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not
-texture2D textureCube texture texture2DLod textureCubeLod textureLod textureGrad dFdx dFdy fwidth
-gl_Position gl_FragColor gl_FragCoord gl_FrontFacing gl_PointCoord gl_PointSize gl_FragData gl_VertexID gl_InstanceID`;
-const KNOWN = new Set(`${KEYWORDS} ${BUILTINS}`.split(/\s+/));
+// GLSL ES 1.00's explicit-lod lookups (section 8.7), which the parser's desktop table lacks.
+const ES_LOOKUPS = 'texture2DLod textureCubeLod';
+const KNOWN = new Set([...`${KEYWORDS} ${ES_LOOKUPS}`.split(/\s+/), ...FN_BUILT_INS, ...BUILT_INS.vertex, ...BUILT_INS.fragment]);
 
 const OPERATORS = [
   '<<=',

@@ -9,9 +9,10 @@
 
 import { listVariables, findVariable } from './variables.js';
 import { GLOBALS, OUTPUT, START, pack } from './glsl.js';
+import { parseOptions, syntaxError } from '../glsl-parse.js';
 
-/** How the inspector parses: fragment stage built-ins known, warnings quiet, offsets kept. */
-export const PARSE_OPTIONS = { quiet: true, stage: 'fragment', includeLocation: true };
+/** How the inspector parses (js/glsl-parse.js): fragment stage built-ins known, warnings quiet, offsets kept. */
+export const PARSE_OPTIONS = parseOptions('fragment');
 
 /** The statements of `text`, parsed as the body of a function. */
 function statements(parser, text) {
@@ -24,11 +25,11 @@ export function analyse(parser, source) {
   try {
     ast = parser.parse(source, PARSE_OPTIONS);
   } catch (error) {
-    const where = error.location ? ` (line ${error.location.start.line})` : '';
-    throw new Error(
-      `inspector: could not read the fragment shader${where}: ${error.message.split('\n')[0]}; fix the shader (Reload) or choose no variable`,
-      { cause: error },
-    );
+    const { line, message } = syntaxError(error);
+    const where = line === null ? '' : ` (line ${line})`;
+    throw new Error(`inspector: could not read the fragment shader${where}: ${message}; fix the shader (Reload) or choose no variable`, {
+      cause: error,
+    });
   }
   return { ast, variables: listVariables(ast, source) };
 }

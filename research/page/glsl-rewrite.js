@@ -1,54 +1,29 @@
 // A rewrite of GLSL ES 3.00 shaders that puts a rounding call around every intermediate value,
-// for research/page/fp16-emulation.js (mediump emulated as fp16). A small recursive-descent parser
-// over research/page/glsl-tokens.js's tokens, following the grammar and precedences of the GLSL ES 3.00
-// specification (section 5.1 operators, chapter 6 statements, section 9 grammar) for what shaders
-// like the lessons' use: declarations, functions, if/for/while/do, return, expressions with
-// calls, constructors, swizzles, indexing, ?: and assignments. Comments are dropped and the text
-// is re-emitted; preprocessor lines are kept as they are. Pure, no DOM.
+// for research/page/fp16-emulation.js (mediump emulated as fp16). The shader is read by
+// @shaderfrog/glsl-parser (js/glsl-parse.js, as the inspector reads it), whose tree already holds
+// the specification's precedences (GLSL ES 3.00, section 5.1) and statements (chapter 6); this
+// walks that tree and re-emits the text, one statement a line, comments dropped, preprocessor
+// lines kept as they are. Pure, no DOM.
 
-import { tokenize, TYPES } from './glsl-tokens.js';
+import * as parser from '@shaderfrog/glsl-parser';
+import { parseGlsl } from '../../js/glsl-parse.js';
 
 const FLOAT_TYPES = new Set(['float', 'vec2', 'vec3', 'vec4', 'mat2', 'mat3', 'mat4']);
-const QUALIFIERS = new Set([
-  'const',
-  'highp',
-  'mediump',
-  'lowp',
-  'in',
-  'out',
-  'inout',
-  'uniform',
-  'varying',
-  'flat',
-  'smooth',
-  'invariant',
-  'precise',
-]);
-const ASSIGN = new Set(['=', '+=', '-=', '*=', '/=', '%=', '<<=', '>>=', '&=', '^=', '|=']);
-const BINARY = {
-  '||': 1,
-  '^^': 2,
-  '&&': 3,
-  '|': 4,
-  '^': 5,
-  '&': 6,
-  '==': 7,
-  '!=': 7,
-  '<': 8,
-  '>': 8,
-  '<=': 8,
-  '>=': 8,
-  '<<': 9,
-  '>>': 9,
-  '+': 10,
-  '-': 10,
-  '*': 11,
-  '/': 11,
-  '%': 11,
-};
 const ROUNDED_OPS = new Set(['+', '-', '*', '/']);
+const READ_ROUNDED = new Set(['uniform', 'varying', 'in']);
 
-const isFloatLiteral = (t) => t.type === 'number' && !/^0[xX]/.test(t.text) && /[.eEfF]/.test(t.text) && !/[uU]$/.test(t.text);
+const isFloatLiteral = (text) => !/^0[xX]/.test(text) && /[.eEfF]/.test(text) && !/[uU]$/.test(text);
+const tokenOf = (node) => node?.token ?? node?.literal ?? node?.identifier ?? '';
+/** A type_specifier's text: `vec3`, `float[2]` (the size's text given by `size`). */
+const typeText = (t, size) =>
+  `${tokenOf(t.specifier)}${(t.quantifier ?? []).map((q) => `[${q.expression ? size(q.expression) : ''}]`).join('')}`;
+const qualifierText = (q) => tokenOf(q) || q.qualifier?.token || parser.generate(q).trim();
+/** A preprocessor line as written, continuations joined and a trailing comment dropped. */
+const directive = (node) =>
+  node.line
+    .replace(/\\\r?\n/g, ' ')
+    .replace(/\/\/.*$/, '')
+    .trimEnd();
 
 /**
  * The shader with hooks.round(code) around every value the rewrite rounds: the result of each
@@ -61,290 +36,185 @@ const isFloatLiteral = (t) => t.type === 'number' && !/^0[xX]/.test(t.text) && /
  * @param {{ name: string, round: (code: string) => string, literal: (text: string) => string, calls: Set<string> }} hooks
  */
 export function rewriteRounding(source, hooks) {
-  const tokens = tokenize(source);
-  let i = 0;
+  const ast = parseGlsl(parser, source, { name: hooks.name, hint: 'fix the shader before emulating its precision' });
   let constant = false; // inside a constant expression: literals rounded, no calls added
   const readRounded = new Set(); // uniforms and varyings: rounded where they are read
 
-  const peek = (k = 0) => tokens[i + k] ?? { type: 'eof', text: '' };
-  const fail = (what) => {
-    throw new Error(`${hooks.name}: line ${peek().line}: ${what} (near '${peek().text}')`);
+  const fail = (node, what) => {
+    throw new Error(`${hooks.name}: line ${node?.location?.start?.line ?? '?'}: ${what}; rewrite it with the constructs the lessons use`);
   };
-  const next = () => tokens[i++] ?? fail('unexpected end of the shader');
-  const expect = (text) => (peek().text === text ? next() : fail(`expected '${text}'`));
   const round = (code) => (constant ? code : hooks.round(code));
-  const isTypeAt = (k) => TYPES.has(peek(k).text) || (peek(k).type === 'id' && peek(k + 1).type === 'id');
+  const same = (code) => ({ code, raw: code });
 
   // ---- expressions: each returns { code, raw }; raw is the unrounded text, for l-values ----
-  function primary() {
-    const t = peek();
-    if (t.type !== 'number' && t.text !== '(' && t.type !== 'id' && !TYPES.has(t.text)) fail('expected an expression');
-    next();
-    if (t.type === 'number') return { code: isFloatLiteral(t) ? hooks.literal(t.text) : t.text, raw: t.text };
-    if (t.text === '(') {
-      const e = expression();
-      expect(')');
-      return { code: `(${e.code})`, raw: `(${e.raw})` };
-    }
-    let name = t.text;
-    if (TYPES.has(name) && peek().text === '[') {
-      // An array constructor, float[2](...): its size is an integer constant.
-      next();
-      name += `[${expression().code}]`;
-      expect(']');
-    }
-    if (peek().text === '(') {
-      next();
-      const args = [];
-      while (peek().text !== ')') {
-        if (peek().text === 'void') next();
-        else args.push(assignment().code);
-        if (peek().text === ',') next();
+  function expression(node) {
+    switch (node.type) {
+      case 'float_constant':
+        return { code: isFloatLiteral(node.token) ? hooks.literal(node.token) : node.token, raw: node.token };
+      case 'int_constant':
+      case 'uint_constant':
+      case 'bool_constant':
+        return same(node.token);
+      case 'identifier':
+        return { code: readRounded.has(node.identifier) ? round(node.identifier) : node.identifier, raw: node.identifier };
+      case 'group': {
+        const e = expression(node.expression);
+        return { code: `(${e.code})`, raw: `(${e.raw})` };
       }
-      next();
-      const call = `${name}(${args.join(', ')})`;
-      return { code: hooks.calls.has(name) ? round(call) : call, raw: call };
+      case 'function_call':
+        return call(node);
+      case 'postfix':
+        return postfix(node);
+      case 'unary': {
+        const op = node.operator.literal;
+        const e = expression(node.expression);
+        // ++x and --x write their operand: it is an l-value, never rounded.
+        return op === '++' || op === '--' ? same(`${op}${e.raw}`) : { code: `${op}${e.code}`, raw: `${op}${e.raw}` };
+      }
+      case 'binary': {
+        const op = node.operator.literal;
+        const [left, right] = [expression(node.left), expression(node.right)];
+        if (op === ',') return { code: `${left.code}, ${right.code}`, raw: `${left.raw}, ${right.raw}` };
+        const text = `${left.code} ${op} ${right.code}`;
+        return { code: ROUNDED_OPS.has(op) ? round(text) : text, raw: `${left.raw} ${op} ${right.raw}` };
+      }
+      case 'ternary':
+        return same(`${expression(node.expression).code} ? ${expression(node.left).code} : ${expression(node.right).code}`);
+      case 'assignment': {
+        const op = node.operator.literal;
+        const [left, right] = [expression(node.left), expression(node.right)];
+        return same(`${left.raw} = ${op === '=' ? right.code : round(`${left.raw} ${op.slice(0, -1)} (${right.code})`)}`);
+      }
+      default:
+        return fail(node, `a ${node.type.replace(/_/g, ' ')} is not rewritten`);
     }
-    return { code: readRounded.has(name) ? round(name) : name, raw: name };
   }
 
-  function postfix() {
-    let e = primary();
-    for (;;) {
-      if (peek().text === '[') {
-        next();
-        const index = expression();
-        expect(']');
-        const raw = `${e.raw}[${index.code}]`;
+  function call(node) {
+    const callee = node.identifier;
+    // A constructor names a type (vec3, float[2]); a function call names a function.
+    if (callee.type !== 'type_specifier' && callee.type !== 'identifier') fail(node, 'a method call (such as .length()) is not rewritten');
+    const name = callee.type === 'type_specifier' ? typeText(callee, (e) => expression(e).code) : callee.identifier;
+    const args = (node.args ?? [])
+      .filter((a) => a.type !== 'literal' && !(a.type === 'keyword' && a.token === 'void'))
+      .map((a) => expression(a).code);
+    const text = `${name}(${args.join(', ')})`;
+    return { code: hooks.calls.has(name) ? round(text) : text, raw: text };
+  }
+
+  // The tree nests a chain like a[i].x++ as postfix(a, postfix([i], postfix(.x, ++))).
+  const chain = (p) => (p.type === 'postfix' ? [...chain(p.expression), ...chain(p.postfix)] : [p]);
+
+  function postfix(node) {
+    let e = expression(node.expression);
+    for (const step of chain(node.postfix)) {
+      if (step.type === 'quantifier') {
+        const raw = `${e.raw}[${expression(step.expression).code}]`;
         e = { code: round(raw), raw };
-      } else if (peek().text === '.') {
-        next();
-        const field = next().text;
-        e = { code: `${e.code}.${field}`, raw: `${e.raw}.${field}` };
-      } else if (peek().text === '++' || peek().text === '--') {
-        const op = next().text;
-        e = { code: `${e.raw}${op}`, raw: `${e.raw}${op}` };
-      } else return e;
+      } else if (step.type === 'field_selection') {
+        if (step.selection.type !== 'identifier') fail(node, 'a method call is not rewritten');
+        e = { code: `${e.code}.${step.selection.identifier}`, raw: `${e.raw}.${step.selection.identifier}` };
+      } else if (step.literal === '++' || step.literal === '--') e = same(`${e.raw}${step.literal}`);
+      else fail(node, 'this postfix expression is not rewritten');
     }
-  }
-
-  function unary() {
-    if (['-', '+', '!', '~'].includes(peek().text)) {
-      const op = next().text;
-      const e = unary();
-      return { code: `${op}${e.code}`, raw: `${op}${e.raw}` };
-    }
-    if (peek().text === '++' || peek().text === '--') {
-      const op = next().text;
-      const e = unary();
-      return { code: `${op}${e.raw}`, raw: `${op}${e.raw}` };
-    }
-    return postfix();
-  }
-
-  function binary(minPrecedence) {
-    let left = unary();
-    while (BINARY[peek().text] >= minPrecedence) {
-      const op = next().text;
-      const right = binary(BINARY[op] + 1);
-      const text = `${left.code} ${op} ${right.code}`;
-      left = { code: ROUNDED_OPS.has(op) ? round(text) : text, raw: `${left.raw} ${op} ${right.raw}` };
-    }
-    return left;
-  }
-
-  function conditional() {
-    const test = binary(1);
-    if (peek().text !== '?') return test;
-    next();
-    const a = expression();
-    expect(':');
-    const b = assignment();
-    const text = `${test.code} ? ${a.code} : ${b.code}`;
-    return { code: text, raw: text };
-  }
-
-  function assignment() {
-    const left = conditional();
-    if (!ASSIGN.has(peek().text)) return left;
-    const op = next().text;
-    const right = assignment();
-    const value = op === '=' ? right.code : round(`${left.raw} ${op.slice(0, -1)} (${right.code})`);
-    const text = `${left.raw} = ${value}`;
-    return { code: text, raw: text };
-  }
-
-  function expression() {
-    const parts = [assignment()];
-    while (peek().text === ',') {
-      next();
-      parts.push(assignment());
-    }
-    return { code: parts.map((p) => p.code).join(', '), raw: parts.map((p) => p.raw).join(', ') };
+    return e;
   }
 
   // ---- declarations and statements ----
-  function declaration({ global }) {
-    const qualifiers = [];
-    while (QUALIFIERS.has(peek().text)) qualifiers.push(next().text);
-    const type = next().text;
+  function declaration(list, { global }) {
+    if (list.type !== 'declarator_list') fail(list, `a ${list.type.replace(/_/g, ' ')} is not rewritten`);
+    const qualifiers = (list.specified_type.qualifiers ?? []).map(qualifierText);
+    const type = typeText(list.specified_type.specifier, (e) => expression(e).code);
+    // `x;` alone reads as a declaration of type x with no names: it is an expression statement.
+    if (list.declarations.length === 0 && qualifiers.length === 0 && list.specified_type.specifier.specifier.type === 'type_name')
+      return `${expression({ type: 'identifier', identifier: type }).code};`;
     const isConst = qualifiers.includes('const');
     // A local float constant is rounded like any value; int/bool constants may size arrays.
     const keepConst = global || !FLOAT_TYPES.has(type);
     const kept = qualifiers.filter((q) => q !== 'const' || keepConst);
-    const declarators = [];
-    while (peek().text !== ';') {
-      let text = next().text;
-      if (peek().text === '[') {
-        next();
-        text += `[${peek().text === ']' ? '' : expression().code}]`;
-        expect(']');
-      }
-      if (
-        global &&
-        (qualifiers.includes('uniform') || qualifiers.includes('varying') || qualifiers.includes('in')) &&
-        FLOAT_TYPES.has(type) &&
-        !text.includes('[')
-      )
-        readRounded.add(text);
-      if (peek().text === '=') {
-        next();
+    const declarators = list.declarations.map((d) => {
+      let text = d.identifier.identifier;
+      for (const q of d.quantifier ?? []) text += `[${q.expression ? expression(q.expression).code : ''}]`;
+      if (global && qualifiers.some((q) => READ_ROUNDED.has(q)) && FLOAT_TYPES.has(type) && !text.includes('[')) readRounded.add(text);
+      if (d.initializer) {
         constant = global || (isConst && keepConst);
-        text += ` = ${assignment().code}`;
+        text += ` = ${expression(d.initializer).code}`;
         constant = false;
       }
-      declarators.push(text);
-      if (peek().text === ',') next();
-    }
-    next();
+      return text;
+    });
     return `${[...kept, type].join(' ')} ${declarators.join(', ')};`;
   }
 
-  function statement() {
-    const t = peek();
-    if (t.type === 'pp') return `\n${next().text}\n`;
-    if (t.text === '{') return block();
-    if (t.text === ';') return next().text;
-    if (t.text === 'if') {
-      next();
-      expect('(');
-      const test = expression().code;
-      expect(')');
-      let text = `if (${test}) ${statement()}`;
-      if (peek().text === 'else') {
-        next();
-        text += ` else ${statement()}`;
+  function statement(node) {
+    switch (node.type) {
+      case 'preprocessor':
+        return `\n${directive(node)}\n`;
+      case 'compound_statement':
+        return `{\n${node.statements.map(statement).join('\n')}\n}`;
+      case 'expression_statement':
+        return node.expression ? `${expression(node.expression).code};` : ';';
+      case 'declaration_statement':
+        return declaration(node.declaration, { global: false });
+      case 'if_statement': {
+        const text = `if (${expression(node.condition).code}) ${statement(node.body)}`;
+        const otherwise = [node.else ?? []].flat().find((n) => n.type !== 'keyword');
+        return otherwise ? `${text} else ${statement(otherwise)}` : text;
       }
-      return text;
+      case 'for_statement': {
+        const init = !node.init
+          ? ';'
+          : node.init.type === 'declarator_list'
+            ? declaration(node.init, { global: false })
+            : `${expression(node.init).code};`;
+        if (node.condition?.type === 'condition_expression') fail(node, 'a declaration as a loop condition is not rewritten');
+        const test = node.condition ? expression(node.condition).code : '';
+        const step = node.operation ? expression(node.operation).code : '';
+        return `for (${init} ${test}; ${step}) ${statement(node.body)}`;
+      }
+      case 'while_statement':
+        if (node.condition.type === 'condition_expression') fail(node, 'a declaration as a loop condition is not rewritten');
+        return `while (${expression(node.condition).code}) ${statement(node.body)}`;
+      case 'do_statement':
+        return `do ${statement(node.body)} while (${expression(node.expression).code});`;
+      case 'return_statement':
+        return `return${node.expression ? ` ${expression(node.expression).code}` : ''};`;
+      case 'break_statement':
+      case 'continue_statement':
+      case 'discard_statement':
+        return `${node.type.replace('_statement', '')};`;
+      default:
+        return fail(node, `a ${node.type.replace(/_/g, ' ')} is not rewritten`);
     }
-    if (t.text === 'for') {
-      next();
-      expect('(');
-      const init =
-        peek().text === ';' ? next().text : isDeclaration() ? declaration({ global: false }) : `${expression().code}${expect(';').text}`;
-      const test = peek().text === ';' ? '' : expression().code;
-      expect(';');
-      const step = peek().text === ')' ? '' : expression().code;
-      expect(')');
-      return `for (${init} ${test}; ${step}) ${statement()}`;
-    }
-    if (t.text === 'while') {
-      next();
-      expect('(');
-      const test = expression().code;
-      expect(')');
-      return `while (${test}) ${statement()}`;
-    }
-    if (t.text === 'do') {
-      next();
-      const body = statement();
-      expect('while');
-      expect('(');
-      const test = expression().code;
-      expect(')');
-      expect(';');
-      return `do ${body} while (${test});`;
-    }
-    if (t.text === 'return') {
-      next();
-      const value = peek().text === ';' ? '' : ` ${expression().code}`;
-      expect(';');
-      return `return${value};`;
-    }
-    if (['break', 'continue', 'discard'].includes(t.text)) {
-      next();
-      expect(';');
-      return `${t.text};`;
-    }
-    if (isDeclaration()) return declaration({ global: false });
-    const e = expression().code;
-    expect(';');
-    return `${e};`;
   }
 
-  // A declaration starts with qualifiers, or a type followed by a name (not by '(': a constructor).
-  function isDeclaration() {
-    let k = 0;
-    while (QUALIFIERS.has(peek(k).text)) k++;
-    if (k > 0) return true;
-    return isTypeAt(k) && peek(k + 1).type === 'id';
-  }
-
-  function block() {
-    expect('{');
-    const body = [];
-    while (peek().text !== '}') body.push(statement());
-    next();
-    return `{\n${body.join('\n')}\n}`;
+  // A function's header, spelled as before: `vec3 to_sRGB(vec3 linear)`, `void main()`.
+  function header(prototype) {
+    const { returnType, name } = prototype.header;
+    const words = [...(returnType.qualifiers ?? []).map(qualifierText), typeText(returnType.specifier, parser.generate), name.identifier];
+    const params = (prototype.parameters ?? []).map((p) =>
+      [
+        ...(p.qualifier ?? []).map(qualifierText),
+        typeText(p.specifier, parser.generate),
+        p.identifier?.identifier,
+        ...(p.quantifier ?? []).map((q) => `[${q.expression ? parser.generate(q.expression).trim() : ''}]`),
+      ]
+        .filter(Boolean)
+        .join(' '),
+    );
+    return `${words.join(' ')}(${params.join(' , ')})`;
   }
 
   // ---- the translation unit: preprocessor lines, declarations, function definitions ----
-  const out = [];
-  while (i < tokens.length) {
-    const t = peek();
-    if (t.type === 'pp') {
-      out.push(next().text);
-      continue;
-    }
-    if (t.text === 'precision' || t.text === 'struct') {
-      // Verbatim up to the ';' that ends it (a struct's body is between braces).
-      const start = i;
-      let depth = 0;
-      while (!(peek().text === ';' && depth === 0)) {
-        if (peek().type === 'eof') fail('unterminated declaration');
-        if (peek().text === '{') depth++;
-        if (peek().text === '}') depth--;
-        next();
-      }
-      next();
-      out.push(
-        `${tokens
-          .slice(start, i)
-          .map((x) => x.text)
-          .join(' ')}`,
-      );
-      continue;
-    }
-    // A function definition: [qualifiers] type name ( params ) { body }
-    let k = 0;
-    while (QUALIFIERS.has(peek(k).text)) k++;
-    if (peek(k + 1).type === 'id' && peek(k + 2).text === '(') {
-      const start = i;
-      while (peek().text !== ')') next();
-      next();
-      const header = tokens
-        .slice(start, i)
-        .map((x) => x.text)
-        .join(' ')
-        .replace(/ \( /, '(')
-        .replace(/ \)$/, ')');
-      if (peek().text === ';') {
-        next();
-        out.push(`${header};`);
-      } else out.push(`${header} ${block()}`);
-      continue;
-    }
-    out.push(declaration({ global: true }));
-  }
+  const out = ast.program.map((node) => {
+    if (node.type === 'preprocessor') return directive(node);
+    if (node.type === 'function') return `${header(node.prototype)} ${statement(node.body)}`;
+    if (node.type !== 'declaration_statement') return fail(node, `a ${node.type.replace(/_/g, ' ')} is not rewritten`);
+    const d = node.declaration;
+    if (d.type === 'function_prototype') return `${header(d)};`;
+    // precision, struct and interface block declarations hold no value to round: kept as written.
+    if (d.type !== 'declarator_list' || d.specified_type.specifier.specifier.type === 'struct') return parser.generate(node).trim();
+    return declaration(d, { global: true });
+  });
   return `${out.join('\n')}\n`;
 }

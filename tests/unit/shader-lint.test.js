@@ -43,6 +43,14 @@ const CASES = [
     },
     [],
   ],
+  [
+    'each name of a declaration of several is linted at its own line',
+    {
+      vertex: VS,
+      fragment: 'uniform float exposure,\n  roughness;\nvarying vec2 vUv;\nvoid main() { gl_FragColor = vec4(vUv * exposure, 0.0, 1.0); }',
+    },
+    [{ stage: 'fragment', line: 2, code: 'uniformUnused', name: 'roughness' }],
+  ],
 ];
 
 for (const [name, sources, expected] of CASES) {
