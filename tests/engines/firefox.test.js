@@ -15,7 +15,9 @@ import pngjs from 'pngjs';
 import { engines } from '../../infra/engines.js';
 import { launchFirefox, running } from '../../infra/firefox.js';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { openPage } from '../../infra/open-page.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
+import { decodePng } from '../harness/compare.js';
+import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
 import { compareImages } from '../../handin/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 
@@ -162,6 +164,88 @@ test(
     }
   },
 );
+
+// The inspector's probe (README "Inspector") in llvmpipe: the value lab.probe reads agrees with
+// the float64 value from the probe's own inputs within the bounds SwiftShader meets
+// (tests/harness/probe-float64.js): llvmpipe computes in fp32 as SwiftShader does, so no wider
+// bound is needed (each subtest reports its largest difference). A wrong variable must fail
+// them by far: the rows of WRONG probe one variable against another's formula.
+const PROBED = ['phong.html', 'envMapping.html'];
+const WRONG = [
+  ['for.l', 0, halfway(0), 'h'],
+  ['for.h', 0, light(0), 'l'],
+  ['for.nDotL', 0, nDotH(0), 'n·h'],
+];
+for (const pagePath of PROBED) {
+  const { params, probes } = PROBE_CASES[pagePath];
+  test(`firefox: ${pagePath}: lab.probe = the float64 formula at ${PIXELS} pixels, for each variable`, { skip: noFirefox }, async (t) => {
+    const opened = await openPage(firefox, pagePath, params);
+    try {
+      const covered = await coveredPixels(opened.page);
+      assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
+      for (const [variable, iteration, formula, tolerance] of probes) {
+        await t.test(`${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''}`, async (s) => {
+          const worst = worstDifference(await probeAll(opened.page, { variable, iteration }, covered), variable, formula);
+          s.diagnostic(`largest relative difference ${worst.toExponential(2)} (limit ${tolerance})`);
+          assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
+        });
+      }
+      if (pagePath !== 'phong.html') return;
+      for (const [variable, iteration, formula, against] of WRONG) {
+        await t.test(`${variable} against the float64 ${against} fails the bound`, async (s) => {
+          const worst = worstDifference(await probeAll(opened.page, { variable, iteration }, covered), variable, formula);
+          s.diagnostic(`largest relative difference ${worst.toExponential(2)}`);
+          // Three orders of magnitude over the bound: no tolerance near it could let this pass.
+          assert.ok(worst > 1000 * TIGHT, `${variable} is within ${worst.toExponential(2)} of ${against}`);
+        });
+      }
+    } finally {
+      await opened.close();
+    }
+  });
+}
+
+// The NaN picture of README "Inspector": sqrt of a negative number on the half of the sphere
+// where x > 0 (GLSL ES 3.00 §8.2 leaves sqrt(x < 0) undefined; llvmpipe gives NaN, as SwiftShader
+// does in tests/pages/inspector.test.js), in the NaN colour with its pixel count, in Spanish.
+// UPDATE=1 writes it to docs/inspector-nan-es.png, otherwise to tests/output/engines/.
+test('firefox: sqrt of a negative number on half the sphere shows the NaN colour, with its pixel count', { skip: noFirefox }, async () => {
+  const opened = await openPage(firefox, 'phong.html', { lang: 'es', ui: 1, size: '1024x768', texture: 'none', camera: '0,0,2.5' });
+  try {
+    const { page } = opened;
+    const report = await page.evaluate(async () => {
+      const vertex = document.getElementById('vertexShader').textContent;
+      const fragment = document.getElementById('fragmentShader').textContent;
+      const last = 'gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);';
+      await window.lab.setShaders({ vertex, fragment: fragment.replace(last, `float bad = sqrt(-vPosition.x);\n  ${last}`) });
+      return window.lab.inspect('main.bad');
+    });
+    const { counts, covered, reached } = report.survey;
+    assert.ok(counts.nan > 0.35 * covered && counts.nan < 0.65 * covered, `NaN on ${counts.nan} of ${covered} pixels, not about half`);
+    assert.equal(counts.finite + counts.nan + counts.posInf + counts.negInf, reached);
+    const png = decodePng(await screenshot(page));
+    let green = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (png.data[i] === 0 && png.data[i + 1] === 255 && png.data[i + 2] === 0) green += 1;
+    // The canvas is antialiased, the float target is not: the region's edge pixels blend.
+    assert.ok(Math.abs(green - counts.nan) < 0.05 * counts.nan, `${green} NaN-green pixels on screen, ${counts.nan} counted`);
+    // The picture: the Inspect folder open and the others closed, the probe over the NaN half.
+    await page.evaluate(() => {
+      const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];
+      for (const element of document.querySelectorAll('*')) {
+        if (element.children.length === 0 && titles.includes(element.textContent.trim())) element.click();
+      }
+    });
+    // lil-gui animates a folder opening or closing under its class lil-transition.
+    await page.waitForFunction(() => !document.querySelector('.lil-transition'), { timeout: 5000 });
+    await page.mouse.move(572, 384);
+    await page.waitForFunction(() => document.body.innerText.includes('main.bad = NaN'), { timeout: 5000 });
+    const file = path.join(REPO_ROOT, process.env.UPDATE ? 'docs' : 'tests/output/engines', 'inspector-nan-es.png');
+    fs.mkdirSync(path.dirname(file), { recursive: true });
+    await page.screenshot({ path: file });
+  } finally {
+    await opened.close();
+  }
+});
 
 test('firefox: close() leaves no Xvfb or Firefox running, also when the launch fails', { skip: noFirefox }, async () => {
   assert.equal(running().length, 2, 'the session runs one Xvfb and one Firefox');

@@ -14,8 +14,8 @@ import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, expectMatchesReference, exactDiffs } from '../harness/compare.js';
 import { madeBy } from '../harness/made-by.js';
-import { add, sub, scale, dot, normalize, length } from '../../research/reference/vec3.js';
-import { srgbDecode } from '../../research/reference/color.js';
+import { sub, length } from '../../research/reference/vec3.js';
+import { GRID, PIXELS, PROBE_CASES, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
 import { POLL_MS } from '../../js/inspector/watch.js';
 
 let lab;
@@ -32,99 +32,6 @@ async function warm(pagePath) {
   if (!pages.has(pagePath)) pages.set(pagePath, await openPage(lab, pagePath, {}));
   return pages.get(pagePath);
 }
-
-// Pixels of the sphere at the default camera (its disc is about 74 px wide around the centre).
-const GRID = [];
-for (let y = 196; y <= 316; y += 20) for (let x = 196; x <= 316; x += 20) GRID.push([x, y]);
-const PIXELS = 20;
-
-// float32 precision, relative to the value's largest component: a few units in the last place
-// (2^-23 ≈ 1.2e-7), as the GPU's inversesqrt and interpolation round; the Blinn-Phong sum raises
-// n·h to m = 256, which multiplies its relative error by m.
-const TIGHT = 1e-6;
-const POW = 3e-5;
-
-const light = (k) => (q) => normalize(sub(q.lights[k].position, q.position));
-const toCamera = (q) => normalize(scale(q.position, -1));
-const phongN = (q) => normalize(q.normal);
-const halfway = (k) => (q) => normalize(add(light(k)(q), toCamera(q)));
-const nDotL = (k) => (q) => Math.max(dot(phongN(q), light(k)(q)), 0);
-const nDotH = (k) => (q) => Math.max(dot(phongN(q), halfway(k)(q)), 0);
-// The handout's sum (section 3) with c_diff the texture "none" (#cccccc) decoded, c_spec = 1.
-function sum(q) {
-  const cDiff = srgbDecode(204 / 255);
-  let I = [0, 0, 0];
-  q.lights.forEach((l, k) => {
-    const toLight = sub(l.position, q.position);
-    const r2 = dot(toLight, toLight);
-    const term = ((cDiff + nDotH(k)(q) ** (1 / q.roughness)) * nDotL(k)(q)) / r2;
-    I = add(I, scale(l.color, term));
-  });
-  return I;
-}
-const mirror = (q) => {
-  const v = normalize(q.position);
-  const n = normalize(q.normal);
-  return sub(v, scale(n, 2 * dot(n, v)));
-};
-
-// page -> [variable, iteration, float64 value from the probe's inputs, tolerance]
-const CASES = {
-  'phong.html': {
-    params: { texture: 'none' },
-    probes: [
-      ['main.n', -1, phongN, TIGHT],
-      ['main.v', -1, toCamera, TIGHT],
-      ['for.l', 0, light(0), TIGHT],
-      ['for.l', 1, light(1), TIGHT],
-      ['for.h', 0, halfway(0), TIGHT],
-      ['for.h', 1, halfway(1), TIGHT],
-      ['for.nDotL', 0, nDotL(0), TIGHT],
-      ['for.nDotL', 1, nDotL(1), TIGHT],
-      ['for.nDotH', 0, nDotH(0), TIGHT],
-      ['main.I', -1, sum, POW],
-    ],
-  },
-  'normalMapping.html': {
-    params: { texture: 'none' },
-    probes: [
-      ['main.N', -1, phongN, TIGHT],
-      ['main.v', -1, toCamera, TIGHT],
-      ['for.l', 0, light(0), TIGHT],
-      ['for.h', 1, halfway(1), TIGHT],
-    ],
-  },
-  'envMapping.html': {
-    params: {},
-    probes: [
-      ['main.v', -1, (q) => normalize(q.position), TIGHT],
-      ['main.n', -1, phongN, TIGHT],
-      ['main.r', -1, mirror, TIGHT],
-    ],
-  },
-  'simpleTexture.html': { params: {}, probes: [['vUv', -1, (q) => q.uv, TIGHT]] },
-};
-
-/** Probes `pixels` with `variable` chosen; returns [{ probe, lights, roughness }]. */
-function probeAll(page, choice, pixels) {
-  return page.evaluate(
-    async (c, list) => {
-      await window.lab.inspect(c);
-      const u = window.lab.uniforms;
-      const lights = u.lightPositions
-        ? u.lightPositions.value.map((p, k) => ({ position: p.toArray(), color: u.lightColors.value[k].toArray() }))
-        : [];
-      const roughness = u.roughness?.value ?? null;
-      const found = [];
-      for (const [x, y] of list) found.push(await window.lab.probe(x, y));
-      return found.map((probe) => ({ probe, lights, roughness }));
-    },
-    choice,
-    pixels,
-  );
-}
-
-const f32 = (v) => (Array.isArray(v) ? v.map(Math.fround) : Math.fround(v));
 
 test('a page that does not inspect never loads the parser; the first lab.inspect() does', async () => {
   const opened = await openPage(lab, 'phong.html', {});
@@ -145,29 +52,14 @@ test('a page that does not inspect never loads the parser; the first lab.inspect
   }
 });
 
-for (const [pagePath, { params, probes }] of Object.entries(CASES)) {
+for (const [pagePath, { params, probes }] of Object.entries(PROBE_CASES)) {
   for (const [variable, iteration, formula, tolerance] of probes) {
     test(`${pagePath}: lab.probe of ${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''} = float64 formula at ${PIXELS} pixels`, async () => {
       const { page } = await warm(pagePath);
       await page.evaluate((p) => window.lab.reset(p), params);
-      const covered = (await probeAll(page, null, GRID))
-        .filter((r) => r.probe.covered)
-        .slice(0, PIXELS)
-        .map((r) => [r.probe.x, r.probe.y]);
+      const covered = await coveredPixels(page);
       assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
-      const results = await probeAll(page, { variable, iteration }, covered);
-      let worst = 0;
-      for (const { probe, lights, roughness } of results) {
-        assert.equal(probe.variable, variable);
-        assert.ok(probe.reached, `(${probe.x}, ${probe.y}): ${variable} not reached`);
-        const { position, normal, uv } = probe.inputs;
-        const q = { position, normal, uv, roughness, lights: lights.map((l) => ({ position: f32(l.position), color: f32(l.color) })) };
-        const expected = [formula(q)].flat();
-        const got = [probe.value].flat();
-        assert.equal(got.length, expected.length, `${variable}: ${got.length} components, expected ${expected.length}`);
-        const size = Math.max(...expected.map(Math.abs)) || 1;
-        for (let i = 0; i < got.length; i++) worst = Math.max(worst, Math.abs(got[i] - expected[i]) / size);
-      }
+      const worst = worstDifference(await probeAll(page, { variable, iteration }, covered), variable, formula);
       assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
     });
   }
