@@ -25,7 +25,15 @@ const TYPES = {
 
 const typeName = (specified) => specified?.specifier?.specifier?.token ?? specified?.specifier?.token ?? null;
 const qualifiersOf = (specified) => (specified?.qualifiers ?? []).map((q) => q.token ?? q.qualifier?.token).filter(Boolean);
-const textOf = (source, node) => source.slice(node.location.start.offset, node.location.end.offset).trim().replace(/\s+/g, ' ');
+// A node's range ends after the whitespace and comments that follow it (the parser keeps them
+// with the last token): those are not the statement's text.
+const textOf = (source, node) =>
+  source
+    .slice(node.location.start.offset, node.location.end.offset)
+    .replace(/\/\*[\s\S]*?\*\//g, ' ')
+    .replace(/\/\/[^\n]*/g, ' ')
+    .trim()
+    .replace(/\s+/g, ' ');
 
 /** The variable an assignment or ++/-- writes: the identifier under swizzles and indices. */
 function target(expression) {

@@ -32,6 +32,15 @@ const LISTED = {
   envMapping: { 'main.color': ['local', 2], 'main.r': ['local', 1] },
   normalMapping: { 'main.nTangent': ['local', 3], 'main.N': ['local', 1], 'for.h': ['local', 1] },
 };
+test('a statement is labelled by its own text, without the comments and blank lines after it', () => {
+  const source = 'void main() {\n  float a = 1.0;\n  // TODO: more\n  /* a note */\n\n  a += 2.0; // why\n  gl_FragColor = vec4(a);\n}\n';
+  const [a] = describeVariables(analyse(parser, source).variables).filter((v) => v.id === 'main.a');
+  assert.deepEqual(
+    a.points.map((p) => p.text),
+    ['float a = 1.0;', 'a += 2.0;'],
+  );
+});
+
 for (const [page, expected] of Object.entries(LISTED)) {
   test(`${page}: the student's variables by scope, with the statements that set them`, () => {
     const list = describeVariables(analyse(parser, fragmentOf(page)).variables);
