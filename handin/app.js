@@ -5,7 +5,7 @@ import { LESSONS, lessonKey } from '../js/lessons.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from './readme.js';
 import { describeChanges } from './line-diff.js';
-import { compareImages, diffImage, limitsFor } from './metric.js';
+import { compareFor, diffImage, limitsFor, BLOCK } from './metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
 import { parseSize, describeShaderError } from './capture.js';
 import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from './signature.js';
@@ -109,12 +109,13 @@ export function startHandin(doc = document) {
       try {
         if (!result.png) throw new Error(result.failure ?? 'no image');
         const [reference, mine] = await Promise.all([imagePixels(refUrl), imagePixels(result.png)]);
-        // The references' own renderer is held to the grader's limits; any other (the student's
-        // GPU, another browser) to the limits calibrated across renderers (metric.js).
+        // The references' own renderer, multisampled as they were drawn, is held to the grader's
+        // rule; any other (the student's GPU, another browser, no multisampling) to the
+        // comparison across renderers (metric.js compareAcrossRenderers).
         const renderer = result.renderer ?? compiled.renderer;
-        const other = !(state.madeBy?.renderer && renderer === state.madeBy.renderer);
-        limits = limitsFor(state.madeBy?.renderer, renderer);
-        const cmp = compareImages(reference, mine, limits);
+        limits = limitsFor(state.madeBy?.renderer, renderer, { antialias: result.antialias ?? compiled.antialias });
+        const other = Boolean(limits.across);
+        const cmp = compareFor(reference, mine, limits);
         checked.push({ name: scene.name, pass: cmp.pass, cells: cmp.pass ? null : cellDiffs(reference, mine) });
         row.append(
           el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }),
@@ -123,8 +124,8 @@ export function startHandin(doc = document) {
         if (cmp.diffs)
           row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
         const limit = other
-          ? "; otro renderizador que las referencias, límite calibrado · a renderer other than the references', calibrated limit"
-          : '';
+          ? `; ${renderer ?? '?'}: otro renderizador que las referencias, comparación entre renderizadores y límite calibrado (${(100 * limits.maxOffShare).toFixed(2)}% de bloques ${BLOCK}×${BLOCK}) · a renderer other than the references', compared across renderers with the calibrated limit (${(100 * limits.maxOffShare).toFixed(2)}% of ${BLOCK}×${BLOCK} blocks)`
+          : `; ${renderer ?? '?'}: el de las referencias, límite del corrector · the references' renderer, the grader's limit`;
         verdict = cmp.pass
           ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%${limit})`
           : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels${limit}`;

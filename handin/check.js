@@ -16,8 +16,8 @@ function within(promise, ms, what) {
 
 /**
  * Opens `url` in an iframe inside `stage`. Resolves to { capture(params), close() }: capture
- * draws the scene `params` (null: the page as loaded) and resolves to captureLab's report, a
- * failure included, never a rejection. close() removes the frame, so only one WebGL context
+ * draws the scene `params` (null: the page as loaded) and resolves to captureLab's report (and
+ * `antialias`: whether the canvas is multisampled), a failure included, never a rejection. close() removes the frame, so only one WebGL context
  * lives at a time.
  */
 export function openFrame(stage, url, { timeoutMs = 60_000, width = 256, height = 256 } = {}) {
@@ -33,7 +33,10 @@ export function openFrame(stage, url, { timeoutMs = 60_000, width = 256, height 
       const request = { params, waitMs: first ? timeoutMs : 0 };
       first = false;
       try {
-        return await within(captureLab(request, frame.contentWindow), timeoutMs, 'the page did not finish drawing');
+        const result = await within(captureLab(request, frame.contentWindow), timeoutMs, 'the page did not finish drawing');
+        // Whether the canvas is multisampled: the self-check's comparison depends on it (metric.js limitsFor).
+        const gl = frame.contentWindow.lab?.renderer?.getContext?.();
+        return { ...result, antialias: gl ? (gl.getContextAttributes()?.antialias ?? true) && gl.getParameter(gl.SAMPLES) > 0 : true };
       } catch (err) {
         return { started: false, failure: err.message, errors: [], shaderErrors: [], warnings: [], png: null };
       }

@@ -21,18 +21,40 @@ export const MAX_OFF_SHARE = 0.001;
 // ...and the mean difference over all its pixels is at most this (0..255).
 export const MAX_MEAN_DIFF = 0.5;
 
-// Those limits hold where the render and the reference come from one renderer (the grader draws
-// both). A student's browser is another renderer: its texture filtering picks other mip levels
-// and weights (the OpenGL ES 3.0 spec leaves level-of-detail approximate, section 3.8.10), and
-// the lessons' mirror and bump maps magnify that. Calibrated on Firefox ESR 153 (llvmpipe)
-// against Chromium 156 (SwiftShader) references with npm run calibrate (course/grade/README.md,
-// "Calibration"): correct pages up to 0.63% off and mean 0.54, wrong variants from 4.4% and 1.7
-// in the scenes meant to catch them. These limits sit between, about 2x from each side.
+// Those limits hold where the render and the reference come from one renderer with one setup
+// (the grader draws both). A student's browser is another renderer, and the handout does not fix
+// what it may do differently: multisampling on or off and its sample count (WebGL 2.0, section
+// 5.2: antialias is a request), the texture level of detail and filter weights (OpenGL ES 3.0,
+// section 3.8.10: approximate), a silhouette a pixel to either side. compareAcrossRenderers
+// leaves those out by construction: it skips the band of pixels around the mesh's outline
+// (where the clear colour meets the mesh, in either image) and compares the rest after a box
+// filter over BLOCK×BLOCK pixels, which averages away edge coverage and sampler weights but
+// keeps the shading a wrong formula changes. Its limits were calibrated with npm run calibrate
+// on SwiftShader, llvmpipe and softpipe, each with and without multisampling (course/grade/
+// README.md, "Calibration across renderers").
+export const ACROSS_RENDERERS = { pixelThreshold: 16, maxOffShare: 0.0013, maxMeanDiff: 2.0, across: true };
+// The per-pixel rule's limits across renderers, which the page tests in Firefox use at 512x512
+// (tests/engines/firefox-scenes.test.js); the self-check uses ACROSS_RENDERERS.
 export const OTHER_RENDERER_LIMITS = { maxOffShare: 0.015, maxMeanDiff: 1.0 };
+// js/viewer.js CLEAR_COLOR as bytes (#707080): what is not the mesh.
+export const CLEAR_RGB = [0x70, 0x70, 0x80];
+/** Pixels on each side of the outline that compareAcrossRenderers skips. */
+export const OUTLINE_RADIUS = 2;
+/** Side of the box filter of compareAcrossRenderers, in pixels. */
+export const BLOCK = 4;
 
-/** The limits for a render by `renderer` against references made by `referenceRenderer` (WebGL RENDERER strings). */
-export function limitsFor(referenceRenderer, renderer) {
-  return referenceRenderer && renderer === referenceRenderer ? {} : OTHER_RENDERER_LIMITS;
+/**
+ * The limits for a render by `renderer` against references made by `referenceRenderer` (WebGL
+ * RENDERER strings): the grader's ({}) on the references' renderer with multisampling as they
+ * were drawn, ACROSS_RENDERERS (for compareAcrossRenderers) otherwise.
+ */
+export function limitsFor(referenceRenderer, renderer, { antialias = true } = {}) {
+  return referenceRenderer && renderer === referenceRenderer && antialias ? {} : ACROSS_RENDERERS;
+}
+
+/** compareImages, or compareAcrossRenderers when `limits` say `across` (limitsFor). */
+export function compareFor(reference, actual, limits = {}) {
+  return limits.across ? compareAcrossRenderers(reference, actual, limits) : compareImages(reference, actual, limits);
 }
 
 /** Channel-wise max difference between pixel i of a and pixel j of b (RGB only). */
@@ -120,4 +142,83 @@ export function diffImage(reference, diffs, pixelThreshold = PIXEL_THRESHOLD) {
     out[i + 3] = 255;
   }
   return { width, height, data: out };
+}
+
+// 1 where a pixel lies within OUTLINE_RADIUS of both a clear-colour pixel and a mesh pixel.
+function outline({ width, height, data }, out) {
+  const isClear = (p) => Math.max(...[0, 1, 2].map((c) => Math.abs(data[p * 4 + c] - CLEAR_RGB[c]))) <= 2;
+  const r = OUTLINE_RADIUS;
+  const clear = Uint8Array.from({ length: width * height }, (_, p) => (isClear(p) ? 1 : 2));
+  for (let y = 0; y < height; y++) {
+    for (let x = 0; x < width; x++) {
+      let seen = 0;
+      for (let yy = Math.max(0, y - r); yy <= Math.min(height - 1, y + r) && seen !== 3; yy++)
+        for (let xx = Math.max(0, x - r); xx <= Math.min(width - 1, x + r); xx++) seen |= clear[yy * width + xx];
+      if (seen === 3) out[y * width + x] = 1;
+    }
+  }
+}
+
+// The BLOCK×BLOCK box filter of an image: RGBA floats, one pixel a block.
+function boxFilter({ width, height, data }) {
+  const w = Math.floor(width / BLOCK);
+  const h = Math.floor(height / BLOCK);
+  const out = new Float32Array(w * h * 4);
+  for (let y = 0; y < h * BLOCK; y++) {
+    for (let x = 0; x < w * BLOCK; x++) {
+      const i = (y * width + x) * 4;
+      const o = (Math.floor(y / BLOCK) * w + Math.floor(x / BLOCK)) * 4;
+      for (let c = 0; c < 3; c++) out[o + c] += data[i + c] / (BLOCK * BLOCK);
+    }
+  }
+  return out;
+}
+
+/**
+ * The self-check's comparison with another renderer's references (see ACROSS_RENDERERS): the
+ * outline band skipped, both images box-filtered over BLOCK×BLOCK pixels, then the 3×3
+ * best-match difference of compareImages on the blocks. Returns compareImages' fields; offShare
+ * and meanDiff are over the blocks, `diffs` per pixel (a block's difference on its pixels, 0 on
+ * the outline) for diffImage.
+ */
+export function compareAcrossRenderers(reference, actual, limits = ACROSS_RENDERERS) {
+  const { width, height } = reference;
+  if (actual.width !== width || actual.height !== height) return compareImages(reference, actual, limits);
+  const { pixelThreshold, maxOffShare, maxMeanDiff } = { ...ACROSS_RENDERERS, ...limits };
+  const skip = new Uint8Array(width * height);
+  outline(reference, skip);
+  outline(actual, skip);
+  const w = Math.floor(width / BLOCK);
+  const h = Math.floor(height / BLOCK);
+  const skipBlock = new Uint8Array(w * h);
+  for (let y = 0; y < h * BLOCK; y++)
+    for (let x = 0; x < w * BLOCK; x++) if (skip[y * width + x]) skipBlock[Math.floor(y / BLOCK) * w + Math.floor(x / BLOCK)] = 1;
+  const blockDiffs = new Float32Array(w * h);
+  const a = boxFilter(reference);
+  const b = boxFilter(actual);
+  nearestDiffs(a, b, w, h, blockDiffs);
+  nearestDiffs(b, a, w, h, blockDiffs);
+  let off = 0;
+  let sum = 0;
+  let maxDiff = 0;
+  for (let p = 0; p < w * h; p++) {
+    if (skipBlock[p]) blockDiffs[p] = 0;
+    const d = blockDiffs[p];
+    if (d > pixelThreshold) off++;
+    sum += d;
+    maxDiff = Math.max(maxDiff, d);
+  }
+  const diffs = new Uint8Array(width * height);
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) {
+      const q = Math.min(h - 1, Math.floor(y / BLOCK)) * w + Math.min(w - 1, Math.floor(x / BLOCK));
+      diffs[y * width + x] = skip[y * width + x] ? 0 : Math.round(blockDiffs[q]);
+    }
+  const offShare = off / (w * h);
+  const meanDiff = sum / (w * h);
+  const pass = offShare <= maxOffShare && meanDiff <= maxMeanDiff;
+  const reason = pass
+    ? ''
+    : `${(100 * offShare).toFixed(2)}% of ${BLOCK}x${BLOCK} blocks off by more than ${pixelThreshold}, mean difference ${meanDiff.toFixed(2)}`;
+  return { pass, sizeMismatch: false, offShare, meanDiff, maxDiff, diffs, reason };
 }

@@ -31,6 +31,27 @@ export const FIREFOX_PREFS = {
   'services.settings.server': 'data:,',
 };
 
+// Which Mesa rasteriser draws Firefox's WebGL under Xvfb: llvmpipe, Mesa's default software
+// driver, or softpipe, its reference rasteriser (another texture filter and no MSAA shortcuts:
+// a second "other GPU" for the self-check's calibration). Mesa picks the Gallium driver from
+// GALLIUM_DRIVER when LIBGL_ALWAYS_SOFTWARE is set (docs.mesa3d.org, "Environment Variables");
+// Firefox reports the real renderer string only with webgl.sanitize-unmasked-renderer off.
+export const FIREFOX_GL = {
+  llvmpipe: { env: {}, prefs: {} },
+  softpipe: {
+    env: { GALLIUM_DRIVER: 'softpipe', LIBGL_ALWAYS_SOFTWARE: '1' },
+    prefs: { 'webgl.sanitize-unmasked-renderer': false },
+  },
+};
+
+/** The rasteriser to launch: `gl`, else FIREFOX_GL in the environment, else llvmpipe. */
+export function firefoxGl(gl, env = process.env) {
+  const name = gl ?? (env.FIREFOX_GL || 'llvmpipe');
+  if (!FIREFOX_GL[name])
+    throw new Error(`firefox: unknown gl "${name}" (known: ${Object.keys(FIREFOX_GL).join(', ')}); set FIREFOX_GL to one of them`);
+  return name;
+}
+
 /** FIREFOX_PATH, else /usr/bin/firefox-esr when it exists, else null. */
 export function findFirefox(env = process.env) {
   if (env.FIREFOX_PATH) return env.FIREFOX_PATH;
@@ -100,22 +121,25 @@ export function startXvfb({ screen = '1280x1024x24' } = {}) {
 }
 
 /**
- * Launches Firefox: headful on a fresh Xvfb (WebGL 2 through llvmpipe), or `headless: true`
- * without one. `prefs` are added to FIREFOX_PREFS. Resolves { browser, version, display, close() };
- * close() stops Firefox, then its Xvfb, and is idempotent.
+ * Launches Firefox: headful on a fresh Xvfb (WebGL 2 through Mesa: `gl`, a FIREFOX_GL name,
+ * default FIREFOX_GL from the environment, else llvmpipe), or `headless: true` without one.
+ * `prefs` are added to FIREFOX_PREFS and the rasteriser's. Resolves { browser, version, gl,
+ * display, close() }; close() stops Firefox, then its Xvfb, and is idempotent.
  */
 export async function launchFirefox({
   executablePath = findFirefox(),
   headless = false,
   prefs = {},
   args = [],
+  gl: glName,
   timeout = LAUNCH_TIMEOUT_MS,
 } = {}) {
+  const gl = firefoxGl(glName);
   if (!executablePath) {
     throw new Error(`firefox: Firefox not found at ${FIREFOX_CANDIDATE}; \`apt-get install firefox-esr\` or set FIREFOX_PATH`);
   }
   const xvfb = headless ? null : await startXvfb();
-  const env = { ...process.env };
+  const env = { ...process.env, ...FIREFOX_GL[gl].env };
   if (xvfb) env.DISPLAY = xvfb.display;
   else delete env.DISPLAY; // headless means no X at all, even when the caller's shell has one
   let browser;
@@ -130,7 +154,7 @@ export async function launchFirefox({
       protocolTimeout: timeout,
       // null: puppeteer would otherwise call setViewport on every page; pages are sized by `size=`.
       defaultViewport: null,
-      extraPrefsFirefox: { ...FIREFOX_PREFS, ...prefs },
+      extraPrefsFirefox: { ...FIREFOX_PREFS, ...FIREFOX_GL[gl].prefs, ...prefs },
     });
   } catch (err) {
     await xvfb?.stop();
@@ -161,5 +185,5 @@ export async function launchFirefox({
       cause: err,
     });
   }
-  return { browser, version, display: xvfb?.display ?? null, close };
+  return { browser, version, gl, display: xvfb?.display ?? null, close };
 }

@@ -331,6 +331,9 @@ export const KEYS = {
   },
   camera: { ...vector, default: [0, 0, 5], length: 3, apply: 'camera', folder: null },
   size: { ...size, default: null, apply: 'start', folder: null },
+  // 0: the canvas without multisampling, which WebGL leaves to the browser (WebGL 2.0 spec,
+  // section 5.2: antialias is a request); the self-check's calibration draws both ways.
+  antialias: { ...bool, default: true, apply: 'start', folder: null },
   ui: { ...bool, default: true, apply: 'start', folder: null },
   lang: { ...text, default: '', apply: 'start', folder: null },
 };

@@ -45,7 +45,7 @@ export function startLab(config) {
 
   let viewer;
   try {
-    viewer = createViewer(document.body, { size: state.size });
+    viewer = createViewer(document.body, { size: state.size, antialias: state.antialias });
   } catch (error) {
     messages.show(t('noWebGL', { reason: error.message }), { kind: 'error' });
     return (window.lab = labWithoutWebGL(config, messages.errors[0]));

@@ -11,9 +11,10 @@ export const CAMERA = { fov: 70, near: 0.01, far: 50, position: [0, 0, 5] };
 /**
  * Creates the viewer inside `container`. With `size` ([w, h]) the canvas is fixed at that many
  * CSS pixels with device pixel ratio 1 (reproducible screenshots); otherwise it fills the window.
+ * `antialias: false` asks for a canvas without multisampling.
  */
-export function createViewer(container, { size = null } = {}) {
-  const renderer = new THREE.WebGLRenderer({ antialias: true });
+export function createViewer(container, { size = null, antialias = true } = {}) {
+  const renderer = new THREE.WebGLRenderer({ antialias });
   // The lessons' shaders write display values themselves (to_sRGB in the fragment shader), so
   // the renderer must not convert again; the clear colour is then given as the bytes to show.
   renderer.outputColorSpace = THREE.LinearSRGBColorSpace;

@@ -1,20 +1,27 @@
 #!/usr/bin/env node
-// npm run calibrate [-- --engines chromium,firefox] [--scenes FILE]: draws the solution, its
+// npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE]: draws the solution, its
 // correct rewrites and its wrong variants on the scenes in each engine, compares them with the
 // Chromium references the self-check uses, and prints per engine the largest off-share of a
 // correct page, the smallest of a wrong one and the limit's margin (research/bench/calibration.js).
+// --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS).
 // Exit codes: 0 the limits separate them in every engine, 1 they do not (or a browser failed),
 // 2 bad arguments.
 import { parseArgs } from 'node:util';
 import { engines as available } from '../infra/engines.js';
-import { calibrate, calibrationSummary, calibrationTable } from '../research/bench/calibration.js';
+import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../research/bench/calibration.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 
-const USAGE = 'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--scenes FILE]';
+const USAGE =
+  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE]';
 let values;
 try {
   ({ values } = parseArgs({
-    options: { engines: { type: 'string' }, scenes: { type: 'string', default: DEFAULT_SCENES }, help: { type: 'boolean', short: 'h' } },
+    options: {
+      engines: { type: 'string' },
+      setups: { type: 'string' },
+      scenes: { type: 'string', default: DEFAULT_SCENES },
+      help: { type: 'boolean', short: 'h' },
+    },
   }));
 } catch (err) {
   console.error(`calibrate: ${err.message}\n${USAGE}`);
@@ -26,7 +33,18 @@ if (values.help) {
 }
 try {
   const engines = available(values.engines ? { env: { ENGINES: values.engines } } : {});
-  const { size, versions, rows } = await calibrate({ engines, sceneFile: values.scenes, onEngine: (e) => console.error(`${e}: drawn`) });
+  const wanted =
+    values.setups === 'all'
+      ? SETUPS.filter((s) => engines.includes(s.engine))
+      : values.setups
+        ? setupsFor(values.setups.split(','))
+        : undefined;
+  const { size, versions, rows } = await calibrate({
+    engines,
+    setups: wanted,
+    sceneFile: values.scenes,
+    onEngine: (e) => console.error(`${e}: drawn`),
+  });
   console.log(
     `${rows.length} renders at ${size}; ${Object.entries(versions)
       .map(([e, v]) => `${e} ${v}`)

@@ -12,7 +12,7 @@ import { openPage, pngBytes } from '../../infra/open-page.js';
 import { ENGINES } from '../../infra/engines.js';
 import { parseSize } from '../../handin/capture.js';
 import { decodePng } from '../../infra/png.js';
-import { compareImages, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
+import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 import { shaderSources } from '../../handin/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
@@ -54,47 +54,84 @@ async function drawAll(opened, page, scenes, root) {
     for (const scene of scenes) {
       const r = await opened.capture({ params: scene.params });
       if (!r.png) throw new Error(`calibration: ${page} ${candidate.name} ${scene.name}: ${r.failure ?? 'no image'}`);
-      drawn.push({ candidate, scene, image: decodePng(pngBytes(r.png)) });
+      const png = pngBytes(r.png);
+      drawn.push({ candidate, scene, image: decodePng(png), png });
     }
   }
   return { renderer, drawn };
 }
 
+// The renderers a student's self-check may meet, each with its multisampling on and off
+// (js/keys.js `antialias`): Chromium on SwiftShader (the references' own), Firefox on Mesa
+// llvmpipe and on Mesa softpipe (infra/firefox.js FIREFOX_GL).
+export const SETUPS = [
+  { name: 'chromium', engine: 'chromium', antialias: true },
+  { name: 'chromium aa=0', engine: 'chromium', antialias: false },
+  { name: 'firefox', engine: 'firefox', gl: 'llvmpipe', antialias: true },
+  { name: 'firefox aa=0', engine: 'firefox', gl: 'llvmpipe', antialias: false },
+  { name: 'firefox softpipe', engine: 'firefox', gl: 'softpipe', antialias: true },
+  { name: 'firefox softpipe aa=0', engine: 'firefox', gl: 'softpipe', antialias: false },
+];
+
+/** The setups of `engines` (ENGINES names) or of their SETUPS names. */
+export function setupsFor(names) {
+  const found = SETUPS.filter((s) => names.includes(s.name) || (names.includes(s.engine) && s.antialias && s.gl !== 'softpipe'));
+  const unknown = names.filter((n) => !SETUPS.some((s) => s.name === n || s.engine === n));
+  if (unknown.length) throw new Error(`calibration: unknown setup "${unknown[0]}" (known: ${SETUPS.map((s) => s.name).join(', ')})`);
+  return found;
+}
+
 /**
- * calibrate({ engines, sceneFile, root, onEngine }) -> { size, versions, renderers, rows }: one
- * row per engine, page, candidate and scene: { engine, page, scene, candidate, correct, meant (a
- * wrong variant's scene meant to catch it), offShare, meanDiff, limits, pass }. References:
- * Chromium's render of the solution, as the kit's self-check has them; `limits` are the ones the
- * self-check applies to that engine's renderer (metric.js limitsFor), `pass` the verdict under them.
+ * calibrate({ setups (SETUPS entries; default: `engines`' own), engines, sceneFile, root, onEngine,
+ * imagesDir }) -> { size, versions, renderers, rows }: one row per setup, page, candidate and
+ * scene: { engine (the setup's name), page, scene, candidate, correct, meant (a wrong variant's
+ * scene meant to catch it), offShare, meanDiff, limits, pass }. References: Chromium's render of
+ * the solution with multisampling, as the kit's self-check has them; `limits` and `pass` are the
+ * self-check's (metric.js limitsFor, compareFor). `imagesDir`: every render is also written there as
+ * <setup>/<page>/<scene>/<candidate>.png.
  */
-export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SCENES, root = REPO_ROOT, onEngine = () => {} } = {}) {
+export async function calibrate({
+  engines = ['chromium'],
+  setups = setupsFor(engines),
+  sceneFile = DEFAULT_SCENES,
+  root = REPO_ROOT,
+  onEngine = () => {},
+  imagesDir = null,
+} = {}) {
   const scenes = loadScenes([sceneFile]);
   parseSize(scenes.size);
-  const params = { size: scenes.size, ui: '0', lang: 'en' };
-  const order = ['chromium', ...engines.filter((e) => e !== 'chromium')];
+  const reference = SETUPS[0];
+  const order = [reference, ...setups.filter((s) => s.name !== reference.name)];
   const references = {};
   const rows = [];
   const versions = {};
   const renderers = {};
-  for (const engine of order) {
-    if (!ENGINES.includes(engine)) throw new Error(`calibration: unknown engine "${engine}" (known: ${ENGINES.join(', ')})`);
-    const session = await startLab({ engine });
+  for (const setup of order) {
+    if (!ENGINES.includes(setup.engine)) throw new Error(`calibration: unknown engine "${setup.engine}" (known: ${ENGINES.join(', ')})`);
+    const params = { size: scenes.size, ui: '0', lang: 'en', ...(setup.antialias ? {} : { antialias: '0' }) };
+    const session = await startLab({ engine: setup.engine, ...(setup.gl ? { gl: setup.gl } : {}) });
     try {
-      versions[engine] = session.version;
+      versions[setup.name] = session.version;
       for (const [key, list] of Object.entries(scenes.pages)) {
         const page = `${key}.html`;
         const opened = await openPage(session, page, params);
         try {
           const { renderer, drawn } = await drawAll(opened, page, list, root);
-          renderers[engine] = renderer;
-          const limits = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limitsFor(renderers.chromium, renderer) };
-          for (const { candidate, scene, image } of drawn) {
+          renderers[setup.name] = renderer;
+          const limits = limitsFor(renderers[reference.name], renderer, { antialias: setup.antialias });
+          const judged = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limits };
+          for (const { candidate, scene, image, png } of drawn) {
             const id = `${key}/${scene.name}`;
-            if (engine === 'chromium' && candidate.name === 'solution') references[id] = image;
-            if (!engines.includes(engine)) continue;
-            const c = compareImages(references[id], image, limits);
+            if (setup === reference && candidate.name === 'solution') references[id] = image;
+            if (imagesDir) {
+              const dir = path.join(imagesDir, setup.name, key, scene.name);
+              fs.mkdirSync(dir, { recursive: true });
+              fs.writeFileSync(path.join(dir, `${candidate.name}.png`), png);
+            }
+            if (!setups.includes(setup)) continue;
+            const c = compareFor(references[id], image, limits);
             rows.push({
-              engine,
+              engine: setup.name,
               page: key,
               scene: scene.name,
               candidate: candidate.name,
@@ -102,7 +139,7 @@ export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SC
               meant: candidate.fails.includes(scene.name),
               offShare: c.offShare,
               meanDiff: c.meanDiff,
-              limits,
+              limits: judged,
               pass: c.pass,
             });
           }
@@ -113,7 +150,7 @@ export async function calibrate({ engines = ['chromium'], sceneFile = DEFAULT_SC
     } finally {
       await session.close();
     }
-    onEngine(engine);
+    onEngine(setup.name);
   }
   return { size: scenes.size, versions, renderers, rows };
 }
@@ -147,9 +184,15 @@ export function calibrationSummary(rows) {
       (r) => r.meanDiff,
       (a, b) => a < b,
     );
+    const limits = mine[0].limits;
+    // How far each page is from its verdict: a correct one passes both limits, a wrong one fails
+    // either (handin/metric.js), so its margin is the larger of its two ratios.
+    const below = (r) => Math.min(limits.maxOffShare / r.offShare, limits.maxMeanDiff / r.meanDiff);
+    const above = (r) => Math.max(r.offShare / limits.maxOffShare, r.meanDiff / limits.maxMeanDiff);
     return {
       engine,
-      limits: mine[0].limits,
+      limits,
+      margins: { correct: Math.min(...correct.map(below)), wrong: Math.min(...wrong.map(above)) },
       maxCorrect,
       minWrong,
       maxCorrectMean,
@@ -165,13 +208,13 @@ export function calibrationTable(rows) {
   const summary = calibrationSummary(rows);
   const name = (r) => `${r.page}/${r.scene} ${r.candidate}`;
   const lines = [
-    `| engine | largest off-share, correct | smallest off-share, wrong (scenes meant to catch it) | limit | margin below / above | largest mean diff, correct | smallest mean diff, wrong | limit |`,
-    '|---|---|---|---:|---|---|---|---:|',
+    `| setup | renderer | largest off-share, correct | smallest off-share, wrong (scenes meant to catch it) | limit | largest mean diff, correct | smallest mean diff, wrong | limit | margin correct / wrong |`,
+    '|---|---|---|---|---:|---|---|---:|---|',
     ...summary.map(
       ({ limits, ...s }) =>
-        `| ${s.engine} | ${percent(s.maxCorrect.offShare)} (${name(s.maxCorrect)}) | ${percent(s.minWrong.offShare)} (${name(s.minWrong)}) | ${percent(limits.maxOffShare)} | ` +
-        `${s.maxCorrect.offShare ? `${(limits.maxOffShare / s.maxCorrect.offShare).toFixed(1)}×` : '∞'} / ${(s.minWrong.offShare / limits.maxOffShare).toFixed(1)}× | ` +
-        `${s.maxCorrectMean.meanDiff.toFixed(3)} (${name(s.maxCorrectMean)}) | ${s.minWrongMean.meanDiff.toFixed(3)} (${name(s.minWrongMean)}) | ${limits.maxMeanDiff} |`,
+        `| ${s.engine} | ${limits.across ? 'other: across renderers' : "references': grader's rule"} | ${percent(s.maxCorrect.offShare)} (${name(s.maxCorrect)}) | ${percent(s.minWrong.offShare)} (${name(s.minWrong)}) | ${percent(limits.maxOffShare)} | ` +
+        `${s.maxCorrectMean.meanDiff.toFixed(3)} (${name(s.maxCorrectMean)}) | ${s.minWrongMean.meanDiff.toFixed(3)} (${name(s.minWrongMean)}) | ${limits.maxMeanDiff} | ` +
+        `${Number.isFinite(s.margins.correct) ? `${s.margins.correct.toFixed(1)}×` : '∞'} / ${s.margins.wrong.toFixed(1)}× |`,
     ),
   ];
   for (const s of summary) {

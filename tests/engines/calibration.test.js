@@ -10,14 +10,21 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
-import { calibrate, calibrationSummary, calibrationTable } from '../../research/bench/calibration.js';
-import { MAX_OFF_SHARE, OTHER_RENDERER_LIMITS } from '../../handin/metric.js';
+import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../research/bench/calibration.js';
+import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../handin/metric.js';
 
-const here = engines();
+// Every setup of SETUPS on the engines here but softpipe without multisampling, which measured
+// the same as softpipe with it (course/grade/README.md, "Calibration across renderers");
+// CALIBRATION_SETUPS=all adds it, CALIBRATION_SETUPS=NAME,... runs only those.
+const wanted = process.env.CALIBRATION_SETUPS;
+const setups = SETUPS.filter((s) => engines().includes(s.engine)).filter((s) =>
+  wanted === 'all' ? true : wanted ? setupsFor(wanted.split(',')).includes(s) : s.name !== 'firefox softpipe aa=0',
+);
+const here = setups.map((s) => s.name);
 let result;
 
 before(async () => {
-  result = await calibrate({ engines: here });
+  result = await calibrate({ setups });
   const out = path.join(REPO_ROOT, 'tests/output/engines');
   fs.mkdirSync(out, { recursive: true });
   fs.writeFileSync(
@@ -35,9 +42,15 @@ for (const engine of here) {
     const name = (r) => `${r.page}/${r.scene} ${r.candidate}: ${(100 * r.offShare).toFixed(3)}% off, mean ${r.meanDiff.toFixed(3)}`;
     assert.deepEqual(summary.correctFailing.map(name), [], 'correct pages that fail');
     assert.deepEqual(summary.wrongPassing.map(name), [], 'wrong variants that pass');
-    // Chromium draws the references itself, so it is held to the grader's limits.
-    const sameRenderer = result.renderers[engine] === result.renderers.chromium;
-    assert.equal(summary.limits.maxOffShare, sameRenderer ? MAX_OFF_SHARE : OTHER_RENDERER_LIMITS.maxOffShare);
+    // Chromium with multisampling draws the references itself, so it is held to the grader's rule;
+    // any other setup is compared across renderers, with at least 2x to spare on both sides.
+    const setup = setups.find((s) => s.name === engine);
+    const sameRenderer = result.renderers[engine] === result.renderers.chromium && setup.antialias;
+    assert.equal(summary.limits.maxOffShare, sameRenderer ? MAX_OFF_SHARE : ACROSS_RENDERERS.maxOffShare);
+    if (!sameRenderer) {
+      assert.ok(summary.margins.correct >= 2, `correct pages within ${summary.margins.correct.toFixed(2)}x of the limits`);
+      assert.ok(summary.margins.wrong >= 2, `a wrong variant within ${summary.margins.wrong.toFixed(2)}x of the limits`);
+    }
     assert.ok(
       result.rows.some((r) => r.engine === engine && !r.correct && r.meant),
       'no wrong variant was drawn',

@@ -2,7 +2,8 @@
 // solved, and the hand-in page's full check run in Firefox (infra/firefox.js). Every public
 // scene must match: Firefox is another renderer than the references', so the page holds it to
 // the calibrated cross-renderer limits (handin/metric.js; tests/engines/calibration.test.js
-// shows the wrong variants still fail under them), and says so in each verdict.
+// shows the wrong variants still fail under them), and says so in each verdict, with the renderer
+// it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (infra/firefox.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -66,7 +67,7 @@ test('firefox: a solved kit passes every public scene of the self-check', { skip
       'scenes that do not match',
     );
     assert.ok(
-      verdicts.every((v) => /calibrated limit/.test(v)),
+      verdicts.every((v) => /calibrated limit/.test(v) && /(llvm|soft)pipe/.test(v)),
       `Firefox is another renderer, and each verdict says so:\n${verdicts.join('\n')}`,
     );
   } finally {
