@@ -63,6 +63,7 @@ const SHIPPED = [
   { normalMap: 'none' },
   { lights: '3,3,3,1,1,1' },
   { camera: '0,0,2' },
+  { antialias: 0 },
   // The inspector on a name the solution sets (I, r, n): on a kit page it may show only what the
   // skeleton computes. I as its length: a dim sum shown as 0.5 + 0.5·I is a flat grey on both.
   { inspect: 'I', inspectAs: 'length' },
