@@ -1,7 +1,8 @@
 // Naming the mistake of a failing page (course/grade/README.md, "Diagnosis"): every entry of the
 // catalogue of known mistakes (course/mistakes/) is drawn once per grading run on every grading
-// scene, by the render workers and on the pages the hand-ins are drawn on, right after the
-// references. A page that fails is compared, on its failing scenes, with each entry that fails
+// scene of its page, by the render workers and on the pages the hand-ins are drawn on: when a page
+// of its lesson first fails (a class that passes draws none), or all at once for the kit's
+// signatures (render()). A page that fails is compared, on its failing scenes, with each entry that fails
 // exactly those scenes; an entry whose renders match the student's within the grading metric is
 // named. Only when none does, pairs of entries are drawn (each pair once per run, cached) and
 // compared the same way. A page that passes every scene is never compared: a correct page is never
@@ -81,7 +82,20 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     return { fails, images };
   }
 
-  const single = (m) => drawn.get(m.id);
+  // One entry's drawing, started on `worker` the first time it is asked for.
+  function single(m, worker) {
+    if (!drawn.has(m.id)) {
+      stats.entries++;
+      const started = Date.now();
+      drawn.set(
+        m.id,
+        draw(worker, [m]).finally(() => {
+          stats.renderSeconds += (Date.now() - started) / 1000;
+        }),
+      );
+    }
+    return drawn.get(m.id);
+  }
   const entriesOf = (page) => MISTAKES.filter((m) => m.page === page);
 
   function pairOf(worker, a, b) {
@@ -110,20 +124,13 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     stats,
     /** Draws every entry of the catalogue on the lessons graded, spread over `workers`. */
     async render(workers) {
-      const started = Date.now();
       const list = MISTAKES.filter((m) => lessons.includes(m.page));
-      stats.entries = list.length;
-      await runWorkers(list, workers, async (m, _, worker) => {
-        const promise = draw(worker, [m]);
-        drawn.set(m.id, promise);
-        await promise;
-      });
-      stats.renderSeconds = (Date.now() - started) / 1000;
+      await runWorkers(list, workers, (m, _, worker) => single(m, worker));
     },
     /** After render(): [{ mistake, fails: Set, images: { scene: image } }] of the entries that drew (the kit's signatures). */
     async drawn() {
       const list = MISTAKES.filter((m) => drawn.has(m.id));
-      const results = await Promise.all(list.map((m) => single(m)));
+      const results = await Promise.all(list.map((m) => drawn.get(m.id)));
       return list.map((mistake, i) => ({ mistake, ...results[i] })).filter((d) => d.images);
     },
     /**
@@ -138,7 +145,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       const found = [];
       const entries = entriesOf(page);
       for (const m of entries) {
-        const distance = matches(await single(m), failing, images);
+        const distance = matches(await single(m, worker), failing, images);
         if (distance !== null) found.push({ entries: [m], distance });
       }
       if (!found.length) {
@@ -147,7 +154,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         const pairs = [];
         for (const [i, a] of entries.entries()) {
           for (const b of entries.slice(i + 1)) {
-            const [da, db] = [await single(a), await single(b)];
+            const [da, db] = [await single(a, worker), await single(b, worker)];
             if (!da || !db || !da.fails.size || !db.fails.size || !canPair(a, b)) continue;
             if (!isSubset(da.fails, failing) || !isSubset(db.fails, failing)) continue;
             pairs.push({ a, b, predicted: predictedDistance(da, db, references[page], failing, images) });

@@ -148,9 +148,9 @@ export async function grade({
     // Each worker opens the pages it lacks now, so the start-up is over before the first hand-in.
     const kitUrl = (p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size);
     await Promise.all(workers.map((w) => w.warm(lessons.map(kitUrl))));
-    // The catalogue of known mistakes, drawn once on the pages the hand-ins will be drawn on.
+    // The catalogue of known mistakes, drawn on the pages the hand-ins are drawn on when a page of
+    // its lesson first fails.
     const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) : null;
-    await diagnosis?.render(workers);
     const graded = new Array(handins.length);
     let done = 0;
     let control = null;

@@ -92,7 +92,7 @@ export async function benchGrading({
       load.push(os.loadavg()[0]);
       const perHandin = (seconds - startup) / count;
       // Renders after the start-up: the hand-ins' and the control's (the references are start-up).
-      // The catalogue's entries are drawn in the start-up; pairs, when needed, with the hand-ins.
+      // The catalogue's entries and pairs are drawn with the hand-ins, when a page first fails.
       const afterStartup = result.renders - perScenes - (result.diagnosis?.entryRenders ?? 0);
       const perRender = (seconds - startup) / afterStartup;
       const row = {

@@ -13,12 +13,14 @@ import { REPO_ROOT } from '../../infra/browser.js';
 import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../research/bench/calibration.js';
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../handin/metric.js';
 
-// Every setup of SETUPS on the engines here but softpipe without multisampling, which measured
-// the same as softpipe with it (course/grade/README.md, "Calibration across renderers");
-// CALIBRATION_SETUPS=all adds it, CALIBRATION_SETUPS=NAME,... runs only those.
+// The setups of SETUPS on the engines here that the suite can afford: Chromium with and without
+// multisampling and Firefox on llvmpipe. Firefox without multisampling and on softpipe cost about
+// 30 s of the suite's wall clock each, so they run in npm run calibrate (--setups all) and with
+// CALIBRATION_SETUPS=all; CALIBRATION_SETUPS=NAME,... runs only those.
+const IN_SUITE = ['chromium', 'chromium aa=0', 'firefox'];
 const wanted = process.env.CALIBRATION_SETUPS;
 const setups = SETUPS.filter((s) => engines().includes(s.engine)).filter((s) =>
-  wanted === 'all' ? true : wanted ? setupsFor(wanted.split(',')).includes(s) : s.name !== 'firefox softpipe aa=0',
+  wanted === 'all' ? true : setupsFor(wanted ? wanted.split(',') : IN_SUITE).includes(s),
 );
 const here = setups.map((s) => s.name);
 let result;
