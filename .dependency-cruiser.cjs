@@ -1,8 +1,8 @@
 // The rooms of the repository and the one direction their imports may point (README, "Rooms"):
-// the shipped tree (the lesson pages' js/, handin/) <- infra/ <- course/ <- research/ <- tools/,
-// with tests/ on top. `npm test` runs this first, so an import that points up fails the suite
+// the lesson core (lesson/) <- the shipped layer (js/, handin/) <- infra/ <- course/ <- research/
+// <- tools/, with tests/ on top. `npm test` runs this first, so an import that points up fails the suite
 // with the name of the rule it breaks.
-const SHIPPED = '^(js|handin)/';
+const SHIPPED = '^(lesson|js|handin)/';
 const BUILTIN = ['core'];
 
 /** `from` may import nothing under any of `rooms`. */
@@ -18,10 +18,18 @@ module.exports = {
   forbidden: [
     {
       name: 'shipped-tree-is-closed',
-      comment: 'The kit ships js/, handin/, data/ and the pages: they may import only each other and the packages the kit ships.',
+      comment: 'The kit ships lesson/, js/, handin/, data/ and the pages: they may import only each other and the packages the kit ships.',
       severity: 'error',
       from: { path: SHIPPED },
       to: { pathNot: `${SHIPPED}|^node_modules/`, dependencyTypesNot: BUILTIN },
+    },
+    {
+      name: 'lesson-core-is-pure',
+      comment:
+        'lesson/ says what a lesson page is (pages, shader tags, URL, capture, comparison, hand-in format) for every room: it imports only itself.',
+      severity: 'error',
+      from: { path: '^lesson/' },
+      to: { pathNot: '^lesson/', dependencyTypesNot: BUILTIN },
     },
     below(
       'layer-is-the-floor',

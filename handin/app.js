@@ -1,14 +1,15 @@
 // The hand-in page (handin/index.html): checks the student's pages where they are served
 // (python3 -m http.server in the kit), asks for the readme's fields and downloads the zip.
 // Everything runs in the browser; the checks and the zip are the same modules the CLI uses.
-import { LESSONS, lessonKey } from '../js/lessons.js';
+import { LESSONS, lessonKey } from '../lesson/pages.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
-import { readmeProblems, formatReadme } from './readme.js';
-import { describeChanges } from './line-diff.js';
-import { compareFor, diffImage, limitsFor, BLOCK } from './metric.js';
+import { readmeProblems, formatReadme } from '../lesson/readme.js';
+import { describeChanges } from '../lesson/line-diff.js';
+import { compareFor, diffImage, limitsFor, BLOCK } from '../lesson/metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
-import { parseSize, describeShaderError } from './capture.js';
-import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from './signature.js';
+import { compiles, describeShaderError } from '../lesson/capture.js';
+import { lessonUrl, parseSize } from '../lesson/url.js';
+import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -36,21 +37,20 @@ async function fetchPages() {
 }
 
 // The page as the grader opens it; each scene is then drawn on it through lab.reset (check.js).
-function pageUrl(page, size) {
-  const query = new URLSearchParams({ size, ui: '0' });
-  return new URL(`${page}?${query}`, KIT_ROOT).href;
-}
+const pageUrl = (page, size) => lessonUrl(KIT_ROOT.href, page, { size, ui: '0' });
 
-// Whether a page's shaders compiled: lab.shaderErrors, as data (handin/capture.js).
-const compiles = (compiled) => !compiled.failure && compiled.shaderErrors.length === 0;
+// Whether a page started and its shaders compiled: lab.shaderErrors, as data.
+const ran = (compiled) => !compiled.failure && compiles(compiled);
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
   const state = { manifest: null, scenes: null, madeBy: null, mistakes: null, compiled: {} };
   // made-by.json says which renderer drew the references, mistakes.json the known mistakes'
-  // signatures (course/grade/references.js; handin/signature.js).
+  // signatures (course/grade/references.js; lesson/signature.js).
   const ready = Promise.all(
-    ['kit-manifest.json', 'scenes.json', 'references/made-by.json', 'references/mistakes.json'].map((f) => loadJson(new URL(f, HERE))),
+    ['kit-manifest.json', '../lesson/scenes.json', 'references/made-by.json', 'references/mistakes.json'].map((f) =>
+      loadJson(new URL(f, HERE)),
+    ),
   ).then(([manifest, scenes, madeBy, mistakes]) => Object.assign(state, { manifest, scenes, madeBy, mistakes }));
   const size = () => state.scenes?.size ?? DEFAULT_SIZE;
   const dims = () => parseSize(size());
@@ -71,7 +71,7 @@ export function startHandin(doc = document) {
   function showPage(page, compiled, changes) {
     const box = el('section', { className: 'page', id: `page-${lessonKey(page)}` }, el('h3', { textContent: page }));
     if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
-    else if (!compiles(compiled)) {
+    else if (!ran(compiled)) {
       box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
       for (const e of compiled.shaderErrors)
         box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
@@ -159,7 +159,7 @@ export function startHandin(doc = document) {
         const compiled = state.compiled[page];
         const box = showPage(page, compiled, changes[page]);
         results.append(box);
-        if (full && compiles(compiled)) await selfCheck(page, box, frame);
+        if (full && ran(compiled)) await selfCheck(page, box, frame);
       } finally {
         frame.close();
       }
@@ -191,7 +191,7 @@ export function startHandin(doc = document) {
     if (stale) await check({ full: false });
     for (const page of LESSONS) {
       const c = state.compiled[page];
-      if (c && !compiles(c)) {
+      if (c && !ran(c)) {
         found.push({
           es: `${page}: el shader no compila; corrige los errores indicados arriba.`,
           en: `${page}: the shader does not compile; fix the errors listed above.`,

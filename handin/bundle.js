@@ -2,11 +2,11 @@
 // VID_practica03_GrupoNN.zip. The same module serves the hand-in page (browser, through the
 // import map) and the hand-in CLI (Node), so both refuse and warn in the same words.
 import { zipSync, strToU8 } from 'fflate';
-import { LESSONS, SHADER_IDS } from '../js/lessons.js';
-import { README_NAME, handinFileName, parseGroup } from './naming.js';
-import { findShaderTags } from './shader-tags.js';
-import { outsideChanges, describeChanges } from './line-diff.js';
-import { readmeTextProblems, parseReadme } from './readme.js';
+import { LESSONS, SHADER_IDS } from '../lesson/pages.js';
+import { README_NAME, handinFileName, parseGroup } from '../lesson/naming.js';
+import { findShaderTags } from '../lesson/shader-tags.js';
+import { outsideChanges, describeChanges } from '../lesson/line-diff.js';
+import { readmeTextProblems, parseReadme } from '../lesson/readme.js';
 
 /**
  * Compares each page outside its shaders with the kit's version (manifest.pages[name].blanked,

@@ -1,10 +1,10 @@
 // Browser side of the hand-in page: runs a lesson page in an iframe, as the student sees it, and
-// reads it through handin/capture.js's captureLab, the same function the grader and the tests
+// reads it through lesson/capture.js's captureLab, the same function the grader and the tests
 // run in their pages (lab.shaderErrors at the HTML line, lab.snapshot() for a scene). The page is
 // loaded once and each scene drawn on it through lab.reset, as the grader does. The iframe stays
 // visible while it renders because browsers may not animate hidden frames, and lab.ready waits
 // for a frame.
-import { captureLab } from './capture.js';
+import { captureLab } from '../lesson/capture.js';
 
 function within(promise, ms, what) {
   let timer;

@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { LESSONS } from '../js/lessons.js';
+import { LESSONS } from '../lesson/pages.js';
 import { buildHandin } from './bundle.js';
 
 const USAGE = 'usage: npm run handin -- --group NN --readme FILE [--dir KIT_FOLDER] [--out DIR]';

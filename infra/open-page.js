@@ -2,11 +2,12 @@
 // engine (infra/browser.js startLab): a fresh page in the context its browser's pages share, the
 // page's own trouble collected (infra/page-errors.js), `plugins` named before the page's scripts
 // run, every step under a time limit (infra/timeout.js); the in-page half (wait for window.lab
-// and its ready, collect errors, shader errors, warnings and a snapshot) is handin/capture.js's
+// and its ready, collect errors, shader errors, warnings and a snapshot) is lesson/capture.js's
 // captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
 // texture fails the test instead of rendering a black image.
-import { captureLab, PNG_PREFIX } from '../handin/capture.js';
+import { captureLab, PNG_PREFIX } from '../lesson/capture.js';
+import { lessonUrl } from '../lesson/url.js';
 import { collectPageErrors } from './page-errors.js';
 import { withTimeout, settleWithin } from './timeout.js';
 
@@ -18,13 +19,9 @@ function formatErrors(list) {
   return list.map((e) => `  - ${e}`).join('\n');
 }
 
-/** Builds `${baseUrl}/${path}?size=512x512&ui=0&...params`; params override the defaults. */
+/** `${baseUrl}/${path}?size=512x512&ui=0&...params`: the tools' defaults, which params override. */
 export function pageUrl(baseUrl, pagePath, params = {}) {
-  const query = new URLSearchParams();
-  for (const [key, value] of Object.entries({ ...DEFAULT_PARAMS, ...params })) {
-    if (value !== undefined && value !== null) query.set(key, String(value));
-  }
-  return `${baseUrl}/${pagePath.replace(/^\/+/, '')}?${query}`;
+  return lessonUrl(baseUrl, pagePath, { ...DEFAULT_PARAMS, ...params });
 }
 
 // One browser context per browser, shared by the pages opened in it: each page is a fresh

@@ -10,6 +10,8 @@
 // where `log2` is set), exactly as the URL carries them; toUniform() turns them into what the
 // shader receives.
 
+import { parseSize } from '../lesson/url.js';
+
 export const bool = { parse: (s) => s === '1' || s === 'true', format: (v) => (v ? '1' : '0') };
 export const text = { parse: (s) => s, format: (v) => v };
 export const number = { parse: Number, format: (v) => String(Number(v.toPrecision(6))) };
@@ -36,13 +38,11 @@ const lightList = {
   expected: 'a non-empty list of { position: [x, y, z], color: [r, g, b] }',
 };
 /** WxH in pixels, e.g. 512x512: the one parser of the size parameter (the tools import it). */
-export function parseSize(s) {
-  const m = /^(\d+)x(\d+)$/.exec(String(s));
-  if (!m) throw new Error(`params: size must be WIDTHxHEIGHT in pixels, e.g. 512x512, got '${s}'`);
-  return [Number(m[1]), Number(m[2])];
-}
 const size = {
-  parse: parseSize,
+  parse: (s) => {
+    const { width, height } = parseSize(s);
+    return [width, height];
+  },
   format: (v) => v.join('x'),
   check: (v) => v === null || (Array.isArray(v) && v.length === 2 && v.every((n) => Number.isInteger(n) && n > 0 && n <= 8192)),
   expected: 'WIDTHxHEIGHT in pixels, e.g. 512x512',

@@ -9,9 +9,10 @@
 // given a mistake.
 import fs from 'node:fs';
 import path from 'node:path';
-import { lessonKey } from '../../js/lessons.js';
-import { compareImages } from '../../handin/metric.js';
-import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
+import { lessonKey } from '../../lesson/pages.js';
+import { compareImages } from '../../lesson/metric.js';
+import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
+import { compiles } from '../../lesson/capture.js';
 import { decodePng } from '../../infra/png.js';
 import { MISTAKES, withMistakes, canPair } from '../mistakes/catalogue.js';
 import { runWorkers } from './render.js';
@@ -69,7 +70,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       lineDelta: { vertex: 0, fragment: 0 },
     };
     const rendered = await worker.renderPage(job, list, {
-      stop: (c) => c.shaderErrors.length > 0 || c.compiled === false || Boolean(c.failure),
+      stop: (c) => !compiles(c) || Boolean(c.failure),
     });
     stats[entries.length === 1 ? 'entryRenders' : 'pairRenders'] += rendered.scenes.filter(Boolean).length;
     if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;

@@ -8,7 +8,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import { LESSONS, lessonKey } from '../../js/lessons.js';
+import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { onlyShadersDiffer } from '../kit/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { openHandin, openInputs, studentSources } from './handins.js';

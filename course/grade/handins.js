@@ -5,11 +5,11 @@
 // composed pages, the student's shaders at their lines) is kept on the hand-in.
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS, SHADER_IDS } from '../../js/lessons.js';
-import { HANDIN_PATTERN, README_PATTERN } from '../../handin/naming.js';
-import { findShaderTags, replaceShaders, unsafeShaderText } from '../../handin/shader-tags.js';
-import { outsideChanges, describeChanges } from '../../handin/line-diff.js';
-import { parseReadme } from '../../handin/readme.js';
+import { LESSONS, SHADER_IDS } from '../../lesson/pages.js';
+import { HANDIN_PATTERN, README_PATTERN } from '../../lesson/naming.js';
+import { findShaderTags, replaceShaders, unsafeShaderText } from '../../lesson/shader-tags.js';
+import { outsideChanges, describeChanges } from '../../lesson/line-diff.js';
+import { parseReadme } from '../../lesson/readme.js';
 import { readKitPages } from '../kit/pages.js';
 import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
 

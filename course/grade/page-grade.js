@@ -1,13 +1,13 @@
 // One lesson page of one hand-in: the student's shaders drawn by a render worker
 // (course/grade/render.js) for every scene, each image compared with the solution's
-// (handin/metric.js), the page's score, and what the page reported, as data:
+// (lesson/metric.js), the page's score, and what the page reported, as data:
 // lab.shaderErrors' { stage, line, message } at the student's own lines, never text matched.
 import fs from 'node:fs';
 import path from 'node:path';
-import { lessonKey } from '../../js/lessons.js';
-import { compareImages, diffImage } from '../../handin/metric.js';
+import { lessonKey } from '../../lesson/pages.js';
+import { compareImages, diffImage } from '../../lesson/metric.js';
 import { decodePng, encodePng } from '../../infra/png.js';
-import { describeShaderError } from '../../handin/capture.js';
+import { compiles, describeShaderError } from '../../lesson/capture.js';
 import { pageScore } from './score.js';
 
 /**
@@ -21,9 +21,6 @@ export function lineMap({ vertex, fragment }) {
   lines[fragment - 1] += '<script type="x-shader/x-fragment" id="fragmentShader">';
   return lines.join('\n');
 }
-
-/** Whether a compile report (render.js) says the shaders compiled and linked. */
-export const compiles = (c) => c.shaderErrors.length === 0 && c.compiled !== false;
 
 const addNew = (list, items) => {
   for (const item of items) if (!list.includes(item)) list.push(item);

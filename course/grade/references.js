@@ -2,15 +2,15 @@
 // same render workers as the hand-ins (course/grade/render.js: one warm page per lesson, a
 // scene per lab.reset), so a correct hand-in matches to the byte. The grader renders them at
 // the start of every run; the kit builder renders the public scenes into the kit for the
-// hand-in page's self-check, with the signatures of the known mistakes (handin/signature.js).
+// hand-in page's self-check, with the signatures of the known mistakes (lesson/signature.js).
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { LESSONS, lessonKey } from '../../js/lessons.js';
+import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { decodePng } from '../../infra/png.js';
-import { describeShaderError } from '../../handin/capture.js';
-import { compareImages } from '../../handin/metric.js';
-import { cellDiffs, encodeCells, CELL } from '../../handin/signature.js';
+import { describeShaderError } from '../../lesson/capture.js';
+import { compareImages } from '../../lesson/metric.js';
+import { cellDiffs, encodeCells, CELL } from '../../lesson/signature.js';
 import { readKitPages } from '../kit/pages.js';
 import { createDiagnosis } from './diagnosis.js';
 import { createWorkers, lessonUrl, runWorkers } from './render.js';
@@ -36,7 +36,7 @@ function problemOf(rendered, scenes) {
 /** The record beside the references of what drew them: { renderer } (handin/app.js reads it). */
 export const MADE_BY = 'made-by.json';
 
-/** The known mistakes' signatures beside the references (handin/signature.js; handin/app.js reads it). */
+/** The known mistakes' signatures beside the references (lesson/signature.js; handin/app.js reads it). */
 export const SIGNATURES = 'mistakes.json';
 
 const round = (x) => Number(x.toPrecision(4));

@@ -4,8 +4,8 @@
 // (course/grade/diagnosis.js), and per scene the reference, the student's render and the
 // difference side by side. Everything from a hand-in is escaped: it is hostile input.
 import path from 'node:path';
-import { lessonKey } from '../../js/lessons.js';
-import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
+import { lessonKey } from '../../lesson/pages.js';
+import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
 import { matchText } from './reason.js';
 
 /** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */

@@ -1,14 +1,14 @@
 // Grading scenes: per lesson page, a list of page states (the URL parameters of js/params.js)
-// with the points each is worth. The public file, handin/scenes.json, ships in the
+// with the points each is worth. The public file, lesson/scenes.json, ships in the
 // student kit (the hand-in page self-checks on it); further files, such as a hidden one kept by
 // the instructor, add scenes. Format: README "Scene files".
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { PARAMS, validate } from '../../js/params.js';
-import { LESSONS, lessonKey } from '../../js/lessons.js';
+import { LESSONS, lessonKey } from '../../lesson/pages.js';
 
-export const DEFAULT_SCENES = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../handin/scenes.json');
+export const DEFAULT_SCENES = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../lesson/scenes.json');
 // Set by the grader for every render, so a scene file must not: the image size is the file's
 // `size`, the panel is hidden and the language fixed so every render is the same.
 const RESERVED = ['size', 'ui', 'lang'];

@@ -3,7 +3,7 @@
 // passed (so partial credit is proportional to the scenes a solution gets right), and the
 // total is the mean of the lesson pages, each page weighing the same.
 import { stringify } from 'csv-stringify/sync';
-import { LESSONS, lessonKey } from '../../js/lessons.js';
+import { LESSONS, lessonKey } from '../../lesson/pages.js';
 
 const round1 = (x) => Math.round(x * 10) / 10;
 

@@ -4,7 +4,7 @@
 // tests/tools/grade.test.js and tests/tools/mistakes.test.js check them; research/bench/grading.js
 // builds a class of hand-ins from both.
 import { zipSync, strToU8 } from 'fflate';
-import { formatReadme } from '../../handin/readme.js';
+import { formatReadme } from '../../lesson/readme.js';
 
 export { applyEdits } from '../mistakes/edits.js';
 
@@ -26,7 +26,7 @@ export const CORRECT_REWRITES = [
   },
 ];
 
-/** The readme a hand-in of group `group` carries (handin/readme.js's format). */
+/** The readme a hand-in of group `group` carries (lesson/readme.js's format). */
 export const readmeFor = (group) =>
   formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' });
 

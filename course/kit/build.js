@@ -6,8 +6,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync } from 'fflate';
-import { PAGES, LESSONS } from '../../js/lessons.js';
-import { blankShaders } from '../../handin/shader-tags.js';
+import { PAGES, LESSONS } from '../../lesson/pages.js';
+import { blankShaders } from '../../lesson/shader-tags.js';
 import { readKitPages } from './pages.js';
 import { importClosure, importMapOf, inlineModules, browserResolver, nodeResolver } from './closure.js';
 import { studentReadme } from './student-readme.js';
@@ -18,7 +18,7 @@ export const KIT_NAME = 'practica03-kit';
 const HANDIN_PAGE = 'handin/index.html';
 // The student's tree: the lesson pages (blanked) and these folders, copied whole. Nothing in them
 // imports outside them (the dependency rules of .dependency-cruiser.cjs).
-export const SHIPPED_FOLDERS = ['js', 'data', 'handin'];
+export const SHIPPED_FOLDERS = ['lesson', 'js', 'data', 'handin'];
 
 function walk(root, rel) {
   const dir = path.join(root, rel);

@@ -3,9 +3,9 @@
 // and a hand-in is always graded against the kit the students got from the same commit.
 import fs from 'node:fs';
 import path from 'node:path';
-import { PAGES } from '../../js/lessons.js';
+import { PAGES } from '../../lesson/pages.js';
 import { stripSolutions } from './markers.js';
-import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
+import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 
 /**
  * { solution: { page: text }, kit: { page: text }, blocks: { page: n } } for every page.

@@ -2,7 +2,7 @@
 // inside the shader tags of a lesson page only, so an edit can never reach the page's
 // JavaScript; a text that is no longer in the shaders is an error, so a change to the lesson
 // pages cannot silently turn a mistake into the solution.
-import { findShaderTags } from '../../handin/shader-tags.js';
+import { findShaderTags } from '../../lesson/shader-tags.js';
 
 /**
  * `html` with `edits` made in the text of its shader tags (every occurrence, in every tag).

@@ -1,8 +1,8 @@
 // The mistakes students make in phong.html (handout, section 3: the Blinn-Phong sum in view
 // space, per fragment, with from_sRGB on the diffuse texture), each as edits of the solution's
-// shader text (course/mistakes/edits.js). `catches`: the public scenes (handin/scenes.json) that
+// shader text (course/mistakes/edits.js). `catches`: the public scenes (lesson/scenes.json) that
 // must fail it in every engine (tests/engines/calibration.test.js), under the limits of a renderer
-// other than the references' too (handin/metric.js); a subtle mistake only the grader's own
+// other than the references' too (lesson/metric.js); a subtle mistake only the grader's own
 // renderer shows has none, and still fails at least two public scenes there
 // (tests/tools/mistakes.test.js).
 

@@ -7,7 +7,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { zipSync } from 'fflate';
-import { HANDIN_PATTERN } from '../../handin/naming.js';
+import { HANDIN_PATTERN } from '../../lesson/naming.js';
 import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
 import { parseSubmissionSegment, inSubmissionFolder, cleanFilename } from './names.js';
 import { damagedDownload } from './damaged.js';

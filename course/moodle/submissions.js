@@ -6,7 +6,7 @@
 // read as a whole stops the grading: what it holds is unknown, so no worksheet can be filled.
 import fs from 'node:fs';
 import path from 'node:path';
-import { HANDIN_PATTERN } from '../../handin/naming.js';
+import { HANDIN_PATTERN } from '../../lesson/naming.js';
 import { openHandins } from '../grade/handins.js';
 import { readBulk, unpackBulk } from './bulk.js';
 import { damagedDownload } from './damaged.js';

@@ -3,8 +3,8 @@
 // skeleton it composed them into (grade()'s kit), so no hand-in is opened again for it.
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS } from '../../js/lessons.js';
-import { findShaderTags } from '../../handin/shader-tags.js';
+import { LESSONS } from '../../lesson/pages.js';
+import { findShaderTags } from '../../lesson/shader-tags.js';
 import { compareHandins } from './compare.js';
 import { similarityHtml } from './report.js';
 

@@ -1,6 +1,6 @@
-// Calibrating the grading metric (handin/metric.js) on every browser engine: the solution,
+// Calibrating the grading metric (lesson/metric.js) on every browser engine: the solution,
 // its correct rewrites (course/grade/variants.js) and every known mistake (course/mistakes/), drawn on the public
-// scenes (handin/scenes.json) in each engine and compared with the references a student's
+// scenes (lesson/scenes.json) in each engine and compared with the references a student's
 // self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
 // scenes meant to catch it; the table says both, per engine, and the margin of the limit.
@@ -10,10 +10,11 @@ import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { openPage, pngBytes } from '../../infra/open-page.js';
 import { ENGINES } from '../../infra/engines.js';
-import { parseSize } from '../../handin/capture.js';
+import { compiles } from '../../lesson/capture.js';
+import { parseSize } from '../../lesson/url.js';
 import { decodePng } from '../../infra/png.js';
-import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
-import { shaderSources } from '../../handin/shader-tags.js';
+import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
@@ -47,7 +48,7 @@ async function drawAll(opened, page, scenes, root) {
     const sources = shaderSources(candidate.html);
     const shaders = { vertex: sources.vertexShader, fragment: sources.fragmentShader, html: candidate.html };
     const compiled = await opened.capture({ shaders, snapshot: false });
-    if (compiled.failure || compiled.shaderErrors.length) {
+    if (compiled.failure || !compiles(compiled)) {
       throw new Error(`calibration: ${page} ${candidate.name} does not compile: ${compiled.failure ?? compiled.shaderErrors[0].message}`);
     }
     renderer = compiled.renderer;
@@ -186,7 +187,7 @@ export function calibrationSummary(rows) {
     );
     const limits = mine[0].limits;
     // How far each page is from its verdict: a correct one passes both limits, a wrong one fails
-    // either (handin/metric.js), so its margin is the larger of its two ratios.
+    // either (lesson/metric.js), so its margin is the larger of its two ratios.
     const below = (r) => Math.min(limits.maxOffShare / r.offShare, limits.maxMeanDiff / r.meanDiff);
     const above = (r) => Math.max(r.offShare / limits.maxOffShare, r.meanDiff / limits.maxMeanDiff);
     return {

@@ -10,7 +10,7 @@ import path from 'node:path';
 import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../js/lessons.js';
+import { LESSONS } from '../../lesson/pages.js';
 import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { sampleTreeCpu } from './process-cpu.js';

@@ -2,7 +2,7 @@
 // run as npm run calibrate): in each engine the solution and its correct rewrites pass every
 // public scene against the Chromium references the self-check ships, and every wrong variant
 // fails each scene meant to catch it, under the limits the self-check applies to that renderer
-// (handin/metric.js limitsFor: the grader's own on the references' renderer, the
+// (lesson/metric.js limitsFor: the grader's own on the references' renderer, the
 // calibrated cross-renderer ones elsewhere). The table goes to tests/output/engines/calibration.md.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
@@ -11,7 +11,7 @@ import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
 import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../research/bench/calibration.js';
-import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../handin/metric.js';
+import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without
 // multisampling and Firefox on llvmpipe. Firefox without multisampling and on softpipe cost about

@@ -1,7 +1,7 @@
 // The self-check where students are: the kit built with its Chromium references, its lesson pages
 // solved, and the hand-in page's full check run in Firefox (infra/firefox.js). Every public
 // scene must match: Firefox is another renderer than the references', so the page holds it to
-// the calibrated cross-renderer limits (handin/metric.js; tests/engines/calibration.test.js
+// the calibrated cross-renderer limits (lesson/metric.js; tests/engines/calibration.test.js
 // shows the wrong variants still fail under them), and says so in each verdict, with the renderer
 // it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (infra/firefox.js).
 import { test, before, after } from 'node:test';
@@ -16,8 +16,8 @@ import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { renderReferenceSet, MADE_BY } from '../../course/grade/references.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../js/lessons.js';
-import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
+import { LESSONS } from '../../lesson/pages.js';
+import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 
 const noFirefox = !engines().includes('firefox') && 'Firefox is not among the engines here (infra/engines.js)';
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-firefox-handin-'));

@@ -1,7 +1,7 @@
 // The page tests' scenes (tests/pages/scenes/) in the second engine: each drawn in Firefox
 // (infra/firefox.js) on a warm page through lab.reset, as in Chromium, checked for NaN speckles
 // and compared with the committed reference, which Chromium made. Another renderer than the
-// reference's is held to the limits calibrated across renderers (handin/metric.js
+// reference's is held to the limits calibrated across renderers (lesson/metric.js
 // OTHER_RENDERER_LIMITS; tests/engines/calibration.test.js), never to the exact rule. The Firefox
 // renders and their difference images go to tests/output/engines/scenes/.
 import { test, before, after } from 'node:test';
@@ -12,7 +12,7 @@ import { engines } from '../../infra/engines.js';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { openPage, urlValues } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../../infra/png.js';
-import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../handin/metric.js';
+import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../lesson/metric.js';
 import { findSpeckles } from '../harness/speckles.js';
 import { SCENES as simpleTexture } from '../pages/scenes/simpleTexture.js';
 import { SCENES as phong } from '../pages/scenes/phong.js';

@@ -1,10 +1,10 @@
 // The second engine: every lesson page in Firefox ESR (headful on Xvfb, Mesa llvmpipe, over
 // WebDriver BiDi: infra/firefox.js) loads without errors and draws its default scene at 256x256,
 // and that render is compared with Chromium's (SwiftShader) by the grading metric
-// (handin/metric.js), as the grader would if a student's page were rendered in Firefox.
+// (lesson/metric.js), as the grader would if a student's page were rendered in Firefox.
 // The off-shares are measurement for the metric's calibration: the limits below hold with a
 // margin of about 3x over what was measured (the numbers are beside each row); ENGINE_SCENES=1
-// also measures every public scene of handin/scenes.json. Figures go to
+// also measures every public scene of lesson/scenes.json. Figures go to
 // tests/output/engines/firefox-vs-chromium.json.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -18,7 +18,7 @@ import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
-import { compareImages } from '../../handin/metric.js';
+import { compareImages } from '../../lesson/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 
 const { PNG } = pngjs;
@@ -155,7 +155,7 @@ test(
   'firefox: every public scene, measured (ENGINE_SCENES=1)',
   { skip: noFirefox || (!process.env.ENGINE_SCENES && 'set ENGINE_SCENES=1 to measure every public scene') },
   async (t) => {
-    const { pages } = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'handin/scenes.json'), 'utf8'));
+    const { pages } = JSON.parse(fs.readFileSync(path.join(REPO_ROOT, 'lesson/scenes.json'), 'utf8'));
     for (const [page, scenes] of Object.entries(pages)) {
       for (const { name, params } of scenes) {
         const { image } = await compareScene(t, page, name, params);

@@ -4,7 +4,7 @@
 //   SwiftShader renders the same bytes on every launch, so any differing pixel is a change. A
 //   tolerance here would hide a stale reference: the old back-face rim (~0.06-0.11% of pixels)
 //   passed the former pixelmatch allowance of 0.1% for months.
-// - the grading metric (handin/metric.js compareImages, default limits), on any other
+// - the grading metric (lesson/metric.js compareImages, default limits), on any other
 //   browser or renderer, whose rasteriser may move anti-aliased edges by a pixel.
 // Synchronous on purpose: a forgotten `await` on an async assertion would let a failing test pass.
 import fs from 'node:fs';
@@ -12,7 +12,7 @@ import path from 'node:path';
 import { AssertionError } from 'node:assert';
 import { fileURLToPath } from 'node:url';
 import { decodePng, encodePng } from '../../infra/png.js';
-import { compareImages, diffImage } from '../../handin/metric.js';
+import { compareImages, diffImage } from '../../lesson/metric.js';
 import { makeRecord, readRecord, writeRecord, staleness, sameMaker, describeMaker, checkMade } from './record.js';
 
 const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');

@@ -24,7 +24,7 @@ import {
 import { openHandin, listHandins, studentSources } from '../../course/grade/handins.js';
 import { lineMap } from '../../course/grade/page-grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { formatReadme } from '../../handin/readme.js';
+import { formatReadme } from '../../lesson/readme.js';
 import { WRITERS, pythonZip, bulkDownload, zipWithSymlink, zipEncrypted, unzipFiles } from '../fixtures/zip-writers.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');

@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import { validateScenes, loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { gradesCsv, CSV_COLUMNS } from '../../course/grade/score.js';
-import { formatReadme } from '../../handin/readme.js';
+import { formatReadme } from '../../lesson/readme.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-cli-'));

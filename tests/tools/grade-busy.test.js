@@ -14,7 +14,7 @@ import { fileURLToPath } from 'node:url';
 import { grade } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../js/lessons.js';
+import { LESSONS } from '../../lesson/pages.js';
 import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -51,7 +51,7 @@ before(async () => {
   assert.deepEqual(
     Object.values(pages).map((l) => l.length),
     Object.values(BUSY_SCENES).map((l) => l.length),
-    'a scene named here is missing from handin/scenes.json',
+    'a scene named here is missing from lesson/scenes.json',
   );
   fs.writeFileSync(SCENES, JSON.stringify({ ...all, pages }));
   CORRECT.forEach((c, i) => {

@@ -21,7 +21,7 @@ import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue
 import { commentLines } from '../../course/feedback/summary.js';
 import { feedbackHtml } from '../../course/feedback/page.js';
 import { strings } from '../../course/feedback/i18n.js';
-import { lessonKey } from '../../js/lessons.js';
+import { lessonKey } from '../../lesson/pages.js';
 import { LIMITS } from '../../course/grade/archive.js';
 import { WRITERS } from '../fixtures/zip-writers.js';
 

@@ -3,11 +3,11 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { unzipSync, strFromU8 } from 'fflate';
-import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../handin/shader-tags.js';
-import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../handin/line-diff.js';
-import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../handin/readme.js';
+import { findShaderTags, blankShaders, replaceShaders, outsideShaders, unsafeShaderText } from '../../lesson/shader-tags.js';
+import { lineChanges, outsideChanges, lineRanges, describeChanges } from '../../lesson/line-diff.js';
+import { readmeProblems, formatReadme, parseReadme, parseHours } from '../../lesson/readme.js';
 import { buildHandin } from '../../handin/bundle.js';
-import { handinFileName, parseGroup } from '../../handin/naming.js';
+import { handinFileName, parseGroup } from '../../lesson/naming.js';
 
 const PAGE = [
   '<html><body>', // 1

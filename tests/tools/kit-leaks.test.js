@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { findLeaks, refuseLeaks } from '../../course/kit/leaks.js';
 import { kitFiles } from '../../course/kit/build.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { LESSONS } from '../../js/lessons.js';
+import { LESSONS } from '../../lesson/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const read = (f) => fs.readFileSync(path.join(ROOT, f), 'utf8');

@@ -10,7 +10,7 @@ import { stripSolutions, MarkerError } from '../../course/kit/markers.js';
 import { importSpecifiers, importClosure, browserResolver, nodeResolver, importMapOf, inlineModules } from '../../course/kit/closure.js';
 import { reachedFiles, kitFiles, buildKit } from '../../course/kit/build.js';
 import { readKitPages, onlyShadersDiffer } from '../../course/kit/pages.js';
-import { PAGES, LESSONS } from '../../js/lessons.js';
+import { PAGES, LESSONS } from '../../lesson/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 

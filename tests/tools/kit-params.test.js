@@ -11,7 +11,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
-import { compareImages } from '../../handin/metric.js';
+import { compareImages } from '../../lesson/metric.js';
 import { startLab } from '../../infra/browser.js';
 import { openPage, pageUrl, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';

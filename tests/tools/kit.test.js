@@ -2,7 +2,7 @@
 // built once into a temporary folder, served by a plain static server (as python3 -m
 // http.server would), its pages load without errors and show the placeholder, and a student
 // who solved the lab fills the hand-in page, downloads the zip, and it grades 100; last, the
-// self-check names the known mistake a failing page looks like (handin/signature.js), from the
+// self-check names the known mistake a failing page looks like (lesson/signature.js), from the
 // signatures the kit ships beside its references, and says nothing of a correct page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -17,8 +17,8 @@ import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
-import { replaceShaders, shaderSources } from '../../handin/shader-tags.js';
-import { lessonKey } from '../../js/lessons.js';
+import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
+import { lessonKey } from '../../lesson/pages.js';
 import { startLab } from '../../infra/browser.js';
 import { openPage, screenshot, labContext } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';

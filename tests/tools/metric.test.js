@@ -1,4 +1,4 @@
-// The grading metric (handin/metric.js, README "Grading metric") on synthetic images.
+// The grading metric (lesson/metric.js, README "Grading metric") on synthetic images.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
@@ -11,7 +11,7 @@ import {
   PIXEL_THRESHOLD,
   MAX_OFF_SHARE,
   MAX_MEAN_DIFF,
-} from '../../handin/metric.js';
+} from '../../lesson/metric.js';
 
 const BG = [112, 112, 128];
 

@@ -1,7 +1,7 @@
 // The catalogue of known mistakes (course/mistakes/), in Chromium on the public scenes at their
 // size: every entry compiles and fails at least two public scenes under the grading metric,
 // among them the scenes meant to catch it (`catches`), and every correct rewrite passes them
-// all; and the self-check's signatures (handin/signature.js, as the kit ships them) name each
+// all; and the self-check's signatures (lesson/signature.js, as the kit ships them) name each
 // entry's own renders as that entry and a correct page as nothing. One page per lesson stays
 // open; each candidate's shaders are swapped in with lab.setShaders and each scene drawn with
 // lab.reset (research/bench/calibration.js drawAll).
@@ -12,11 +12,11 @@ import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, pngBytes } from '../../infra/open-page.js';
 import { decodePng } from '../../infra/png.js';
-import { compareImages } from '../../handin/metric.js';
-import { cellDiffs, decodeSignatures, lookalikes } from '../../handin/signature.js';
+import { compareImages } from '../../lesson/metric.js';
+import { cellDiffs, decodeSignatures, lookalikes } from '../../lesson/signature.js';
 import { signatureFile } from '../../course/grade/references.js';
-import { shaderSources } from '../../handin/shader-tags.js';
-import { LESSONS, lessonKey } from '../../js/lessons.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
+import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';

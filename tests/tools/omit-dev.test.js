@@ -13,7 +13,7 @@ import { spawnSync } from 'node:child_process';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { readKitPages } from '../../course/kit/pages.js';
 import { readmeFor, zipFiles } from '../../course/grade/variants.js';
-import { LESSONS } from '../../js/lessons.js';
+import { LESSONS } from '../../lesson/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-omit-dev-'));

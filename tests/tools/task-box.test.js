@@ -10,7 +10,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { FN_BUILT_INS } from '@shaderfrog/glsl-parser/parser/grammar.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { PAGES } from '../../js/lessons.js';
+import { PAGES } from '../../lesson/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const { kit } = readKitPages(ROOT);

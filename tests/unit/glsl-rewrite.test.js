@@ -7,8 +7,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { rewriteRounding } from '../../research/page/glsl-rewrite.js';
 import { emulateFp16, FP16_PRELUDE } from '../../research/page/fp16-emulation.js';
-import { shaderSources } from '../../handin/shader-tags.js';
-import { PAGES } from '../../js/lessons.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
+import { PAGES } from '../../lesson/pages.js';
 
 // Rounding and literals made visible: R(...) is a rounding, L... a literal the hook saw.
 const HOOKS = { name: 'rewrite-test', round: (c) => `R(${c})`, literal: (t) => `L${t}`, calls: new Set(['sin', 'dot', 'texture']) };

@@ -4,7 +4,8 @@
 // twice or one without a handler.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { KEYS, FOLDERS, parseSize, uniformsOf, toUniform } from '../../js/keys.js';
+import { KEYS, FOLDERS, uniformsOf, toUniform } from '../../js/keys.js';
+import { parseSize } from '../../lesson/url.js';
 import { createSchema } from '../../js/params.js';
 import { HANDLER_NAMES, handlerName } from '../../js/apply.js';
 import { mergePlugin } from '../../js/plugins.js';
@@ -109,6 +110,6 @@ for (const [name, plugin, message] of BAD_PLUGINS) {
 }
 
 test('size is parsed once, as WIDTHxHEIGHT', () => {
-  assert.deepEqual(parseSize('512x256'), [512, 256]);
+  assert.deepEqual(parseSize('512x256'), { width: 512, height: 256 });
   assert.throws(() => parseSize('512'), /size must be WIDTHxHEIGHT/);
 });

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { lintShaders, stripComments } from '../../js/shader-lint.js';
 import { parseInfoLog, scriptTagLine, mapToPage } from '../../js/shader-errors.js';
-import { PAGES, lessonKey } from '../../js/lessons.js';
+import { PAGES, lessonKey } from '../../lesson/pages.js';
 
 const VS = 'varying vec3 vNormal;\nvarying vec2 vUv;\nvoid main() {\n  vUv = uv;\n  gl_Position = vec4(position, 1.0);\n}';
 

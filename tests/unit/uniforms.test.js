@@ -6,9 +6,9 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { KEYS } from '../../js/keys.js';
-import { PAGES, SHADER_IDS } from '../../js/lessons.js';
+import { PAGES, SHADER_IDS } from '../../lesson/pages.js';
 import { createLessonMaterial, declaredUniforms, LIGHTS } from '../../js/material.js';
-import { shaderSources } from '../../handin/shader-tags.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 import { readKitPages } from '../../course/kit/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');

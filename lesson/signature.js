@@ -1,6 +1,6 @@
 // The signature of a known mistake (the course's catalogue, drawn on the public scenes by the kit
 // builder): which scenes it fails and how — per scene its share of pixels off and mean difference
-// against the reference (handin/metric.js), and its difference from the reference averaged over a
+// against the reference (lesson/metric.js), and its difference from the reference averaged over a
 // coarse grid of cells. The hand-in page compares a failing page's own differences with these, so
 // the kit can say which mistake a page looks like while holding neither the mistakes' code nor
 // their images (the images would triple the kit's size).

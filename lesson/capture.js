@@ -8,12 +8,12 @@
 
 export const PNG_PREFIX = 'data:image/png;base64,';
 
-/** 'WxH' -> { width, height }: the one parser of the `size` parameter outside js/ (js/keys.js's). */
-export function parseSize(size) {
-  const match = /^(\d+)x(\d+)$/.exec(String(size));
-  if (!match) throw new Error(`capture: size must be WIDTHxHEIGHT, e.g. 256x256, got ${JSON.stringify(size)}`);
-  return { width: Number(match[1]), height: Number(match[2]) };
-}
+/**
+ * Whether captureLab's result says the page's shaders compiled and linked: no shader error, and
+ * lab.setShaders (when it was asked to) did not answer false. Whether the page started at all is
+ * `failure`'s to say.
+ */
+export const compiles = (capture) => capture.shaderErrors.length === 0 && capture.compiled !== false;
 
 /**
  * captureLab(request, win = the page's global) -> {
@@ -63,7 +63,7 @@ export async function captureLab(request = {}, win = globalThis) {
   result.started = true;
   result.api = { reset: typeof lab.reset === 'function', setShaders: typeof lab.setShaders === 'function' };
   try {
-    // Which rasteriser draws: the self-check's limits depend on it (handin/metric.js limitsFor).
+    // Which rasteriser draws: the self-check's limits depend on it (lesson/metric.js limitsFor).
     const gl = lab.renderer?.getContext?.();
     const info = gl?.getExtension('WEBGL_debug_renderer_info');
     result.renderer = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : null;
