@@ -1,5 +1,5 @@
 // The grader's web server: each hand-in's composed pages under /<id>/, next to the lab's own
-// js/, data/ and node_modules/ from the repository, so a page at /<id>/phong.html loads
+// lesson/, js/, data/ and node_modules/ from the repository, so a page at /<id>/phong.html loads
 // /<id>/js/index.js exactly as the kit's page loads js/index.js. Nothing a student wrote is
 // served except the composed pages (the kit page with the student's shader text).
 import http from 'node:http';
@@ -8,7 +8,7 @@ import path from 'node:path';
 import { resolveRequestPath, mimeType } from '../../infra/static-server.js';
 
 // What a lesson page may load from the repository, besides its own page.
-const SHARED = ['js/', 'data/', 'node_modules/three/', 'node_modules/lil-gui/'];
+const SHARED = ['lesson/', 'js/', 'data/', 'node_modules/three/', 'node_modules/lil-gui/'];
 const SHARED_ID = 'shared';
 
 /**
