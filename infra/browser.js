@@ -9,6 +9,7 @@ import { findChromium, chromiumCandidate } from './chromium.js';
 import { launchFirefox } from './firefox.js';
 import { startServer } from './static-server.js';
 import { settleWithin } from './timeout.js';
+import { reapWithProcess } from './reaper.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 
@@ -37,6 +38,10 @@ const CLOSE_LIMIT_MS = 10_000;
  * Launches headless Chromium (infra/chromium.js findChromium: CHROMIUM_PATH, else Debian's
  * headless shell, else /usr/bin/chromium). `headless: 'shell'` is puppeteer's mode for the
  * headless shell (pptr.dev, "Headless mode"): the old headless, which the shell only has.
+ * The DevTools protocol goes over a pipe (`pipe: true`, Chromium's --remote-debugging-pipe), which
+ * the kernel closes when Node dies however it dies, and Chromium exits when it closes; the
+ * reaper kills the rest of its process group then. Signals are left to the
+ * program: puppeteer's own handlers would close the browser on SIGTERM and carry on without it.
  * @returns {Promise<import('puppeteer-core').Browser>}
  */
 export async function launchBrowser({ executablePath = findChromium(), args = CHROMIUM_ARGS } = {}) {
@@ -49,7 +54,19 @@ export async function launchBrowser({ executablePath = findChromium(), args = CH
   }
   try {
     // defaultViewport null: no Emulation.setDeviceMetricsOverride per page; the window is the viewport.
-    return await puppeteer.launch({ executablePath, args, headless: 'shell', defaultViewport: null, timeout: LAUNCH_TIMEOUT_MS });
+    const browser = await puppeteer.launch({
+      executablePath,
+      args,
+      headless: 'shell',
+      defaultViewport: null,
+      timeout: LAUNCH_TIMEOUT_MS,
+      pipe: true,
+      handleSIGINT: false,
+      handleSIGTERM: false,
+      handleSIGHUP: false,
+    });
+    reapWithProcess(browser.process());
+    return browser;
   } catch (err) {
     throw new Error(
       `browser: could not launch ${executablePath}: ${err.message.split('\n')[0]}\n` +

@@ -11,6 +11,7 @@ import fs from 'node:fs';
 import { spawn } from 'node:child_process';
 import puppeteer from 'puppeteer-core';
 import { settleWithin } from './timeout.js';
+import { reapWithProcess } from './reaper.js';
 
 export const FIREFOX_CANDIDATE = '/usr/bin/firefox-esr';
 export const XVFB = '/usr/bin/Xvfb';
@@ -58,9 +59,11 @@ export function findFirefox(env = process.env) {
   return fs.existsSync(FIREFOX_CANDIDATE) ? FIREFOX_CANDIDATE : null;
 }
 
-// Every child this module starts, killed when Node exits however it exits, so a failed test
-// file never leaves an Xvfb or a Firefox behind ('exit' handlers may only do synchronous work;
-// process.kill is synchronous).
+// Every child this module starts, killed when Node exits: on a normal end by the 'exit' handler
+// ('exit' handlers may only do synchronous work; process.kill is synchronous), and when Node is
+// killed by the reaper, so neither a failed test file nor a cut run leaves an
+// Xvfb or a Firefox behind. Firefox is driven over a WebSocket (puppeteer has no pipe for it),
+// so only the reaper stops it when Node dies.
 const children = new Set();
 process.on('exit', () => {
   for (const child of children) child.kill('SIGKILL');
@@ -70,6 +73,7 @@ export function running() {
   return [...children].filter((child) => child.exitCode === null && child.signalCode === null).map((child) => child.pid);
 }
 function track(child) {
+  reapWithProcess(child);
   children.add(child);
   child.once('exit', () => children.delete(child));
   return child;
@@ -154,6 +158,9 @@ export async function launchFirefox({
       protocolTimeout: timeout,
       // null: puppeteer would otherwise call setViewport on every page; pages are sized by `size=`.
       defaultViewport: null,
+      handleSIGINT: false,
+      handleSIGTERM: false,
+      handleSIGHUP: false,
       extraPrefsFirefox: { ...FIREFOX_PREFS, ...FIREFOX_GL[gl].prefs, ...prefs },
     });
   } catch (err) {

@@ -1,18 +1,16 @@
 #!/usr/bin/env node
-// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
-// With --worksheet, or a zip that may hold several hand-ins among HANDINS (Moodle's "Download all
-// submissions", or one cut short), through the Moodle adapter (course/moodle/roundtrip.js); else
-// straight to the grader.
-// Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
-import os from 'node:os';
+// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en] [--fresh]
+// Grades a class (course/run.js) and says where the results are. Cut (Ctrl-C, SIGTERM, a closed
+// terminal), it exits at once; run the same command again and it goes on where it stopped.
+// Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments,
+// 128 + the signal's number when cut.
+import os, { constants } from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
-import { LANGS } from '../course/feedback/i18n.js';
-import { DEFAULT_SCENES } from '../course/grade/scenes.js';
-import { progressReporter } from '../course/grade/progress.js';
+import { gradeClass, LANGS, progressReporter } from '../course/run.js';
 
 const USAGE =
-  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
+  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en] [--fresh]';
 const OPTIONS = {
   out: { type: 'string', default: 'grading' },
   scenes: { type: 'string', multiple: true },
@@ -20,6 +18,7 @@ const OPTIONS = {
   timeout: { type: 'string', default: '30' },
   worksheet: { type: 'string' },
   lang: { type: 'string', default: 'es' },
+  fresh: { type: 'boolean', default: false },
   help: { type: 'boolean', short: 'h' },
 };
 const fail = (message, code) => {
@@ -47,53 +46,42 @@ if (
 ) {
   fail(`give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out\n${USAGE}`, 2);
 }
+// Cut: exit now (the browsers go with this process); what was finished waits in OUT.partial.
+for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) {
+  process.once(signal, () => {
+    console.error(
+      `\ngrade: cut by ${signal}; ${v.out} is not written. Run the same command again to go on where it stopped (--fresh starts over)`,
+    );
+    process.exit(128 + constants.signals[signal]);
+  });
+}
 const started = Date.now();
 const reporter = progressReporter({ tty: process.stderr.isTTY, write: (text) => process.stderr.write(text) });
-const options = {
-  out,
-  sceneFiles: v.scenes ?? [DEFAULT_SCENES],
-  jobs,
-  timeoutMs: timeout * 1000,
-  onProgress: (event) => reporter.update(event),
-};
 try {
-  // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(
-    ['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map(
-      (m) => import(m),
-    ),
-  );
-  const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
-  let rows;
-  let moodle;
-  // A refused zip may be a download cut short: the adapter then stops (course/moodle/damaged.js).
-  const damaged = opened?.handins.some((h) => h.rejected) ? (await import('../course/moodle/damaged.js')).damagedDownload : () => null;
-  if (v.worksheet || opened.handins.some((h) => h.bundle || (h.rejected && damaged(h.file, h.rejected)))) {
-    const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
-    ({ rows, moodle } = await gradeForMoodle({ inputs: positionals, opened, worksheet: v.worksheet ?? null, lang: v.lang, ...options }));
-  } else {
-    const result = await grade({ opened, ...options });
-    const name = (g) => path.basename(g.file);
-    rows = result.rows;
-    moodle = {
-      similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }),
-      feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }),
-      notes: [],
-      unmatched: [],
-    };
-  }
+  const { rows, outputs } = await gradeClass({
+    inputs: positionals,
+    out,
+    sceneFiles: v.scenes,
+    jobs,
+    timeoutMs: timeout * 1000,
+    worksheet: v.worksheet ?? null,
+    lang: v.lang,
+    fresh: v.fresh,
+    onProgress: (event) => reporter.update(event),
+  });
   if (process.stderr.isTTY) process.stderr.write('\n');
   const each = reporter.secondsPerHandin();
+  const shown = (file) => path.relative(process.cwd(), file) || '.';
   console.log(
-    `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${v.out}/grades.csv, ${v.out}/report.html, ${moodle.similarity}`,
+    `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${[outputs.grades, outputs.report, outputs.similarity].map(shown).join(', ')}`,
   );
-  for (const note of moodle.notes) console.log(`note: ${note}`);
-  if (moodle.worksheet)
+  for (const note of outputs.notes) console.log(`note: ${note}`);
+  if (outputs.worksheet)
     console.log(
-      `worksheet: ${moodle.worksheet} (${moodle.filled} grades filled, ${moodle.kept} left as they were); feedback for Moodle: ${moodle.feedback}`,
+      `worksheet: ${shown(outputs.worksheet)} (${outputs.filled} grades filled, ${outputs.kept} left as they were); feedback for Moodle: ${shown(outputs.feedback)}`,
     );
-  else console.log(`feedback pages: ${moodle.feedback} (give --worksheet for the zip Moodle uploads)`);
-  for (const file of moodle.unmatched) console.log(`not on the worksheet: ${file}`);
+  else console.log(`feedback pages: ${shown(outputs.feedback)} (give --worksheet for the zip Moodle uploads)`);
+  for (const file of outputs.unmatched) console.log(`not on the worksheet: ${file}`);
 } catch (err) {
   if (process.stderr.isTTY) process.stderr.write('\n');
   fail(err.message, 1);

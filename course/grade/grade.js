@@ -2,7 +2,8 @@
 // References are rendered first from the solution pages; then each hand-in's pages, several
 // hand-ins at a time, one per render worker (course/grade/render.js: a browser each, one warm
 // page per lesson); last the control, the solution's pages graded as one more hand-in through
-// the same path, which must score 100 on every scene or no grades are written.
+// the same path, which must score 100 on every scene or no grades are written. With `records`, each
+// hand-in finished is recorded and a run started again reuses it (course/grade/resume.js).
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -20,6 +21,7 @@ import { totalScore, gradesCsv } from './score.js';
 import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
+import { graderVersion, openRecords, runIdentity } from './resume.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
@@ -30,9 +32,17 @@ const CONTROL_ID = 'control';
  * becomes the row's reason). `sources`, the student's shaders, are kept for course/similarity/.
  */
 async function gradeHandin(ctx, worker, handin, id) {
-  const relative = path.relative(process.cwd(), handin.file);
-  const display = relative && !relative.startsWith('..') ? relative : handin.file;
-  const graded = { id, file: display, group: null, rejected: '', warnings: [], readme: null, pages: {}, total: 0, reason: '' };
+  const graded = {
+    id,
+    file: ctx.shownAs(handin.file),
+    group: null,
+    rejected: '',
+    warnings: [],
+    readme: null,
+    pages: {},
+    total: 0,
+    reason: '',
+  };
   try {
     if (handin.crashed) throw new Error(handin.crashed);
     Object.assign(graded, { group: handin.group, rejected: handin.rejected, warnings: handin.warnings, readme: handin.readme });
@@ -52,7 +62,7 @@ async function gradeHandin(ctx, worker, handin, id) {
         composedFile,
         id,
         out: ctx.out,
-        kitUrl: lessonUrl(`${ctx.server.url}/${ctx.mounts[page]}`, page, ctx.scenes.size),
+        kitUrl: ctx.pageUrl(page),
         scenes: ctx.scenes.pages[lessonKey(page)],
         references: ctx.references[page],
         diagnose: ctx.diagnosis && (({ scenes, images }) => ctx.diagnosis.diagnose({ page, scenes, images, worker })),
@@ -86,17 +96,27 @@ function checkControl(control, lessons) {
   }
 }
 
+/** A hand-in's file as grades.csv names it: relative to the working folder when inside it. */
+export function relativeToCwd(file) {
+  const relative = path.relative(process.cwd(), file);
+  return relative && !relative.startsWith('..') ? relative : file;
+}
+
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose })
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, records, shownAs })
  * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
  * composed pages, and removes it. `timeoutMs` bounds a step that runs a student's shaders
  * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
- * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
+ * onProgress({ done, total, reused, file, total100, elapsedMs }) after the references and each hand-in
+ * (`reused`: how many of `done` were finished by an earlier run and not graded again).
  * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
- * `diagnosis` returns what it drew); no grade depends on it.
+ * `diagnosis` returns what it drew); no grade depends on it. `records` (default none): the folder
+ * where each hand-in finished is recorded, and an earlier run's records are reused from; their
+ * images are in out/images. `shownAs(file)`: the name grades.csv gives a hand-in's file (default:
+ * relative to the working folder). `lang` goes to the report.
  */
 export async function grade({
   inputs,
@@ -110,6 +130,9 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  records = null,
+  shownAs = relativeToCwd,
+  lang = 'en',
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -145,30 +168,59 @@ export async function grade({
         ),
       );
     }
-    // Each worker opens the pages it lacks now, so the start-up is over before the first hand-in.
-    const kitUrl = (p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size);
-    await Promise.all(workers.map((w) => w.warm(lessons.map(kitUrl))));
+    // The page each lesson's hand-ins are drawn on, the one the mistakes are drawn on too. Each
+    // worker opens the pages it lacks now, so the start-up is over before the first hand-in.
+    const pageUrl = (p) => lessonUrl(`${server.url}/${mounts[p]}`, p, scenes.size);
+    await Promise.all(workers.map((w) => w.warm(lessons.map(pageUrl))));
     // The catalogue of known mistakes, drawn on the pages the hand-ins are drawn on when a page of
     // its lesson first fails.
-    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) : null;
+    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl }) : null;
+    const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
     const graded = new Array(handins.length);
-    let done = 0;
+    const restartsOf = new Array(handins.length).fill(0);
+    const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
+    // What an earlier run of the same grading finished, under this run's identity.
+    const store = records
+      ? openRecords({ dir: records, out, identity: runIdentity({ version: graderVersion(root), scenes, references, timeoutMs, diagnose }) })
+      : null;
+    const found = handins.map((h) => store?.find(h, shownAs(h.file)) ?? { key: null, record: null });
+    const reusedAt = found.flatMap(({ record }, i) => (record ? [i] : []));
+    if (store) {
+      const adopted = store.adopt(reusedAt.map((i) => ({ record: found[i].record, id: ids[i] })));
+      reusedAt.forEach((i, n) => ([graded[i], restartsOf[i]] = [adopted[n].graded, adopted[n].restarts]));
+    }
+    let done = reusedAt.length;
     let control = null;
-    onProgress({ done, total: handins.length, file: null, elapsedMs: Date.now() - started });
-    const ctx = { server, kit, scenes, references, out, work, lessons, mounts, diagnosis };
+    let controlRestarts = 0;
+    const progress = { total: handins.length, reused: reusedAt.length };
+    onProgress({ done, ...progress, file: null, elapsedMs: Date.now() - started });
+    const ctx = { server, kit, scenes, references, out, work, lessons, pageUrl, diagnosis, shownAs };
     // The control goes last, so it is drawn on pages that already graded others: a state one
     // hand-in left behind would show in it.
-    const queue = [...handins, await openHandin(writeControl(work, solution, lessons), kit)];
-    await runWorkers(queue, workers, async (handin, i, worker) => {
-      if (i === handins.length) {
-        control = await gradeHandin(ctx, worker, handin, CONTROL_ID);
+    const todo = handins.flatMap((h, i) => (found[i].record ? [] : [i]));
+    const queue = [...todo, 'control'];
+    const controlHandin = await openHandin(writeControl(work, solution, lessons), kit);
+    await runWorkers(queue, workers, async (i, _, worker) => {
+      const before = worker.restarts;
+      if (i === 'control') {
+        control = await gradeHandin(ctx, worker, controlHandin, CONTROL_ID);
+        controlRestarts = worker.restarts - before;
         return;
       }
-      graded[i] = await gradeHandin(ctx, worker, handin, `h${String(i + 1).padStart(3, '0')}`);
+      graded[i] = await gradeHandin(ctx, worker, handins[i], ids[i]);
       graded[i].reason = reasonOf(graded[i]);
-      onProgress({ done: ++done, total: handins.length, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
+      restartsOf[i] = worker.restarts - before;
+      // A crash may be this machine's, not the hand-in's: never recorded, so tried again next run.
+      if (!graded[i].rejected.startsWith('grader crashed')) store?.save(found[i].key, { graded: graded[i], restarts: restartsOf[i] });
+      onProgress({ done: ++done, ...progress, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
     });
-    checkControl(control, lessons);
+    try {
+      checkControl(control, lessons);
+    } catch (err) {
+      // What this run finished is not to be trusted either: the next run grades it all again.
+      if (records) fs.rmSync(records, { recursive: true, force: true });
+      throw err;
+    }
     const rows = graded.map((g) => ({
       file: g.file,
       group: g.group,
@@ -176,9 +228,10 @@ export async function grade({
       reason: g.reason,
       pages: Object.fromEntries(LESSONS.map((p) => [lessonKey(p), g.pages[p]?.score ?? 0])),
     }));
-    const restarts = workers.reduce((n, w) => n + w.restarts, 0);
+    // Counted per hand-in, so a run started again reports what an uncut one would.
+    const restarts = restartsBefore + controlRestarts + restartsOf.reduce((a, b) => a + b, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
+    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, lang }));
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
     return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit, diagnosis: diagnosis?.stats ?? null };
   } finally {

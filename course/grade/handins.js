@@ -3,6 +3,7 @@
 // ONLY the text of the student's shader tags), so no student JavaScript ever runs. Each file is
 // listed, read and opened here once per grading; what the rest of a grading needs of it (the
 // composed pages, the student's shaders at their lines) is kept on the hand-in.
+import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, SHADER_IDS } from '../../lesson/pages.js';
@@ -81,7 +82,8 @@ function preparePage(page, text, kitPage) {
 }
 
 /**
- * Opens one hand-in file. Returns { file, group, rejected (reason or ''), warnings, pages:
+ * Opens one hand-in file. Returns { file, digest (SHA-256 of its bytes, null when too large to
+ * read), group, rejected (reason or ''), warnings, pages:
  * { 'phong.html': { problem } | { composed, lineDelta, changes } }, readme: { text, fields } | null }.
  * Never rejects for a bad hand-in: a refusal is a `rejected` reason for the grades row. A zip
  * that may hold several hand-ins (over the limits, no lesson page, zips or several folders in
@@ -89,7 +91,7 @@ function preparePage(page, text, kitPage) {
  * stopped), so an adapter that unpacks such downloads (course/moodle/) need not read it again.
  */
 export async function openHandin(file, kitPages, limits = LIMITS) {
-  const result = { file, group: null, rejected: '', warnings: [], pages: {}, readme: null };
+  const result = { file, digest: null, group: null, rejected: '', warnings: [], pages: {}, readme: null };
   const bundle = (bytes, listing) => Object.defineProperty(result, 'bundle', { value: { bytes, listing }, configurable: true });
   const nameMatch = HANDIN_PATTERN.exec(path.basename(file));
   if (nameMatch) result.group = Number(nameMatch[1]);
@@ -101,6 +103,7 @@ export async function openHandin(file, kitPages, limits = LIMITS) {
       throw new ArchiveError(`file is ${size} bytes, more than the ${limits.maxArchiveBytes} allowed`, { limit: true });
     }
     const bytes = new Uint8Array(fs.readFileSync(file));
+    result.digest = crypto.createHash('sha256').update(bytes).digest('hex');
     if (!looksLikeZip(bytes)) throw new ArchiveError('not a zip file');
     // listZip leaves out directories and macOS Finder metadata (__MACOSX/, ._*, .DS_Store).
     const listing = await listZip(bytes, limits).catch((err) => {

@@ -7,20 +7,25 @@ const clock = (s) => (s >= 90 ? `${Math.floor(s / 60)} min ${String(Math.round(s
 
 /**
  * progressReporter({ tty, write, now }) -> { update(event), secondsPerHandin() }.
- * update takes grade()'s onProgress events ({ done, total, file, total100 }); the first one
- * (done 0) comes once the references are drawn and starts the clock.
+ * update takes grade()'s onProgress events ({ done, total, reused, file, total100 }); the first
+ * one comes once the references are drawn and starts the clock; `reused`, the hand-ins an earlier
+ * run of the same grading finished, count as done and not in the time per hand-in.
  */
 export function progressReporter({ tty = false, write, now = () => Date.now() }) {
   let started = null;
   let done = 0;
+  let reused = 0;
   return {
     update(event) {
-      started ??= now();
-      done = event.done;
+      if (started === null) [started, reused] = [now(), event.reused ?? 0];
+      done = event.done - reused;
       const spent = (now() - started) / 1000;
-      const last = event.file ? `, last ${event.file.split(/[\\/]/).pop()}: ${event.total100}` : '';
-      const left =
-        event.done > 0 && event.done < event.total ? `, about ${clock((spent / event.done) * (event.total - event.done))} left` : '';
+      const last = event.file
+        ? `, last ${event.file.split(/[\\/]/).pop()}: ${event.total100}`
+        : reused
+          ? `, ${reused} reused from the run cut before`
+          : '';
+      const left = done > 0 && event.done < event.total ? `, about ${clock((spent / done) * (event.total - event.done))} left` : '';
       const line = `grading: ${event.done}/${event.total} hand-ins${last}${left}`;
       write(tty ? `\r\x1b[K${line}` : `${line}\n`);
     },

@@ -1,27 +1,22 @@
-// The instructor's Moodle round trip at the edge of the grader (course/grade/grade.js). Before
+// The instructor's Moodle round trip, at the edge of a class's grading (course/run.js). Before
 // grading: the worksheet read (so a wrong one fails in a second, not after the renders) and
-// Moodle's "Download all submissions" zips turned into hand-ins with their submissions
-// (course/moodle/submissions.js). After, from the grader's results: grading/similarity.html with
-// each hand-in named by its people, the grading worksheet filled (grading/worksheet.csv), and the
-// feedback pages for "Upload multiple feedback files in a zip" (grading/feedback.zip and
-// grading/feedback/). Nothing is opened again: the grader returns what it opened. A hand-in the
-// download did not give back (course/moodle/submissions.js) gets no grade and a comment that
-// does not blame the student (course/moodle/comment.js).
+// Moodle's "Download all submissions" zips turned into hand-ins with their submissions. After,
+// from the grader's results: each hand-in named by its people (for the similarity page and the
+// feedback), the grading worksheet filled (grading/worksheet.csv), and the feedback pages for
+// "Upload multiple feedback files in a zip" (grading/feedback.zip and grading/feedback/). Nothing
+// is opened again: the grader returns what it opened. A hand-in the download did not give back
+// gets no grade and a comment that does not blame the student.
 import fs from 'node:fs';
 import path from 'node:path';
-import { grade as runGrader, REPO_ROOT } from '../grade/grade.js';
-import { openInputs } from '../grade/handins.js';
-import { strings } from '../feedback/i18n.js';
 import { feedbackHtml } from '../feedback/page.js';
-import { writeFeedbackPages } from '../feedback/write.js';
-import { writeSimilarity } from '../similarity/write.js';
 import { expandBulks } from './submissions.js';
 import { readWorksheet, writeWorksheet, gradeCell } from './worksheet.js';
 import { matchParticipants } from './match.js';
 import { commentHtml, severalHtml, unreadHtml, unreadReason } from './comment.js';
 import { writeFeedbackFiles } from './feedback-files.js';
 
-function readSheet(worksheet) {
+/** The grading worksheet at `worksheet`, read and checked (course/moodle/worksheet.js). */
+export function readSheet(worksheet) {
   let bytes;
   try {
     bytes = fs.readFileSync(worksheet);
@@ -78,49 +73,31 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
 }
 
 /**
- * gradeForMoodle({ inputs | opened, out, worksheet, lang, ...grade() options }) -> grade()'s
- * result plus `moodle`: { worksheet, feedback, similarity (paths written), filled, kept,
- * unmatched, notes }. `opened`: course/grade/handins.js openInputs()'s, when the caller opened
- * the inputs already (tools/grade.js does, to see whether any is a bulk download).
+ * openMoodle({ opened, sheet, out, lang }) -> { handins, notes, after(result) }. `sheet`: readSheet()'s, or null; `opened`:
+ * course/grade/handins.js openInputs()'s; `handins` are its hand-ins with each bulk download
+ * unpacked into out/moodle/submissions/, for the grader; `notes` what the instructor is told
+ * about the download. after(grade()'s result) -> { label(graded) (the people a hand-in is
+ * for, else its submission folder or file), fill() } where fill() writes the worksheet and the
+ * feedback zip and returns { worksheet, feedback, filled, kept, unmatched }, or is null without
+ * a worksheet (a folder's number may then be a group's: there is nothing to upload).
  */
-export async function gradeForMoodle({
-  inputs,
-  opened = null,
-  out = 'grading',
-  worksheet = null,
-  lang = 'es',
-  root = REPO_ROOT,
-  grade = runGrader,
-  ...options
-}) {
-  strings(lang);
-  out = path.resolve(out);
-  if (worksheet && path.resolve(worksheet) === path.join(out, 'worksheet.csv')) {
-    throw new Error(`roundtrip: the worksheet ${worksheet} would be overwritten by the filled one; keep the download outside ${out}`);
-  }
-  const sheet = worksheet ? readSheet(worksheet) : null;
-  opened ??= await openInputs(inputs, root);
+export async function openMoodle({ opened, sheet = null, out, lang }) {
   fs.mkdirSync(out, { recursive: true });
   const { handins, submissions, notes } = await expandBulks(opened.handins, path.join(out, 'moodle', 'submissions'), opened.pages.kit);
-  const result = await grade({ ...options, opened: { pages: opened.pages, handins }, out, root });
-  const graded = result.graded.map((g, i) => ({ graded: g, file: path.resolve(g.file), submission: submissions[i] }));
-
-  // Each hand-in labelled by its people when the worksheet knows them, else by its folder or file.
-  const match = sheet ? matchParticipants(graded, sheet) : null;
-  const peopleOf = new Map();
-  for (const [, list] of match?.byParticipant ?? [])
-    for (const h of list)
-      peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
-  const byGraded = new Map(graded.map((h) => [h.graded, h]));
-  const label = (g) =>
-    (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
-  const similarity = writeSimilarity({ out, graded: result.graded, kit: result.kit, label });
-
-  const moodle = { similarity, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };
-  if (!sheet) {
-    // Without the worksheet a folder's number may be a group's, not a participant's: no upload zip.
-    moodle.feedback = writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang, people: (g) => [label(g)] });
-    return { ...result, moodle };
-  }
-  return { ...result, moodle: { ...moodle, ...fillWorksheet({ sheet, match, peopleOf, out, lang }) } };
+  return {
+    handins,
+    notes,
+    after(result) {
+      const graded = result.graded.map((g, i) => ({ graded: g, file: path.resolve(g.file), submission: submissions[i] }));
+      const match = sheet ? matchParticipants(graded, sheet) : null;
+      const peopleOf = new Map();
+      for (const [, list] of match?.byParticipant ?? [])
+        for (const h of list)
+          peopleOf.set(h.graded, [...(peopleOf.get(h.graded) ?? []), h.person.fullname || `Participant ${h.person.participantId}`]);
+      const byGraded = new Map(graded.map((h) => [h.graded, h]));
+      const label = (g) =>
+        (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
+      return { label, fill: sheet ? () => fillWorksheet({ sheet, match, peopleOf, out, lang }) : null };
+    },
+  };
 }

@@ -24,7 +24,7 @@ import { targetsOf, worksheetPeople } from '../../course/moodle/match.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { compareHandins } from '../../course/similarity/compare.js';
 import { similarityHtml } from '../../course/similarity/report.js';
-import { gradeForMoodle } from '../../course/moodle/roundtrip.js';
+import { gradeClass } from '../../course/run.js';
 import { importableModified } from '../../course/moodle/dates.js';
 import { damagedDownload, DamagedDownloadError } from '../../course/moodle/damaged.js';
 import { unreadHtml } from '../../course/moodle/comment.js';
@@ -485,7 +485,7 @@ describe('the round trip in Chromium', () => {
       };
       let result;
       try {
-        result = await gradeForMoodle({
+        result = await gradeClass({
           inputs: [bulkFile],
           out,
           worksheet: sheetFile,
@@ -640,10 +640,10 @@ describe('the round trip in Chromium', () => {
     assert.doesNotMatch(row.reason, /not a zip file/);
     assert.ok(!fs.existsSync(path.resolve(row.file)), 'no empty file written in its place');
     assert.ok(
-      result.moodle.notes.some((n) =>
+      result.outputs.notes.some((n) =>
         /^Tomás Vera_3002_assignsubmission_file\/VID_practica03_Grupo22\.zip: could not be read from the download/.test(n),
       ),
-      result.moodle.notes.join('\n'),
+      result.outputs.notes.join('\n'),
     );
     const csv = fs.readFileSync(path.join(out, 'grades.csv'), 'utf8');
     assert.match(csv, /could not be read from the download/);

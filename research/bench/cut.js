@@ -1,0 +1,113 @@
+// A grading run cut and started again (npm run bench:cut, tools/bench-cut.js; course/grade/README.md,
+// "A run cut short"): `npm run grade` on a class, uncut and timed; then, for each signal and each
+// point of the cut, the same command over a folder holding a previous run, cut there, checked (no
+// process of the run left a few seconds later, the output folder not showing the previous run),
+// started again, timed and compared byte for byte with the uncut run. Then a hand-in changed
+// between a cut and its resume, and --fresh. The run's processes are found two ways: the
+// descendants of the grader when it is cut, and every process whose environment carries the
+// run's mark (a browser forked after the count, or re-parented once the grader died).
+import { spawn } from 'node:child_process';
+import crypto from 'node:crypto';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const GRADE = path.join(ROOT, 'tools', 'grade.js');
+const MARK = 'SHADER_LAB_RUN';
+
+function readProc(pid, file) {
+  try {
+    return fs.readFileSync(`/proc/${pid}/${file}`);
+  } catch {
+    return null;
+  }
+}
+const pids = () => fs.readdirSync('/proc').filter((name) => /^\d+$/.test(name));
+// A zombie has exited; only its parent has not read its status yet.
+const alive = (pid) => {
+  const stat = readProc(pid, 'stat')?.toString();
+  return Boolean(stat) && stat.slice(stat.lastIndexOf(')') + 2, stat.lastIndexOf(')') + 3) !== 'Z';
+};
+
+/** Every live process below `root` (not itself). */
+export function descendants(root) {
+  const children = new Map();
+  for (const pid of pids()) {
+    const stat = readProc(pid, 'stat')?.toString();
+    if (!stat) continue;
+    const ppid = stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1];
+    if (!children.has(ppid)) children.set(ppid, []);
+    children.get(ppid).push(pid);
+  }
+  const found = [];
+  const walk = (pid) => (children.get(pid) ?? []).forEach((c) => (found.push(c), walk(c)));
+  walk(String(root));
+  return found.filter(alive);
+}
+
+/** Every live process whose environment holds MARK=`token`. */
+export function marked(token) {
+  const needle = Buffer.from(`${MARK}=${token}\0`);
+  return pids().filter((pid) => readProc(pid, 'environ')?.includes(needle) && alive(pid));
+}
+
+/** `pid`'s command name, for the message naming a process left behind. */
+const nameOf = (pid) => readProc(pid, 'comm')?.toString().trim() ?? '?';
+
+/**
+ * Runs `npm run grade` with `args` in `cwd`. `cut`: { done, signal } sends `signal` once the
+ * progress says `done` hand-ins are finished. Resolves { code, signal, seconds, reused, stderr,
+ * left (processes of the run alive `settleMs` after the cut: [{ pid, name }]), outMissing }.
+ */
+export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
+  const token = crypto.randomUUID();
+  const started = Date.now();
+  const child = spawn(process.execPath, [GRADE, ...args], {
+    cwd,
+    env: { ...process.env, [MARK]: token },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let stderr = '';
+  let reused = null;
+  let seen = [];
+  let cutting = null;
+  child.stdout.resume();
+  child.stderr.setEncoding('utf8');
+  child.stderr.on('data', (text) => {
+    stderr += text;
+    for (const [, done] of text.matchAll(/^grading: (\d+)\/\d+ hand-ins/gm)) {
+      reused ??= Number(/reused from the run cut before/.test(text) ? done : 0);
+      if (cut && !cutting && Number(done) >= cut.done) {
+        seen = descendants(child.pid);
+        cutting = Date.now();
+        child.kill(cut.signal);
+      }
+    }
+  });
+  return new Promise((resolve) => {
+    child.on('exit', async (code, signal) => {
+      const seconds = (Date.now() - started) / 1000;
+      let left = [];
+      if (cutting) {
+        await new Promise((r) => setTimeout(r, Math.max(0, cutting + settleMs - Date.now())));
+        left = [...new Set([...seen.filter(alive), ...marked(token)])].map((pid) => ({ pid, name: nameOf(pid) }));
+      }
+      resolve({ code, signal, seconds, reused, stderr, left, cutAt: cutting ? cutting - started : null, processes: seen.length });
+    });
+  });
+}
+
+/** The files a grading publishes that must not depend on how often it was cut. */
+export function outputsOf(out) {
+  const files = ['grades.csv', 'report.html', 'similarity.html'];
+  const feedback = path.join(out, 'feedback');
+  if (fs.existsSync(feedback)) files.push(...fs.readdirSync(feedback).map((f) => path.join('feedback', f)));
+  return Object.fromEntries(files.map((f) => [f, fs.existsSync(path.join(out, f)) ? fs.readFileSync(path.join(out, f)) : null]));
+}
+
+/** The names of the outputs of `a` and `b` that differ (or exist in one only). */
+export function differing(a, b) {
+  const names = new Set([...Object.keys(a), ...Object.keys(b)]);
+  return [...names].filter((n) => !(a[n] && b[n] && a[n].equals(b[n])));
+}
