@@ -181,7 +181,11 @@ export async function grade({
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
     // What an earlier run of the same grading finished, under this run's identity.
     const store = records
-      ? openRecords({ dir: records, out, identity: runIdentity({ version: graderVersion(root), scenes, references, timeoutMs, diagnose }) })
+      ? openRecords({
+          dir: records,
+          out,
+          identity: runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose }),
+        })
       : null;
     const found = handins.map((h) => store?.find(h, shownAs(h.file)) ?? { key: null, record: null });
     const reusedAt = found.flatMap(({ record }, i) => (record ? [i] : []));

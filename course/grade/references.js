@@ -112,8 +112,8 @@ export async function renderReferenceSet({ root, sceneFiles, dir, jobs = 2, time
     const refs = await renderReferences({ workers, server, root, scenes, lessons, dir, keep: true });
     const { solution, kit } = readKitPages(root);
     // The mistakes are transforms of the solution page, so they are drawn on it.
-    const kitUrl = (p) => lessonUrl(`${server.url}/ref`, p, scenes.size);
-    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl });
+    const solutionUrl = (p) => lessonUrl(`${server.url}/ref`, p, scenes.size);
+    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl: solutionUrl });
     await diagnosis.render(workers);
     fs.writeFileSync(path.join(dir, SIGNATURES), `${JSON.stringify(signatureFile(await diagnosis.drawn(), refs))}\n`);
     return Object.values(refs).reduce((n, page) => n + Object.keys(page).length, 0);

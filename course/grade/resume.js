@@ -4,7 +4,7 @@
 // worksheet are written from these alone) beside its images, under a key that holds all a grade
 // depends on:
 //   - the hand-in: its file's bytes and the name it is listed under (the group comes from it);
-//   - the run: the scenes as read, the references' bytes as drawn at the start of this run (so
+//   - the run: the lesson pages (the solution and the kit), the scenes as read, the references' bytes as drawn at the start of this run (so
 //     a changed solution page, mesh, texture or browser draws other references), the time limit
 //     and whether mistakes are named;
 //   - the grader: the bytes of its code and of what it draws with (graderVersion below).
@@ -14,12 +14,12 @@ import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import v8 from 'node:v8';
-import { LESSONS } from '../../lesson/pages.js';
 
 // The code a grade comes from, relative to the repository: the lesson core and the layer every
-// page loads, the browser driver, the grader, the catalogue of mistakes, the pages, the lock file
-// (the three.js the pages draw with).
-const GRADER_FILES = ['lesson', 'js', 'infra', 'course/grade', 'course/mistakes', 'course/kit', 'package-lock.json', ...LESSONS];
+// page loads, the browser driver, the grader, the catalogue of mistakes, the lock file (the
+// three.js the pages draw with). The lesson pages, which the grader has read already, are the
+// run's (runIdentity).
+const GRADER_FILES = ['lesson', 'js', 'infra', 'course/grade', 'course/mistakes', 'course/kit', 'package-lock.json'];
 
 const sha256 = () => crypto.createHash('sha256');
 
@@ -41,9 +41,9 @@ export function graderVersion(root) {
   return hash.digest('hex');
 }
 
-/** The identity of a run: the grader's version, the scenes, the references' bytes and the options that change a grade. */
-export function runIdentity({ version, scenes, references, timeoutMs, diagnose }) {
-  const hash = sha256().update(JSON.stringify({ version, scenes, timeoutMs, diagnose }));
+/** The identity of a run: the grader's version, the lesson pages, the scenes, the references' bytes and the options that change a grade. */
+export function runIdentity({ version, pages, scenes, references, timeoutMs, diagnose }) {
+  const hash = sha256().update(JSON.stringify({ version, pages, scenes, timeoutMs, diagnose }));
   for (const page of Object.keys(references).sort())
     for (const name of Object.keys(references[page]).sort()) hash.update(`${page}/${name}\0`).update(references[page][name].png);
   return hash.digest('hex');

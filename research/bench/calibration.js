@@ -1,5 +1,5 @@
 // Calibrating the grading metric (lesson/metric.js) on every browser engine: the solution,
-// its correct rewrites (course/grade/variants.js) and every known mistake (course/mistakes/), drawn on the public
+// its correct rewrites (course/mistakes/rewrites.js) and every known mistake (course/mistakes/), drawn on the public
 // scenes (lesson/scenes.json) in each engine and compared with the references a student's
 // self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
@@ -16,7 +16,8 @@ import { decodePng } from '../../infra/png.js';
 import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 
 /** The candidates of one lesson page: the solution, then its variants, each with its HTML. */

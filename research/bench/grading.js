@@ -1,6 +1,6 @@
 // The grading benchmark (npm run bench:grading, tools/bench-grading.js): a class of hand-ins
 // built from the solution, each known mistake alone (course/mistakes/) and each correct rewrite
-// (course/grade/variants.js), graded with each --jobs, timed. It reports seconds per hand-in
+// (course/mistakes/rewrites.js), graded with each --jobs, timed. It reports seconds per hand-in
 // and per render, the start-up (browsers, references, the catalogue) apart from the per-hand-in
 // cost, the projection for 100 hand-ins, and the load average, since a busy machine is slower;
 // and the confusion table of the diagnosis: what each hand-in's pages were named as.
@@ -11,7 +11,10 @@ import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { zipSync, strToU8 } from 'fflate';
+import { formatReadme } from '../../lesson/readme.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { sampleTreeCpu } from './process-cpu.js';
 
@@ -30,6 +33,12 @@ export const CLASS_KINDS = [
   })),
 ];
 
+/** A hand-in zip of `pages` ({ name: text }) with group `group`'s readme, as the hand-in page makes it. */
+const handinZip = (pages, group) => {
+  const readme = formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' });
+  return zipSync(Object.fromEntries(Object.entries({ ...pages, 'README.md': readme }).map(([k, v]) => [k, strToU8(v)])));
+};
+
 /** Writes `count` hand-ins into `dir`: each of CLASS_KINDS in turn, over and over. */
 export function buildClass(dir, count, root = REPO_ROOT) {
   const { solution } = readKitPages(root);
@@ -40,7 +49,7 @@ export function buildClass(dir, count, root = REPO_ROOT) {
     const group = 100 + i;
     const pages = Object.fromEntries(LESSONS.map((p) => [p, p === kind.page ? kind.html(solution[p]) : solution[p]]));
     const file = path.join(dir, `VID_practica03_Grupo${group}.zip`);
-    fs.writeFileSync(file, zipFiles({ ...pages, 'README.md': readmeFor(group) }));
+    fs.writeFileSync(file, handinZip(pages, group));
     made.push({ file, kind });
   }
   return made;

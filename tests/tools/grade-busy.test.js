@@ -1,5 +1,5 @@
 // A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
-// correct rewrites, course/grade/variants.js) and one with an endless loop are graded on four
+// correct rewrites, course/mistakes/rewrites.js) and one with an endless loop are graded on four
 // public scenes while a busy process spins on every core, twice at once: every page of a correct
 // hand-in must score 100 both times, and the two grades.csv must be the same bytes. (Before the
 // render workers, a correct render queued beside an endless loop hung with it, was retried on a
@@ -15,7 +15,9 @@ import { grade } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
+import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-busy-'));

@@ -19,7 +19,8 @@ import { shaderSources } from '../../lesson/shader-tags.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
-import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
 
 const scenes = loadScenes([DEFAULT_SCENES]);
 const CANDIDATES = [

@@ -12,7 +12,7 @@ import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { readKitPages } from '../../course/kit/pages.js';
-import { readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
 import { LESSONS } from '../../lesson/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
