@@ -24,8 +24,8 @@ function readProc(pid, file) {
   }
 }
 const pids = () => fs.readdirSync('/proc').filter((name) => /^\d+$/.test(name));
-// A zombie has exited; only its parent has not read its status yet.
-const alive = (pid) => {
+/** Whether `pid` runs (a zombie has exited; only its parent has not read its status yet). */
+export const alive = (pid) => {
   const stat = readProc(pid, 'stat')?.toString();
   return Boolean(stat) && stat.slice(stat.lastIndexOf(')') + 2, stat.lastIndexOf(')') + 3) !== 'Z';
 };
