@@ -111,3 +111,83 @@ export function differing(a, b) {
   const names = new Set([...Object.keys(a), ...Object.keys(b)]);
   return [...names].filter((n) => !(a[n] && b[n] && a[n].equals(b[n])));
 }
+
+/**
+ * benchCut({ count, jobs, scenes, work, onLine }) -> rows: a class of `count` (buildClass) graded
+ * uncut, then for each of SIGINT and SIGKILL at about a third and two thirds: cut over a folder
+ * holding the uncut run (as last week's), checked, started again, compared; then one cut with a
+ * finished hand-in changed before the resume, and one resumed with --fresh. Each row: { name,
+ * seconds (the run started again), share (of the uncut run's time), reused, left, previousShown,
+ * identical, code }.
+ */
+export async function benchCut({ count = 30, jobs = 2, scenes = null, work, onLine = () => {} }) {
+  const { buildClass } = await import('./grading.js');
+  const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-cut-'));
+  const args = (out, extra = []) => ['in', '--out', out, '--jobs', String(jobs), ...(scenes ? ['--scenes', scenes] : []), ...extra];
+  try {
+    const made = buildClass(path.join(tmp, 'in'), count);
+    const uncut = await runGrade(args('uncut'), { cwd: tmp });
+    if (uncut.code !== 0) throw new Error(`bench-cut: the uncut run failed: ${uncut.stderr.slice(-500)}`);
+    const expected = outputsOf(path.join(tmp, 'uncut'));
+    const rows = [{ name: 'uncut', seconds: uncut.seconds, share: 1, reused: 0, left: [], previousShown: false, identical: true, code: 0 }];
+    onLine(rows[0]);
+    const cases = [
+      ...['SIGINT', 'SIGKILL'].flatMap((signal) => [1 / 3, 2 / 3].map((at) => ({ signal, at }))),
+      { signal: 'SIGKILL', at: 1 / 3, change: true },
+      { signal: 'SIGKILL', at: 1 / 3, fresh: true },
+    ];
+    for (const c of cases) {
+      const out = path.join(tmp, 'cut');
+      for (const d of [out, `${out}.partial`, `${out}.previous`]) fs.rmSync(d, { recursive: true, force: true });
+      fs.cpSync(path.join(tmp, 'uncut'), out, { recursive: true });
+      const done = Math.round(count * c.at);
+      const cut = await runGrade(args('cut'), { cwd: tmp, cut: { done, signal: c.signal } });
+      // The folder as an instructor finds it after the cut: last week's grades must not be in --out.
+      const previousShown = fs.existsSync(path.join(out, 'grades.csv'));
+      const original = fs.readFileSync(made[0].file);
+      // A finished hand-in changed before the resume: the first (the solution) now holds the
+      // second's pages (a known mistake), so its row must read as the second's.
+      if (c.change) fs.writeFileSync(made[0].file, fs.readFileSync(made[1].file));
+      const resumed = await runGrade(args('cut', c.fresh ? ['--fresh'] : []), { cwd: tmp });
+      fs.writeFileSync(made[0].file, original);
+      const got = outputsOf(out);
+      const identical = c.change ? changedRowsRight(expected, got) : differing(expected, got).length === 0;
+      const row = {
+        name: `${c.signal} at ${done}/${count}${c.change ? ', two finished hand-ins swapped' : ''}${c.fresh ? ', --fresh' : ''}`,
+        seconds: resumed.seconds,
+        share: resumed.seconds / uncut.seconds,
+        reused: resumed.reused,
+        left: cut.left,
+        previousShown,
+        identical,
+        code: resumed.code,
+      };
+      rows.push(row);
+      onLine(row);
+    }
+    return rows;
+  } finally {
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+}
+
+// grades.csv after the first hand-in took the second's pages: its scores are the second's, every other row as uncut.
+function changedRowsRight(expected, got) {
+  const rows = (bytes) => bytes?.toString().trim().split('\n') ?? [];
+  const [want, have] = [rows(expected['grades.csv']), rows(got['grades.csv'])];
+  const scores = (row) => row.split(',').slice(2, 6).join(',');
+  return want.length === have.length && scores(have[1]) === scores(want[2]) && have.every((row, i) => i === 1 || row === want[i]);
+}
+
+/** The rows as a Markdown table. */
+export function cutTable(rows) {
+  const lines = [
+    '| run | started again in | of the uncut time | reused | processes left 5 s after the cut | previous run in --out | outputs as uncut |',
+    '| --- | ---: | ---: | ---: | ---: | --- | --- |',
+  ];
+  for (const r of rows)
+    lines.push(
+      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.reused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
+    );
+  return lines.join('\n');
+}
