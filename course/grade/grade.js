@@ -21,7 +21,7 @@ import { totalScore, gradesCsv } from './score.js';
 import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
-import { graderVersion, openRecords, runIdentity } from './resume.js';
+import { graderVersion, reuseFinished, runIdentity } from './resume.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
@@ -176,33 +176,20 @@ export async function grade({
     // its lesson first fails.
     const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl }) : null;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
-    const graded = new Array(handins.length);
-    const restartsOf = new Array(handins.length).fill(0);
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
     // What an earlier run of the same grading finished, under this run's identity.
-    const store = records
-      ? openRecords({
-          dir: records,
-          out,
-          identity: runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose }),
-        })
-      : null;
-    const found = handins.map((h) => store?.find(h, shownAs(h.file)) ?? { key: null, record: null });
-    const reusedAt = found.flatMap(({ record }, i) => (record ? [i] : []));
-    if (store) {
-      const adopted = store.adopt(reusedAt.map((i) => ({ record: found[i].record, id: ids[i] })));
-      reusedAt.forEach((i, n) => ([graded[i], restartsOf[i]] = [adopted[n].graded, adopted[n].restarts]));
-    }
-    let done = reusedAt.length;
+    const identity = () => runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose });
+    const finished = reuseFinished({ records, out, identity, handins, ids, shownAs });
+    const { graded, restartsOf } = finished;
+    let done = handins.length - finished.todo.length;
     let control = null;
     let controlRestarts = 0;
-    const progress = { total: handins.length, reused: reusedAt.length };
+    const progress = { total: handins.length, reused: done };
     onProgress({ done, ...progress, file: null, elapsedMs: Date.now() - started });
     const ctx = { server, kit, scenes, references, out, work, lessons, pageUrl, diagnosis, shownAs };
     // The control goes last, so it is drawn on pages that already graded others: a state one
     // hand-in left behind would show in it.
-    const todo = handins.flatMap((h, i) => (found[i].record ? [] : [i]));
-    const queue = [...todo, 'control'];
+    const queue = [...finished.todo, 'control'];
     const controlHandin = await openHandin(writeControl(work, solution, lessons), kit);
     await runWorkers(queue, workers, async (i, _, worker) => {
       const before = worker.restarts;
@@ -213,9 +200,7 @@ export async function grade({
       }
       graded[i] = await gradeHandin(ctx, worker, handins[i], ids[i]);
       graded[i].reason = reasonOf(graded[i]);
-      restartsOf[i] = worker.restarts - before;
-      // A crash may be this machine's, not the hand-in's: never recorded, so tried again next run.
-      if (!graded[i].rejected.startsWith('grader crashed')) store?.save(found[i].key, { graded: graded[i], restarts: restartsOf[i] });
+      finished.save(i, graded[i], worker.restarts - before);
       onProgress({ done: ++done, ...progress, file: graded[i].file, total100: graded[i].total, elapsedMs: Date.now() - started });
     });
     try {

@@ -29,7 +29,7 @@ function addTree(hash, root, relative) {
   if (!stat) return;
   if (stat.isDirectory()) {
     for (const name of fs.readdirSync(full).sort()) addTree(hash, root, path.posix.join(relative, name));
-  } else if (/\.(js|json|html|glsl|md)$/.test(relative) || relative === 'package-lock.json') {
+  } else if (/\.(js|json|html|glsl)$/.test(relative) || relative === 'package-lock.json') {
     hash.update(`${relative}\0`).update(fs.readFileSync(full)).update('\0');
   }
 }
@@ -115,6 +115,33 @@ export function openRecords({ dir, out, identity }) {
         });
         return { graded, restarts: record.restarts };
       });
+    },
+  };
+}
+
+/**
+ * reuseFinished({ records, out, identity, handins, ids, shownAs }) -> { graded, restartsOf, todo,
+ * save(i, graded, restarts) }: grade()'s side of the records. `graded[i]` and `restartsOf[i]` are
+ * filled for each hand-in an earlier run finished under `identity()` (called only with
+ * `records`), `todo` lists the indices left to grade, and save() records one once graded. Without
+ * `records`, everything is to grade and nothing is recorded.
+ */
+export function reuseFinished({ records, out, identity, handins, ids, shownAs }) {
+  const graded = new Array(handins.length);
+  const restartsOf = new Array(handins.length).fill(0);
+  const store = records ? openRecords({ dir: records, out, identity: identity() }) : null;
+  const found = handins.map((h) => store?.find(h, shownAs(h.file)) ?? { key: null, record: null });
+  const reused = found.flatMap(({ record }, i) => (record ? [i] : []));
+  const adopted = store?.adopt(reused.map((i) => ({ record: found[i].record, id: ids[i] }))) ?? [];
+  reused.forEach((i, n) => ([graded[i], restartsOf[i]] = [adopted[n].graded, adopted[n].restarts]));
+  return {
+    graded,
+    restartsOf,
+    todo: handins.flatMap((_, i) => (found[i].record ? [] : [i])),
+    save(i, result, restarts) {
+      restartsOf[i] = restarts;
+      // A crash may be this machine's, not the hand-in's: never recorded, so tried again next run.
+      if (!result.rejected.startsWith('grader crashed')) store?.save(found[i].key, { graded: result, restarts });
     },
   };
 }
