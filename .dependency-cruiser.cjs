@@ -31,12 +31,13 @@ module.exports = {
       from: { path: '^lesson/' },
       to: { pathNot: '^lesson/', dependencyTypesNot: BUILTIN },
     },
-    below(
-      'layer-is-the-floor',
-      '^js/',
-      ['handin'],
-      'js/ is what every lesson page loads; the hand-in page builds on it, not the other way.',
-    ),
+    {
+      name: 'handin-is-the-students-page',
+      comment: 'handin/ is the hand-in page and its CLI; what other rooms share with it lives in lesson/.',
+      severity: 'error',
+      from: { pathNot: '^(handin|tests)/' },
+      to: { path: '^handin/' },
+    },
     below(
       'infra-below-course',
       '^infra/',

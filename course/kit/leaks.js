@@ -13,6 +13,7 @@
 // a piece of GLSL (a statement, an expression, a function with `${...}` in it), not a whole
 // shader the parser would read, and a formula in a comment must be seen, not skipped as
 // whitespace (tests/unit/glsl-readers.test.js shows the parser refusing such pieces).
+import { findShaderTags } from '../../lesson/shader-tags.js';
 
 const MARKER = { what: 'a solution marker', pattern: /\b(BEGIN|END) SOLUTION\b/ };
 const H = String.raw`(?:\bh\b|\bH\b|[hH]alf\w*|\w*[hH]alfway\w*|\w*[hH]alf[vV]\w*|normalize\s*\(\s*\w+\s*\+\s*\w+\s*\))`;
@@ -71,7 +72,6 @@ function powBases(code) {
 }
 
 const TEXT = /\.(html|js|mjs|css|json|md|txt|glsl|vert|frag)$/;
-const SHADER_TAG = /<script[^>]*type=["']x-shader\/[^"']*["'][^>]*>([\s\S]*?)<\/script>/g;
 
 /** The string literals of a JavaScript module, as [offset, text]: where its GLSL lives. */
 function stringLiterals(source) {
@@ -93,7 +93,7 @@ function stringLiterals(source) {
 
 /** The GLSL-bearing regions of a file, as [offset, text]. */
 function regions(file, text) {
-  if (/\.html$/.test(file)) return [...text.matchAll(SHADER_TAG)].map((m) => [m.index + m[0].indexOf('>') + 1, m[1]]);
+  if (/\.html$/.test(file)) return findShaderTags(text).map((tag) => [tag.start, tag.text]);
   if (/\.(js|mjs)$/.test(file)) return stringLiterals(text);
   if (/\.(glsl|vert|frag)$/.test(file)) return [[0, text]];
   return [];

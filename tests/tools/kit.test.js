@@ -94,6 +94,7 @@ test('the kit folder and zip hold the same files, and none holds solution marker
     'envMapping.html',
     'handin',
     'js',
+    'lesson',
     'node_modules',
     'normalMapping.html',
     'package.json',
