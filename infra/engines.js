@@ -1,6 +1,6 @@
-// Which browser engines the tests run on this machine: Chromium always (npm test installs it,
-// tools/ensure-chromium.js), Firefox when Firefox ESR and Xvfb are both installed (infra/firefox.js
-// renders headful on Xvfb: headless Firefox has no WebGL here). ENGINES=chromium, =firefox or
+// Which browser engines the tests run on this machine: Chromium always (npm test installs it
+// first), Firefox when Firefox ESR and Xvfb are both installed (the Firefox launcher renders
+// headful on Xvfb: headless Firefox has no WebGL here). ENGINES=chromium, =firefox or
 // =chromium,firefox runs only those; naming an engine that is missing is an error, not a skip,
 // so a CI that asked for Firefox cannot pass without it.
 import fs from 'node:fs';

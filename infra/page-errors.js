@@ -1,6 +1,6 @@
 // What a page reports outside window.lab, collected the same way in both engines (puppeteer's
 // page events over the DevTools protocol and over WebDriver BiDi): uncaught errors, console
-// errors, failed requests and responses >= 400. A test fails on any of them (infra/open-page.js),
+// errors, failed requests and responses >= 400. A test fails on any of them (openPage checks),
 // so a missing texture fails it instead of rendering a black image.
 
 // Browsers ask for /favicon.ico on their own (Firefox does; Chromium's headless shell does not);

@@ -19,8 +19,8 @@ export function encodePng({ width, height, data }) {
   if (!data || data.length !== width * height * 4) {
     throw new Error(`png: encodePng needs ${width}x${height}x4 = ${width * height * 4} bytes of RGBA data, got ${data?.length}`);
   }
-  // Paeth on every row at zlib's default level: a quarter of the time of pngjs's default (every
-  // filter tried per row, level 9) for a file within 1% of its size (measured on the references).
+  // Paeth on every row at zlib's default level: far quicker than pngjs's default (every filter
+  // tried per row, level 9) for about the same file size (bench RESULTS, "PNG encoding").
   const options = { width, height, filterType: 4, deflateLevel: 6 };
   const png = new PNG(options);
   Buffer.from(data.buffer, data.byteOffset, data.length).copy(png.data);

@@ -83,7 +83,7 @@ async function handle(root, req, res) {
   let { filePath } = target;
   let stat = await fs.promises.stat(filePath).catch(() => null);
   if (stat?.isDirectory()) {
-    // Redirect `/dir` to `/dir/` so relative links inside dir/index.html resolve against dir.
+    // Redirect `/dir` to `/dir/` so relative links in the folder's index page resolve inside it.
     if (!target.rawPath.endsWith('/')) {
       const query = req.url.slice(target.rawPath.length);
       res.writeHead(301, { Location: `${target.rawPath}/${query}`, 'Cache-Control': 'no-store' });

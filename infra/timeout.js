@@ -1,5 +1,5 @@
 // The one time limit of every step that waits on a browser: a page whose lab.ready never settles,
-// a GPU process that hangs on a student's endless loop (course/grade/browser-pool.js), a browser
+// a GPU process that hangs on a student's endless loop (the grader's render workers), a browser
 // that does not answer close(). The caller says what it was doing, so the failure names the step
 // instead of hanging the test or the grading.
 

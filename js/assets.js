@@ -13,7 +13,7 @@ const CUBE_FACES = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'];
 
 // Bundled files are loaded once per page and kept: lab.reset() walks scene after scene (the
 // grader's render workers, the page tests), and parsing the bunny and teapot again, or decoding
-// the 1k earth texture again, was half the CPU time of grading a hand-in (course/grade/README.md).
+// the 1k earth texture again, dominated the grading of a hand-in (bench RESULTS, "Kept assets").
 // A student's dropped file is never kept: dropping a new version of it must show the new one.
 const kept = new Map(); // 'kind url options' -> Promise of the asset
 const shared = new WeakSet(); // assets handed out from `kept`: release() leaves them alone
@@ -79,7 +79,7 @@ async function parseMesh(source, options) {
 
 /**
  * Loads an OBJ from a URL (kept: the same geometry every time) or a File; rejects with a
- * message naming the file. options: js/mesh.js's meshFromObj options.
+ * message naming the file. options: meshFromObj's options.
  */
 export async function loadMesh(source, options = {}) {
   if (source instanceof Blob) return parseMesh(source, options);
@@ -158,7 +158,7 @@ function decodeCubeMap(folder) {
  * three.js's mirrors and backgrounds see. The source is sampled NEAREST and each target texel's centre looks at the
  * centre of one source texel (same size, 90-degree faces), so the copy moves texels unchanged;
  * then the target builds its mipmaps as the loaded texture did (LinearMipmapLinear).
- * `mipmaps: false` gives a copy without them (research/page/variants.js, mipmaps=0); a source
+ * `mipmaps: false` gives a copy without them (the research variant mipmaps=0); a source
  * already on the GPU keeps its filters there, but at the centre of a texel, at the size of the
  * level it copies, linear filtering reads that texel alone.
  */

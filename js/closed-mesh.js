@@ -1,6 +1,6 @@
 // Is a mesh closed (watertight)? Then, seen from outside its bounding sphere, none of its back
-// faces can show, and the flat back-face pass (js/material.js) can be skipped: it cost about a
-// quarter of the frame (research/bench/RESULTS.md, "proposal C").
+// faces can show, and the lesson material's flat back-face pass can be skipped, a saving the
+// bench measures (its proposal C).
 //
 // Vertices are welded by position first: seams duplicate vertices for their UVs or normals,
 // and an edge along a seam is still shared by two triangles of the surface.

@@ -2,7 +2,7 @@
 // reflection (handout, section 4: the environment stays put while the object turns), so a
 // student sees what the mirror reflects. A full-screen triangle pair at the far plane whose
 // view-space direction looks the cube map up as the mirror does, plainly: the layer's cube map
-// is already in three.js's orientation (js/assets.js, copyCubeMap).
+// is already in three.js's orientation (the loader's copyCubeMap puts it there).
 
 import * as THREE from 'three';
 

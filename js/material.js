@@ -1,5 +1,5 @@
 // The lesson's ShaderMaterial: the GLSL from the page's script tags, and the uniforms its
-// program declares among those the state keys feed (js/keys.js `uniform`), no others: a scene
+// program declares among those the state keys feed (a settings row's `uniform`), no others: a scene
 // models only what its shaders use (no lights on envMapping, NUM_LIGHTS only where the lights
 // are declared). three.js ignores a uniform the program does not declare, but a texture bound
 // to it would still be loaded. ShaderMaterial (not RawShaderMaterial) so three.js declares its
@@ -24,8 +24,8 @@ export function declaredUniforms({ vertex, fragment }) {
   return new Set(declared.filter((d) => d.qualifier === 'uniform').map((d) => d.name));
 }
 
-// A uniform's value until its key is applied, by the handler of the row that feeds it
-// (js/apply.js): a texture is bound when it has loaded, the lights are one vector each. Any other
+// A uniform's value until the settings row that feeds it applies its key: a texture is bound
+// when it has loaded, the lights are one vector each. Any other
 // row starts at its default, as the shader receives it.
 const FIRST_VALUE = {
   texture: () => null,
@@ -49,8 +49,8 @@ export function createLessonMaterial({ sources, rows }) {
     uniforms,
     defines: {},
     // Front faces only: the back faces of a closed mesh are hidden, and running the lesson's
-    // shader on them cost about 40% of the frame (research/bench/RESULTS.md). They are drawn
-    // by the cheap flat pass below instead.
+    // shader on them is a large share of the frame (bench RESULTS, "Back faces"). They are
+    // drawn by the cheap flat pass below instead.
     side: THREE.FrontSide,
   });
 
@@ -90,7 +90,7 @@ export function createLessonMaterial({ sources, rows }) {
   return {
     material,
     declare,
-    /** The uniform `name`, if a source has declared it: what a handler sets (js/apply.js). */
+    /** The uniform `name`, if a source has declared it: what a settings row sets. */
     uniform: (name) => made[name],
     /**
      * Gives the array uniforms of row `key` (the lights) `count` entries. Their #define then

@@ -2,7 +2,7 @@
 // normal and uv (and optionally tangent/bitangent), ready for student shaders.
 //
 // Pipeline, and why in this order:
-// 1. checkObj (js/obj-check.js): OBJLoader accepts broken files silently.
+// 1. checkObj: OBJLoader accepts broken files silently.
 // 2. OBJLoader.parse -> one Mesh per o/g block, each a triangle soup (three
 //    corners per triangle, nothing shared). Merge them with mergeGeometries.
 // 3. fitToUnitSphere BEFORE welding: mergeVertices' tolerance is absolute, so
@@ -34,7 +34,7 @@ const POLE = 1e-6;
  *
  * @param {string} text - contents of an .obj file
  * @param {{tangents?: boolean}} [options] - tangents: also add 'tangent' and
- *   'bitangent' (vec3) from js/tangents.js
+ *   'bitangent' (vec3) from computeTangentFrames
  * @returns {{geometry: BufferGeometry, info: {vertices: number, triangles: number,
  *   generatedNormals: boolean, generatedUVs: boolean, scale: number,
  *   center: import('three').Vector3}}} `center` (file units) was moved to the
@@ -121,7 +121,7 @@ export function fitToUnitSphere(geometry) {
 
 /**
  * Writes 'uv' by spherical projection around the bounding-sphere centre, with
- * the convention of three's SphereGeometry (src/geometries/SphereGeometry.js:
+ * the convention of three's SphereGeometry (r187:
  * x = -cos(2 pi u) sin(theta), y = cos(theta), z = sin(2 pi u) sin(theta),
  * uv = (u, 1 - theta / pi)), so a texture lands on any mesh as on three's
  * sphere: u = atan2(z, -x) / 2 pi in [0, 1), v = latitude in [0, 1].

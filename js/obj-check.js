@@ -1,6 +1,6 @@
 // Fast validation of Wavefront OBJ text before it reaches three's OBJLoader.
 //
-// Why: OBJLoader (three/examples/jsm/loaders/OBJLoader.js, r187) never
+// Why: three's OBJLoader (examples/jsm/loaders, r187) never
 // complains. It reads coordinates with parseFloat, so a bad number becomes NaN.
 // It turns face indices into array offsets without a range check, so an index
 // that is out of range reads `undefined` and puts NaN into the positions. It

@@ -12,7 +12,7 @@ import { createLegend } from './page-tools.js';
 const WARNING_COLOR = 0xff5a1e;
 
 /**
- * Builds the scene of one page in `viewer` (js/viewer.js). `sources`: { vertex, fragment };
+ * Builds the scene of one page in `viewer` (the page's viewer). `sources`: { vertex, fragment };
  * `rows`: the page's schema (the uniforms its keys feed); `state`: the page state (read each
  * frame); `tangents`: whether the page asks for tangent attributes. Whether there is an
  * environment background and a light debug view follows the uniforms the page's shaders
@@ -44,9 +44,9 @@ export function createLessonScene({ viewer, sources, rows, state, tangents, t })
     environment,
     meshInfo: null,
     debugViews: availableViews({ tangents, lights: Boolean(material.uniforms.lightPositions) }),
-    /** A plugin's source of generated meshes: (state) => { geometry, info } | null (js/plugins.js). */
+    /** A plugin's source of generated meshes: (state) => { geometry, info } | null. */
     meshSource: null,
-    /** The uniforms of new sources, before they compile: the keys to apply (js/material.js). */
+    /** The uniforms of new sources, before they compile: the keys to apply (the material's declare). */
     declare: lesson.declare,
     /** The uniform a key's handler sets, if the shaders have declared it. */
     uniform: lesson.uniform,

@@ -8,8 +8,8 @@
 // grows (tdir = dP/dv); a vertex sums them over its triangles, then
 // Gram-Schmidt makes T orthogonal to N and the sign of (N x T) . B records
 // whether the UV layout is mirrored. three's BufferGeometry.computeTangents()
-// (src/core/BufferGeometry.js) uses the same method but leaves zero tangents
-// where the sums vanish; here every vertex gets a valid frame.
+// uses the same method but leaves zero tangents where the sums vanish; here
+// every vertex gets a valid frame.
 //
 // Attributes written: 'tangent' and 'bitangent', Float32, itemSize 3. Note
 // that three's built-in materials expect a vec4 'tangent' (w = handedness);

@@ -1,10 +1,10 @@
 // The in-page half of opening a lesson page: wait for window.lab, optionally give it other
 // shaders or another state, and collect what it reports (README "Test API"). One function for
-// every caller: Node passes captureLab to page.evaluate (infra/open-page.js: the tests and the
-// grader), the hand-in page calls it on an iframe's window (handin/check.js). The kit
-// ships whatever the hand-in page imports (course/kit/closure.js), so this module imports
-// nothing; and captureLab refers to nothing outside its own body, because page.evaluate sends
-// only the function's source to the page.
+// every caller: Node passes captureLab to page.evaluate (openPage, for the tests and the
+// grader), the hand-in page's self-check calls it on an iframe's window. The kit builder
+// ships whatever the hand-in page imports, so this module imports nothing; and captureLab
+// refers to nothing outside its own body, because page.evaluate sends only the function's
+// source to the page.
 
 export const PNG_PREFIX = 'data:image/png;base64,';
 
@@ -63,7 +63,7 @@ export async function captureLab(request = {}, win = globalThis) {
   result.started = true;
   result.api = { reset: typeof lab.reset === 'function', setShaders: typeof lab.setShaders === 'function' };
   try {
-    // Which rasteriser draws: the self-check's limits depend on it (lesson/metric.js limitsFor).
+    // Which rasteriser draws: the self-check's limits depend on it (the metric's limitsFor).
     const gl = lab.renderer?.getContext?.();
     const info = gl?.getExtension('WEBGL_debug_renderer_info');
     result.renderer = gl ? String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER)) : null;

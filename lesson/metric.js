@@ -8,11 +8,10 @@
 // image, in both directions (reference -> student and student -> reference), and the larger of
 // the two is kept: a missing thin feature is caught one way, an extra one the other way.
 
-// Tuned on the solution, three equivalent rewrites of it and eight wrong variants
-// (tests/course/grade.test.js; the numbers are in course/grade/README.md): rewrites such as
-// normalize() for inversesqrt() or a hand-written reflect() leave at most 0.003% of pixels off
-// and a mean difference of 0.001, while every wrong variant puts 0.8% or more of the pixels
-// off in the scenes meant to catch it. The limits sit between, with a wide margin each way.
+// Tuned on the solution, equivalent rewrites of it (normalize() for inversesqrt(), a
+// hand-written reflect()) and wrong variants, which the grader's tests draw: the rewrites leave
+// far fewer pixels off than the limits allow and every wrong variant far more in the scenes
+// meant to catch it, with a wide margin each way (the figures: the grader's README, "Metric").
 
 // A pixel is "off" when its difference exceeds this (0..255).
 export const PIXEL_THRESHOLD = 8;
@@ -30,13 +29,13 @@ export const MAX_MEAN_DIFF = 0.5;
 // (where the clear colour meets the mesh, in either image) and compares the rest after a box
 // filter over BLOCK×BLOCK pixels, which averages away edge coverage and sampler weights but
 // keeps the shading a wrong formula changes. Its limits were calibrated with npm run calibrate
-// on SwiftShader, llvmpipe and softpipe, each with and without multisampling (course/grade/
-// README.md, "Calibration across renderers").
+// on SwiftShader, llvmpipe and softpipe, each with and without multisampling (the grader's
+// README, "Calibration across renderers").
 export const ACROSS_RENDERERS = { pixelThreshold: 16, maxOffShare: 0.0013, maxMeanDiff: 2.0, across: true };
-// The per-pixel rule's limits across renderers, which the page tests in Firefox use at 512x512
-// (tests/engines/firefox-scenes.test.js); the self-check uses ACROSS_RENDERERS.
+// The per-pixel rule's limits across renderers, which the page tests use for the Firefox
+// scenes at 512x512; the self-check uses ACROSS_RENDERERS.
 export const OTHER_RENDERER_LIMITS = { maxOffShare: 0.015, maxMeanDiff: 1.0 };
-// js/viewer.js CLEAR_COLOR as bytes (#707080): what is not the mesh.
+// The viewer's CLEAR_COLOR as bytes (#707080): what is not the mesh.
 export const CLEAR_RGB = [0x70, 0x70, 0x80];
 /** Pixels on each side of the outline that compareAcrossRenderers skips. */
 export const OUTLINE_RADIUS = 2;

@@ -10,7 +10,7 @@ export const PAGES = ['simpleTexture.html', 'phong.html', 'envMapping.html', 'no
  */
 export const LESSONS = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 
-/** The ids of the script tags holding the GLSL, as js/shaders.js reads them. */
+/** The ids of the script tags holding the GLSL, the ones startLab reads by default. */
 export const SHADER_IDS = ['vertexShader', 'fragmentShader'];
 
 /** 'phong.html' -> 'phong': the key used in scene files, CSV columns and image folders. */

@@ -1,6 +1,6 @@
 // The signature of a known mistake (the course's catalogue, drawn on the public scenes by the kit
 // builder): which scenes it fails and how — per scene its share of pixels off and mean difference
-// against the reference (lesson/metric.js), and its difference from the reference averaged over a
+// against the reference (the grading metric's), and its difference from the reference averaged over a
 // coarse grid of cells. The hand-in page compares a failing page's own differences with these, so
 // the kit can say which mistake a page looks like while holding neither the mistakes' code nor
 // their images (the images would triple the kit's size).
@@ -10,11 +10,11 @@ import { MAX_OFF_SHARE, MAX_MEAN_DIFF } from './metric.js';
 export const CELL = 16;
 
 /**
- * Largest distance (signatureDistance) at which a page is said to look like a mistake. Measured
- * on the catalogue (course/grade/README.md, "The self-check names it too"): a mistake against its
- * own signature 0.002 at most in the references' renderer and 0.021 in another (Firefox on Mesa
- * llvmpipe), but for two subtle mirror mistakes that the other renderer's own texture filtering
- * drowns (0.31, 0.47); two different mistakes failing the same scenes 0.55 apart at least.
+ * Largest distance (signatureDistance) at which a page is said to look like a mistake: above a
+ * mistake's distance to its own signature in the references' renderer and in another, below the
+ * distance of two different mistakes failing the same scenes; two subtle mirror mistakes that
+ * another renderer's texture filtering drowns stay out of reach there (measured on the
+ * catalogue: the grader's README, "The self-check names it too").
  */
 export const MAX_DISTANCE = 0.25;
 
@@ -74,7 +74,7 @@ export function signatureDistance(mine, theirs) {
 
 const failsUnder = (s, limits) => s.offShare > limits.maxOffShare || s.meanDiff > limits.maxMeanDiff;
 
-/** One page's entries of the signatures file (course/grade/references.js), cells decoded. */
+/** One page's entries of the kit's signatures file, cells decoded. */
 export function decodeSignatures(entries = []) {
   return entries.map((e) => ({
     ...e,
@@ -85,7 +85,7 @@ export function decodeSignatures(entries = []) {
 /**
  * The mistakes a failing page looks like. `entries`: decodeSignatures() of the page's;
  * `results`: the page's scenes, [{ name, pass, cells }] (cells: cellDiffs of the page's render,
- * for the failing ones); `limits` those the page's scenes were judged by (metric.js limitsFor;
+ * for the failing ones); `limits` those the page's scenes were judged by (limitsFor;
  * the grader's where missing). A mistake is a candidate when every scene the page fails shows it
  * at all (it fails there under the grader's limits) and every scene it fails under `limits` the
  * page fails too. Returns the candidates within MAX_DISTANCE on the failing scenes, closest first

@@ -2,8 +2,8 @@
 // npm run accuracy [-- --size 512x512 --out DIR --filter mipmap|bilinear --lod swiftshader|spec --texels page|files]
 //
 // Measures the default scenes of phong, normalMapping and envMapping against the float64
-// reference (research/accuracy/README.md), prints the table, writes heatmaps and accuracy.json to
-// tests/output/accuracy/. Exits 1 when a goal is missed (scenes.js's GOALS).
+// reference (the accuracy README), prints the table, writes heatmaps and the JSON rows to
+// tests/output/accuracy/. Exits 1 when a goal is missed (GOALS).
 
 import path from 'node:path';
 import { parseArgs } from 'node:util';

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench [-- --frames 31] [--pages phong,normalMapping,envMapping] [--no-loads]
 // [--no-screenshots] [--out research/bench]: the accuracy / speed trade of each lesson, as one
-// table per page (research/bench/run.js), also written to research/bench/RESULTS.md.
+// table per page (runBench), also written to the bench's RESULTS.md.
 // Exit codes: 0 measured, 1 a page or the browser failed, 2 bad arguments.
 import path from 'node:path';
 import { parseArgs } from 'node:util';

@@ -1,6 +1,6 @@
 // Rebuilds everything in data/ from registry packages: `npm run data`.
 // Each step lives in tools/data/ and reports what it wrote and from where;
-// the last step turns those reports into data/CREDITS.md. Downloads are
+// the last step turns those reports into CREDITS.md in data/. Downloads are
 // cached in .cache/build-data/, so reruns are fast and give identical files.
 import { buildEarthColor } from './data/earth-color.js';
 import { buildEarthNormal } from './data/earth-normal.js';

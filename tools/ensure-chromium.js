@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // First step of `npm test`: make sure a Chromium is installed before the browser tests run
-// (infra/chromium.js finds it, and installs Debian's headless shell as root).
+// (ensureChromium finds it, and installs Debian's headless shell as root).
 // Exit codes: 0 found (or installed), 1 none found and none could be installed,
 // 2 bad usage, 3 CHROMIUM_PATH is set but not an executable file.
 import { ensureChromium, ChromiumMissing } from '../infra/chromium.js';

@@ -1,7 +1,7 @@
 // Meshes for the extreme sweeps, made from the bundled OBJ files: a mesh
-// scaled to 1e-4 or 1e4 before the page fits it to the unit sphere (js/mesh.js), and one whose
+// scaled to 1e-4 or 1e4 before the page fits it to the unit sphere (meshFromObj), and one whose
 // texture coordinates all collapse to one point (every UV triangle degenerate: the tangent
-// frames fall back, js/tangents.js, and uv derivatives are 0). Written under tests/output/ (git
+// frames fall back, computeTangentFrames, and uv derivatives are 0). Written under tests/output/ (git
 // ignores it) so the tests' static server, rooted at the repository, serves them.
 
 import fs from 'node:fs';

@@ -1,8 +1,8 @@
 // One page state measured against the float64 reference, on a puppeteer-core
-// page whose window.lab is ready (infra/open-page.js's openPage).
+// page whose window.lab is ready (as openPage leaves it).
 //
 // Three comparisons, all on the pixels whose 3x3 neighbourhood the mesh's front faces cover
-// (page-reference.js's mask) and where the reference has a value:
+// (renderReference's mask) and where the reference has a value:
 // - shader: the page's float colour target (its fragment shader's output, drawn like the
 //   geometry pass: no multisampling) rounded to bytes as the canvas stores them, against the
 //   reference. This is the accuracy of the page's equation and of the reference's model.
@@ -22,7 +22,7 @@ import { decodePng } from '../../infra/png.js';
 import { pngBytes } from '../../infra/open-page.js';
 import { readPageState, readPageTextures, sceneFromState } from './page-state.js';
 
-/** The quantities a lesson's reference needs from research/page/geometry-pass.js, plus its colour. */
+/** The quantities a lesson's reference needs from the page's geometry pass, plus its colour. */
 export function passQuantities(lesson, { filter = 'mipmap', color = true } = {}) {
   const derivatives = filter === 'mipmap' ? LESSON_DERIVATIVES[lesson].flatMap((q) => [`${q}.dx`, `${q}.dy`]) : [];
   return [...LESSON_QUANTITIES[lesson], ...derivatives, ...(color ? ['color'] : [])];
@@ -66,17 +66,17 @@ export function minifiedShare(pass, mask, image) {
  * @param {object} options
  * @param {string} options.root the folder the page's files are served from
  * @param {'page'|'files'} [options.texels='page'] the GPU's texels, or the files decoded in Node
- * @param {'mipmap'|'bilinear'} [options.filter='mipmap'] page-reference.js
- * @param {'swiftshader'|'spec'} [options.lod='swiftshader'] mipmap.js
+ * @param {'mipmap'|'bilinear'} [options.filter='mipmap'] renderReference's filter
+ * @param {'swiftshader'|'spec'} [options.lod='swiftshader'] renderReference's lod
  * @returns {Promise<object>} { lesson, state, shader, canvas, msaa, minified, undefinedPixels,
- *   mask, reference, image, floatImage, pass, scene }; shader/canvas/msaa are image-diff.js's
- *   compareOnMask results
+ *   mask, reference, image, floatImage, pass, scene }; shader/canvas/msaa are compareOnMask
+ *   results
  */
 export async function measurePage(page, { root, texels = 'page', filter = 'mipmap', lod = 'swiftshader' }) {
   const lesson = await page.evaluate(() => window.lab.lesson);
   const result = await page.evaluate(
     async (quantities) => {
-      // Packed to the covered pixels (research/page/covered-pixels.js): decodePass gives the same bits.
+      // Packed to the covered pixels (the research page's covered: true): decodePass gives the same bits.
       const pass = await window.lab.geometryPass({ quantities, covered: true });
       return { pass, snapshot: await window.lab.snapshot() };
     },

@@ -1,5 +1,5 @@
 // What a lesson page has set up, read from window.lab, turned into the reference's scene
-// (research/reference/lesson-shading.js): uniforms, view-space lights and the images, either the
+// (as LESSON_SHADERS take it): uniforms, view-space lights and the images, either the
 // texels the GPU holds (readPageTextures) or the page's files decoded in Node.
 //
 // Uniform values reach the GPU as float32 (WebGL uniform*fv), so they are rounded with
@@ -10,7 +10,8 @@ import path from 'node:path';
 import { loadImage, solidImage } from '../reference/texture.js';
 import { loadCubeMap, FACES } from '../reference/cube-map.js';
 
-// The pages' stand-ins when no file is chosen (js/assets.js): #cccccc and a flat normal.
+// The pages' stand-ins when no file is chosen (the layer's defaultDiffuse, flatNormalMap):
+// #cccccc and a flat normal.
 const NONE = { texture: [204, 204, 204], normalMap: [128, 128, 255] };
 
 /** In the page (after a frame): the lesson, its state and the uniforms as plain JSON. */
@@ -66,14 +67,14 @@ function image(root, key, value, expected) {
   return img;
 }
 
-// Uniform -> the scene's image name (lesson-shading.js).
+// Uniform -> the scene's image name (as LESSON_SHADERS look it up).
 const TEXTURE_UNIFORMS = { diffuseTexture: 'diffuse', normalMap: 'normalMap', environmentMap: 'envMap' };
 
 /**
- * In the page: level 0 of each texture as the GPU holds it (research/page/geometry-pass.js's
+ * In the page: level 0 of each texture as the GPU holds it (the research page's
  * textureTexels), as images. JPEG decoders differ by a few levels (the standard bounds the IDCT
  * error only, ITU-T T.81 annex A.3.3 / ISO 10918-2, and leaves chroma upsampling open): jpeg-js
- * and Chromium's libjpeg-turbo disagree on a third of the earth texture's channels, by up to 3.
+ * and Chromium's libjpeg-turbo disagree on the earth texture (the accuracy README has the figures).
  */
 export async function readPageTextures(page) {
   const raw = await page.evaluate(async (names) => {
@@ -112,13 +113,13 @@ export function sceneFromState({ state, uniforms, textureSizes, mipmapped = {}, 
   for (const [name, image] of Object.entries(images)) {
     if (!image) continue;
     checkFilters(name, filters[name], image.posx ?? image);
-    // The sampler's mipmapping, beside the texels (page-reference.js reads it per lookup).
+    // The sampler's mipmapping, beside the texels (renderReference reads it per lookup).
     images[name] = { ...image, mipmapped: mipmapped[name] !== false };
   }
   return { lights, exposure: f(uniforms.exposure), roughness: f(uniforms.roughness), bumpiness: f(uniforms.bumpiness), ...images };
 }
 
-// three's filter constants (src/constants.js, r187): the two minifying filters the reference
+// three's filter constants (its constants module, r187): the two minifying filters the reference
 // models, and LinearFilter for magnification. A 1x1 texture (the stand-ins for "none", a
 // NearestFilter DataTexture) reads its one texel whatever the filter.
 const LINEAR = 1006,

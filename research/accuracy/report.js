@@ -5,7 +5,7 @@
 // against the same reference; "msaa" the canvas against the float target (no reference
 // involved: what multisampling at triangle edges adds); "minified" the share of compared pixels
 // whose largest 2D texture is minified (lambda > 0; '-' without one). For envMapping a second
-// table compares the page with three's own envMap material (research/accuracy/three-envmap.js).
+// table compares the page with three's own envMap material (renderThreeMirror).
 
 const pct = (x) => (x === null || x === undefined ? '-' : `${(100 * x).toFixed(2)}%`);
 const lsb = (s) => [String(s.maxLsb), s.meanLsb.toFixed(4), pct(s.overOneShare)];
@@ -16,7 +16,7 @@ function table(header, lines) {
   return [fmt(header), widths.map((w) => '-'.repeat(w)).join('  '), ...lines.map(fmt)].join('\n');
 }
 
-/** The rows of run.js as text tables. */
+/** The rows of runAccuracy as text tables. */
 export function formatReport(rows) {
   const main = table(
     ['page', 'scene', 'pixels', 'shader max', 'mean', '>1 LSB', 'canvas max', 'mean', '>1 LSB', 'msaa max', 'minified'],

@@ -1,6 +1,6 @@
-// The accuracy run behind `npm run accuracy` (tools/accuracy.js): each scene opened in
-// headless Chromium, measured against the float64 reference (measure.js), envMapping also against
-// three's own mirror (three-envmap.js), heatmaps written (heatmap.js), one summary row each.
+// The accuracy run behind `npm run accuracy`: each scene opened in headless Chromium, measured
+// against the float64 reference (measurePage), envMapping also against three's own mirror
+// (renderThreeMirror), heatmaps written (heatmapImage), one summary row each.
 
 import fs from 'node:fs';
 import path from 'node:path';
@@ -66,7 +66,7 @@ export async function measureScene(opened, { page, name }, { outDir = DEFAULT_OU
 }
 
 /**
- * Runs the scenes; resolves to their rows. `lab` (infra/browser.js) is started and closed
+ * Runs the scenes; resolves to their rows. `lab` (startLab's) is started and closed
  * here unless one is passed in.
  */
 export async function runAccuracy({ scenes = ACCURACY_SCENES, size = '512x512', outDir = DEFAULT_OUT, lab = null, ...options } = {}) {

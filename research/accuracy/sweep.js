@@ -1,14 +1,14 @@
 // The checks of the extreme sweeps for one page state, on a puppeteer-core page
 // whose window.lab is ready: NaN or Inf in the float geometry pass or in the float colour target
-// (with and without strict math, research/page/strict-math.js), and pixels of the object that the page
+// (with and without strict math, the research page's strictMath), and pixels of the object that the page
 // paints black where the float64 reference is not black. The 8-bit canvas is not read: SwiftShader
 // turns NaN into finite bytes (and its clamp drops a NaN operand), so only a float target shows it.
 //
 // The state's line helpers (normals, tangents) are hidden while the colour is drawn: they are
 // three's, not the lesson's, and their lines would cover the pixels checked.
 //
-// The geometry arrives packed to the covered pixels (covered-pixels.js in the research plugin,
-// decoded to the same bits): most of a target is background, and sending it is most of a pass.
+// The geometry arrives packed to the covered pixels (by the research plugin, decoded to the
+// same bits): most of a target is background, and sending it is most of a pass.
 
 import { decodePass, coverageMask, nonFinite } from '../reference/float-pass.js';
 import { renderReference } from '../reference/page-reference.js';
@@ -16,7 +16,7 @@ import { readPageState, sceneFromState } from './page-state.js';
 import { passQuantities } from './measure.js';
 
 // Black: every channel rounds to byte 0. Not black: some channel of the reference above 4 LSB,
-// well clear of the reference's own sub-LSB differences (research/accuracy/README.md).
+// well clear of the reference's own sub-LSB differences (this folder's README).
 export const BLACK = 0.5 / 255;
 export const LIT = 4;
 
@@ -68,10 +68,10 @@ export function blackPixels({ lesson, pass, color, coverage, scene }, keep = 5) 
 }
 
 /**
- * Checks the page as it is. `texels`: the page's textures (page-state.js's readPageTextures),
+ * Checks the page as it is. `texels`: the page's textures (readPageTextures),
  * read once per page by the caller since the sweep does not change them.
  * @returns {Promise<{lesson: string, covered: number, pass: object, color: object, strictColor: object,
- *   black: object, strictBlack: object, errors: string[]}>} pass/color: float-pass.js's nonFinite
+ *   black: object, strictBlack: object, errors: string[]}>} pass/color: nonFinite's
  *   reports (the geometry on the covered pixels, the colour on the whole frame)
  */
 export async function checkState(page, { root, texels }) {

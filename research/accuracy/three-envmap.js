@@ -1,5 +1,5 @@
 // three.js's own mirror, for envMapping.html's goal (the page within 1 LSB of three's
-// built-in envMap material). As in tests/lessons/envmap-threejs.test.js: a MeshPhongMaterial
+// built-in envMap material). As in the lesson test of envMapping against three.js: a MeshPhongMaterial
 // that shows nothing but its environment (black diffuse and specular, no emissive, no lights in
 // the scene, AddOperation with reflectivity 1, no tone mapping, linear output), with the page's
 // CubeTexture. three reflects in world space; the view rotation is the identity at the default

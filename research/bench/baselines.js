@@ -1,5 +1,5 @@
 // The bench's baselines: three.js's own materials doing each lesson's job on
-// the same mesh, lights and camera. Runs in the page (imported by research/bench/in-page.js).
+// the same mesh, lights and camera. Runs in the page (the bench's in-page module imports it).
 //
 // The parameters make three's shading equal the handout's where three allows it (r187 sources:
 // ShaderChunk/lights_pars_begin, bsdfs, lights_phong_pars_fragment):
@@ -12,8 +12,9 @@
 // - c_diff: the same image, uploaded as sRGB so the sampler decodes it (three's way), and the
 //   output encoded to sRGB by three (outputColorSpace), instead of from_sRGB / to_sRGB in GLSL.
 // envMapping: the cube map as the lesson reads it (no decoding, linear output), a render target's
-// texture (js/assets.js), which three samples without a flip, as the lesson does. MeshPhongMaterial reflects per fragment; MeshBasic-
-// Material computes the reflection vector per vertex (envmap_pars_vertex: no ENV_WORLDPOS).
+// texture (the layer's copyCubeMap), which three samples without a flip, as the lesson does.
+// MeshPhongMaterial reflects per fragment; MeshBasicMaterial computes the reflection vector per
+// vertex (envmap_pars_vertex: no ENV_WORLDPOS).
 
 export const BASELINES = {
   phong: [{ id: 'three-phong', label: 'baseline: three.js MeshPhongMaterial, 2 point lights' }],
@@ -24,7 +25,7 @@ export const BASELINES = {
   ],
 };
 
-/** three's point lights for the lesson's lights (js/material.js LIGHTS), added to `scene`. */
+/** three's point lights for the lesson's lights (the lesson material's LIGHTS), added to `scene`. */
 export function addPointLights(THREE, scene, lights, exposure) {
   return lights.map(({ position, color }) => {
     const light = new THREE.PointLight(new THREE.Color().setRGB(...color, THREE.LinearSRGBColorSpace), Math.PI * exposure, 0, 2);

@@ -1,7 +1,7 @@
 // The bench inside a lesson page: builds the rows (lesson, variants,
 // baselines, probes, proposals) as materials and geometries on the page's own mesh, times them
-// frame by frame in turn, and reads back each row's picture. Imported by research/bench/run.js with
-// page.evaluate(() => import('/research/bench/in-page.js')); state lives in this module.
+// frame by frame in turn, and reads back each row's picture. The bench run imports it into the
+// page with page.evaluate and a dynamic import() of this module's URL; state lives in this module.
 //
 // Timing: rows alternate frame by frame in one page (same mesh, lights, camera), rotating which
 // row starts each round, so drift (other processes on a 2-core machine, the JIT warming up)

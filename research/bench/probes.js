@@ -1,7 +1,7 @@
 // Cost probes: the lesson's fragment
 // shader with one piece taken out, so the difference in frame time to the lesson row is what
 // that piece costs. They are measuring tools, not correct shaders: most change the picture.
-// Proposals (research/bench/proposals.js) are the rewrites that keep the handout's formula.
+// Proposals (PROPOSALS, beside these) are the rewrites that keep the handout's formula.
 // Pure string work: runs in Node and in the page.
 
 const replaceAll = (pattern, replacement) => (source) => {

@@ -3,8 +3,9 @@
 // /proc/PID/stat, in clock ticks). Wall-clock time on a shared machine says as much about the
 // other work on it as about the grader; CPU time says what the grading itself costs. Linux only.
 // The renderers are not children Node waits for (Chromium's zygote forks them), so getrusage's
-// children total misses them: hence the sampling, once a second (reading /proc costs about 5 ms
-// of CPU a time). What a process spends after its last sample (at most `everyMs`) is missed.
+// children total misses them: hence the sampling, once a second (a read of /proc is cheap at
+// that rate: bench RESULTS, "CPU sampling"). What a process spends after its last sample (at
+// most `everyMs`) is missed.
 import fs from 'node:fs';
 
 const TICKS_PER_SECOND = 100; // USER_HZ, 100 on Linux (sysconf(_SC_CLK_TCK))

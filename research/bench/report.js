@@ -1,4 +1,4 @@
-// The bench's results as markdown (research/bench/RESULTS.md, included in research/bench/README.md)
+// The bench's results as markdown (this folder's RESULTS, also spliced into its README)
 // and as the table printed by `npm run bench`. One table per lesson page, one row per variant.
 
 const fixed = (x, digits = 1) => (Number.isFinite(x) ? x.toFixed(digits) : '–');

@@ -1,7 +1,7 @@
 // The bench's rows per lesson page: the baselines (three.js's own
 // materials), the lesson as written, each accuracy / speed variant the page offers, then the
 // measuring rows: cost probes, floors (what a frame costs before any shading) and proposals.
-// Each spec is built in the page by research/bench/in-page.js.
+// Each spec is built in the page by the bench's in-page module.
 
 import { BASELINES } from './baselines.js';
 import { PROBES, probesFor } from './probes.js';
@@ -36,7 +36,7 @@ const VARIANTS = {
   envMapping: [{ id: 'no-mipmaps', label: 'cube map without mipmaps', kind: 'variant', spec: { mipmaps: false }, url: { mipmaps: 0 } }],
 };
 
-// The page-level proposal (js/material.js): no back-face pass where no back face can show.
+// The page-level proposal (the lesson material's): no back-face pass where no back face can show.
 const PAGE_PROPOSALS = [
   {
     id: 'proposal-no-back-pass',
@@ -44,8 +44,8 @@ const PAGE_PROPOSALS = [
     kind: 'no-back-faces',
   },
   { id: 'lesson+back', label: 'lesson with the back-face pass forced on (the page before proposal C)', kind: 'lesson', backFaces: true },
-  // A is left out: it measured no gain (research/bench/README.md).
-  // B (drop the lessons' !gl_FrontFacing branch) has been taken: the pages no longer have it.
+  // A (the derivative fallback as if/else) and B (drop the lessons' !gl_FrontFacing branch) are
+  // left out: A gains nothing (the bench README's proposals) and the pages already do B.
   { id: 'proposal-all', label: 'proposals C + D', kind: 'proposal', proposal: 'unrolled', backFaces: false },
 ];
 

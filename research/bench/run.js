@@ -1,7 +1,7 @@
-// npm run bench (tools/bench.js): the accuracy / speed trade of each lesson, measured. Drives the
+// npm run bench: the accuracy / speed trade of each lesson, measured. Drives the
 // lesson pages in headless Chromium (SwiftShader, as the tests do); timing and captures happen in
-// the page (in-page.js), errors are computed here. Writes results.json, RESULTS.md and the results
-// section of README.md; the error view's heatmaps go to screenshots/.
+// the page (the in-page module), errors are computed here. Writes the results as JSON and as
+// RESULTS.md, and the results section of the README; the error view's heatmaps go to screenshots/.
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -163,8 +163,8 @@ async function benchPage(lab, lesson, { frames, log }) {
 }
 
 /**
- * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (research/bench/rows.js
- * PAGES), writes `out`/results.json, RESULTS.md and the results section of `out`/README.md, and
+ * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (default PAGES),
+ * writes the results to `out` (JSON, RESULTS.md and the results section of its README), and
  * resolves to the markdown of the tables.
  */
 export async function runBench({

@@ -1,4 +1,4 @@
-// Pinhole camera model of the viewer (js/viewer.js): a three.js PerspectiveCamera (vertical fov
+// Pinhole camera model of the pages' viewer (createViewer): a three.js PerspectiveCamera (vertical fov
 // in degrees, no zoom or film offset) at `position` looking at `target` with +y up, as
 // OrbitControls leaves it. Handout §3 and §4 work in view (camera) space: the camera at the
 // origin looking down -z, +x right, +y up. These functions give, per image pixel, the ray the
@@ -13,7 +13,7 @@ const UP = [0, 1, 0];
 
 /**
  * The camera's orthonormal frame in world space, built exactly like three's Matrix4.lookAt
- * (src/math/Matrix4.js, r187), including its nudge when the view direction is parallel to up.
+ * (r187), including its nudge when the view direction is parallel to up.
  * @param {{position: number[], target?: number[]}} camera
  * @returns {{position: number[], right: number[], up: number[], back: number[]}} back = +z_view
  */

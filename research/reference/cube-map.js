@@ -1,7 +1,7 @@
 // Cube maps for the float64 reference: the six faces envMapping.html samples, and the lookup
 // textureCube() does at magnification, in float64.
 //
-// The faces are the files' in three.js's orientation, as js/assets.js's copyCubeMap leaves them
+// The faces are the files' in three.js's orientation, as the layer's copyCubeMap leaves them
 // on the GPU: three.js mirrors x when it samples an image CubeTexture and the copy (a background
 // drawn by a CubeCamera) bakes that in. A direction d of that copy reads the files along
 // (-d.x, d.y, d.z): by table 3.21 that is +x's texel from -x's file and -x's from +x's, every
@@ -15,7 +15,7 @@
 // 3.8.9.1): a texel of the 2x2 footprint that falls off the face is taken from the face its
 // direction enters, at the nearest texel there. (Where two coordinates fall off at once, a cube
 // corner, the spec leaves the texel to the implementation; here the direction decides.)
-// Mipmaps: three builds them for cube maps too; see mipmap.js.
+// Mipmaps: three builds them for cube maps too; see the mipmap model (sampleCubeMipmapped).
 
 import path from 'node:path';
 import { loadImage } from './texture.js';
@@ -23,7 +23,7 @@ import { loadImage } from './texture.js';
 export const FACES = ['posx', 'negx', 'posy', 'negy', 'posz', 'negz'];
 
 /**
- * The faces the page samples, from posx.jpg ... negz.jpg in a folder (js/assets.js's CUBE_FACES
+ * The faces the page samples, from posx.jpg ... negz.jpg in a folder (the layer's CUBE_FACES
  * and file names): threeOrientation of the files.
  */
 export function loadCubeMap(folder) {
@@ -33,7 +33,7 @@ export function loadCubeMap(folder) {
 // The file each face of the copy comes from (the x faces swap; see the top of this file).
 const SOURCE_FACE = { posx: 'negx', negx: 'posx', posy: 'posy', negy: 'negy', posz: 'posz', negz: 'negz' };
 
-/** Six face images as the files hold them -> the faces of js/assets.js's copy of them. */
+/** Six face images as the files hold them -> the faces of the layer's copy of them (copyCubeMap). */
 export function threeOrientation(files) {
   return Object.fromEntries(FACES.map((face) => [face, mirrorRows(files[SOURCE_FACE[face]])]));
 }

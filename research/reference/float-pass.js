@@ -1,5 +1,5 @@
-// The float render targets research/page/geometry-pass.js reads back, on the Node side: decoding, the
-// coverage mask, per-pixel access and the NaN/Inf scan of the accuracy sweep (research/accuracy/README.md).
+// The float render targets the research page's geometry pass reads back, on the Node side: decoding,
+// the coverage mask, per-pixel access and the NaN/Inf scan of the accuracy sweep (accuracy README).
 //
 // A pass arrives as { width, height, quantities, data: { name: base64 } }, each buffer RGBA
 // Float32 (width * height * 4), rows top to bottom like a PNG snapshot. In the geometry
@@ -14,7 +14,7 @@ export function decodeFloat32(base64) {
   return out;
 }
 
-// A quantity sent only at the covered pixels (research/page/covered-pixels.js) back to the
+// A quantity sent only at the covered pixels (the research page packs it so) back to the
 // whole canvas: the clear value (0, 0, 0, 0) everywhere else, as the page read it.
 function expand(compact, coverage) {
   const full = new Float32Array(coverage.length * 4);

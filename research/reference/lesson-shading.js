@@ -1,13 +1,13 @@
-// Each lesson's fragment, in float64, from the varyings the GPU interpolated (research/page/geometry-pass.js):
+// Each lesson's fragment, in float64, from the varyings the GPU interpolated (the geometry pass):
 // what one covered pixel of a page should show, as display values in [0, 1].
 //
-// Only the terms of the handout's equations (research/accuracy/README.md says why):
+// Only the terms of the handout's equations (the accuracy README says why):
 // - simpleTexture (handout §2): the diffuse texel as stored, no decoding.
 // - phong (§3): to_sRGB(exposure * sum (1/r^2)(c_diff + (n.h)^m) I_light (n.l)), c_diff the
 //   texel through from_sRGB; no ambient, no shadows, no energy normalisation.
 // - envMapping (§4): the cube-map texel along r = reflect(v, n), v from the camera to the
-//   point, looked up as it is: the page's cube map is in three.js's orientation (js/assets.js
-//   copies the files into it; cube-map.js's loadCubeMap gives the same faces).
+//   point, looked up as it is: the page's cube map is in three.js's orientation (the layer's
+//   copyCubeMap copies the files into it; loadCubeMap gives the same faces).
 // - normalMapping (§5): the §3 sum with n = normalize([T B N] n_t), n_t = texel - 0.5 with y
 //   negated (DirectX map) and x, y times bumpiness.
 //
@@ -15,7 +15,7 @@
 // - an interpolated normal (tangent, bitangent) that is exactly zero cannot be normalised: the
 //   triangle's own normal from the position differences stands in (tangent: dP/dx; bitangent:
 //   N x T), the same geometric choice the pages' solutions make;
-// - a light at distance 0 or behind the surface adds nothing (blinn-phong.js).
+// - a light at distance 0 or behind the surface adds nothing (blinnPhong).
 
 import { blinnPhong } from './blinn-phong.js';
 import { srgbEncode3, srgbDecode3 } from './color.js';
@@ -64,7 +64,7 @@ function lit(frag, scene, n) {
  * leave the handout's equation without a value (no usable normal at all).
  * frag: { p, n, uv, T?, B?, dpdx?, dpdy? } view space, plus the lookups texture2D(name, uv)
  * and textureCube(name, direction) (rgb in [0, 1]; name 'diffuse', 'normalMap' or 'envMap'),
- * which page-reference.js supplies with the filtering it models; scene: { lights (view
+ * which the page reference supplies with the filtering it models; scene: { lights (view
  * space), exposure, roughness, bumpiness (uniform values) }.
  */
 export const LESSON_SHADERS = {
@@ -95,7 +95,7 @@ export function mirrorLookup(frag) {
 
 /**
  * Per lesson: frag -> its texture lookups in the order the shader makes them, [name, coordinates]
- * (page-reference.js evaluates them at the quad's other pixels for the level of detail). The
+ * (the page reference evaluates them at the quad's other pixels for the level of detail). The
  * shaders above take the same coordinates, through the same functions.
  */
 export const LESSON_LOOKUPS = {
@@ -119,7 +119,7 @@ export const LESSON_QUANTITIES = {
   normalMapping: ['position', 'normal', 'uv', 'tangent', 'bitangent'],
 };
 
-/** The varyings each lesson's texture coordinates depend on (page-reference.js's lanes). */
+/** The varyings each lesson's texture coordinates depend on (the page reference's lanes). */
 export const LESSON_DERIVATIVES = {
   simpleTexture: ['uv'],
   phong: ['uv'],

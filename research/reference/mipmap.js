@@ -16,8 +16,8 @@
 // the mean of its 2x2 (or 2x1) texels in level k, rounded to the nearest byte, ties to even
 // (glGenerateMipmap's "repeated, filtered reduction", section 3.8.10, leaves the filter to the
 // implementation; ties to even is what a float-to-integer conversion in the default rounding
-// mode gives, and matches the levels Chromium's SwiftShader builds bit for bit, 2D and cube:
-// tests/accuracy/pass.test.js).
+// mode gives, and matches the levels Chromium's SwiftShader builds bit for bit, 2D and cube, as
+// the accuracy tests' geometry-pass check shows).
 //
 // The approximations are the implementation's to choose, so `lod` names one of two:
 // - 'spec': exact log2, and for cube maps the derivatives of (s, t) on the face the quad's
@@ -145,7 +145,7 @@ export function sampleMipmapped(image, u, v, lambda, options) {
   return mixLevels(mipChain(image), lambda, (level) => sampleBilinear(level, u, v, options));
 }
 
-/** textureCube at lambda (seamless, cube-map.js), rgb in [0, 1]; faces as cube-map.js loads them. */
+/** textureCube at lambda (seamless, sampleCube), rgb in [0, 1]; faces as loadCubeMap gives them. */
 export function sampleCubeMipmapped(cube, d, lambda) {
   const key = cube.posx.data;
   if (!cubeLevels.has(key)) {

@@ -1,10 +1,10 @@
 // The float64 reference image of a lesson page: for every pixel the mesh
-// covers in the float geometry pass (research/page/geometry-pass.js), the lesson's equation evaluated in
-// float64 (lesson-shading.js) on the varyings the GPU interpolated there, on the 0..255 scale.
+// covers in the float geometry pass (the research page's), the lesson's equation evaluated in
+// float64 (LESSON_SHADERS) on the varyings the GPU interpolated there, on the 0..255 scale.
 //
-// Texture lookups: filter 'bilinear' is texture2D at magnification (texture.js), exact
+// Texture lookups: filter 'bilinear' is texture2D at magnification (sampleBilinear), exact
 // wherever the texture is not minified; 'mipmap' (the default) adds the level of detail of
-// mipmap.js. lambda comes from the lookup's coordinates at the pixel's 2x2 quad, which the GPU
+// the mipmap model. lambda comes from the lookup's coordinates at the pixel's 2x2 quad, which the GPU
 // evaluates on the triangle covering the pixel; the pass's dFdx/dFdy of the varyings give those
 // lanes exactly (coarse derivatives: lane 0 at the quad's lower-left pixel, lane 1 = lane 0 +
 // dFdx, lane 2 = lane 0 + dFdy), and the lesson's lookups (LESSON_LOOKUPS) are evaluated on the
@@ -12,7 +12,7 @@
 //
 // The pass is drawn without multisampling and the page's canvas with it, so a pixel on a
 // silhouette holds a blend of the mesh and what is behind it on the page; `mask` keeps only the
-// pixels whose 3x3 neighbourhood is covered (image-diff.js's erode), `coverage` all of them.
+// pixels whose 3x3 neighbourhood is covered (erode), `coverage` all of them.
 
 import { LESSON_SHADERS, LESSON_QUANTITIES, LESSON_DERIVATIVES, LESSON_LOOKUPS } from './lesson-shading.js';
 import { coverageMask, vec3At, screenDerivatives } from './float-pass.js';
@@ -25,12 +25,12 @@ import { lambda2D, lambdaCube, sampleMipmapped, sampleCubeMipmapped } from './mi
  * @param {object} args
  * @param {string} args.lesson 'simpleTexture' | 'phong' | 'envMapping' | 'normalMapping'
  * @param {{width: number, height: number, buffers: Object<string, Float32Array>}} args.pass decoded
- *   (float-pass.js): LESSON_QUANTITIES, and for 'mipmap' the '.dx'/'.dy' of LESSON_DERIVATIVES
- * @param {object} args.scene lights and uniform values (lesson-shading.js) and the images:
- *   diffuse, normalMap (texture.js images), envMap (cube-map.js faces); an image with
+ *   (decodePass): LESSON_QUANTITIES, and for 'mipmap' the '.dx'/'.dy' of LESSON_DERIVATIVES
+ * @param {object} args.scene lights and uniform values (as LESSON_SHADERS take them) and the images:
+ *   diffuse, normalMap (loadImage images), envMap (loadCubeMap faces); an image with
  *   `mipmapped: false` is sampled at level 0 only (a LinearFilter texture)
  * @param {'mipmap'|'bilinear'} [args.filter='mipmap']
- * @param {'spec'|'swiftshader'} [args.lod='swiftshader'] mipmap.js's lambda approximations
+ * @param {'spec'|'swiftshader'} [args.lod='swiftshader'] the mipmap model's lambda approximations
  * @param {number} [args.margin=1] neighbourhood radius for `mask`
  * @param {Uint8Array} [args.only] shade only these pixels (the others stay NaN): a sweep asks
  *   for the reference where the page is black, not everywhere
@@ -94,7 +94,7 @@ function makeFrag(pass, coverage, i) {
   const frag = { i };
   for (const [q, key] of Object.entries(KEYS)) if (pass.buffers[q]) frag[key] = vec3At(pass.buffers[q], i);
   if (frag.uv) frag.uv = frag.uv.slice(0, 2);
-  // dFdx/dFdy of the position, only needed where a vector vanished (lesson-shading.js).
+  // dFdx/dFdy of the position, only needed where a vector vanished (see LESSON_SHADERS).
   let d;
   const get = () => (d ??= screenDerivatives(pass, pass.buffers.position, coverage, i) ?? {});
   Object.defineProperties(frag, { dpdx: { get: () => get().dx ?? null }, dpdy: { get: () => get().dy ?? null } });
@@ -103,7 +103,7 @@ function makeFrag(pass, coverage, i) {
 
 /**
  * Per lookup k of the pixel, (image) -> lambda, from the lookups' coordinates at the quad's
- * lanes 0, 1 (+x) and 2 (+y) (lesson-shading.js's LESSON_LOOKUPS on the lanes' varyings).
+ * lanes 0, 1 (+x) and 2 (+y) (LESSON_LOOKUPS on the lanes' varyings).
  */
 function laneLambdas(pass, frag, lookups, varyings, lod) {
   const { width, height } = pass;

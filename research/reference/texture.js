@@ -1,7 +1,7 @@
 // 2D textures for the float64 reference: the image files the pages load, decoded in Node, and
 // the lookup texture2D() does at magnification, in float64.
 //
-// How the pages' textures are set up (js/assets.js): three's TextureLoader with its defaults
+// How the pages' textures are set up (the layer's loadTexture): three's TextureLoader with its defaults
 // flipY = true (the image's bottom row is t = 0, so uv (0, 0) is the image's bottom-left),
 // wrapS = RepeatWrapping (the sphere's seam at u = 0/1), wrapT = ClampToEdgeWrapping,
 // magFilter = LinearFilter, NoColorSpace (the shaders decode sRGB themselves, so the texel is
@@ -9,7 +9,7 @@
 // u' = u W - 1/2, the texels floor(u') and floor(u') + 1 are mixed by frac(u'), wrapped per axis.
 //
 // Minification: the pages' textures have mipmaps (LinearMipmapLinearFilter); where the texture
-// is minified the GPU blends coarser levels, which mipmap.js models on top of this lookup.
+// is minified the GPU blends coarser levels, which the mipmap model adds on top of this lookup.
 
 import fs from 'node:fs';
 import jpeg from 'jpeg-js';
@@ -38,7 +38,7 @@ export function loadImage(file) {
   return decodeImage(fs.readFileSync(file), file);
 }
 
-/** A 1x1 image of one colour: the pages' stand-in when no file is chosen (js/assets.js). */
+/** A 1x1 image of one colour: the pages' stand-in when no file is chosen (the layer's solidTexture). */
 export function solidImage([r, g, b]) {
   return { width: 1, height: 1, data: new Uint8Array([r, g, b, 255]) };
 }

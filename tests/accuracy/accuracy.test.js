@@ -1,12 +1,12 @@
 // The float64 reference renderer against the pages, on the default scenes
-// of research/accuracy/scenes.js, with the accuracy goals (README, "Accuracy and speed"):
+// of the accuracy run (ACCURACY_SCENES), with the accuracy goals (README, "Accuracy and speed"):
 // - phong and normalMapping: the page's shader output (its float colour target, rounded to bytes
 //   as the canvas stores them) within 1 LSB of the reference at every compared pixel and within
 //   0.1 LSB on average;
 // - envMapping: the page within 1 LSB of three.js's own envMap material (canvas and float), and
 //   the reference close to both.
 // The canvas (4x MSAA) is reported, not bounded: where an edge between two triangles crosses a
-// pixel it resolves two fragments with different mip levels (research/accuracy/README.md); what the
+// pixel it resolves two fragments with different mip levels (the accuracy README); what the
 // canvas adds is bounded by comparing it with the page's own float target, which needs no model.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -61,7 +61,8 @@ for (const { page, name, size, minPixels, goal, three, canvasMax } of CASES) {
         assert.ok(row.three.canvas.maxLsb <= GOALS.maxLsb, `canvas vs three: ${describe(row.three.canvas)}`);
         assert.ok(row.three.shader.maxLsb <= GOALS.maxLsb, `float vs three: ${describe(row.three.shader)}`);
         // The reference's cube-map model (seamless bilinear, SwiftShader's LOD) is not exact
-        // at every face edge: a few pixels of a few LSB, measured 3 LSB max, 0.01% over 1.
+        // at every face edge: a few pixels of a few LSB (the measured figures: bench RESULTS,
+        // "Accuracy at cube-map face edges").
         assert.ok(
           row.three.reference.maxLsb <= 4 && row.three.reference.overOneShare <= 0.001,
           `reference vs three: ${describe(row.three.reference)}`,

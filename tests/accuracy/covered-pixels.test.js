@@ -1,6 +1,6 @@
-// research/page/covered-pixels.js and its inverse in research/reference/float-pass.js's
-// decodePass: a quantity packed to the covered pixels comes back as the very buffer it was,
-// bit for bit, and one that is not clear outside the coverage is sent whole.
+// packCovered and its inverse in decodePass: a quantity packed to the covered pixels comes back
+// as the very buffer it was, bit for bit, and one that is not clear outside the coverage is sent
+// whole.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { packCovered } from '../../research/page/covered-pixels.js';

@@ -1,9 +1,9 @@
-// The sweep's detectors (research/accuracy/sweep.js) fire on pages that are broken on purpose, so
-// a clean sweep (sweep.test.js) means the pages are clean, not that the checks are blind.
+// The sweep's detectors (checkState) fire on pages that are broken on purpose, so a clean sweep
+// (the extremes sweep test) means the pages are clean, not that the checks are blind.
 //
 // Strict math first: SwiftShader returns |x|^y for pow(x < 0, y) and its
 // clamp drops a NaN operand, so phong.html with an unclamped pow(dot(n, h), m) shows nothing
-// wrong on screen. With strictMath=1 (research/page/strict-math.js) that pow is NaN (GLSL ES 3.00 section
+// wrong on screen. With strictMath=1 (the research page's strict math) that pow is NaN (GLSL ES 3.00 section
 // 8.2 leaves it undefined), the NaN survives to_sRGB's clamp, and the float colour target holds
 // it. Without strict math the same page must stay finite: the difference is the mode, not the page.
 import { test, before, after } from 'node:test';

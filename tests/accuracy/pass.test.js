@@ -1,5 +1,5 @@
-// research/page/geometry-pass.js in the browser: what the float64 reference is built on. On the bundled
-// plane (flat, so every pixel's exact surface point is known, research/reference/flat-polygon.js)
+// The research page's geometry pass in the browser: what the float64 reference is built on. On the
+// bundled plane (flat, so every pixel's exact surface point is known, renderFlatPolygon)
 // the pass's view-space positions, normals, uv and uv derivatives match the float64 geometry;
 // the reference computed from the pass matches the reference from exact ray-plane hits; the
 // page's state is left as it was; the texels and mip levels the reference builds in Node are the

@@ -41,7 +41,7 @@ const QUAD = image([
 ]);
 const unit = (rgb) => rgb.map((x) => x / 255);
 
-// texture2D at magnification (texture.js): flipY puts uv (0, 0) at the file's bottom-left.
+// texture2D at magnification (sampleBilinear): flipY puts uv (0, 0) at the file's bottom-left.
 const BILINEAR = [
   { uv: [0.25, 0.25], expect: unit(C), why: 'texel centre, bottom-left of the file (flipY)' },
   { uv: [0.75, 0.75], expect: unit(B), why: 'texel centre, top-right' },
@@ -222,7 +222,7 @@ test('lesson-shading.js: envMapping looks up reflect(v, n) as it is', () => {
   near(asked[1], [1, 0, 0], 1e-15, 'direction');
 });
 
-// js/assets.js's copy of the files, on 2x1 faces (left texel, right texel) named after their file:
+// The layer's copy of the files (copyCubeMap), on 2x1 faces (left texel, right texel) named after their file:
 // each face of the copy is the file of its SOURCE face, left and right swapped.
 const FILE_FACES = Object.fromEntries(
   FACES.map((f, k) => [f, { width: 2, height: 1, data: new Uint8Array([k, 0, 0, 255, k, 1, 0, 255]) }]),

@@ -1,6 +1,6 @@
 // The extremes swept: every page, every slider at its minimum, default and
 // maximum, under every geometric condition class below, each state checked in normal and in
-// strict math (research/page/strict-math.js) by research/accuracy/sweep.js: no NaN or Inf in the float
+// strict math (the research page's strictMath) by checkState: no NaN or Inf in the float
 // geometry pass or the float colour target, no object pixel black where the float64 reference
 // is not, no shader or page error.
 //
@@ -8,8 +8,9 @@
 // the three rows give slider k the level (row + c + k) mod 3 of [min, default, max]. So in every
 // condition each slider takes each of its three values once, and the combinations of sliders
 // rotate from one condition to the next. Lit conditions only apply to the pages with lights.
-// 128x128 keeps the whole sweep (132 states, two math modes each) at about 75 s on 2 cores (256x256
-// took 2.5 to 7 minutes: each state moves eight float targets of the whole canvas to Node).
+// 128x128 keeps the whole sweep (132 states, two math modes each) within the suite's time: each
+// state moves eight float targets of the whole canvas to Node, so the cost grows with the pixels
+// (bench RESULTS, "The extremes sweep").
 import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
@@ -21,7 +22,7 @@ import { readPageTextures } from '../../research/accuracy/page-state.js';
 import { checkState } from '../../research/accuracy/sweep.js';
 
 const SIZE = '128x128';
-// The pages' sliders (their startLab `controls` with a numeric range, js/params.js).
+// The pages' sliders (their startLab `controls` with a numeric range, as PARAMS describes them).
 const SLIDERS = {
   simpleTexture: ['exposure', 'normalLength'],
   phong: ['exposure', 'roughness', 'normalLength'],

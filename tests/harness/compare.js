@@ -1,10 +1,10 @@
 // Reference-image comparison for the rendering tests. Two rules, chosen by the reference's record
-// (tests/harness/record.js, <name>.json beside <name>.png):
+// (readRecord: <name>.json beside <name>.png):
 // - exact, when this run has the browser version and WebGL renderer that made the reference:
 //   SwiftShader renders the same bytes on every launch, so any differing pixel is a change. A
-//   tolerance here would hide a stale reference: the old back-face rim (~0.06-0.11% of pixels)
-//   passed the former pixelmatch allowance of 0.1% for months.
-// - the grading metric (lesson/metric.js compareImages, default limits), on any other
+//   tolerance here would hide a stale reference: a wrong rim on fewer pixels than the allowance
+//   passes it unseen (it happened: bench RESULTS, "Why screenshots compare exactly").
+// - the grading metric (compareImages, default limits), on any other
 //   browser or renderer, whose rasteriser may move anti-aliased edges by a pixel.
 // Synchronous on purpose: a forgotten `await` on an async assertion would let a failing test pass.
 import fs from 'node:fs';
@@ -75,7 +75,7 @@ function failWith(message) {
 
 /**
  * Compares a PNG with tests/references/<name>.png under the rule its record picks (see the top of
- * this file). options.made: { browser, renderer } of this run (tests/harness/made-by.js);
+ * this file). options.made: { browser, renderer } of this run (the harness's madeBy);
  * options.scene: { page, params, note? }, checked against the record and written into it.
  * With UPDATE=1 (or { update: true }) it writes the reference and its record instead; with UPDATE
  * set to anything else non-empty, only a missing reference is written. On a mismatch it writes
@@ -150,8 +150,8 @@ export function expectMatchesReference(pngBuffer, name, options = {}) {
     }
     return { rule: 'exact', diffPixels: 0, width, height, updated: false };
   }
-  // Said once per maker pair: the metric cannot see a change as small as the old rim (0.06% of
-  // pixels passes its 0.1%), so a run on a new browser should rebaseline to compare exactly again.
+  // Said once per maker pair: the metric cannot see a change on fewer pixels than its off share,
+  // so a run on a new browser should rebaseline to compare exactly again.
   const pair = `${describeMaker(record)} -> ${describeMaker(made)}`;
   if (!warned.has(pair)) {
     warned.add(pair);

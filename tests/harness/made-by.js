@@ -1,7 +1,7 @@
-// What renders this run: the session's engine and browser version (infra/browser.js startLab) and the
+// What renders this run: the session's engine and browser version (startLab's lab) and the
 // WebGL renderer string (WEBGL_debug_renderer_info). A reference made by the same pair is
 // compared exactly (SwiftShader renders the same bytes on every launch of one browser version);
-// any other pair (a new Chromium, a GPU) is compared with the grading metric (compare.js).
+// any other pair (a new Chromium, a GPU) is compared with the grading metric (expectMatchesReference).
 
 /** { browser: 'chromium 156.0.…', renderer: 'ANGLE (… SwiftShader …)' } of `page`, a lab page. */
 export async function madeBy(lab, page) {

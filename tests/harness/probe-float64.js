@@ -1,5 +1,5 @@
-// The float64 side of the inspector's probe checks (js/inspector/, README "Inspector"), shared by
-// tests/pages/inspector.test.js (Chromium) and tests/engines/firefox.test.js: the lesson's
+// The float64 side of the inspector's probe checks (README "Inspector"), shared by the
+// inspector's page tests in Chromium and the Firefox engine tests: the lesson's
 // quantities (handout §3: n, l, v, h, n·l, n·h, the Blinn-Phong sum I; the mirror direction r of
 // envMapping) evaluated in Node from the inputs lab.probe reports at a pixel (view-space position,
 // normal, uv) and the lights of lab.uniforms, and how far the probed value is from them.

@@ -1,6 +1,6 @@
 // The record kept beside each reference image, tests/references/<page>/<scene>.json: what made
 // the PNG (browser and WebGL renderer), which scene it shows (page, params, size) and a hash of
-// its pixels. compare.js reads it to choose the rule (exact on the same browser and renderer,
+// its pixels. expectMatchesReference reads it to choose the rule (exact on the same browser and renderer,
 // the grading metric elsewhere) and to refuse a reference whose scene or pixels changed without
 // a rebaseline, so a reference cannot silently go stale.
 import fs from 'node:fs';
@@ -30,7 +30,7 @@ export function normaliseParams(params = {}) {
 }
 
 /**
- * The record of a reference. made: { browser, renderer } (tests/harness/made-by.js); scene:
+ * The record of a reference. made: { browser, renderer } (madeBy's); scene:
  * { page, params, note? }; image: the decoded reference.
  */
 export function makeRecord(made, scene, image) {

@@ -3,14 +3,14 @@
 // §4 asks for an ideal mirror: each point shows the environment along r = reflect(v, n), in
 // view space, with the environment fixed to the camera. At the default camera the view
 // rotation is the identity, so three's MeshPhongMaterial, which reflects in world space per
-// fragment (envmap_fragment.glsl.js, ENV_WORLDPOS for PHONG), must show the same picture when
+// fragment (its envmap_fragment chunk, ENV_WORLDPOS for PHONG), must show the same picture when
 // nothing else contributes: black diffuse and specular, no emissive, no lights in the scene,
 // combine = AddOperation with reflectivity 1 (outgoing light = the envMap texel), no tone
-// mapping and a linear output colour space (js/viewer.js), the same cube texture: the layer's,
-// a render target's (js/assets.js), which three.js samples without the x flip it applies to an
+// mapping and a linear output colour space (as the pages' viewer sets it), the same cube texture:
+// the layer's, a render target's (copyCubeMap), which three.js samples without the x flip it applies to an
 // image CubeTexture (WebGLMaterials.js), so the handout's plain textureCube(environmentMap, r)
 // is the picture to match. Both are rendered in the same page, so only the shaders differ: in
-// every engine here (infra/engines.js).
+// every engine here (engines()).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

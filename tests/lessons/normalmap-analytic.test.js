@@ -1,7 +1,7 @@
 // normalMapping.html against the handout's normal-mapping rules (handout §5) and the §3
 // formula, in float64 in Node.
 //
-// The plane again (see phong-analytic.test.js), now with a generated normal map holding ONE
+// The plane again (see the phong analytic test), now with a generated normal map holding ONE
 // tilted normal everywhere: then the view-space normal is the same at every pixel and the
 // reference is exact. The map follows the DirectX convention of the course's earth map (§5:
 // green points down), so the page must negate y; bumpiness (2^slider) scales x and y (§5).

@@ -5,7 +5,7 @@
 // #cccccc stand-in, from_sRGB(204/255)). The plane is flat, so every pixel's exact surface
 // point is the intersection of its centre ray with the plane: no interpolation in the
 // reference, which isolates what the lesson shader computes per fragment. In every engine here
-// (infra/engines.js): the formula is the handout's whatever the browser, and Firefox's llvmpipe
+// (engines()): the formula is the handout's whatever the browser, and Firefox's llvmpipe
 // computes in fp32 as SwiftShader does.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -27,7 +27,7 @@ import { compareOnMask, describeDiff, referenceImage, diffImage, rangeOnMask } f
 const ENGINES = engines();
 const outputOf = (engine) => path.join(REPO_ROOT, `tests/output/lessons/phong${engine === 'chromium' ? '' : `-${engine}`}`);
 const SIZE = [512, 512];
-// The viewer's camera (js/viewer.js) and the original course's lights (js/material.js):
+// The pages' viewer's camera and the original course's lights (the lesson material's LIGHTS):
 // written out here, not imported, so a change to either fails loudly instead of moving the target.
 const FOV = 70;
 const LIGHTS = [

@@ -1,4 +1,4 @@
-// Which Chromium the tests launch (infra/chromium.js): CHROMIUM_PATH alone when set, else
+// Which Chromium the tests launch (findChromium): CHROMIUM_PATH alone when set, else
 // Debian's headless shell, else the full browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

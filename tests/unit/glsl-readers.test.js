@@ -1,4 +1,4 @@
-// Where the project's one GLSL parser (@shaderfrog/glsl-parser, js/glsl-parse.js) reads the
+// Where the project's one GLSL parser (@shaderfrog/glsl-parser, through parseGlsl) reads the
 // lessons and where a small reader stays in its place: the page-load lint's declarations are held
 // equal to the parser's on every lesson shader (solution and kit); the leak scanner reads pieces
 // of GLSL in JavaScript strings and the similarity tokens read hand-ins that do not compile,

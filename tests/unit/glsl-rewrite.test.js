@@ -1,6 +1,6 @@
-// The fp16 rounding rewrite (research/page/glsl-rewrite.js) over @shaderfrog/glsl-parser's tree:
-// each construct the lessons use re-emitted as the earlier hand-written reader emitted it (the
-// expected texts below are that reader's output), so the variant images stay the same; what it
+// The fp16 rounding rewrite (rewriteRounding) over @shaderfrog/glsl-parser's tree: each
+// construct the lessons use re-emitted as the expected texts below spell it, the texts the
+// variant images were made from, so the variant images stay the same; what it
 // does not rewrite, and a shader the parser cannot read, said with the module and the line.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

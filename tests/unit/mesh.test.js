@@ -1,4 +1,4 @@
-// Unit tests for js/obj-check.js and js/mesh.js. Run: node--test tests/unit/
+// Unit tests for checkObj and meshFromObj. Run: node --test tests/unit/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { BufferAttribute, BufferGeometry, SphereGeometry, TorusGeometry } from 'three';
@@ -114,8 +114,8 @@ test('checkObj costs at most about what the OBJLoader parse it guards does (200k
   assert.equal(checkObj(text).faces, 200000);
   const check = best(() => checkObj(text)),
     parse = best(() => new OBJLoader().parse(text));
-  // measured ~0.6x on an idle machine; 2x leaves room for GC under load
-  // while still catching anything super-linear
+  // checkObj is well under OBJLoader.parse (bench RESULTS, "OBJ check"); 2x leaves room for
+  // GC under load while still catching anything super-linear
   assert.ok(check < 2 * parse, `checkObj ${check.toFixed(0)} ms vs OBJLoader.parse ${parse.toFixed(0)} ms`);
 });
 

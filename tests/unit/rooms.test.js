@@ -1,4 +1,4 @@
-// The dependency rules of .dependency-cruiser.cjs, on a small tree of the repository's rooms: each
+// The dependency rules of the dependency-cruiser config, on a small tree of the repository's rooms: each
 // import that points up is caught by the rule named for it, and the imports that point down pass.
 // (`npm run lint`, which `npm test` runs first, applies the same rules to the repository.)
 import { test } from 'node:test';

@@ -1,4 +1,4 @@
-// Unit tests for js/tangents.js. Run: node--test tests/unit/
+// Unit tests for computeTangentFrames. Run: node --test tests/unit/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { BoxGeometry, BufferAttribute, BufferGeometry, PlaneGeometry, SphereGeometry, TorusGeometry } from 'three';

@@ -1,4 +1,4 @@
-// The lesson material's uniforms (js/material.js): the rows of js/keys.js name them, the page's
+// The lesson material's uniforms: the settings rows (KEYS) name them, the page's
 // shaders decide which exist. Read from the real pages, as solution and as the kit students get,
 // and from those pages' shaders edited the way a student edits them before Reload shaders.
 import { test } from 'node:test';

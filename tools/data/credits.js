@@ -1,5 +1,5 @@
-// Step 6: data/CREDITS.md, written from what the other steps report (package
-// names, versions, paths) plus the verified facts in licences.js, so the
+// Step 6: CREDITS.md in data/, written from what the other steps report (package
+// names, versions, paths) plus the verified licence facts (checkLicence), so the
 // credits always match the data that was actually built.
 import fs from 'node:fs';
 import { checkLicence } from './licences.js';

@@ -12,7 +12,7 @@
 // 2. three.js looks a CubeTexture up with x negated: WebGLBackground.js and
 //    WebGLMaterials.js premultiply backgroundRotation / envMapRotation by
 //    diag(-1, 1, 1) when the cube texture is not a render target (the old
-//    `flipEnvMap = -1`), and backgroundCube.glsl.js samples
+//    `flipEnvMap = -1`), and the backgroundCube shader samples
 //    textureCube(envMap, backgroundRotation * vWorldDirection). So r is the
 //    world direction d with x negated, r = (-dx, dy, dz).
 // Inverting both steps: texel (s, t) of a face shows world direction
@@ -42,7 +42,7 @@ export function faceDirection(face, s, t) {
 }
 
 /**
- * three.js's equirectUv() (ShaderChunk/common.glsl.js) for a unit direction:
+ * three.js's equirectUv() (ShaderChunk's common chunk) for a unit direction:
  * u = atan(z, x) / 2pi + 0.5, v = asin(y) / pi + 0.5, with v = 1 at the top
  * of the panorama image (textures are uploaded with flipY = true).
  */

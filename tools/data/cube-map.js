@@ -5,7 +5,7 @@
 // Every face texel is the average of SUPERSAMPLE^2 bilinear samples of the
 // linear HDR panorama (antialiasing where the panorama is minified near the
 // poles), then tone-mapped: exposure, extended Reinhard on luminance, exact
-// sRGB encode. Face orientation follows cube-faces.js, so
+// sRGB encode. Face orientation follows faceDirection, so
 // CubeTextureLoader().load([posx, negx, posy, negy, posz, negz]) as
 // scene.background shows what the panorama shows with
 // EquirectangularReflectionMapping.

@@ -1,7 +1,7 @@
 // Reads an OpenEXR panorama with three.js's own EXRLoader, so the build sees
 // the pixels exactly as three would. EXRLoader returns RGBA rows bottom-first
 // (flipY = false, row 0 = v = 0); we flip them to the top-first layout of
-// float-image.js and drop alpha. Negative values (present in some HDRIs from
+// the build's float images and drop alpha. Negative values (present in some HDRIs from
 // camera processing) are clamped to 0.
 import fs from 'node:fs';
 import { FloatType } from 'three';

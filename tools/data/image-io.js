@@ -1,6 +1,6 @@
 // Pure-JS image codecs: jpeg-js for JPEG, pngjs for PNG. Images travel through
 // the build as { width, height, channels, data } with 8-bit data, or as float
-// images (see float-image.js) while they are being filtered.
+// images (createFloatImage's) while they are being filtered.
 import fs from 'node:fs';
 import path from 'node:path';
 import jpeg from 'jpeg-js';

@@ -1,5 +1,5 @@
 // envMapping.html (handout, section 4): reflection of the cube map, reference screenshots.
-// The scenes of tests/pages/envMapping.test.js, also drawn in Firefox by tests/engines/firefox-scenes.test.js.
+// The scenes of the envMapping page test, also drawn in Firefox by the engine tests' scene run.
 export const SCENES = [
   { name: 'default', section: '§4 Figure 2', params: {}, coldCheck: true },
   { name: 'above-right', section: '§4 environment fixed to the camera', params: { camera: '3,2.5,3' } },

@@ -1,5 +1,5 @@
 // normalMapping.html (handout, section 5): tangent-space normal map, reference screenshots.
-// The scenes of tests/pages/normalMapping.test.js, also drawn in Firefox by tests/engines/firefox-scenes.test.js.
+// The scenes of the normalMapping page test, also drawn in Firefox by the engine tests' scene run.
 export const SCENES = [
   { name: 'default', section: '§5 Figure 3 right', params: {}, coldCheck: true },
   { name: 'no-diffuse-normals', section: '§5 Figure 3 left', params: { texture: 'none', normals: 1, normalLength: 0.05 }, coldCheck: true },

@@ -1,5 +1,5 @@
 // phong.html (handout, section 3): Blinn-Phong with Phong shading, reference screenshots.
-// The scenes of tests/pages/phong.test.js, also drawn in Firefox by tests/engines/firefox-scenes.test.js.
+// The scenes of the phong page test, also drawn in Firefox by the engine tests' scene run.
 const EARTH = 'data/textures/earthmap1k.jpg';
 
 export const SCENES = [
@@ -13,7 +13,7 @@ export const SCENES = [
   { name: 'bunny', section: '§3 meshes', params: { mesh: 'bunny', camera: '0,0.5,2.5' } },
   // One silhouette pixel (168, 230) is black among lit ones: its interpolated normal faces away
   // from both lights, so the sum is exactly 0 (checked by writing isnan(I) / I == 0 as colours),
-  // not NaN. The back-face pass used to cover it before its polygon offset (js/material.js).
+  // not NaN.
   { name: 'teapot', section: '§3 meshes', params: { mesh: 'teapot', camera: '1,1.5,2.5' }, speckles: false },
   // Axes off: they lie in the plane (z = 0) and z-fight with it differently per rasteriser.
   { name: 'plane-close', section: '§3 meshes', params: { mesh: 'plane', camera: '0.5,0.4,1.6', texture: EARTH, axes: 0 } },

@@ -1,5 +1,5 @@
 // simpleTexture.html, the reference lesson (handout, section 2): textures on the bundled meshes.
-// The scenes of tests/pages/simpleTexture.test.js, also drawn in Firefox by tests/engines/firefox-scenes.test.js.
+// The scenes of the simpleTexture page test, also drawn in Firefox by the engine tests' scene run.
 const GRID = 'data/textures/uvgrid.png';
 
 export const SCENES = [
@@ -14,7 +14,7 @@ export const SCENES = [
     params: { mesh: 'teapot', texture: GRID, camera: '1,1.5,3' },
     coldCheck: true,
   },
-  // In wireframe the back-face pass (js/material.js) draws every edge again, at the lesson's
+  // In wireframe the lesson material's back-face pass draws every edge again, at the lesson's
   // depth (lines are never culled), with a polygon offset, which OpenGL ES defines for polygons
   // only. SwiftShader decides the tie differently once the GPU process has drawn offset
   // triangles (any page's visible back faces: the teapot's, a cube seen from inside), so the
