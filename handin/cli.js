@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run handin -- --group NN --readme FILE [--dir KIT] [--out DIR]
-// The hand-in page's zip from the command line (same module, handin/bundle.js). It does
-// not compile the shaders (that needs a browser): open handin/index.html for that check.
+// The hand-in page's zip from the command line (the same buildHandin as the page). It does
+// not compile the shaders (that needs a browser): open the hand-in page (index.html here) for that check.
 // Exit codes: 0 zip written, 1 refused (what to fix is printed), 2 bad arguments.
 import fs from 'node:fs';
 import path from 'node:path';

@@ -1,8 +1,8 @@
 // The one way the project parses GLSL: @shaderfrog/glsl-parser, with the options every reader
 // needs (the stage's built-ins known, so gl_FragColor is not "undeclared"; warnings quiet, since
 // a lesson's NUM_LIGHTS is defined by three.js, not in the text; node locations kept, so a tool
-// can say at which line). The inspector (js/inspector/instrument.js), the shader lint
-// (js/shader-lint.js) and the research rewrites (research/page/glsl-rewrite.js) share it.
+// can say at which line). The inspector's instrumenting, the shader lint and the research
+// room's GLSL rewrites share it.
 // Pure: the parser ({ parse } of the package) is passed in, so a page loads it only when a tool
 // needs it and Node tests pass the package itself.
 

@@ -60,14 +60,14 @@ export function createLegend(container, t) {
 /**
  * The page's tools: the actions of the Tools folder and their keys (R, F), the file picker and
  * drag and drop. `reload()` reloads the shaders; `setCamera(position)` moves the camera
- * through the state; `loadFile(slot, file)` loads a student's file (js/state.js).
+ * through the state; `loadFile(slot, file)` loads a student's file into the page state.
  */
 export function createPageTools({ viewer, scene, pageName, messages, t, reload, setCamera, loadFile }) {
   const onFile = (slot, file) => (slot ? loadFile(slot, file) : messages.show(t('badDrop', { file: file.name }), { kind: 'error' }));
   const actions = {
     reloadShaders: reload,
     screenshot: () => downloadScreenshot(viewer, pageName),
-    // The hand-in page (handin/index.html) checks the pages and builds the zip.
+    // The hand-in page checks the pages and builds the zip.
     handin: () => window.open('handin/index.html', '_blank'),
     frameMesh: () => setCamera(framingPosition(viewer.camera, scene.mesh.geometry.boundingSphere?.radius ?? 1)),
   };

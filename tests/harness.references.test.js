@@ -1,6 +1,7 @@
-// Self-test of the reference comparison (tests/harness/compare.js and record.js): which rule
-// applies, that a stale record fails, and that the change the old 0.1% allowance let through
-// (a one-pixel back-face rim) fails against a current render.
+// Self-test of the reference comparison (expectMatchesReference and the record beside each
+// reference): which rule applies, that a stale record fails, and that the change a loose
+// allowance once let through (a one-pixel back-face rim; bench RESULTS, "Why screenshots compare
+// exactly") fails against a current render.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -220,10 +221,10 @@ describe('compare.js', () => {
 const noBrowser = findChromium() ? false : 'Chromium not found (npm test installs it via tools/ensure-chromium.js; or set CHROMIUM_PATH)';
 
 // The failure this harness exists to catch: the back-face pass once left a one-pixel #aaa000
-// rim at the silhouette (169 pixels, 0.064%, on phong/default), under the 0.1% pixelmatch
-// allowance the references were compared with, so every reference kept it unnoticed. The
-// sphere is far enough (camera 0,0,14: about 26 px across) that a full one-pixel rim is about
-// that share; the axes are off so the silhouette is the mesh's alone.
+// rim at the silhouette, under the pixelmatch allowance the references were then compared with,
+// so every reference kept it unnoticed (bench RESULTS, "The stale back-face rim"). The sphere is
+// far enough (camera 0,0,14: about 26 px across) that a full one-pixel rim is about as small a
+// share of the image as that one; the axes are off so the silhouette is the mesh's alone.
 describe('a stale reference fails', { skip: noBrowser }, () => {
   let lab;
   before(async () => {

@@ -1,4 +1,4 @@
-// Reads a hand-in zip without trusting it, through yauzl (node_modules/yauzl/README.md): it reads
+// Reads a hand-in zip without trusting it, through yauzl (its README): it reads
 // the central directory (zip64 too) and gives each entry's externalFileAttributes and
 // uncompressedSize before anything is inflated, the raw name bytes (decodeStrings: false), and it
 // enforces the declared size while inflating (validateEntrySizes). What yauzl leaves to its

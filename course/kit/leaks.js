@@ -9,10 +9,10 @@
 // just as well). The task boxes of the pages say "r = reflect(v, n)" as the handout does: that
 // is the exercise, not its answer, and it is outside the shader tags. GLSL is read a statement
 // at a time (up to `;`, `{` or `}`), so a formula split over lines is still one formula.
-// That cut, not the project's GLSL parser (js/glsl-parse.js): a string literal of a module holds
+// That cut, not the project's GLSL parser (parseGlsl): a string literal of a module holds
 // a piece of GLSL (a statement, an expression, a function with `${...}` in it), not a whole
 // shader the parser would read, and a formula in a comment must be seen, not skipped as
-// whitespace (tests/unit/glsl-readers.test.js shows the parser refusing such pieces).
+// whitespace (the GLSL readers' unit tests show the parser refusing such pieces).
 import { findShaderTags } from '../../lesson/shader-tags.js';
 
 const MARKER = { what: 'a solution marker', pattern: /\b(BEGIN|END) SOLUTION\b/ };

@@ -33,7 +33,7 @@ export function readKitPages(root) {
 
 /**
  * Whether `solutionPage` is `kitPage` with the solution's shader text put in its shader tags:
- * true when every solution block lies inside a shader (course/kit/markers.js deletes blocks
+ * true when every solution block lies inside a shader (stripSolutions deletes blocks
  * wherever they are). The grader then swaps hand-ins' shaders into the solution page itself.
  */
 export function onlyShadersDiffer(kitPage, solutionPage) {

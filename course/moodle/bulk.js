@@ -1,8 +1,8 @@
 // Moodle's "Download all submissions" zip, read as it comes: one folder (or file prefix) per
-// submission, named as course/moodle/names.js says, holding the hand-in zip or loose files.
-// The outer zip is read through course/grade/archive.js with limits of its own (BULK_LIMITS),
-// each submission's hand-in is then written to a folder of ours and graded like any hand-in,
-// so the hand-in limits (archive.js LIMITS) apply to every inner zip as well. Names from the
+// submission, named as parseSubmissionSegment reads Moodle's names, holding the hand-in zip or
+// loose files. The outer zip is read through the grader's zip reader with limits of its own
+// (BULK_LIMITS), each submission's hand-in is then written to a folder of ours and graded like
+// any hand-in, so the hand-in limits (LIMITS) apply to every inner zip as well. Names from the
 // zip never become paths as they are: folder and file names are rebuilt from cleaned parts.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -18,18 +18,18 @@ export const BULK_LIMITS = {
   maxEntryBytes: LIMITS.maxArchiveBytes, // an entry is at most one hand-in zip
   maxTotalBytes: 2 * 1024 * 1024 * 1024,
 };
-// Folders inside a submission (Moodle keeps the student's own; course/grade/handins.js walks
-// as deep for folders of hand-ins).
+// Folders inside a submission (Moodle keeps the student's own; the grader's opening of
+// hand-ins walks as deep for folders of hand-ins).
 const MAX_DEPTH = 3;
 const LOOSE_NAME = 'loose-files.zip';
 
 /**
  * Reads `file` as a bulk download, from what the grader's opening of it as a hand-in already
- * read (course/grade/handins.js openHandin()'s `bundle`: its bytes, and its listing unless the
+ * read (the grader's openHandin, its `bundle`: its bytes, and its listing unless the
  * hand-in limits stopped it; the hand-in limits are the tighter, so that listing holds here too).
  * Null when it is not one (not a zip, or its entries are not in Moodle's submission folders); a
  * zip that is corrupt or over the limits is then graded as the hand-in it was opened as, refused
- * with the reason, unless it is corrupt and starts as a download does (course/moodle/damaged.js):
+ * with the reason, unless it is corrupt and starts as a download does (damagedDownload):
  * then it throws DamagedDownloadError. Else { file, submissions: [{ prefix, name, id, plugin,
  * files: [{ path, entry }], notes }], skipped: [{ name, why }] }, sorted by prefix.
  */
@@ -83,7 +83,7 @@ const isZipName = (name) => /\.zip$/i.test(name);
 const baseName = (name) => name.split('/').pop();
 
 /**
- * Which of a submission's files are its hand-ins (course/grade/handins.js grades each as one):
+ * Which of a submission's files are its hand-ins (the grader grades each as one):
  * its zip; among several, the one named VID_practica03_GrupoNN.zip; several others are each
  * graded (the participant then has two results and the worksheet leaves the grade to a human);
  * no zip: the loose files together. Returns [{ files, name }] with `name` the file to write.

@@ -1,7 +1,7 @@
-// The worksheet's feedback comment for one hand-in: the lines of course/feedback/summary.js as
+// The worksheet's feedback comment for one hand-in: the feedback summary's commentLines as
 // Moodle stores them. Moodle keeps the comment as HTML (mod/assign/feedback/comments/locallib.php,
 // set_editor_text() with FORMAT_HTML), so the lines are joined by <br> and every text is escaped.
-// A hand-in that could not be read out of the instructor's download (course/moodle/bulk.js) is
+// A hand-in that could not be read out of the instructor's download (the bulk-download reader) is
 // not the student's fault: its comment says so in the student's language, not the grader's reason.
 import { strings } from '../feedback/i18n.js';
 import { commentLines } from '../feedback/summary.js';

@@ -1,10 +1,10 @@
 // A "Download all submissions" zip that cannot be read as a whole: cut short on the way (its end
 // of central directory record gone) or with its central directory damaged. yauzl, which reads
-// every zip of the grader (course/grade/archive.js), starts from that directory, so such a file
-// would be graded as one broken hand-in and every submission in it silently left out. What
-// tells it from a student's broken zip is its first entry, whose local header comes first in the
-// file (APPNOTE.TXT 4.3.6): Moodle's download starts with a submission folder
-// (course/moodle/names.js). fflate's streaming Unzip reads local headers without the directory.
+// every zip of the grader, starts from that directory, so such a file would be graded as one
+// broken hand-in and every submission in it silently left out. What tells it from a student's
+// broken zip is its first entry, whose local header comes first in the file (APPNOTE.TXT 4.3.6):
+// Moodle's download starts with a submission folder (inSubmissionFolder). fflate's streaming
+// Unzip reads local headers without the directory.
 import fs from 'node:fs';
 import path from 'node:path';
 import { Unzip } from 'fflate';

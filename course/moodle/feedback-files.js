@@ -1,6 +1,6 @@
 // The feedback pages laid out for Moodle's "Upload multiple feedback files in a zip"
 // (mod/assign/feedback/file/importziplib.php): one folder per participant named
-// "fullname_uniqueid_assignfeedback_file" (course/moodle/names.js feedbackFolder()), the page
+// "fullname_uniqueid_assignfeedback_file" (feedbackFolder builds it), the page
 // inside it. The importer keeps the path after that folder as the feedback file's name
 // (is_valid_filename_for_import()), so the student gets exactly this file. Written both as a
 // folder to look at and as the zip to upload.

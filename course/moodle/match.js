@@ -1,5 +1,5 @@
 // Who each hand-in of a bulk download belongs to, on the worksheet. The folder's number is the
-// participant's uniqueid, the one in the worksheet's "Participant N" (course/moodle/names.js),
+// participant's uniqueid, the one in the worksheet's "Participant N" (assign::get_uniqueid_for_user),
 // except in Moodle >= 4.1 team downloads, whose folders carry the group's name and id
 // (downloader.php, get_student_prefix()): those match the worksheet's group column by name.
 // Every member of a group gets the group's result: the worksheet has one row per member, and

@@ -1,6 +1,6 @@
-// Before grading: the opened hand-ins (course/grade/handins.js) with each Moodle "Download all
+// Before grading: the opened hand-ins (openHandins) with each Moodle "Download all
 // submissions" zip among them replaced by the hand-ins it holds, each with the submission it came
-// from (whose folder names the participant or group, course/moodle/match.js). A bulk download is
+// from (whose folder names the participant or group: the worksheet matching reads it). A bulk download is
 // read from what opening it as a hand-in already read; its hand-ins are unpacked into
 // grading/moodle/submissions/ and opened once each, like any other. A download that cannot be
 // read as a whole stops the grading: what it holds is unknown, so no worksheet can be filled.
@@ -11,7 +11,7 @@ import { openHandins } from '../grade/handins.js';
 import { readBulk, unpackBulk } from './bulk.js';
 import { damagedDownload } from './damaged.js';
 
-// A hand-in as course/grade/handins.js openHandin() returns it, refused for `why` without
+// A hand-in as the grader's openHandin returns it, refused for `why` without
 // being written or opened.
 function refusedHandin(file, why) {
   const match = HANDIN_PATTERN.exec(path.basename(file));

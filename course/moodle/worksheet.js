@@ -2,7 +2,7 @@
 // locallib.php download_grades(), a CSV of mod/assign/gradingtable.php's columns): read it,
 // then write it back with the grade and feedback-comments cells filled, and nothing else
 // changed but, in those rows, a Spanish "Last modified (grade)" date rewritten in the form
-// Moodle's importer reads (course/moodle/dates.js). Rows we do not fill are copied byte for
+// Moodle's importer reads (importableModified). Rows we do not fill are copied byte for
 // byte; filled rows are written again by csv-stringify with the file's delimiter, quoting and
 // line ending; the BOM stays if it was there.
 import { parse } from 'csv-parse/sync';
@@ -161,7 +161,7 @@ export function writeWorksheet(sheet, fills) {
     while (cells.length < width) cells.push('');
     if (fill.grade !== null) cells[columns.grade] = fill.grade;
     if (fill.comment !== null && columns.comments >= 0) cells[columns.comments] = fill.comment;
-    // A date Moodle's importer cannot read back would make it skip the row (course/moodle/dates.js).
+    // A date Moodle's importer cannot read back would make it skip the row (importableModified).
     const modified = importableModified(cells[columns.modified], sheet.language);
     if (modified !== null) cells[columns.modified] = modified;
     const endsWithEol = raw.toString('utf8').endsWith(eol);

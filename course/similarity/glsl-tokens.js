@@ -4,11 +4,11 @@
 // defines are kept: they are the code's structure, not its author's taste. The built-in
 // functions and variables are the project's GLSL parser's own tables (@shaderfrog/glsl-parser,
 // the names it knows without a declaration); the keywords and types are GLSL ES 1.00 and 3.00,
-// section 3.6 of the specifications. Used by course/similarity/compare.js.
+// section 3.6 of the specifications. Used by the similarity comparison.
 //
 // A tokenizer, not the parser's tree: a hand-in is compared as it was handed in, and one that
 // does not compile (a missing ';', a half-written TODO) is as much a copy as one that does; the
-// parser refuses such a text outright (tests/unit/glsl-readers.test.js).
+// parser refuses such a text outright (the GLSL readers' unit tests show it).
 
 import { BUILT_INS, FN_BUILT_INS } from '@shaderfrog/glsl-parser/parser/grammar.js';
 

@@ -1,9 +1,9 @@
-// The grading metric, calibrated on every engine here (research/bench/calibration.js, the same
-// run as npm run calibrate): in each engine the solution and its correct rewrites pass every
-// public scene against the Chromium references the self-check ships, and every wrong variant
-// fails each scene meant to catch it, under the limits the self-check applies to that renderer
-// (lesson/metric.js limitsFor: the grader's own on the references' renderer, the
-// calibrated cross-renderer ones elsewhere). The table goes to tests/output/engines/calibration.md.
+// The grading metric, calibrated on every engine here (calibrate, the same run as npm run
+// calibrate): in each engine the solution and its correct rewrites pass every public scene
+// against the Chromium references the self-check ships, and every wrong variant fails each scene
+// meant to catch it, under the limits the self-check applies to that renderer (the metric's
+// limitsFor: the grader's own on the references' renderer, the calibrated cross-renderer ones
+// elsewhere). The table goes to calibration.md in the engines' test output.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -14,9 +14,9 @@ import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } fr
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without
-// multisampling and Firefox on llvmpipe. Firefox without multisampling and on softpipe cost about
-// 30 s of the suite's wall clock each, so they run in npm run calibrate (--setups all) and with
-// CALIBRATION_SETUPS=all; CALIBRATION_SETUPS=NAME,... runs only those.
+// multisampling and Firefox on llvmpipe. Firefox without multisampling and on softpipe cost too
+// much of the suite's wall clock (bench RESULTS, "Calibration setups"), so they run in npm run
+// calibrate (--setups all) and with CALIBRATION_SETUPS=all; CALIBRATION_SETUPS=NAME,... runs only those.
 const IN_SUITE = ['chromium', 'chromium aa=0', 'firefox'];
 const wanted = process.env.CALIBRATION_SETUPS;
 const setups = SETUPS.filter((s) => engines().includes(s.engine)).filter((s) =>

@@ -1,4 +1,4 @@
-// infra/engines.js: which engines run, from what is installed and the ENGINES override.
+// engines() and missing(): which engines run, from what is installed and the ENGINES override.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { engines, missing } from '../../infra/engines.js';

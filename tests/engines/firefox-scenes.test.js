@@ -1,8 +1,8 @@
-// The page tests' scenes (tests/pages/scenes/) in the second engine: each drawn in Firefox
-// (infra/firefox.js) on a warm page through lab.reset, as in Chromium, checked for NaN speckles
-// and compared with the committed reference, which Chromium made. Another renderer than the
-// reference's is held to the limits calibrated across renderers (lesson/metric.js
-// OTHER_RENDERER_LIMITS; tests/engines/calibration.test.js), never to the exact rule. The Firefox
+// The page tests' scenes in the second engine: each drawn in Firefox (headful on Xvfb) on a
+// warm page through lab.reset, as in Chromium, checked for NaN speckles and compared with the
+// committed reference, which Chromium made. Another renderer than the reference's is held to
+// the limits calibrated across renderers (OTHER_RENDERER_LIMITS, which the engines' calibration
+// test checks), never to the exact rule. The Firefox
 // renders and their difference images go to tests/output/engines/scenes/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -1,7 +1,7 @@
 // A browser without WebGL 2, said plainly, in both engines: Chromium with --disable-webgl
 // --disable-3d-apis, and headless Firefox (no Xvfb) with webgl.disabled. The page shows the
-// noWebGL message of js/i18n.js in the page's language, window.lab says webgl: false, lab.ready
-// is already rejected with that message when window.lab appears (js/lab-api.js labWithoutWebGL),
+// noWebGL string in the page's language, window.lab says webgl: false, lab.ready is already
+// rejected with that message when window.lab appears (the test API's labWithoutWebGL),
 // and no script error escapes. UPDATE=1 writes the Spanish pages to docs/no-webgl-<engine>.png.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -16,7 +16,7 @@ import { strings } from '../../js/i18n.js';
 const VIEWPORT = { width: 800, height: 600 };
 const LANGS = ['es', 'en'];
 
-// Installed before the page's scripts: when lab.js assigns window.lab, note whether lab.ready
+// Installed before the page's scripts: when the page's test API assigns window.lab, note whether lab.ready
 // has settled by the end of that task. The rejection's handlers are microtasks and the check a
 // macrotask (setTimeout 0), so "rejected" means it rejected at once, whatever the machine's load.
 function watchLab() {

@@ -1,7 +1,7 @@
-// Reading hand-in zips safely (course/grade/archive.js) and turning them into hand-ins
-// (course/grade/handins.js): zips written at test time by every writer students and course
-// platforms use (tests/fixtures/zip-writers.js), checked against what unzip(1) extracts, and
-// hostile ones, in Node alone (tests/tools/grade.test.js grades the writestr and write zips).
+// Reading hand-in zips safely (listZip, readEntry) and turning them into hand-ins
+// (openHandin): zips written at test time by every writer students and course platforms use
+// (the WRITERS fixture), checked against what unzip(1) extracts, and hostile ones, in Node
+// alone (the grader's browser tests grade the writestr and write zips).
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

@@ -1,5 +1,5 @@
 // The three CLIs' arguments and exit codes, the scene files they read and the grades.csv the
-// grader writes. No browser: the runs that need one are in kit.test.js and grade.test.js.
+// grader writes. No browser: the runs that need one are in the kit's and the grader's tests.
 import { test, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

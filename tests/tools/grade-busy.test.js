@@ -1,9 +1,8 @@
 // A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
-// correct rewrites, course/grade/variants.js) and one with an endless loop are graded on four
-// public scenes while a busy process spins on every core, twice at once: every page of a correct
-// hand-in must score 100 both times, and the two grades.csv must be the same bytes. (Before the
-// render workers, a correct render queued beside an endless loop hung with it, was retried on a
-// cold browser under the same short limit, timed out and scored 0: normalMapping 66.7.)
+// CORRECT_REWRITES) and one with an endless loop are graded on four public scenes while a busy
+// process spins on every core, twice at once: every page of a correct hand-in must score 100
+// both times, and the two grades.csv must be the same bytes (the failure this guards against:
+// bench RESULTS, "Grading under load").
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -34,9 +33,9 @@ const LOOP = [
   'float x = 1.0; while (x > 0.0) { x += 1.0; color += vec3(1e-6); }\n  gl_FragColor = vec4(color, 1.0);',
 ];
 const LOOPING = `VID_practica03_Grupo${50 + CORRECT.length}.zip`;
-// Of the public scenes, the default of each page and the one that scored 66.7 under load
+// Of the public scenes, the default of each page and the one that failed under load
 // (normalMapping bumpiness-max): what is under test is the load, not the scenes, which
-// tests/tools/grade.test.js grades in full. Fewer renders keep the spinning short.
+// the grader's main test grades in full. Fewer renders keep the spinning short.
 const BUSY_SCENES = { phong: ['default'], envMapping: ['default'], normalMapping: ['default', 'bumpiness-max'] };
 const SCENES = path.join(tmp, 'busy-scenes.json');
 const busy = [];
@@ -71,7 +70,7 @@ before(async () => {
   // One spinning process per core, as another test run or a build would, from the moment the
   // first grading has its pages warm (onProgress with done 0) to the end: every hand-in, the
   // endless loop's and the control's included, is drawn on a loaded machine. The start-up
-  // (pristine pages, PRISTINE_OPEN_MS in course/grade/render.js) runs none of a student's
+  // (pristine pages, under the render's PRISTINE_OPEN_MS) runs none of a student's
   // shaders and under load only made this test slower.
   const spin = () => {
     if (busy.length) return;

@@ -1,4 +1,4 @@
-// The kit refuses to leak (course/kit/leaks.js): the solution pages and the research room's
+// The kit refuses to leak (findLeaks, refuseLeaks): the solution pages and the research room's
 // Gouraud shader hold the formulas and are caught; the kit as built holds none; a formula
 // slipped into a shipped file stops the build, naming file and line.
 import { test } from 'node:test';

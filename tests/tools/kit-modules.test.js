@@ -75,7 +75,7 @@ test('the repository pages strip cleanly and keep their TODO and placeholder', (
   assert.equal(blocks['simpleTexture.html'], 0, 'simpleTexture.html ships complete');
 });
 
-// Where the grader swaps hand-ins' shaders (course/grade/grade.js): into the solution page when
+// Where the grader swaps hand-ins' shaders (onlyShadersDiffer decides): into the solution page when
 // it is the kit page but for the shader text, else into the kit page.
 const TAG = (stage, id, text) => `<script type="x-shader/x-${stage}" id="${id}">${text}</script>`;
 const SWAP_CASES = [
@@ -144,7 +144,7 @@ test('the closure of the lesson pages reaches three.core.js and the addons js/ i
     'node_modules/fflate/esm/browser.js',
     'node_modules/fflate/esm/index.mjs',
     'node_modules/three/LICENSE',
-    // A scoped package's licence is named only in its package.json (ISC).
+    // A scoped package's licence is named only in its package manifest (ISC).
     'node_modules/@shaderfrog/glsl-parser/package.json',
   ]) {
     assert.ok(files.includes(expected), `the kit should ship ${expected}`);

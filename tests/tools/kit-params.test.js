@@ -2,7 +2,7 @@
 // self-check images) and served alone, as a student serves it; every lesson page is opened
 // under every parameter the README documents, on the default scene and on the teapot, and
 // compared with the solution's picture of the same scene (the solution page, lesson shader).
-// The research options (research/page/plugin.js) are not in the kit: the page says so and the
+// The research options (the research room's page plugin) are not in the kit: the page says so and the
 // skeleton's magenta placeholder is what it draws.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -95,7 +95,7 @@ async function drawn(page) {
 
 /**
  * One tab that loads the page afresh at each address: a start from the URL like a new page's,
- * without a new page (0.9 s a load instead of 2.4 s); the tab itself is opened at the first
+ * without a new page, far quicker (bench RESULTS, "Reloading a tab"); the tab itself is opened at the first
  * address. load(params) resolves to { image, notices }.
  */
 function reloading(session, page) {
@@ -166,8 +166,8 @@ for (const lesson of LESSONS) {
       const answer = await answers.draw({ ...scene, axes: 0 });
       // The skeleton's own picture: the placeholder (anti-aliased edges and the back-face pass
       // inside an open mesh are the rest). Drawn on the kit page kept open, through lab.reset,
-      // which gives the bytes a page loaded at that address draws (tests/harness/scenes.js's
-      // coldCheck proves it on the pages), and here each option's fresh load below must equal it.
+      // which gives the bytes a page loaded at that address draws (the page tests' coldCheck
+      // proves it on the pages), and here each option's fresh load below must equal it.
       const placeholder = await kitPage.draw({ ...scene, axes: 0 });
       assert.ok(
         magentaShare(placeholder) > 0.9,

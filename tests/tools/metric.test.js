@@ -1,4 +1,4 @@
-// The grading metric (lesson/metric.js, README "Grading metric") on synthetic images.
+// The grading metric (README "Grading metric") on synthetic images.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {

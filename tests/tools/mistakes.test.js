@@ -1,10 +1,10 @@
-// The catalogue of known mistakes (course/mistakes/), in Chromium on the public scenes at their
+// The catalogue of known mistakes (MISTAKES), in Chromium on the public scenes at their
 // size: every entry compiles and fails at least two public scenes under the grading metric,
 // among them the scenes meant to catch it (`catches`), and every correct rewrite passes them
-// all; and the self-check's signatures (lesson/signature.js, as the kit ships them) name each
+// all; and the self-check's signatures (decodeSignatures, as the kit ships them) name each
 // entry's own renders as that entry and a correct page as nothing. One page per lesson stays
 // open; each candidate's shaders are swapped in with lab.setShaders and each scene drawn with
-// lab.reset (research/bench/calibration.js drawAll).
+// lab.reset (as the calibration's drawAll draws them).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
