@@ -80,12 +80,19 @@ export function markdown(results) {
   return `${out.join('\n')}\n`;
 }
 
-/** Replaces the text between the results markers of a README with `text`. */
-export function spliceReadme(readme, text) {
-  const begin = '<!-- bench results: begin (written by npm run bench) -->';
-  const end = '<!-- bench results: end -->';
-  const a = readme.indexOf(begin);
-  const b = readme.indexOf(end);
-  if (a < 0 || b < a) throw new Error(`bench/report: README has no '${begin}' … '${end}' section`);
-  return `${readme.slice(0, a + begin.length)}\n${text}${readme.slice(b)}`;
+const BEGIN = '<!-- bench results: begin (written by npm run bench) -->';
+const END = '<!-- bench results: end -->';
+
+/**
+ * `doc` with the text between its results markers replaced by `text`, so what people wrote around
+ * the bench's tables (the README's prose, RESULTS' other sections) stays; a new document (`doc`
+ * null) is the marked results alone.
+ */
+export function spliceResults(doc, text) {
+  if (doc === null) return `${BEGIN}\n${text}${END}\n`;
+  const a = doc.indexOf(BEGIN);
+  const b = doc.indexOf(END);
+  if (a < 0 || b < a)
+    throw new Error(`bench/report: the document has no '${BEGIN}' … '${END}' section; add the two markers where the results go`);
+  return `${doc.slice(0, a + BEGIN.length)}\n${text}${doc.slice(b)}`;
 }

@@ -16,7 +16,7 @@ import { LIGHTS } from '../../js/material.js';
 import { PAGES, rowsFor } from './rows.js';
 import { BASELINES } from './baselines.js';
 import { analyticSphere, sphereDeviation } from './analytic-sphere.js';
-import { markdown, spliceReadme } from './report.js';
+import { markdown, spliceResults } from './report.js';
 import { measureLoads } from './loads.js';
 import { errorViewScreenshots } from './screenshots.js';
 
@@ -201,9 +201,12 @@ export async function runBench({
   const text = markdown(results);
   fs.mkdirSync(out, { recursive: true });
   fs.writeFileSync(path.join(out, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
-  fs.writeFileSync(path.join(out, 'RESULTS.md'), text);
-  const readme = path.join(out, 'README.md');
-  if (fs.existsSync(readme)) fs.writeFileSync(readme, spliceReadme(fs.readFileSync(readme, 'utf8'), text));
+  const splice = (file, fresh) => {
+    const old = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : null;
+    if (old !== null || fresh) fs.writeFileSync(file, spliceResults(old, text));
+  };
+  splice(path.join(out, 'RESULTS.md'), true);
+  splice(path.join(out, 'README.md'), false);
   log(`wrote ${path.relative(process.cwd(), path.join(out, 'RESULTS.md'))} and results.json`);
   return text;
 }
