@@ -112,15 +112,22 @@ export function differing(a, b) {
   return [...names].filter((n) => !(a[n] && b[n] && a[n].equals(b[n])));
 }
 
+/** The cuts measured: { signal, at (share of the class finished), change, fresh }. */
+export const CUTS = [
+  ...['SIGINT', 'SIGKILL'].flatMap((signal) => [1 / 3, 2 / 3].map((at) => ({ signal, at }))),
+  { signal: 'SIGKILL', at: 1 / 3, change: true },
+  { signal: 'SIGKILL', at: 1 / 3, fresh: true },
+];
+
 /**
  * benchCut({ count, jobs, scenes, work, onLine }) -> rows: a class of `count` (buildClass) graded
  * uncut, then for each of SIGINT and SIGKILL at about a third and two thirds: cut over a folder
  * holding the uncut run (as last week's), checked, started again, compared; then one cut with a
  * finished hand-in changed before the resume, and one resumed with --fresh. Each row: { name,
  * seconds (the run started again), share (of the uncut run's time), reused, left, previousShown,
- * identical, code }.
+ * identical, code }. `cases`: CUTS, or some of them.
  */
-export async function benchCut({ count = 30, jobs = 2, scenes = null, work, onLine = () => {} }) {
+export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CUTS, work, onLine = () => {} }) {
   const { buildClass } = await import('./grading.js');
   const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-cut-'));
   const args = (out, extra = []) => ['in', '--out', out, '--jobs', String(jobs), ...(scenes ? ['--scenes', scenes] : []), ...extra];
@@ -131,11 +138,6 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, work, onLi
     const expected = outputsOf(path.join(tmp, 'uncut'));
     const rows = [{ name: 'uncut', seconds: uncut.seconds, share: 1, reused: 0, left: [], previousShown: false, identical: true, code: 0 }];
     onLine(rows[0]);
-    const cases = [
-      ...['SIGINT', 'SIGKILL'].flatMap((signal) => [1 / 3, 2 / 3].map((at) => ({ signal, at }))),
-      { signal: 'SIGKILL', at: 1 / 3, change: true },
-      { signal: 'SIGKILL', at: 1 / 3, fresh: true },
-    ];
     for (const c of cases) {
       const out = path.join(tmp, 'cut');
       for (const d of [out, `${out}.partial`, `${out}.previous`]) fs.rmSync(d, { recursive: true, force: true });
