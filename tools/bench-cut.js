@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench:cut [-- --handins N] [--jobs J] [--scenes FILE] [--cuts 1,3]: a class of N hand-ins (default 30)
 // graded uncut, then cut with SIGINT and SIGKILL at about a third and two thirds and started again;
-// prints, per cut, the time of the run started again against the uncut one's, the hand-ins reused,
+// prints, per cut, the time and CPU seconds of the run started again against the uncut one's, the hand-ins reused,
 // the processes of the run left 5 s after the cut and whether the outputs match the uncut run's
 // byte for byte (research/bench/cut.js).
 // Exit codes: 0 measured and every check held, 1 a check failed or the grader could not run, 2 bad arguments.
@@ -41,7 +41,7 @@ try {
     scenes: values.scenes,
     cases,
     work: os.tmpdir(),
-    onLine: (r) => console.error(`${r.name}: ${r.seconds.toFixed(1)} s`),
+    onLine: (r) => console.error(`${r.name}: ${r.seconds.toFixed(1)} s, ${r.cpu.toFixed(1)} CPU s`),
   });
   console.log(
     `${cutTable(rows)}\n\n${count} hand-ins, --jobs ${jobs}, load average ${load.toFixed(1)} before, ${os.loadavg()[0].toFixed(1)} after`,

@@ -11,6 +11,7 @@ import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { sampleTreeCpu } from './process-cpu.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const GRADE = path.join(ROOT, 'tools', 'grade.js');
@@ -57,7 +58,8 @@ const nameOf = (pid) => readProc(pid, 'comm')?.toString().trim() ?? '?';
 
 /**
  * Runs `npm run grade` with `args` in `cwd`. `cut`: { done, signal } sends `signal` once the
- * progress says `done` hand-ins are finished. Resolves { code, signal, seconds, reused, stderr,
+ * progress says `done` hand-ins are finished. Resolves { code, signal, seconds, cpu (CPU seconds
+ * of the grader and its browsers, which the machine's other work does not inflate), reused, stderr,
  * left (processes of the run alive `settleMs` after the cut: [{ pid, name }]), outMissing }.
  */
 export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
@@ -68,6 +70,7 @@ export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
     env: { ...process.env, [MARK]: token },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
+  const cpu = sampleTreeCpu({ root: child.pid });
   let stderr = '';
   let reused = null;
   let seen = [];
@@ -88,12 +91,23 @@ export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
   return new Promise((resolve) => {
     child.on('exit', async (code, signal) => {
       const seconds = (Date.now() - started) / 1000;
+      const cpuSeconds = cpu.stop();
       let left = [];
       if (cutting) {
         await new Promise((r) => setTimeout(r, Math.max(0, cutting + settleMs - Date.now())));
         left = [...new Set([...seen.filter(alive), ...marked(token)])].map((pid) => ({ pid, name: nameOf(pid) }));
       }
-      resolve({ code, signal, seconds, reused, stderr, left, cutAt: cutting ? cutting - started : null, processes: seen.length });
+      resolve({
+        code,
+        signal,
+        seconds,
+        cpu: cpuSeconds,
+        reused,
+        stderr,
+        left,
+        cutAt: cutting ? cutting - started : null,
+        processes: seen.length,
+      });
     });
   });
 }
@@ -136,7 +150,20 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
     const uncut = await runGrade(args('uncut'), { cwd: tmp });
     if (uncut.code !== 0) throw new Error(`bench-cut: the uncut run failed: ${uncut.stderr.slice(-500)}`);
     const expected = outputsOf(path.join(tmp, 'uncut'));
-    const rows = [{ name: 'uncut', seconds: uncut.seconds, share: 1, reused: 0, left: [], previousShown: false, identical: true, code: 0 }];
+    const rows = [
+      {
+        name: 'uncut',
+        seconds: uncut.seconds,
+        share: 1,
+        cpu: uncut.cpu,
+        cpuShare: 1,
+        reused: 0,
+        left: [],
+        previousShown: false,
+        identical: true,
+        code: 0,
+      },
+    ];
     onLine(rows[0]);
     for (const c of cases) {
       const out = path.join(tmp, 'cut');
@@ -158,6 +185,8 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
         name: `${c.signal} at ${done}/${count}${c.change ? ', two finished hand-ins swapped' : ''}${c.fresh ? ', --fresh' : ''}`,
         seconds: resumed.seconds,
         share: resumed.seconds / uncut.seconds,
+        cpu: resumed.cpu,
+        cpuShare: resumed.cpu / uncut.cpu,
         reused: resumed.reused,
         left: cut.left,
         previousShown,
@@ -184,12 +213,12 @@ function changedRowsRight(expected, got) {
 /** The rows as a Markdown table. */
 export function cutTable(rows) {
   const lines = [
-    '| run | started again in | of the uncut time | reused | processes left 5 s after the cut | previous run in --out | outputs as uncut |',
-    '| --- | ---: | ---: | ---: | ---: | --- | --- |',
+    '| run | started again in | of the uncut time | CPU s | of the uncut CPU | reused | processes left 5 s after the cut | previous run in --out | outputs as uncut |',
+    '| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | --- |',
   ];
   for (const r of rows)
     lines.push(
-      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.reused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
+      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.cpu.toFixed(1)} | ${(100 * r.cpuShare).toFixed(0)} % | ${r.reused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
     );
   return lines.join('\n');
 }
