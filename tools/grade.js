@@ -4,6 +4,7 @@
 // terminal), it exits at once; run the same command again and it goes on where it stopped.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments,
 // 128 + the signal's number when cut.
+import fs from 'node:fs';
 import os, { constants } from 'node:os';
 import path from 'node:path';
 import { parseArgs } from 'node:util';
@@ -46,11 +47,13 @@ if (
 ) {
   fail(`give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out\n${USAGE}`, 2);
 }
+// Where the last finished run is while this one is not.
+const previous = () => (fs.existsSync(`${out}.previous`) ? `; the last finished run is in ${v.out}.previous` : '');
 // Cut: exit now (the browsers go with this process); what was finished waits in OUT.partial.
 for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) {
   process.once(signal, () => {
     console.error(
-      `\ngrade: cut by ${signal}; ${v.out} is not written. Run the same command again to go on where it stopped (--fresh starts over)`,
+      `\ngrade: cut by ${signal}; ${v.out} is not written${previous()}. Run the same command again to go on where it stopped (--fresh starts over)`,
     );
     process.exit(128 + constants.signals[signal]);
   });
@@ -84,5 +87,5 @@ try {
   for (const file of outputs.unmatched) console.log(`not on the worksheet: ${file}`);
 } catch (err) {
   if (process.stderr.isTTY) process.stderr.write('\n');
-  fail(err.message, 1);
+  fail(`${err.message}${previous()}`, 1);
 }
