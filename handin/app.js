@@ -8,6 +8,7 @@ import { describeChanges } from './line-diff.js';
 import { compareFor, diffImage, limitsFor, BLOCK } from './metric.js';
 import { openFrame, imagePixels, pixelsUrl } from './check.js';
 import { parseSize, describeShaderError } from './capture.js';
+import { withHint } from '../js/glsl-habits.js';
 import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from './signature.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
@@ -74,7 +75,10 @@ export function startHandin(doc = document) {
     else if (!compiles(compiled)) {
       box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
       for (const e of compiled.shaderErrors)
-        box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
+        // The page speaks both languages: a GLSL ES 1.00 habit's hint in each.
+        box.append(
+          el('pre', { className: 'error', textContent: withHint(withHint(describeShaderError(e, compiled.text), e, 'es'), e, 'en') }),
+        );
     } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
     for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
     if (changes?.length) {

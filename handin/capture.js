@@ -17,7 +17,7 @@ export function parseSize(size) {
 
 /**
  * captureLab(request, win = the page's global) -> {
- *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message }], warnings,
+ *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message, hint }], warnings,
  *   png (data URL or null), compiled (what lab.setShaders said, else null), contextLost,
  *   renderer (the WebGL context's unmasked RENDERER string, or null),
  *   api: { reset, setShaders } }.
@@ -123,6 +123,8 @@ export async function captureLab(request = {}, win = globalThis) {
     stage: String(e.stage),
     line: e.line === null || e.line === undefined ? null : Number(e.line),
     message: String(e.message),
+    // The GLSL ES 1.00 habit behind the error, as data (js/glsl-habits.js words it): { id, name, use }.
+    hint: e.hint ? { id: String(e.hint.id), name: String(e.hint.name ?? ''), use: String(e.hint.use ?? '') } : null,
   }));
   result.warnings = Array.from(lab.warnings ?? [], String);
   return result;

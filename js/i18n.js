@@ -30,6 +30,26 @@ const STRINGS = {
     warn_varyingNeverRead:
       'Warning, {file} line {line}: varying {name} is written by the vertex shader but the fragment shader never reads it.',
     warn_uniformUnused: 'Warning, {file} line {line}: uniform {name} is declared in the {stage} shader but never used.',
+    hint_builtinFunction:
+      'Your own function {name} is fine in GLSL ES 1.00, which has none; three.js compiles this page as GLSL ES 3.00, where {name} is built in and cannot be declared again. Rename yours (e.g. my_{name}, and its calls), or delete it and call the built-in {name}.',
+    hint_hiddenBuiltin:
+      'Your variable {name} hides the function {name}, which GLSL ES 3.00 (what three.js compiles this page as) has built in: the call here finds the variable. Rename the variable.',
+    hint_textureName:
+      'Your variable texture hides the function texture(): three.js compiles this page as GLSL ES 3.00, where texture2D and textureCube are other names for texture(), so after your declaration they find the variable. Rename it (e.g. texel or texColor).',
+    hint_reservedWord:
+      '{name} is a reserved word in GLSL ES 3.00, the language three.js compiles this page as, so it cannot name a variable or function. Rename it (e.g. {name}Value) everywhere it appears.',
+    hint_fragData:
+      'gl_FragData is GLSL ES 1.00; three.js compiles this page as GLSL ES 3.00, which has none: write gl_FragColor (three.js makes it the output).',
+    hint_extension:
+      '#extension {name} is for GLSL ES 1.00 (WebGL 1). three.js compiles this page as GLSL ES 3.00, which has dFdx, dFdy, fwidth, textureLod and gl_FragDepth built in, and puts its own lines before yours, where no #extension may follow. Delete the line.',
+    hint_version: 'three.js writes #version 300 es at the top of the shader itself, and a second #version is not allowed. Delete the line.',
+    hint_attributeInFragment:
+      'attribute exists only in the vertex shader (in GLSL ES 1.00 too), and three.js turns it into GLSL ES 3.00 only there. Read the attribute in the vertex shader and pass it on in a varying.',
+    hint_oldTextureFunction:
+      '{name} is GLSL ES 1.00; three.js compiles this page as GLSL ES 3.00 and renames texture2D, but not {name} in the {stage} shader. Write {use} (same arguments).',
+    hint_precisionLowered:
+      'precision {name} float lowers the highp that three.js already declares: many phones then compute in 16 bits. GLSL ES 3.00 needs no precision line here: delete it.',
+    warn_habit: 'Warning, {file} line {line}: {hint}',
     line: 'line',
     reloadShaders: 'Reload shaders (R)',
     screenshot: 'Screenshot (PNG)',
@@ -98,6 +118,26 @@ const STRINGS = {
       'Aviso, {file} línea {line}: el fragment shader lee el varying {name}, pero el vertex shader nunca lo escribe.',
     warn_varyingNeverRead: 'Aviso, {file} línea {line}: el vertex shader escribe el varying {name}, pero el fragment shader nunca lo lee.',
     warn_uniformUnused: 'Aviso, {file} línea {line}: el uniform {name} se declara en el {stage} shader pero no se usa.',
+    hint_builtinFunction:
+      'Tu propia función {name} es válida en GLSL ES 1.00, que no la tiene; three.js compila esta página como GLSL ES 3.00, donde {name} ya existe y no se puede volver a declarar. Renombra la tuya (p. ej. my_{name}, también en sus llamadas), o bórrala y usa la {name} de GLSL.',
+    hint_hiddenBuiltin:
+      'Tu variable {name} oculta la función {name}, que GLSL ES 3.00 (el lenguaje en que three.js compila esta página) ya trae: la llamada de aquí encuentra la variable. Renombra la variable.',
+    hint_textureName:
+      'Tu variable texture oculta la función texture(): three.js compila esta página como GLSL ES 3.00, donde texture2D y textureCube son otros nombres de texture(), así que tras tu declaración encuentran la variable. Renómbrala (p. ej. texel o texColor).',
+    hint_reservedWord:
+      '{name} es una palabra reservada en GLSL ES 3.00, el lenguaje en que three.js compila esta página, así que no puede ser el nombre de una variable o función. Renómbrala (p. ej. {name}Value) en todos los sitios donde aparece.',
+    hint_fragData:
+      'gl_FragData es de GLSL ES 1.00; three.js compila esta página como GLSL ES 3.00, que no lo tiene: escribe gl_FragColor (three.js lo convierte en la salida).',
+    hint_extension:
+      '#extension {name} es de GLSL ES 1.00 (WebGL 1). three.js compila esta página como GLSL ES 3.00, que ya trae dFdx, dFdy, fwidth, textureLod y gl_FragDepth, y pone sus propias líneas antes de las tuyas, donde ya no puede ir un #extension. Borra la línea.',
+    hint_version: 'three.js ya escribe #version 300 es al principio del shader, y no se admite un segundo #version. Borra la línea.',
+    hint_attributeInFragment:
+      'attribute solo existe en el vertex shader (también en GLSL ES 1.00), y three.js solo lo traduce a GLSL ES 3.00 allí. Lee el atributo en el vertex shader y pásalo en un varying.',
+    hint_oldTextureFunction:
+      '{name} es de GLSL ES 1.00; three.js compila esta página como GLSL ES 3.00 y traduce texture2D, pero no {name} en el {stage} shader. Escribe {use} (con los mismos argumentos).',
+    hint_precisionLowered:
+      'precision {name} float rebaja la precisión highp que three.js ya declara: muchos móviles calculan entonces con 16 bits. En GLSL ES 3.00 no hace falta ninguna línea de precisión aquí: bórrala.',
+    warn_habit: 'Aviso, {file} línea {line}: {hint}',
     line: 'línea',
     reloadShaders: 'Recargar shaders (R)',
     screenshot: 'Captura (PNG)',

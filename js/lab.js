@@ -62,6 +62,7 @@ export function startLab(config) {
     messages,
     t,
     pageName,
+    lang,
     reapply: (keys) => control.applyKeys(keys, { draw: false }),
   });
   let panel = null;

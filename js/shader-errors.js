@@ -7,14 +7,17 @@ const ERROR_LINE = /^(ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$/;
 
 /** Splits a GLSL info log into { severity, line, message } entries (line in the full source). */
 export function parseInfoLog(log) {
-  return log
-    .split('\n')
-    .map((text) => text.trim())
-    .filter(Boolean)
-    .map((text) => {
-      const m = ERROR_LINE.exec(text);
-      return m ? { severity: m[1].toLowerCase(), line: Number(m[2]), message: m[3] } : { severity: 'error', line: null, message: text };
-    });
+  const entries = [];
+  for (const text of log.split('\n').map((t) => t.trim())) {
+    const m = ERROR_LINE.exec(text);
+    const last = entries.at(-1);
+    // A message quoting a line break (ANGLE's for an #extension it refuses: "'\n' : ...") goes
+    // on past the log's own line break: an open quote joins the next line to it.
+    if (!m && last && (last.message.match(/'/g) ?? []).length % 2 === 1) last.message += `\\n${text}`;
+    else if (m) entries.push({ severity: m[1].toLowerCase(), line: Number(m[2]), message: m[3] });
+    else if (text) entries.push({ severity: 'error', line: null, message: text });
+  }
+  return entries;
 }
 
 /** 1-based line of the HTML file where the text of `<script id="ID">` begins. */
@@ -49,9 +52,10 @@ export function mapToPage(entries, { prefixLines, tagLine, studentSource }) {
  * Installs renderer.debug.onShaderError. `sources` gives the student's text per stage,
  * `html()` a Promise of the page's own HTML text (for the tag lines); `report(kind, text, entries)`
  * receives one formatted report per failing stage ('vertex', 'fragment', or 'link' when both
- * compiled), and its entries (with `htmlLine`, null for a link error).
+ * compiled), and its entries (with `htmlLine`, null for a link error). `explain(stage, source,
+ * entries)` gives, index for index, each entry's `hint` (or null) and its `hintText`, shown under it.
  */
-export function captureShaderErrors(renderer, { sources, ids, html, report, lineWord = 'line' }) {
+export function captureShaderErrors(renderer, { sources, ids, html, report, lineWord = 'line', explain = () => [] }) {
   const pending = [];
   renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
     const stages = [
@@ -78,7 +82,10 @@ export function captureShaderErrors(renderer, { sources, ids, html, report, line
       const entries = parseInfoLog(gl.getShaderInfoLog(shader) ?? '');
       const done = html().then((text) => {
         const mapped = mapToPage(entries, { prefixLines, tagLine: scriptTagLine(text, id), studentSource });
-        const body = mapped.map((e) => (e.htmlLine ? `${lineWord} ${e.htmlLine}: ${e.message}\n${e.quote}` : e.message)).join('\n\n');
+        const hints = explain(stage, studentSource, mapped);
+        mapped.forEach((e, i) => Object.assign(e, { hint: hints[i]?.hint ?? null, hintText: hints[i]?.hintText ?? '' }));
+        const shown = (e) => (e.htmlLine ? `${lineWord} ${e.htmlLine}: ${e.message}\n${e.quote}` : e.message);
+        const body = mapped.map((e) => shown(e) + (e.hintText ? `\n→ ${e.hintText}` : '')).join('\n\n');
         report(stage, body, mapped);
       });
       pending.push(done);

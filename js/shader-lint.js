@@ -36,11 +36,24 @@ const uses = (code, name) => (code.match(new RegExp(`\\b${name}\\b`, 'g')) ?? []
 const assigned = (code, name) => new RegExp(`\\b${name}\\s*(\\.\\w+)?\\s*([-+*/]?=)(?!=)`).test(code);
 
 /**
+ * The names each shader tag of `html` says the page gives (`data-given="a b"`: what the kit
+ * declares for the student to use): { vertex: Set, fragment: Set } for the tags `ids`.
+ */
+export function givenNames(html, ids) {
+  const of = (id) => {
+    const tag = new RegExp(`<script[^>]*\\bid=["']${id}["'][^>]*>`).exec(String(html))?.[0] ?? '';
+    return new Set((/\bdata-given=["']([^"']*)["']/.exec(tag)?.[1] ?? '').split(/\s+/).filter(Boolean));
+  };
+  return { vertex: of(ids.vertex), fragment: of(ids.fragment) };
+}
+
+/**
  * Lints one vertex/fragment pair. Returns [{ stage, line, code, name }] with `code` one of
  * 'varyingNeverWritten', 'varyingNeverRead', 'uniformUnused'; `line` is the line in that
- * stage's source.
+ * stage's source. A declaration of `given[stage]` (a Set of names) is the page's, not the
+ * student's: it is not warned about (a fresh kit page uses none of them yet).
  */
-export function lintShaders({ vertex, fragment }) {
+export function lintShaders({ vertex, fragment }, { given = {} } = {}) {
   const code = { vertex: stripComments(vertex), fragment: stripComments(fragment) };
   const found = [];
   for (const stage of ['vertex', 'fragment']) {
@@ -61,5 +74,5 @@ export function lintShaders({ vertex, fragment }) {
   for (const [name, { line }] of vertexVaryings) {
     if (assigned(code.vertex, name) && uses(code.fragment, name) < 2) found.push({ stage: 'vertex', line, code: 'varyingNeverRead', name });
   }
-  return found;
+  return found.filter((w) => !given[w.stage]?.has(w.name));
 }

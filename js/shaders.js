@@ -3,7 +3,8 @@
 // replacing the sources (Reload shaders, or a tool giving another file's shaders).
 
 import { captureShaderErrors, scriptTagLine } from './shader-errors.js';
-import { lintShaders } from './shader-lint.js';
+import { lintShaders, givenNames } from './shader-lint.js';
+import { explainErrors, findHabits, hintText } from './glsl-habits.js';
 import { fetchShaderSources } from './shader-reload.js';
 
 /**
@@ -12,7 +13,7 @@ import { fetchShaderSources } from './shader-reload.js';
  * (messages say which file to edit); reapply(keys): applies the keys of uniforms that new
  * sources declare for the first time (js/state.js's applyKeys, without drawing).
  */
-export function createShaders({ ids, sources, scene, viewer, messages, t, pageName, reapply }) {
+export function createShaders({ ids, sources, scene, viewer, messages, t, pageName, reapply, lang = 'en' }) {
   const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
   const warnings = []; // lint warnings, as shown: lab.warnings
@@ -27,8 +28,11 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     ids,
     lineWord: t('line'),
     html: () => html(),
+    // A GLSL ES 1.00 habit behind an error: said under it, and kept as data for the grader.
+    explain: (stage, source, entries) =>
+      explainErrors(entries, source, stage).map((hint) => ({ hint, hintText: hintText(hint, lang, stage) })),
     report: (stage, text, entries = []) => {
-      errors.push(...entries.map((e) => ({ stage, line: e.htmlLine, message: e.message })));
+      errors.push(...entries.map((e) => ({ stage, line: e.htmlLine, message: e.message, hint: e.hint ?? null })));
       messages.show(t('shaderError', { stage, file: `${pageName}.html` }), { kind: 'error', detail: text, group: 'shader' });
       scene.setFailed(true);
       viewer.requestRender();
@@ -43,13 +47,33 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     scene.material.needsUpdate = true;
   }
 
-  /** Shows the lint warnings of the current sources, at their HTML lines, in a quieter style. */
+  /**
+   * Shows the lint warnings of the current sources, at their HTML lines, in a quieter style:
+   * what the compiler does not say, and the GLSL ES 1.00 habits no compile error explains
+   * already (a lowered precision compiles; a habit the compiler refuses is said under its error).
+   * Names the page's tag gives (`data-given`: what the kit declares) are not the student's to use yet.
+   */
   async function lint() {
     const text = await html();
+    await viewer.requestRender(); // the frame compiles: its errors are the ones the habits join
+    await capture.settled();
     warnings.length = 0;
-    for (const w of lintShaders(sources)) {
-      const tagLine = scriptTagLine(text, ids[w.stage]);
-      const shown = t(`warn_${w.code}`, { ...w, file: `${pageName}.html`, line: tagLine ? tagLine + w.line - 1 : w.line });
+    const lineOf = (stage, line) => {
+      const tagLine = scriptTagLine(text, ids[stage]);
+      return tagLine ? tagLine + line - 1 : line;
+    };
+    const file = `${pageName}.html`;
+    const found = lintShaders(sources, { given: givenNames(text, ids) }).map((w) =>
+      t(`warn_${w.code}`, { ...w, file, line: lineOf(w.stage, w.line) }),
+    );
+    for (const stage of ['vertex', 'fragment']) {
+      for (const habit of findHabits(sources[stage], stage)) {
+        const explained = errors.some((e) => e.stage === stage && e.hint?.id === habit.id && e.hint.name === habit.name);
+        if (explained) continue;
+        found.push(t('warn_habit', { file, line: lineOf(stage, habit.line), hint: hintText(habit, lang, stage) }));
+      }
+    }
+    for (const shown of found) {
       warnings.push(shown);
       messages.show(shown, { kind: 'warning', group: 'shader' });
     }

@@ -8,6 +8,7 @@
 import fs from 'node:fs';
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 import { commentLines } from './summary.js';
+import { withHint } from '../../js/glsl-habits.js';
 import { escapeHtml as esc } from '../grade/report.js';
 
 const CSS = `
@@ -78,7 +79,7 @@ function diagnosisBlock(diagnosis, t, lang) {
 function pageBlock(page, result, t, lang) {
   // Shown as the grader reported them (at the student's lines, with the lines around quoted).
   const compile = result.compileErrors.length
-    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
+    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e, i) => `<pre>${esc(withHint(e, result.shaderErrors?.[i], lang))}</pre>`).join('')}`
     : '';
   const problem = result.problem ? `<div class="warn">${esc(result.problem)}</div>` : '';
   const scenes = result.scenes.map((s) => sceneBlock(s, t, lang, result.diagnosis)).join('\n');

@@ -1,11 +1,12 @@
 // What one graded hand-in got, in a few lines a student reads: the total, then per lesson page
 // its points, the scenes that failed and why, and the compile errors at their lines. Built from
 // the grader's results (course/grade/page-grade.js: pages[page].scenes[] with pass, offShare and
-// trouble; shaderErrors as { stage, line, message }; the known mistake the page matches,
+// trouble; shaderErrors as { stage, line, message, hint }; the known mistake the page matches,
 // course/grade/diagnosis.js), never from the words of its messages. The
 // feedback page (course/feedback/page.js) shows them above the scenes; Moodle's worksheet
 // comment (course/moodle/comment.js) is the same lines.
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
+import { errorHints } from '../../js/glsl-habits.js';
 
 const MAX_SCENES = 5; // failing scenes named per page; the feedback page lists them all
 const MAX_ERRORS = 2; // compile errors quoted per page
@@ -51,6 +52,8 @@ export function commentLines(graded, lang, { onPage = false } = {}) {
       const quoted = errors.slice(0, MAX_ERRORS).map((e) => `${t.compileAt(e.stage, e.line)}: ${short(String(e.message).trim())}`);
       line += `. ${t.notCompiled}: ${quoted.length ? quoted.join('; ') : onPage ? t.seeBelow : t.seeFeedback}`;
       if (errors.length > MAX_ERRORS) line += ` (${t.more(errors.length - MAX_ERRORS)})`;
+      // What a GLSL ES 1.00 habit behind them means, in the student's language (js/glsl-habits.js).
+      for (const hint of errorHints(result.shaderErrors, lang)) line += `. ${hint}`;
     } else {
       const failing = result.scenes.filter((s) => !s.pass && sceneWhy(s, t, lang) !== null);
       const untried = result.scenes.filter((s) => !s.pass && sceneWhy(s, t, lang) === null);

@@ -1,6 +1,8 @@
 // The `reason` cell of grades.csv (and of report.html's table), for the instructor, in English:
 // per page what went wrong, and for a page that compiles but fails scenes, those scenes and the
-// known mistake they match (course/grade/diagnosis.js), or that none does.
+// known mistake they match (course/grade/diagnosis.js), or that none does. A page that does not
+// compile because of a GLSL ES 1.00 habit says which, from the errors' data (js/glsl-habits.js).
+import { errorHints } from '../../js/glsl-habits.js';
 
 /** `"a"`, `"a" + "b"` for a pair, joined by "or" when several match alike. */
 export function matchText(diagnosis, lang = 'en') {
@@ -10,7 +12,10 @@ export function matchText(diagnosis, lang = 'en') {
 /** What the reason says of one graded page (page-grade.js's result), or '' when nothing. */
 export function pageReason(page, r) {
   if (r.problem) return r.problem;
-  if (r.compileErrors.length) return `${page}: shader does not compile`;
+  if (r.compileErrors.length) {
+    const hints = errorHints(r.shaderErrors, 'en');
+    return `${page}: shader does not compile${hints.length ? ` — ${hints.join(' ')}` : ''}`;
+  }
   const parts = [];
   const troubled = r.scenes.filter((s) => s.trouble);
   if (troubled.length) parts.push(`${page}: ${troubled.map((s) => s.name).join(', ')} ${troubled[0].result}`);

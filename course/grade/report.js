@@ -7,6 +7,7 @@ import path from 'node:path';
 import { lessonKey } from '../../js/lessons.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 import { matchText } from './reason.js';
+import { withHint } from '../../js/glsl-habits.js';
 
 /** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */
 export const escapeHtml = (value) =>
@@ -62,7 +63,7 @@ function pageSection(page, r, out) {
     )
     .join('\n');
   const errors = r.compileErrors.length
-    ? `<p class="fail">Shader compile errors:</p>${r.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
+    ? `<p class="fail">Shader compile errors:</p>${r.compileErrors.map((e, i) => `<pre>${esc(withHint(e, r.shaderErrors?.[i], 'en'))}</pre>`).join('')}`
     : '';
   const other = r.otherErrors.length ? r.otherErrors.map((e) => `<div class="warn">${esc(e)}</div>`).join('') : '';
   const problem = r.problem ? `<div class="rejected">${esc(r.problem)}</div>` : '';

@@ -20,6 +20,7 @@ import { decodePng } from '../harness/compare.js';
 import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
 import { compareImages } from '../../handin/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { expectHabitHints } from '../harness/habits.js';
 
 const { PNG } = pngjs;
 const SIZE = '256x256';
@@ -141,6 +142,14 @@ for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
     assert.ok(result.meanDiff <= maxMeanDiff, `mean difference ${result.meanDiff.toFixed(3)} (limit ${maxMeanDiff})`);
   });
 }
+
+test(
+  'firefox: each GLSL ES 1.00 habit GLSL ES 3.00 refuses is explained under its error, in Spanish and English',
+  { skip: noFirefox },
+  async () => {
+    await expectHabitHints(firefox);
+  },
+);
 
 test('firefox: window.labPlugins is set before the page runs (research plugin reads mipmaps=0)', { skip: noFirefox }, async () => {
   const opened = await openPage(firefox, 'phong.html', { size: SIZE, mipmaps: '0' }, { plugins: [RESEARCH_PLUGIN] });

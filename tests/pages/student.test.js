@@ -14,6 +14,7 @@ import { strings } from '../../js/i18n.js';
 import { KEYS, FOLDERS } from '../../js/keys.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { expectHabitHints } from '../harness/habits.js';
 
 let lab;
 before(async () => {
@@ -73,6 +74,10 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
     await opened.close();
     await fs.rm(copy, { force: true });
   }
+});
+
+test('each GLSL ES 1.00 habit GLSL ES 3.00 refuses is explained under its error, in Spanish and English', async () => {
+  await expectHabitHints(lab);
 });
 
 test('a link error (both stages compile, the program does not link) reaches lab.shaderErrors without a line', async () => {
