@@ -3,6 +3,7 @@
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
+import { WATCH_PATH, WATCH_HEADER, streamChanges } from './watch-events.js';
 
 // Text types carry a charset so shaders and pages with non-ASCII comments decode the same everywhere.
 export const MIME_TYPES = {
@@ -81,6 +82,13 @@ async function handle(root, req, res) {
     return;
   }
   let { filePath } = target;
+  if (target.decoded === WATCH_PATH) {
+    const watched = resolveRequestPath(root, new URL(req.url, 'http://host').searchParams.get('path') ?? '');
+    const ok = !watched.status && (await fs.promises.stat(watched.filePath).catch(() => null))?.isFile();
+    if (!ok) send(res, 404, `404 Not Found: nothing to watch at ${watched.decoded ?? req.url}`);
+    else streamChanges(req, res, watched.filePath);
+    return;
+  }
   let stat = await fs.promises.stat(filePath).catch(() => null);
   if (stat?.isDirectory()) {
     // Redirect `/dir` to `/dir/` so relative links inside dir/index.html resolve against dir.
@@ -102,6 +110,8 @@ async function handle(root, req, res) {
     'Content-Length': stat.size,
     // no-store: students edit shaders and reload; a cached file would hide their change.
     'Cache-Control': 'no-store',
+    // A page may have its file's changes pushed rather than poll for them.
+    ...(mimeType(filePath).startsWith('text/html') ? { [WATCH_HEADER]: WATCH_PATH } : {}),
   });
   if (req.method === 'HEAD') {
     res.end();

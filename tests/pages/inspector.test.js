@@ -10,6 +10,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { setTimeout as sleep } from 'node:timers/promises';
+import { spawn } from 'node:child_process';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, expectMatchesReference, exactDiffs } from '../harness/compare.js';
@@ -164,39 +165,85 @@ for (const [pagePath, name] of Object.entries(REFERENCES)) {
   });
 }
 
-test('watching the file: saving a copy of phong.html reloads its shaders within 2 s, camera and controls kept', async () => {
-  // A copy served from a temporary root: the repository's page is never written.
-  const root = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-watch-'));
-  for (const dir of ['js', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
-  const file = path.join(root, 'phong.html');
-  const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
-  fs.writeFileSync(file, html);
-  const session = await startLab({ root, browser: lab.browser });
-  const opened = await openPage(session, 'phong.html', { watch: 1, camera: '1,2,4', exposure: 12 });
-  try {
-    const { page } = opened;
-    assert.equal(await page.evaluate(() => window.lab.state.watch), true);
-    await sleep(POLL_MS * 2); // the watcher has its baseline
-    const edited = html.replace('gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', 'gl_FragColor = vec4(0.0, 1.0, 0.0, 1.0); // saved');
-    assert.notEqual(edited, html);
-    const saved = Date.now();
-    fs.writeFileSync(file, edited);
-    await page.waitForFunction(() => window.lab.material.fragmentShader.includes('// saved'), { timeout: 2000 });
-    const took = Date.now() - saved;
-    const state = await page.evaluate(() => window.lab.state);
-    assert.deepEqual([state.camera, state.exposure], [[1, 2, 4], 12]);
-    assert.ok(took < 2000, `${took} ms`);
-    // Off: a second save is not picked up.
-    await page.evaluate(() => window.lab.set({ watch: false }));
+// python3 -m http.server on `root` at a free port: { baseUrl, log() (its request lines), close() }.
+async function startPython(root) {
+  const child = spawn('python3', ['-u', '-m', 'http.server', '0', '--bind', '127.0.0.1', '--directory', root], {
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let log = '';
+  child.stderr.on('data', (d) => (log += d));
+  const port = await new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = /port (\d+)/.exec(out);
+      if (m) resolve(Number(m[1]));
+    });
+    child.once('exit', (code) => reject(new Error(`python3 -m http.server exited (${code}): ${log}`)));
+  });
+  return {
+    baseUrl: `http://127.0.0.1:${port}`,
+    log: () => log.split('\n').filter((l) => l.includes('"GET ')),
+    close: () => new Promise((resolve) => (child.exitCode !== null ? resolve() : (child.once('exit', resolve), child.kill()))),
+  };
+}
+
+// The server's own log where it has one (python's), else what the page fetched of its file.
+const fetchesOfPage = (page) =>
+  page.evaluate(() => performance.getEntriesByType('resource').filter((e) => new URL(e.name).pathname.endsWith('/phong.html')).length);
+
+for (const server of ['npm start (pushed)', 'python3 -m http.server (polled)']) {
+  test(`watching the file with ${server}: an idle tab asks at most once a second; saving reloads the shaders, camera and controls kept`, async () => {
+    // A copy served from a temporary root: the repository's page is never written.
+    const root = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-watch-'));
+    for (const dir of ['js', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
+    const file = path.join(root, 'phong.html');
+    const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
     fs.writeFileSync(file, html);
-    await sleep(POLL_MS * 3);
-    assert.ok(await page.evaluate(() => window.lab.material.fragmentShader.includes('// saved')), 'reloaded with watch off');
-  } finally {
-    await opened.close();
-    await session.close();
-    fs.rmSync(root, { recursive: true, force: true });
-  }
-});
+    const python = server.startsWith('python');
+    const session = python
+      ? { ...(await startPython(root)), browser: lab.browser, plugins: [] }
+      : await startLab({ root, browser: lab.browser });
+    const opened = await openPage(session, 'phong.html', { watch: 1, camera: '1,2,4', exposure: 12, size: '128x128' });
+    try {
+      const { page } = opened;
+      assert.equal(await page.evaluate(() => window.lab.state.watch), true);
+      await sleep(POLL_MS * 1.5); // the watcher has its baseline
+      const asked = () => (python ? session.log().filter((l) => l.includes('GET /phong.html')).length : fetchesOfPage(page));
+      const before = await asked();
+      const IDLE_S = 5;
+      await sleep(IDLE_S * 1000);
+      const during = (await asked()) - before;
+      // Polled: one a second (and a tick's worth of slack at the window's ends); pushed: none.
+      assert.ok(
+        python ? during <= IDLE_S + 1 : during === 0,
+        `${during} requests for the page in ${IDLE_S} s idle:\n${python ? session.log().slice(-12).join('\n') : ''}`,
+      );
+      const edited = html.replace('gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);', 'gl_FragColor = vec4(0.0, 1.0, 0.0, 1.0); // saved');
+      assert.notEqual(edited, html);
+      const saved = Date.now();
+      fs.writeFileSync(file, edited);
+      await page.waitForFunction(() => window.lab.material.fragmentShader.includes('// saved'), { timeout: 3000 });
+      const took = Date.now() - saved;
+      const state = await page.evaluate(() => window.lab.state);
+      assert.deepEqual([state.camera, state.exposure], [[1, 2, 4], 12]);
+      assert.ok(took < (python ? 2500 : 1000), `${took} ms`);
+      // The new picture: the saved shader's green where the mesh is.
+      const { width, height, data } = decodePng(await screenshot(page));
+      const centre = (Math.floor(height / 2) * width + Math.floor(width / 2)) * 4;
+      assert.deepEqual([...data.subarray(centre, centre + 3)], [0, 255, 0]);
+      // Off: a second save is not picked up.
+      await page.evaluate(() => window.lab.set({ watch: false }));
+      fs.writeFileSync(file, html);
+      await sleep(POLL_MS * 2.5);
+      assert.ok(await page.evaluate(() => window.lab.material.fragmentShader.includes('// saved')), 'reloaded with watch off');
+    } finally {
+      await opened.close();
+      await session.close();
+      fs.rmSync(root, { recursive: true, force: true });
+    }
+  });
+}
 
 test('under a driver (navigator.webdriver) a page does not watch its file unless the URL says watch=1', async () => {
   const { page } = await warm('simpleTexture.html');

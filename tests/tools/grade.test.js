@@ -24,6 +24,8 @@ import { strings } from '../../course/feedback/i18n.js';
 import { lessonKey } from '../../js/lessons.js';
 import { LIMITS } from '../../course/grade/archive.js';
 import { WRITERS } from '../fixtures/zip-writers.js';
+import { hintText } from '../../js/glsl-habits.js';
+import { escapeHtml as esc } from '../../course/grade/report.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-test-'));
@@ -91,6 +93,10 @@ const BROKEN = () =>
     '<body>\n<!-- a -->\n<!-- b -->\n<!-- c -->',
   );
 
+const HABIT_FILE = 'VID_practica03_Grupo42.zip';
+const OWN_TRANSPOSE =
+  'mat3 transpose(mat3 m) {\n  return mat3(m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1], m[0][2], m[1][2], m[2][2]);\n}';
+
 // file name -> { bytes, expect }; `expect` is checked against the hand-in's row and results.
 const CORPUS = {
   'VID_practica03_Grupo01.zip': { bytes: () => zip({ ...pages3(solution), 'README.md': readme(1) }), total: 100 },
@@ -143,6 +149,20 @@ const CORPUS = {
     bytes: () => zip({ 'phong.html': BROKEN(), 'README.md': readme(37) }),
     pages: { phong: 0 },
     reason: /phong\.html: shader does not compile/,
+  },
+  // The real case of a GLSL ES 1.00 habit: a group's own transpose, which GLSL ES 3.00 has built in.
+  [HABIT_FILE]: {
+    bytes: () =>
+      zip({
+        'normalMapping.html': swap(
+          'normalMapping.html',
+          'void main() {\n  // TODO (section 5): replace',
+          `${OWN_TRANSPOSE}\nvoid main() {\n  // TODO (section 5): replace`,
+        ),
+        'README.md': readme(42),
+      }),
+    pages: { normalMapping: 0 },
+    reason: /normalMapping\.html: shader does not compile — Your own function transpose .*GLSL ES 3\.00/,
   },
   'VID_practica03_Grupo39.zip': {
     bytes: () =>
@@ -351,6 +371,24 @@ test('compile errors are reported at the line of the student page', () => {
   const quoted = [...report.matchAll(/^> (\d+) \| (.*)$/gm)];
   assert.ok(quoted.length > 0, report);
   for (const [, n, text] of quoted) assert.equal(studentLines[Number(n) - 1], text, `line ${n} of the student's page`);
+});
+
+test('a GLSL ES 1.00 habit: the hint reaches the errors as data, the report, and the feedback in each language', () => {
+  const graded = byFile(HABIT_FILE);
+  const page = graded.pages['normalMapping.html'];
+  const hint = { id: 'builtinFunction', name: 'transpose', use: '' };
+  assert.deepEqual(
+    page.shaderErrors.filter((e) => e.hint).map((e) => e.hint),
+    [hint],
+    JSON.stringify(page.shaderErrors),
+  );
+  assert.match(page.compileErrors.join('\n'), /^> \d+ \| mat3 transpose\(mat3 m\) \{$/m);
+  const report = fs.readFileSync(path.join(dirs.out, 'report.html'), 'utf8');
+  assert.ok(report.includes(esc(hintText(hint, 'en'))), 'report.html says the hint');
+  for (const lang of ['es', 'en']) {
+    assert.ok(commentLines(graded, lang).join('\n').includes(hintText(hint, lang)), `${lang} feedback lines`);
+    assert.ok(feedbackHtml({ graded, lang }).includes(esc(hintText(hint, lang))), `${lang} feedback page`);
+  }
 });
 
 test('a page without lab.setShaders: the composed page is drawn instead, with the same bytes and error lines', async () => {
