@@ -4,8 +4,8 @@ import fs from 'node:fs';
 import { findHabits, explainErrors, hintText, errorHints, withHint } from '../../js/glsl-habits.js';
 import { parseInfoLog } from '../../js/shader-errors.js';
 import { strings, LANGUAGES } from '../../js/i18n.js';
-import { PAGES } from '../../js/lessons.js';
-import { shaderSources } from '../../handin/shader-tags.js';
+import { PAGES } from '../../lesson/pages.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 import { HABIT_CASES } from '../fixtures/glsl-habits.js';
 
 for (const { name, shaders, hint } of HABIT_CASES) {
