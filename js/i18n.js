@@ -50,6 +50,9 @@ const STRINGS = {
     hint_precisionLowered:
       'precision {name} float lowers the highp that three.js already declares: many phones then compute in 16 bits. GLSL ES 3.00 needs no precision line here: delete it.',
     warn_habit: 'Warning, {file} line {line}: {hint}',
+    warnings: '⚠ Shader warnings: {n} —',
+    canvasLabel:
+      'The lesson in 3D. Arrows turn the camera around the mesh, + and − move it closer and farther; with a variable inspected, Shift+arrows move the probe (Shift+Alt: one pixel).',
     line: 'line',
     reloadShaders: 'Reload shaders (R)',
     screenshot: 'Screenshot (PNG)',
@@ -88,6 +91,15 @@ const STRINGS = {
     inspect_missed: 'not reached',
     inspect_showing: 'Showing {name}. Hover (or tap) a pixel for its value.',
     inspect_probeMiss: '({x}, {y}): not on the mesh',
+    inspect_statement: 'line {line}: {text}',
+    inspectError_unreadable:
+      'The inspector could not read the fragment shader (line {line}): {message}. Fix the shader (Reload) or choose no variable.',
+    inspectError_unreadableNoLine:
+      'The inspector could not read the fragment shader: {message}. Fix the shader (Reload) or choose no variable.',
+    inspectError_noVariable: "The fragment shader has no variable '{name}' to show; choose one of: {list}.",
+    inspectError_noMain: 'The fragment shader has no main(); add one.',
+    inspectError_noComponent: '{name} is a {type}: it has no .{as}; choose another component.',
+    inspectError_copyFailed: 'The copy of your shader with the capture did not compile: {log}',
     watchFile: 'Watching the file needs the page served over HTTP (npm start or python3 -m http.server), not opened as a file://.',
   },
   es: {
@@ -138,6 +150,9 @@ const STRINGS = {
     hint_precisionLowered:
       'precision {name} float rebaja la precisión highp que three.js ya declara: muchos móviles calculan entonces con 16 bits. En GLSL ES 3.00 no hace falta ninguna línea de precisión aquí: bórrala.',
     warn_habit: 'Aviso, {file} línea {line}: {hint}',
+    warnings: '⚠ Avisos del shader: {n} —',
+    canvasLabel:
+      'La práctica en 3D. Las flechas giran la cámara alrededor de la malla, + y − la acercan y alejan; con una variable inspeccionada, Mayús+flechas mueven la sonda (Mayús+Alt: un píxel).',
     line: 'línea',
     reloadShaders: 'Recargar shaders (R)',
     screenshot: 'Captura (PNG)',
@@ -177,6 +192,15 @@ const STRINGS = {
     inspect_missed: 'no alcanzado',
     inspect_showing: 'Se muestra {name}. Pasa el ratón (o toca) un píxel para ver su valor.',
     inspect_probeMiss: '({x}, {y}): fuera de la malla',
+    inspect_statement: 'línea {line}: {text}',
+    inspectError_unreadable:
+      'El inspector no ha podido leer el fragment shader (línea {line}): {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
+    inspectError_unreadableNoLine:
+      'El inspector no ha podido leer el fragment shader: {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
+    inspectError_noVariable: "El fragment shader no tiene ninguna variable '{name}' que mostrar; elige una de: {list}.",
+    inspectError_noMain: 'El fragment shader no tiene main(); añade una.',
+    inspectError_noComponent: '{name} es un {type}: no tiene .{as}; elige otra componente.',
+    inspectError_copyFailed: 'La copia de tu shader con la captura no ha compilado: {log}',
     watchFile: 'Para vigilar el fichero la página debe servirse por HTTP (npm start o python3 -m http.server), no abrirse como file://.',
   },
 };

@@ -17,6 +17,7 @@ import { createPageTools } from './page-tools.js';
 import { requestedPlugins, mergePlugin } from './plugins.js';
 import { createLabApi, labWithoutWebGL } from './lab-api.js';
 import { createPageInspector, watchByDefault } from './inspector/page.js';
+import { installCanvasKeys } from './canvas-keys.js';
 
 /**
  * config: { lesson: 'phong' | …, controls: [state keys], defaults: {state}, tangents: bool,
@@ -41,7 +42,7 @@ export function startLab(config) {
       .split('/')
       .pop()
       .replace(/\.html?$/, '') || 'lab';
-  const messages = createMessages(document.body, { dismissLabel: t('dismiss') });
+  const messages = createMessages(document.body, { dismissLabel: t('dismiss'), warningsLabel: (n) => t('warnings', { n }) });
 
   let viewer;
   try {
@@ -50,6 +51,7 @@ export function startLab(config) {
     messages.show(t('noWebGL', { reason: error.message }), { kind: 'error' });
     return (window.lab = labWithoutWebGL(config, messages.errors[0]));
   }
+  installCanvasKeys(viewer, { label: t('canvasLabel') });
   const ids = { vertex: config.vertexShader ?? 'vertexShader', fragment: config.fragmentShader ?? 'fragmentShader' };
   const sources = readSources(ids);
   const tangents = Boolean(config.tangents);

@@ -22,6 +22,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
       .then((r) => r.text())
       .catch(() => '');
   let html = ownHtml; // the HTML the sources came from, for their line numbers
+  const tagLines = { vertex: null, fragment: null }; // where each tag's text starts in it, once read
 
   const capture = captureShaderErrors(viewer.renderer, {
     sources,
@@ -55,6 +56,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
    */
   async function lint() {
     const text = await html();
+    for (const stage of ['vertex', 'fragment']) tagLines[stage] = scriptTagLine(text, ids[stage]);
     await viewer.requestRender(); // the frame compiles: its errors are the ones the habits join
     await capture.settled();
     warnings.length = 0;
@@ -107,6 +109,8 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     warnings,
     compile,
     lint,
+    /** A line of one stage's text as the HTML file numbers it (as errors and warnings are). */
+    pageLine: (stage, line) => (tagLines[stage] ? tagLines[stage] + line - 1 : line),
     settled: () => capture.settled(),
     /** A plugin's prelude around the student's text (strict math, say); recompiles. */
     addWrapper(wrapper) {

@@ -3,6 +3,7 @@
 // Pure: no DOM, so Node tests check the rules.
 
 import { SHOWS } from './glsl.js';
+import { inspectorError } from './errors.js';
 
 /** The state keys of the inspector, in row order. */
 export const INSPECT_KEYS = ['inspect', 'inspectAt', 'inspectIteration', 'inspectAs', 'inspectRange'];
@@ -21,7 +22,11 @@ export function showOf(variable, as = 'auto') {
   const { base, size } = variable;
   if (as in PICKS) {
     if (PICKS[as] < 4 && PICKS[as] >= size)
-      throw new Error(`inspector: ${variable.name} is a ${variable.type}, it has no .${as}; choose another component`);
+      throw inspectorError(
+        'noComponent',
+        { name: variable.name, type: variable.type, as },
+        `inspector: ${variable.name} is a ${variable.type}, it has no .${as}; choose another component`,
+      );
     return { show: SHOWS.scale, pick: PICKS[as] };
   }
   if (size === 1) return base === 'bool' ? { show: SHOWS.bool, pick: 0 } : { show: SHOWS.scale, pick: 0 };

@@ -12,6 +12,7 @@ import { analyse, instrument } from './instrument.js';
 import { describeVariables } from './variables.js';
 import { captureOf, showOf, scaleOf, valueOf } from './choice.js';
 import { createPasses } from './passes.js';
+import { errorData } from './errors.js';
 
 let parserLoad = null;
 /** The parser, imported on first use (it is most of a megabyte: not on every page load). */
@@ -39,6 +40,8 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
   let active = false;
   let error = null; // the build's: the parser, a variable not there, the copy's compile errors
   let colourError = null; // the colouring's: a component the variable does not have
+  let errorWhy = null; // their data (js/inspector/errors.js), for the page's language
+  let colourWhy = null;
   let survey = null;
 
   // Route compile errors: a program holding the capture is the inspector's, any other the lesson's.
@@ -48,7 +51,9 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     const logs = [vertexShader, fragmentShader]
       .filter((s) => !gl.getShaderParameter(s, gl.COMPILE_STATUS))
       .map((s) => gl.getShaderInfoLog(s));
-    error = `inspector: the copy of your shader with the capture did not compile: ${(logs.join('\n') || gl.getProgramInfoLog(program)).trim()}`;
+    const log = (logs.join('\n') || gl.getProgramInfoLog(program)).trim();
+    error = `inspector: the copy of your shader with the capture did not compile: ${log}`;
+    errorWhy = { code: 'copyFailed', vars: { log } };
     return undefined;
   };
   scene.setOverride(() => (active ? material : null));
@@ -62,6 +67,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
       } catch (e) {
         variables = { fragment, list: [] };
         error = e.message;
+        errorWhy = errorData(e);
       }
     }
     return variables.list;
@@ -81,6 +87,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     const { fragment } = tried;
     built = null;
     error = null;
+    errorWhy = null;
     listed();
     try {
       const made = instrument(parser, fragment, captureOf(state));
@@ -94,6 +101,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
       passes.trial(material);
     } catch (e) {
       error = e.message;
+      errorWhy = errorData(e);
     }
     setActive(built !== null && error === null && !scene.failed);
     onChange();
@@ -121,6 +129,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
       colourError = null;
     } catch (e) {
       colourError = e.message;
+      colourWhy = errorData(e);
       setActive(false);
       onChange();
       return undefined;
@@ -208,6 +217,11 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     },
     get error() {
       return error ?? colourError;
+    },
+    /** The error shown, as { data: { code, vars } or null, text }, or null (js/inspector/errors.js). */
+    get errorInfo() {
+      if (error) return { data: errorWhy, text: error };
+      return colourError ? { data: colourWhy, text: colourError } : null;
     },
     get built() {
       return active ? built : null;

@@ -7,6 +7,7 @@
 // Pure: the parser ({ parse, generate } of @shaderfrog/glsl-parser) is passed in, so Node tests
 // run it and the page loads it only when the inspector is used.
 
+import { inspectorError } from './errors.js';
 import { listVariables, findVariable } from './variables.js';
 import { GLOBALS, OUTPUT, START, pack } from './glsl.js';
 import { parseOptions, syntaxError } from '../glsl-parse.js';
@@ -27,9 +28,12 @@ export function analyse(parser, source) {
   } catch (error) {
     const { line, message } = syntaxError(error);
     const where = line === null ? '' : ` (line ${line})`;
-    throw new Error(`inspector: could not read the fragment shader${where}: ${message}; fix the shader (Reload) or choose no variable`, {
-      cause: error,
-    });
+    throw inspectorError(
+      'unreadable',
+      { line: line ?? undefined, message },
+      `inspector: could not read the fragment shader${where}: ${message}; fix the shader (Reload) or choose no variable`,
+      { cause: error },
+    );
   }
   return { ast, variables: listVariables(ast, source) };
 }
@@ -53,13 +57,16 @@ export function instrument(parser, source, { variable: wanted, at = 0, iteration
   const { ast, variables } = analyse(parser, source);
   const variable = findVariable(variables, wanted);
   if (!variable) {
-    throw new Error(
-      `inspector: the fragment shader has no variable '${wanted}' to show; choose one of ${variables.map((v) => v.id).join(', ') || '(none)'}`,
+    const list = variables.map((v) => v.id).join(', ') || '(none)';
+    throw inspectorError(
+      'noVariable',
+      { name: wanted, list },
+      `inspector: the fragment shader has no variable '${wanted}' to show; choose one of ${list}`,
     );
   }
   const point = pointOf(variable, at);
   const main = ast.program.find((n) => n.type === 'function' && n.prototype.header.name.identifier === 'main' && n.body);
-  if (!main) throw new Error('inspector: the fragment shader has no main(); add one');
+  if (!main) throw inspectorError('noMain', {}, 'inspector: the fragment shader has no main(); add one');
   const element = variable.array !== null ? `${variable.name}[${Math.max(0, iteration)}]` : variable.name;
   let capture = `${'labInspectValue'} = ${pack(element, variable)}; labInspectHit = true;`;
   if (iteration >= 0 && point.loop && variable.array === null) capture = `if (${point.loop} == ${iteration}) { ${capture} }`;

@@ -5,6 +5,7 @@
 
 import { COLOURS, SHOWS } from './glsl.js';
 import { showOf } from './choice.js';
+import { errorText } from './errors.js';
 
 const css = ([r, g, b]) => `rgb(${[r, g, b].map((c) => Math.round(c * 255)).join(',')})`;
 /** A float32 printed so it reads back as the same float32 (9 significant digits). */
@@ -29,8 +30,11 @@ function swatch(colour, label, checker = false) {
   return item;
 }
 
-/** The legend over the canvas and the status in the panel; update(inspector) redraws both. */
-export function createInspectLegend(container, { t, state }) {
+/**
+ * The legend over the canvas and the status in the panel; update(inspector) redraws both.
+ * pageLine(line): a fragment-shader line as the HTML file numbers it.
+ */
+export function createInspectLegend(container, { t, state, pageLine = (line) => line }) {
   const box = element('div', 'lab-inspect');
   box.hidden = true;
   container.appendChild(box);
@@ -80,7 +84,7 @@ export function createInspectLegend(container, { t, state }) {
     box.replaceChildren(...lines);
     box.hidden = !built || state.debugView !== 'none'; // a debug view is drawn instead
     status.replaceChildren();
-    if (inspector.error) status.append(element('div', 'lab-inspect-error', inspector.error));
+    if (inspector.error) status.append(element('div', 'lab-inspect-error', errorText(inspector.errorInfo, t, pageLine)));
     else if (built) status.append(element('div', '', t('inspect_showing', { name: built.variable.id })));
   }
 

@@ -9,6 +9,10 @@ import { createWatcher } from './watch.js';
 export { INSPECT_KEYS };
 export { watchByDefault } from './watch.js';
 
+// Shift+arrows move the keyboard probe this many CSS pixels (Shift+Alt+arrows: one).
+const PROBE_STEP = 8;
+const PROBE_KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+
 // Iterations a panel offers; the URL and lab.set take any (one past the loop shows "not reached").
 const ITERATIONS = 8;
 
@@ -17,7 +21,7 @@ const ITERATIONS = 8;
  * null). Returns { inspector, handles(key), apply(key), panelOptions }.
  */
 export function createPageInspector({ viewer, scene, shaders, messages, state, t, panel }) {
-  const legend = createInspectLegend(document.body, { t, state });
+  const legend = createInspectLegend(document.body, { t, state, pageLine: (line) => shaders.pageLine('fragment', line) });
   let shownChoices = '';
   const inspector = createInspector({
     viewer,
@@ -32,8 +36,17 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
         shownChoices = now;
         panel()?.setChoices();
       }
+      iterationRow();
     },
   });
+  // The iteration menu only where it means something: a statement in a loop, or an array's element.
+  function iterationRow() {
+    const built = inspector.built;
+    const row = panel()
+      ?.gui.controllersRecursive()
+      .find((c) => c.property === 'inspectIteration');
+    row?.show(Boolean(built && (built.point.loop || built.variable.array !== null)));
+  }
   const watcher = createWatcher({
     reload: () => shaders.reload(),
     say: (key) => messages.show(t(key), { kind: 'notice' }),
@@ -48,7 +61,8 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
     }
     if (key === 'inspectAt') {
       const points = inspector.points();
-      return { [t('inspect_last')]: 0, ...Object.fromEntries(points.map((p, i) => [`${i + 1}: ${p.text.slice(0, 48)}`, i + 1])) };
+      const label = (p) => t('inspect_statement', { line: shaders.pageLine('fragment', p.line), text: p.text.slice(0, 48) });
+      return { [t('inspect_last')]: 0, ...Object.fromEntries(points.map((p, i) => [label(p), i + 1])) };
     }
     if (key === 'inspectIteration') {
       return { [t('inspect_every')]: -1, ...Object.fromEntries(Array.from({ length: ITERATIONS }, (_, k) => [String(k), k])) };
@@ -56,11 +70,16 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
     return null;
   }
 
-  // Hovering or tapping the mesh shows the value there, read from a float target.
+  // Hovering or tapping the mesh shows the value there, read from a float target; so do
+  // Shift+arrows on the focused canvas, from its centre, with a mark where they point.
   let queued = null;
   const canvas = viewer.renderer.domElement;
+  const mark = Object.assign(document.createElement('div'), { className: 'lab-probe-mark', hidden: true });
+  document.body.appendChild(mark);
+  let cursor = null;
   const probeAt = (event) => {
     if (!inspector.active) return;
+    if (event.type !== 'keydown') mark.hidden = true;
     queued = [event.offsetX, event.offsetY];
     requestAnimationFrame(() => {
       if (!queued) return;
@@ -71,6 +90,18 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
   };
   canvas.addEventListener('pointermove', probeAt);
   canvas.addEventListener('pointerdown', probeAt);
+  canvas.addEventListener('keydown', (event) => {
+    const step = PROBE_KEYS[event.key];
+    if (!event.shiftKey || !step || !inspector.active) return;
+    event.preventDefault();
+    const { width, height, left, top } = canvas.getBoundingClientRect();
+    const by = event.altKey ? 1 : PROBE_STEP;
+    cursor ??= [Math.floor(width / 2), Math.floor(height / 2)];
+    cursor = [Math.min(width - 1, Math.max(0, cursor[0] + step[0] * by)), Math.min(height - 1, Math.max(0, cursor[1] + step[1] * by))];
+    Object.assign(mark.style, { left: `${left + cursor[0]}px`, top: `${top + cursor[1]}px` });
+    mark.hidden = false;
+    probeAt({ type: 'keydown', offsetX: cursor[0], offsetY: cursor[1] });
+  });
 
   return {
     inspector,
@@ -87,6 +118,7 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
       onOpen: async () => {
         await inspector.variables();
         panel()?.setChoices();
+        iterationRow();
       },
     },
   };

@@ -21,6 +21,9 @@ import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPix
 import { compareImages } from '../../lesson/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 import { expectHabitHints } from '../harness/habits.js';
+import { readKitPages } from '../../course/kit/pages.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
+import { LESSONS } from '../../lesson/pages.js';
 
 const { PNG } = pngjs;
 const SIZE = '256x256';
@@ -142,6 +145,24 @@ for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
     assert.ok(result.meanDiff <= maxMeanDiff, `mean difference ${result.meanDiff.toFixed(3)} (limit ${maxMeanDiff})`);
   });
 }
+
+test("firefox: a fresh kit page warns of nothing: the kit's own declarations are not the student's", { skip: noFirefox }, async () => {
+  const { kit } = readKitPages(REPO_ROOT);
+  const opened = await openPage(firefox, 'phong.html', { size: '64x64' });
+  try {
+    for (const page of LESSONS) {
+      const { vertexShader: vertex, fragmentShader: fragment } = shaderSources(kit[page]);
+      const got = await opened.page.evaluate(
+        async (shaders, html) => ({ compiled: await window.lab.setShaders(shaders, { html }), warnings: [...window.lab.warnings] }),
+        { vertex, fragment },
+        kit[page],
+      );
+      assert.deepEqual(got, { compiled: true, warnings: [] }, page);
+    }
+  } finally {
+    await opened.close();
+  }
+});
 
 test(
   'firefox: each GLSL ES 1.00 habit GLSL ES 3.00 refuses is explained under its error, in Spanish and English',

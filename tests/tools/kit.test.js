@@ -114,10 +114,12 @@ const centre = (png) => {
 };
 
 for (const page of LESSON_PAGES) {
-  test(`kit ${page} loads with no error from a static server and shows the magenta placeholder`, async () => {
+  test(`kit ${page} loads with no error or warning from a static server and shows the magenta placeholder`, async () => {
     const opened = await openPage(lab, page, { size: '256x256' });
     try {
       assert.deepEqual(centre(await screenshot(opened.page)), [255, 0, 255]);
+      // What the kit declares is not the student's to use yet (data-given on its shader tags).
+      assert.deepEqual(await opened.page.evaluate(() => window.lab.warnings), []);
     } finally {
       await opened.close();
     }

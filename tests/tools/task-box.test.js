@@ -6,6 +6,7 @@
 // será transparente") and asks only for its own formulas (sections 2–5).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { FN_BUILT_INS } from '@shaderfrog/glsl-parser/parser/grammar.js';
@@ -40,6 +41,7 @@ export function taskBoxProblems(kitHtml) {
   const problems = [];
   for (const box of boxesOf(kitHtml)) {
     for (const [, code] of box.matchAll(/<code>([\s\S]*?)<\/code>/g)) {
+      if (/^data\//.test(code) && fs.existsSync(path.join(ROOT, code))) continue; // a file the kit ships (data/ whole)
       for (const [token] of code.matchAll(/[A-Za-z_][\w.]*/g)) {
         if (PAGES.includes(token)) continue; // another page of the kit, named by its file
         for (const name of token.split('.'))
@@ -68,29 +70,29 @@ for (const page of PAGES) {
 
 // Real lines that must be flagged, put into the real kit page in place of the line they stood for
 // (the envMapping lines are the ones the boxes held while the solution flipped x itself).
-const ENV_ES = '<li>Lee el color con <code>textureCube(environmentMap, r)</code>. <code>exposure</code> no se usa aquí.</li>';
-const ENV_EN = '<li>Read the colour with <code>textureCube(environmentMap, r)</code>. <code>exposure</code> is not used here.</li>';
+const ENV_ES = '<li>Lee el color con <code>textureCube(environmentMap, r)</code>. <code>exposure</code> no se usa aquí.';
+const ENV_EN = '<li>Read the colour with <code>textureCube(environmentMap, r)</code>. <code>exposure</code> is not used here.';
 const FLAGGED = [
   {
     name: 'a pointer to the solution comment (es)',
     page: 'envMapping.html',
     from: ENV_ES,
     problem: /mentions the solution/,
-    to: '<li>Lee el color con <code>textureCube(environmentMap, r)</code>; mira el comentario de la solución sobre el eje x de three.js. <code>exposure</code> no se usa aquí.</li>',
+    to: '<li>Lee el color con <code>textureCube(environmentMap, r)</code>; mira el comentario de la solución sobre el eje x de three.js. <code>exposure</code> no se usa aquí.',
   },
   {
     name: "three.js's x axis (en)",
     page: 'envMapping.html',
     from: ENV_EN,
     problem: /mentions three\.js/,
-    to: "<li>Read the colour with <code>textureCube(environmentMap, r)</code>, minding three.js's x axis for cube maps. <code>exposure</code> is not used here.</li>",
+    to: "<li>Read the colour with <code>textureCube(environmentMap, r)</code>, minding three.js's x axis for cube maps. <code>exposure</code> is not used here.",
   },
   {
     name: 'a name only the solution declares',
     page: 'envMapping.html',
     from: ENV_EN,
     problem: /'normalLength2' is not in the kit page/,
-    to: '<li>Read the colour with <code>textureCube(environmentMap, r)</code>, guarding <code>normalLength2</code>. <code>exposure</code> is not used here.</li>',
+    to: '<li>Read the colour with <code>textureCube(environmentMap, r)</code>, guarding <code>normalLength2</code>. <code>exposure</code> is not used here.',
   },
   {
     name: 'an identifier the page never declares',

@@ -12,7 +12,7 @@ import { showOf, scaleOf, valueOf } from '../../js/inspector/choice.js';
 import { SHOWS, MARK } from '../../js/inspector/glsl.js';
 
 const fragmentOf = (page) =>
-  /<script type="x-shader\/x-fragment" id="fragmentShader">([\s\S]*?)<\/script>/.exec(
+  /<script type="x-shader\/x-fragment" id="fragmentShader"[^>]*>([\s\S]*?)<\/script>/.exec(
     fs.readFileSync(new URL(`../../${page}.html`, import.meta.url), 'utf8'),
   )[1];
 
