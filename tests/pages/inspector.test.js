@@ -18,6 +18,8 @@ import { madeBy } from '../harness/made-by.js';
 import { sub, length } from '../../research/reference/vec3.js';
 import { GRID, PIXELS, PROBE_CASES, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
 import { POLL_MS } from '../../js/inspector/watch.js';
+import { ORBIT_STEP as ORBIT } from '../../js/canvas-keys.js';
+import { strings } from '../../js/i18n.js';
 
 let lab;
 const pages = new Map();
@@ -244,6 +246,131 @@ for (const server of ['npm start (pushed)', 'python3 -m http.server (polled)']) 
     }
   });
 }
+
+// Opens every closed folder of the panel (the tallest it gets) and waits two frames.
+const openFolders = (page) =>
+  page.evaluate(async () => {
+    for (const title of document.querySelectorAll('.lil-gui.lil-closed > .lil-title')) title.click();
+    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+  });
+
+// Points of `selector`'s box (a 6x4 grid inside its border) where something else is on top.
+const coveredPoints = (page, selector) =>
+  page.evaluate((sel) => {
+    const box = document.querySelector(sel);
+    const r = box.getBoundingClientRect();
+    const covered = [];
+    for (let i = 0; i < 6; i++) {
+      for (let j = 0; j < 4; j++) {
+        const x = r.left + 2 + ((r.width - 4) * i) / 5;
+        const y = r.top + 2 + ((r.height - 4) * j) / 3;
+        const top = document.elementFromPoint(x, y);
+        if (!box.contains(top)) covered.push(`(${Math.round(x)}, ${Math.round(y)}) under ${top?.className || top?.tagName}`);
+      }
+    }
+    return covered;
+  }, selector);
+
+test('normalMapping.html at 1366x768, Spanish, every folder open: nothing of the inspector is covered (screenshot)', async () => {
+  const opened = await openPage(lab, 'normalMapping.html', { size: null, ui: 1, lang: 'es', inspect: 'main.n' });
+  const { page } = opened;
+  try {
+    await page.setViewport({ width: 1366, height: 768 });
+    await page.evaluate(() => window.lab.render());
+    await openFolders(page);
+    // The probe's lines make the legend as tall as it gets.
+    await page.mouse.move(683, 384);
+    await page.waitForFunction(() => document.querySelector('.lab-inspect-probe'), { timeout: 5000 });
+    const png = await page.screenshot({ type: 'png' });
+    fs.mkdirSync(path.join(REPO_ROOT, 'tests/output/pages'), { recursive: true });
+    fs.writeFileSync(path.join(REPO_ROOT, 'tests/output/pages/inspector-1366x768.png'), png);
+    assert.deepEqual(await coveredPoints(page, '.lab-inspect'), []);
+    const rects = await page.evaluate(() =>
+      Object.fromEntries(
+        ['.lab-inspect', '.lil-gui.lil-root', '.lab-task[lang="es"]'].map((s) => {
+          const r = document.querySelector(s).getBoundingClientRect();
+          return [s, [r.left, r.top, r.right, r.bottom]];
+        }),
+      ),
+    );
+    const [legend, panel] = [rects['.lab-inspect'], rects['.lil-gui.lil-root']];
+    assert.ok(legend[2] <= panel[0], `the legend ${legend} reaches under the panel ${panel}`);
+    assert.ok(legend[0] >= 0 && legend[3] <= 768, `the legend ${legend} is off the window`);
+  } finally {
+    await opened.close();
+  }
+});
+
+test('phong.html in Spanish: the inspector speaks Spanish with HTML lines; the iteration menu only in a loop; keyboard orbit and probe', async () => {
+  // A variable that is not there (the address asks for it): said in Spanish.
+  const opened = await openPage(lab, 'phong.html', { ui: 1, lang: 'es', inspect: 'TBN' });
+  const { page } = opened;
+  try {
+    await page.waitForFunction(() => document.querySelector('.lab-inspect-error'), { timeout: 5000 });
+    const missing = await page.evaluate(() => document.querySelector('.lab-inspect-error').textContent);
+    assert.match(missing, /^El fragment shader no tiene ninguna variable 'TBN' que mostrar; elige una de: .*main\.v/);
+    await page.evaluate(() => window.lab.set({ inspect: 'main.v' }));
+    const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
+    const tagLine = html.split('\n').findIndex((l) => l.includes('id="fragmentShader"')) + 1;
+    await openFolders(page);
+    const row = (key) =>
+      page.evaluate((k) => {
+        const el = document.querySelector(`.lil-controller[data-key="${k}"]`);
+        return (
+          el && { shown: getComputedStyle(el).display !== 'none', options: [...el.querySelectorAll('option')].map((o) => o.textContent) }
+        );
+      }, key);
+    // A statement's label is its HTML line, as an error's is.
+    const { points } = await page.evaluate(() => window.lab.inspect().then((r) => r.variables.find((v) => v.id === 'main.v')));
+    assert.ok(points.length > 0);
+    const at = await row('inspectAt');
+    assert.ok(at.options.includes(`línea ${tagLine + points[0].line - 1}: ${points[0].text.slice(0, 48)}`), at.options.join('\n'));
+    assert.equal((await row('inspectIteration')).shown, false, 'main.v is in no loop');
+    await page.evaluate(() => window.lab.set({ inspect: 'for.l' }));
+    await page.waitForFunction(
+      () => getComputedStyle(document.querySelector('.lil-controller[data-key="inspectIteration"]')).display !== 'none',
+      { timeout: 5000 },
+    );
+
+    // The canvas by keyboard: labelled in the page's language, focusable, arrows orbit, + zooms.
+    const canvas = await page.evaluate(() => {
+      const c = document.querySelector('canvas');
+      return { label: c.getAttribute('aria-label'), tabIndex: c.tabIndex, role: c.getAttribute('role') };
+    });
+    assert.deepEqual(canvas, { label: strings('es').canvasLabel, tabIndex: 0, role: 'application' });
+    await page.evaluate(() => window.lab.set({ camera: [0, 0, 4] }));
+    await page.focus('canvas');
+    await page.keyboard.press('ArrowRight');
+    const turned = await page.evaluate(() => window.lab.state.camera);
+    assert.ok(Math.abs(Math.atan2(turned[0], turned[2]) + ORBIT) < 1e-9 && Math.abs(Math.hypot(...turned) - 4) < 1e-9, `${turned}`);
+    await page.keyboard.press('+');
+    assert.ok(Math.abs(Math.hypot(...(await page.evaluate(() => window.lab.state.camera))) - 4 / 1.1) < 1e-9);
+
+    // The probe by keyboard: Shift+arrows from the centre, the same answer as lab.probe there.
+    await page.evaluate(() => window.lab.set({ inspect: 'main.v' }));
+    await page.focus('canvas');
+    await page.keyboard.down('Shift');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.up('Shift');
+    const { width, height } = await page.evaluate(() => {
+      const r = document.querySelector('canvas').getBoundingClientRect();
+      return { width: r.width, height: r.height };
+    });
+    const [x, y] = [Math.floor(width / 2) + 8, Math.floor(height / 2)];
+    await page.waitForFunction(
+      (p) => document.querySelector('.lab-inspect-probe')?.textContent.startsWith(p),
+      { timeout: 5000 },
+      `(${x}, ${y}):`,
+    );
+    const probed = await page.evaluate((px, py) => window.lab.probe(px, py), x, y);
+    assert.ok(probed.covered && probed.reached, JSON.stringify(probed));
+    const shown = await page.evaluate(() => document.querySelector('.lab-inspect-probe').textContent);
+    assert.ok(shown.startsWith(`(${x}, ${y}): main.v = (${probed.value.map((c) => String(Number(c.toPrecision(9)))).join(', ')})`), shown);
+    assert.equal(await page.evaluate(() => !document.querySelector('.lab-probe-mark').hidden), true);
+  } finally {
+    await opened.close();
+  }
+});
 
 test('under a driver (navigator.webdriver) a page does not watch its file unless the URL says watch=1', async () => {
   const { page } = await warm('simpleTexture.html');

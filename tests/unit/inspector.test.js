@@ -118,3 +118,19 @@ test('a component the variable does not have is an error; the scale and the prob
   assert.equal(valueOf({ base: 'bool', size: 1 }, [1, 0, 0, 0]), true);
   assert.equal(valueOf({ base: 'int', size: 1 }, [2.0000002, 0, 0, 0]), 2);
 });
+
+test("errorText: an inspector error in the page's language, a shader line as the HTML file's", async () => {
+  const { inspectorError, errorData, errorText } = await import('../../js/inspector/errors.js');
+  const { translator } = await import('../../js/i18n.js');
+  const error = inspectorError('unreadable', { line: 3, message: 'x' }, 'inspector: could not read');
+  const info = { data: errorData(error), text: error.message };
+  assert.equal(
+    errorText(info, translator('es'), (line) => line + 40),
+    'El inspector no ha podido leer el fragment shader (línea 43): x. Corrige el shader (Recargar) o no elijas ninguna variable.',
+  );
+  assert.match(
+    errorText({ data: errorData(inspectorError('unreadable', { message: 'x' }, '')), text: '' }, translator('en')),
+    /^The inspector could not read the fragment shader: x/,
+  );
+  assert.equal(errorText({ data: null, text: 'as it is' }, translator('es')), 'as it is');
+});

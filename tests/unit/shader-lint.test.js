@@ -1,7 +1,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { lintShaders, stripComments } from '../../js/shader-lint.js';
+import { lintShaders, stripComments, givenNames } from '../../js/shader-lint.js';
 import { parseInfoLog, scriptTagLine, mapToPage } from '../../js/shader-errors.js';
 import { PAGES, lessonKey } from '../../lesson/pages.js';
 
@@ -79,4 +79,17 @@ test("a driver log maps to the HTML line past three.js's prefix", () => {
   assert.equal(mapped.htmlLine, 5);
   assert.equal(html.split('\n')[mapped.htmlLine - 1], '  oops;');
   assert.match(mapped.quote, /^> 5 \| {3}oops;$/m);
+});
+
+test("the names a page's shader tag gives (data-given) are not linted: a fresh kit page is not the student's yet", () => {
+  const html =
+    '<script type="x-shader/x-vertex" id="vertexShader" data-given="vUv">\n<script type="x-shader/x-fragment" id="fragmentShader" data-given="exposure vUv">';
+  const given = givenNames(html, { vertex: 'vertexShader', fragment: 'fragmentShader' });
+  assert.deepEqual([[...given.vertex], [...given.fragment]], [['vUv'], ['exposure', 'vUv']]);
+  const sources = {
+    vertex: VS,
+    fragment: 'uniform float exposure;\nuniform float roughness;\nvarying vec2 vUv;\nvoid main() { gl_FragColor = vec4(1.0); }',
+  };
+  assert.deepEqual(lintShaders(sources, { given }), [{ stage: 'fragment', line: 2, code: 'uniformUnused', name: 'roughness' }]);
+  assert.equal(lintShaders(sources).length, 3);
 });
