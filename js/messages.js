@@ -25,7 +25,7 @@ export function createMessages(container, { dismissLabel = 'Close', warningsLabe
       ' ',
       Object.assign(document.createElement('span'), { textContent: items[0].textContent.replace(/×$/, '') }),
     );
-    if (!warnings.isConnected) box.prepend(warnings);
+    if (!warnings.isConnected) box.append(warnings);
     return undefined;
   }
 
@@ -81,5 +81,11 @@ export function createMessages(container, { dismissLabel = 'Close', warningsLabe
     updateWarnings();
   }
 
-  return { show, clear, errors, element: box };
+  /** Removes one message that show() returned. */
+  function remove(item) {
+    item.remove();
+    updateWarnings();
+  }
+
+  return { show, clear, remove, errors, element: box };
 }

@@ -17,6 +17,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
   const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
   const warnings = []; // lint warnings, as shown: lab.warnings
+  const habitWarnings = []; // { stage, id, name, text, item }: the habits warned of, until an error explains one
   const ownHtml = () =>
     fetch(location.href, { cache: 'no-store' })
       .then((r) => r.text())
@@ -34,6 +35,13 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
       explainErrors(entries, source, stage).map((hint) => ({ hint, hintText: hintText(hint, lang, stage) })),
     report: (stage, text, entries = []) => {
       errors.push(...entries.map((e) => ({ stage, line: e.htmlLine, message: e.message, hint: e.hint ?? null })));
+      // A habit warned of before the compile (the page's first lint) is said under its error now.
+      for (const w of [...habitWarnings]) {
+        if (w.stage !== stage || !entries.some((e) => e.hint?.id === w.id && e.hint.name === w.name)) continue;
+        habitWarnings.splice(habitWarnings.indexOf(w), 1);
+        if (warnings.includes(w.text)) warnings.splice(warnings.indexOf(w.text), 1);
+        messages.remove(w.item);
+      }
       messages.show(t('shaderError', { stage, file: `${pageName}.html` }), { kind: 'error', detail: text, group: 'shader' });
       scene.setFailed(true);
       viewer.requestRender();
@@ -65,19 +73,20 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
       return tagLine ? tagLine + line - 1 : line;
     };
     const file = `${pageName}.html`;
-    const found = lintShaders(sources, { given: givenNames(text, ids) }).map((w) =>
-      t(`warn_${w.code}`, { ...w, file, line: lineOf(w.stage, w.line) }),
-    );
+    const show = (shown) => {
+      warnings.push(shown);
+      return messages.show(shown, { kind: 'warning', group: 'shader' });
+    };
+    for (const w of lintShaders(sources, { given: givenNames(text, ids) }))
+      show(t(`warn_${w.code}`, { ...w, file, line: lineOf(w.stage, w.line) }));
+    habitWarnings.length = 0;
     for (const stage of ['vertex', 'fragment']) {
       for (const habit of findHabits(sources[stage], stage)) {
         const explained = errors.some((e) => e.stage === stage && e.hint?.id === habit.id && e.hint.name === habit.name);
         if (explained) continue;
-        found.push(t('warn_habit', { file, line: lineOf(stage, habit.line), hint: hintText(habit, lang, stage) }));
+        const shown = t('warn_habit', { file, line: lineOf(stage, habit.line), hint: hintText(habit, lang, stage) });
+        habitWarnings.push({ stage, id: habit.id, name: habit.name, text: shown, item: show(shown) });
       }
-    }
-    for (const shown of found) {
-      warnings.push(shown);
-      messages.show(shown, { kind: 'warning', group: 'shader' });
     }
   }
 

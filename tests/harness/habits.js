@@ -27,7 +27,7 @@ export async function expectHabitHints(lab) {
             compiled,
             shaderErrors: window.lab.shaderErrors.map((e) => ({ ...e })),
             panel: [...document.querySelectorAll('.lab-messages .lab-error, .lab-messages .lab-warning')]
-              .map((e) => e.innerText)
+              .map((e) => e.textContent)
               .join('\n'),
             warnings: [...window.lab.warnings],
           };

@@ -20,6 +20,7 @@ import { GRID, PIXELS, PROBE_CASES, probeAll, coveredPixels, worstDifference } f
 import { POLL_MS } from '../../js/inspector/watch.js';
 import { ORBIT_STEP as ORBIT } from '../../js/canvas-keys.js';
 import { strings } from '../../js/i18n.js';
+import { SHIPPED_FOLDERS } from '../../course/kit/build.js';
 
 let lab;
 const pages = new Map();
@@ -196,9 +197,9 @@ const fetchesOfPage = (page) =>
 
 for (const server of ['npm start (pushed)', 'python3 -m http.server (polled)']) {
   test(`watching the file with ${server}: an idle tab asks at most once a second; saving reloads the shaders, camera and controls kept`, async () => {
-    // A copy served from a temporary root: the repository's page is never written.
+    // A copy served from a temporary root (the kit's folders linked): the repository's page is never written.
     const root = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-watch-'));
-    for (const dir of ['js', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
+    for (const dir of [...SHIPPED_FOLDERS, 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
     const file = path.join(root, 'phong.html');
     const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
     fs.writeFileSync(file, html);

@@ -80,6 +80,24 @@ test('each GLSL ES 1.00 habit GLSL ES 3.00 refuses is explained under its error,
   await expectHabitHints(lab);
 });
 
+test('a page whose own file holds a habit (an own transpose): the hint is under the error when it opens, and not also a warning', async () => {
+  const original = await fs.readFile(path.join(REPO_ROOT, 'simpleTexture.html'), 'utf8');
+  const own = 'mat3 transpose(mat3 m) { return m; }\nvoid main() {';
+  const copy = path.join(REPO_ROOT, '.test-habit.html');
+  await fs.writeFile(copy, original.replace(/(id="fragmentShader"[\s\S]*?)void main\(\) \{/, `$1${own}`));
+  const opened = await openPage(lab, path.basename(copy), { lang: 'es' }, { allowErrors: true });
+  try {
+    const got = await opened.page.evaluate(() => ({
+      hints: window.lab.shaderErrors.map((e) => e.hint),
+      warnings: [...window.lab.warnings],
+    }));
+    assert.deepEqual(got, { hints: [{ id: 'builtinFunction', name: 'transpose', use: '' }], warnings: [] });
+  } finally {
+    await opened.close();
+    await fs.rm(copy, { force: true });
+  }
+});
+
 test('a link error (both stages compile, the program does not link) reaches lab.shaderErrors without a line', async () => {
   const opened = await openPage(lab, 'phong.html', { lang: 'en' });
   const { page } = opened;
