@@ -65,8 +65,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
   async function lint() {
     const text = await html();
     for (const stage of ['vertex', 'fragment']) tagLines[stage] = scriptTagLine(text, ids[stage]);
-    await viewer.requestRender(); // the frame compiles: its errors are the ones the habits join
-    await capture.settled();
+    await capture.settled(); // the errors known so far; one reported later takes its habit's warning away
     warnings.length = 0;
     const lineOf = (stage, line) => {
       const tagLine = scriptTagLine(text, ids[stage]);

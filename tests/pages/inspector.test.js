@@ -207,8 +207,9 @@ for (const server of ['npm start (pushed)', 'python3 -m http.server (polled)']) 
     const session = python
       ? { ...(await startPython(root)), browser: lab.browser, plugins: [] }
       : await startLab({ root, browser: lab.browser });
-    const opened = await openPage(session, 'phong.html', { watch: 1, camera: '1,2,4', exposure: 12, size: '128x128' });
+    let opened;
     try {
+      opened = await openPage(session, 'phong.html', { watch: 1, camera: '1,2,4', exposure: 12, size: '128x128' });
       const { page } = opened;
       assert.equal(await page.evaluate(() => window.lab.state.watch), true);
       await sleep(POLL_MS * 1.5); // the watcher has its baseline
@@ -241,7 +242,7 @@ for (const server of ['npm start (pushed)', 'python3 -m http.server (polled)']) 
       await sleep(POLL_MS * 2.5);
       assert.ok(await page.evaluate(() => window.lab.material.fragmentShader.includes('// saved')), 'reloaded with watch off');
     } finally {
-      await opened.close();
+      await opened?.close();
       await session.close();
       fs.rmSync(root, { recursive: true, force: true });
     }
