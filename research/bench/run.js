@@ -1,7 +1,7 @@
-// npm run bench (tools/bench.js): the accuracy / speed trade of each lesson, measured. Drives the
+// npm run bench: the accuracy / speed trade of each lesson, measured. Drives the
 // lesson pages in headless Chromium (SwiftShader, as the tests do); timing and captures happen in
-// the page (in-page.js), errors are computed here. Writes results.json, RESULTS.md and the results
-// section of README.md; the error view's heatmaps go to screenshots/.
+// the page (the in-page module), errors are computed here. Writes the results as JSON and as
+// RESULTS.md, and the results section of the README; the error view's heatmaps go to screenshots/.
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -16,7 +16,7 @@ import { LIGHTS } from '../../js/material.js';
 import { PAGES, rowsFor } from './rows.js';
 import { BASELINES } from './baselines.js';
 import { analyticSphere, sphereDeviation } from './analytic-sphere.js';
-import { markdown, spliceReadme } from './report.js';
+import { markdown, spliceResults } from './report.js';
 import { measureLoads } from './loads.js';
 import { errorViewScreenshots } from './screenshots.js';
 
@@ -163,8 +163,8 @@ async function benchPage(lab, lesson, { frames, log }) {
 }
 
 /**
- * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (research/bench/rows.js
- * PAGES), writes `out`/results.json, RESULTS.md and the results section of `out`/README.md, and
+ * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (default PAGES),
+ * writes the results to `out` (JSON, RESULTS.md and the results section of its README), and
  * resolves to the markdown of the tables.
  */
 export async function runBench({
@@ -201,9 +201,12 @@ export async function runBench({
   const text = markdown(results);
   fs.mkdirSync(out, { recursive: true });
   fs.writeFileSync(path.join(out, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
-  fs.writeFileSync(path.join(out, 'RESULTS.md'), text);
-  const readme = path.join(out, 'README.md');
-  if (fs.existsSync(readme)) fs.writeFileSync(readme, spliceReadme(fs.readFileSync(readme, 'utf8'), text));
+  const splice = (file, fresh) => {
+    const old = fs.existsSync(file) ? fs.readFileSync(file, 'utf8') : null;
+    if (old !== null || fresh) fs.writeFileSync(file, spliceResults(old, text));
+  };
+  splice(path.join(out, 'RESULTS.md'), true);
+  splice(path.join(out, 'README.md'), false);
   log(`wrote ${path.relative(process.cwd(), path.join(out, 'RESULTS.md'))} and results.json`);
   return text;
 }
