@@ -52,7 +52,7 @@ export function commentLines(graded, lang, { onPage = false } = {}) {
       const quoted = errors.slice(0, MAX_ERRORS).map((e) => `${t.compileAt(e.stage, e.line)}: ${short(String(e.message).trim())}`);
       line += `. ${t.notCompiled}: ${quoted.length ? quoted.join('; ') : onPage ? t.seeBelow : t.seeFeedback}`;
       if (errors.length > MAX_ERRORS) line += ` (${t.more(errors.length - MAX_ERRORS)})`;
-      // What a GLSL ES 1.00 habit behind them means, in the student's language (js/glsl-habits.js).
+      // What a GLSL ES 1.00 habit behind them means, in the student's language.
       for (const hint of errorHints(result.shaderErrors, lang)) line += `. ${hint}`;
     } else {
       const failing = result.scenes.filter((s) => !s.pass && sceneWhy(s, t, lang) !== null);

@@ -1,7 +1,7 @@
 // The `reason` cell of grades.csv (and of report.html's table), for the instructor, in English:
 // per page what went wrong, and for a page that compiles but fails scenes, those scenes and the
 // known mistake they match (course/grade/diagnosis.js), or that none does. A page that does not
-// compile because of a GLSL ES 1.00 habit says which, from the errors' data (js/glsl-habits.js).
+// compile because of a GLSL ES 1.00 habit says which, from the errors' data (their hint).
 import { errorHints } from '../../js/glsl-habits.js';
 
 /** `"a"`, `"a" + "b"` for a pair, joined by "or" when several match alike. */
