@@ -4,7 +4,7 @@ import js from '@eslint/js';
 import globals from 'globals';
 
 export default [
-  { ignores: ['node_modules/', 'dist/', 'grading/', 'tests/output/', '.cache/'] },
+  { ignores: ['node_modules/', 'dist/', 'grading/', 'outside/', 'tests/output/', '.cache/'] },
   js.configs.recommended,
   {
     languageOptions: { ecmaVersion: 2024, sourceType: 'module', globals: { ...globals.browser, ...globals.node } },

@@ -1,8 +1,10 @@
 #!/usr/bin/env node
-// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
+// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en] [--against [LABEL=]DIR]...
 // With --worksheet, or a zip that may hold several hand-ins among HANDINS (Moodle's "Download all
 // submissions", or one cut short), through the Moodle adapter (course/moodle/roundtrip.js); else
-// straight to the grader.
+// straight to the grader. With --against, folders or zips of pages from elsewhere (earlier years,
+// repositories: npm run outside builds one), read before any render, each hand-in compared with
+// them for similarity.html and report.html (course/similarity/outside.js); no grade depends on it.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
 import os from 'node:os';
 import path from 'node:path';
@@ -12,7 +14,7 @@ import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 import { progressReporter } from '../course/grade/progress.js';
 
 const USAGE =
-  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en]';
+  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en] [--against [LABEL=]DIR|ZIP]...';
 const OPTIONS = {
   out: { type: 'string', default: 'grading' },
   scenes: { type: 'string', multiple: true },
@@ -20,6 +22,7 @@ const OPTIONS = {
   timeout: { type: 'string', default: '30' },
   worksheet: { type: 'string' },
   lang: { type: 'string', default: 'es' },
+  against: { type: 'string', multiple: true },
   help: { type: 'boolean', short: 'h' },
 };
 const fail = (message, code) => {
@@ -58,25 +61,46 @@ const options = {
 };
 try {
   // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(
-    ['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map(
-      (m) => import(m),
-    ),
+  const [
+    { grade, REPO_ROOT },
+    { openInputs },
+    { writeSimilarity },
+    { writeFeedbackPages },
+    { readOutside, parseAgainst },
+    { outsideSummary },
+  ] = await Promise.all(
+    [
+      '../course/grade/grade.js',
+      '../course/grade/handins.js',
+      '../course/similarity/write.js',
+      '../course/feedback/write.js',
+      '../course/similarity/outside-corpus.js',
+      '../course/similarity/outside-html.js',
+    ].map((m) => import(m)),
   );
+  // Read before the renders, so a wrong folder fails in a second.
+  options.against = v.against ? await readOutside(v.against.map(parseAgainst)) : null;
   const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
   let rows;
   let moodle;
+  let outside;
   // A refused zip may be a download cut short: the adapter then stops (course/moodle/damaged.js).
   const damaged = opened?.handins.some((h) => h.rejected) ? (await import('../course/moodle/damaged.js')).damagedDownload : () => null;
   if (v.worksheet || opened.handins.some((h) => h.bundle || (h.rejected && damaged(h.file, h.rejected)))) {
     const { gradeForMoodle } = await import('../course/moodle/roundtrip.js');
-    ({ rows, moodle } = await gradeForMoodle({ inputs: positionals, opened, worksheet: v.worksheet ?? null, lang: v.lang, ...options }));
+    ({ rows, moodle, outside } = await gradeForMoodle({
+      inputs: positionals,
+      opened,
+      worksheet: v.worksheet ?? null,
+      lang: v.lang,
+      ...options,
+    }));
   } else {
     const result = await grade({ opened, ...options });
     const name = (g) => path.basename(g.file);
-    rows = result.rows;
+    ({ rows, outside } = result);
     moodle = {
-      similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }),
+      similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name, outside }),
       feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }),
       notes: [],
       unmatched: [],
@@ -87,6 +111,7 @@ try {
   console.log(
     `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${v.out}/grades.csv, ${v.out}/report.html, ${moodle.similarity}`,
   );
+  if (outside) console.log(outsideSummary(outside));
   for (const note of moodle.notes) console.log(`note: ${note}`);
   if (moodle.worksheet)
     console.log(

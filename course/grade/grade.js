@@ -20,6 +20,7 @@ import { totalScore, gradesCsv } from './score.js';
 import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
+import { outsideMatches } from '../similarity/write.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
@@ -88,7 +89,7 @@ function checkControl(control, lessons) {
 
 /**
  * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose })
- * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis }. `opened` is openInputs()'s
+ * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -97,6 +98,9 @@ function checkControl(control, lessons) {
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
  * `diagnosis` returns what it drew); no grade depends on it.
+ * `against`: pages from elsewhere (course/similarity/outside-corpus.js readOutside()'s), or null;
+ * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
+ * reason or feedback depends on it).
  */
 export async function grade({
   inputs,
@@ -110,6 +114,7 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  against = null,
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -178,9 +183,11 @@ export async function grade({
     }));
     const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
+    const outside = against ? outsideMatches({ graded, kit, against }) : null;
+    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, outside }));
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit, diagnosis: diagnosis?.stats ?? null };
+    const seconds = (Date.now() - started) / 1000;
+    return { rows, graded, control, restarts, renders, seconds, kit, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

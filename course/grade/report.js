@@ -7,6 +7,7 @@ import path from 'node:path';
 import { lessonKey } from '../../js/lessons.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../handin/metric.js';
 import { matchText } from './reason.js';
+import { CITATION_TEXT, outsideAnchor } from '../similarity/citation.js';
 
 /** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */
 export const escapeHtml = (value) =>
@@ -31,6 +32,8 @@ pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: p
 .missing { width: 160px; height: 160px; display: flex; align-items: center; justify-content: center; border: 1px dashed #bbb; color: #999; }
 .note { color: #666; font-size: 12px; }
 .diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .3rem .6rem; margin: .3rem 0; }
+.elsewhere { background: #f6efff; border-left: 4px solid #7a3fc4; padding: .3rem .6rem; margin: .3rem 0; }
+.cite-none { color: #a1161b; font-weight: 600; } .cite-other { color: #8a5a00; } .cite-cited { color: #176a2c; }
 `;
 
 function image(file, out, caption) {
@@ -81,8 +84,42 @@ function readmeSection(readme) {
   return `${list}<p><b>Design decisions:</b></p><pre class="text">${esc(decisions || '—')}</pre><p><b>Sources:</b></p><pre class="text">${esc(sources || '—')}</pre>`;
 }
 
+/**
+ * The matches with pages from elsewhere (course/similarity/outside.js matchOutside()'s result, or
+ * null without --against): a table in its order (no source named in the readme first), each row
+ * linking to the hand-in's section and to the statements side by side on similarity.html. Only
+ * for the instructor: no grade, reason or feedback is made from it. '' when there is none.
+ */
+export function outsideSection(outside) {
+  if (!outside) return '';
+  const alike = (m) => (m.identical ? 'same text' : `${(100 * m.score).toFixed(0)}%`);
+  const rows = outside.matches.map(
+    (m, i) =>
+      `<tr><td><a href="#${esc(m.handin.id)}">${esc(m.handin.file ?? m.handin.label)}</a></td><td>${esc(m.page)}</td>` +
+      `<td><a href="similarity.html#${outsideAnchor(i)}">${esc(m.outside.file)}</a></td><td>${esc(m.outside.label)}</td>` +
+      `<td class="num">${alike(m)}</td><td class="cite-${m.citation}">${esc(CITATION_TEXT[m.citation])}</td></tr>`,
+  );
+  const body = rows.length
+    ? `<table><tr><th>hand-in</th><th>page</th><th>page from elsewhere</th><th>from</th><th>alike</th><th>readme</th></tr>\n${rows.join('\n')}</table>`
+    : `<p>No hand-in page is ${(100 * outside.options.minScore).toFixed(0)}% alike or more to any of them.</p>`;
+  return `<h2 id="elsewhere">Code from elsewhere</h2><div class="elsewhere">Compared with ${outside.compared.pages} pages from elsewhere
+(earlier years, repositories, pages collected), as on similarity.html; for the instructor to judge: no grade, reason or
+feedback depends on it.</div>${body}`;
+}
+
+// One hand-in's matches with pages from elsewhere, in its section of the report.
+function elsewhereBox(outside, g) {
+  const mine = (outside?.matches ?? []).map((m, i) => ({ m, i })).filter(({ m }) => m.handin.id === g.id);
+  if (!mine.length) return '';
+  const items = mine.map(
+    ({ m, i }) =>
+      `<div>${esc(m.page)}: ${m.identical ? 'the same text as' : `${(100 * m.score).toFixed(0)}% alike to`} <a href="similarity.html#${outsideAnchor(i)}">${esc(m.outside.file)}</a> (${esc(m.outside.label)}); <span class="cite-${m.citation}">${esc(CITATION_TEXT[m.citation])}</span>.</div>`,
+  );
+  return `<div class="elsewhere"><b>Code from elsewhere</b> (not graded):${items.join('')}</div>`;
+}
+
 /** The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in. */
-export function reportHtml({ graded, scenes, out, lessons, restarts = 0 }) {
+export function reportHtml({ graded, scenes, out, lessons, restarts = 0, outside = null }) {
   const keys = lessons.map(lessonKey);
   const summary = graded
     .map(
@@ -97,7 +134,7 @@ ${lessons.map((p) => `<td class="num">${g.pages[p]?.score ?? 0}</td>`).join('')}
       const head = `<h2 id="${g.id}">Group ${esc(g.group ?? '?')} — ${esc(path.basename(g.file))}: ${g.total} / 100</h2>`;
       if (g.rejected) return `${head}<div class="rejected">Not graded: ${esc(g.rejected)}</div>`;
       const warnings = g.warnings.map((w) => `<div class="warn">${esc(w)}</div>`).join('');
-      return `${head}${readmeSection(g.readme)}${warnings}${lessons.map((p) => pageSection(p, g.pages[p], out)).join('')}`;
+      return `${head}${readmeSection(g.readme)}${elsewhereBox(outside, g)}${warnings}${lessons.map((p) => pageSection(p, g.pages[p], out)).join('')}`;
     })
     .join('\n');
   const count = Object.values(scenes.pages).reduce((n, list) => n + list.length, 0);
@@ -111,6 +148,7 @@ most ${MAX_MEAN_DIFF}/255; a page scores the share of its points passed. A scene
 crashed twice, the second time on a fresh browser with three times the time limit.${restarts ? ` Browsers were restarted ${restarts} time(s).` : ''}</p>
 <table><tr><th>file</th><th>group</th><th>total</th>${keys.map((k) => `<th>${esc(k)}</th>`).join('')}<th>reason</th></tr>
 ${summary}</table>
+${outsideSection(outside)}
 ${sections}
 </body></html>
 `;

@@ -114,7 +114,7 @@ export async function gradeForMoodle({
   const byGraded = new Map(graded.map((h) => [h.graded, h]));
   const label = (g) =>
     (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
-  const similarity = writeSimilarity({ out, graded: result.graded, kit: result.kit, label });
+  const similarity = writeSimilarity({ out, graded: result.graded, kit: result.kit, label, outside: result.outside });
 
   const moodle = { similarity, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };
   if (!sheet) {

@@ -9,13 +9,6 @@ import { tokenize } from './glsl-tokens.js';
 
 const KINDS = ['comment', 'name', 'number'];
 
-/** A shader's text as compared for identity: its tokens as written, spacing and comments dropped. */
-export function writtenText(text) {
-  return tokenize(text)
-    .map((t) => t.text)
-    .join(' ');
-}
-
 /**
  * One hand-in's traits: Set of "kind\0text" for its comments, the names it chose and the
  * numbers as it spelt them, leaving out those of the kit skeleton (`kitTraits`, the same of the kit).

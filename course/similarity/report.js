@@ -20,6 +20,8 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .page { font-weight: 600; background: #f0f0f3; }
 .note { color: #666; font-size: 12px; }
 ul.rare { margin: .2rem 0 .6rem; } ul.rare code { background: #fff3cd; }
+h2.part { font-size: 1.25rem; border-top: 4px solid #444; }
+.cite-none { color: #a1161b; font-weight: 600; } .cite-other { color: #8a5a00; } .cite-cited { color: #176a2c; }
 `;
 
 const MAX_ROWS = 60; // shared statements shown per pair
@@ -54,7 +56,11 @@ function rareList(pair) {
   return `<p>Shared and rare in the class:</p><ul class="rare">${items.join('')}${more}</ul>`;
 }
 
-function pairSection(pair, index) {
+/**
+ * One pair's section: its heading (`title`, default "a ↔ b: how alike") at `anchor`, `note`
+ * (default: what the two share that the class does not) and their shared statements side by side.
+ */
+export function pairSection(pair, index, { anchor = `pair${index + 1}`, title = null, note = rareList(pair) } = {}) {
   const rows = [];
   let last = '';
   for (const s of pair.shared.slice(0, MAX_ROWS)) {
@@ -70,15 +76,18 @@ function pairSection(pair, index) {
   }
   const more =
     pair.shared.length > MAX_ROWS ? `<p class="note">${pair.shared.length - MAX_ROWS} more shared statements not shown.</p>` : '';
-  return `<h2 id="pair${index + 1}">${index + 1}. ${esc(pair.a.label)} ↔ ${esc(pair.b.label)}: ${alike(pair)}</h2>
-${rareList(pair)}
+  return `<h2 id="${esc(anchor)}">${index + 1}. ${title ?? `${esc(pair.a.label)} ↔ ${esc(pair.b.label)}: ${alike(pair)}`}</h2>
+${note}
 <table class="code"><colgroup><col class="ln"><col><col class="ln"><col></colgroup>
 <tr><th>line</th><th>${esc(pair.a.label)}</th><th>line</th><th>${esc(pair.b.label)}</th></tr>
 ${rows.join('\n')}</table>${more}`;
 }
 
-/** The whole page from compareHandins()'s result; `count` is the number of hand-ins compared. */
-export function similarityHtml({ pairs, excluded, options }, count) {
+/**
+ * The whole page from compareHandins()'s result; `count` is the number of hand-ins compared;
+ * `outside`, the section of matches with pages from elsewhere (course/similarity/outside-html.js), or ''.
+ */
+export function similarityHtml({ pairs, excluded, options }, count, outside = '') {
   const summary = pairs.length
     ? `<table><tr><th>#</th><th>hand-in</th><th>hand-in</th><th>alike</th></tr>${pairs
         .map(
@@ -94,6 +103,7 @@ export function similarityHtml({ pairs, excluded, options }, count) {
 <div class="banner"><b>For a human to look at. This page changes no grade</b>: a high score means two hand-ins share
 most of their shader statements once comments, spacing, names and number spelling are set aside; whether that is
 copying is for the instructor to judge (a short correct answer can only be written a few ways).</div>
+${outside && `${outside}\n<h2 class="part">Hand-ins of this class alike</h2>`}
 <p class="note">${count} hand-ins compared. Not counted: the ${excluded.kit} statements of the kit skeleton every hand-in
 starts from, and ${excluded.common} statements that more than ${(100 * options.commonShare).toFixed(0)}% of the hand-ins contain.
 A pair's score weighs each shared statement (and each shared pair of consecutive statements) by its length; pairs
@@ -102,7 +112,7 @@ are set aside are always listed, first, whatever the class shares (a short lesso
 what the two share that at most ${(100 * options.commonShare).toFixed(0)}% of the hand-ins hold (comments, names, numbers as
 written), rarest first; those with the rarest go first.</p>
 ${summary}
-${pairs.map(pairSection).join('\n')}
+${pairs.map((pair, i) => pairSection(pair, i)).join('\n')}
 </body></html>
 `;
 }
