@@ -4,8 +4,8 @@
 // pages from elsewhere (--against), each hand-in against them (course/similarity/outside.js).
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS } from '../../js/lessons.js';
-import { findShaderTags } from '../../handin/shader-tags.js';
+import { LESSONS } from '../../lesson/pages.js';
+import { findShaderTags } from '../../lesson/shader-tags.js';
 import { compareHandins } from './compare.js';
 import { matchOutside } from './outside.js';
 import { similarityHtml } from './report.js';
