@@ -8,8 +8,8 @@
 // Nothing here runs or renders a page: only its shader tags' text is read.
 import fs from 'node:fs';
 import path from 'node:path';
-import { LESSONS, SHADER_IDS } from '../../js/lessons.js';
-import { findShaderTags } from '../../handin/shader-tags.js';
+import { LESSONS, SHADER_IDS } from '../../lesson/pages.js';
+import { findShaderTags } from '../../lesson/shader-tags.js';
 import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
 import { BULK_LIMITS } from '../moodle/bulk.js';
 

@@ -11,7 +11,7 @@
 // same lesson share its unavoidable lines as a class does. A match is ordered by what the
 // readme says of it (course/similarity/citation.js), then by score. It is for a human to judge:
 // nothing here reaches a grade, a reason or a student's feedback.
-import { LESSONS } from '../../js/lessons.js';
+import { LESSONS } from '../../lesson/pages.js';
 import { shaderUnits, unitKey, bagsOf, scoreBags, byPlace, allShared } from './bags.js';
 import { fingerprints, saltOf } from './winnow.js';
 import { citationOf, CITATION_ORDER } from './citation.js';
