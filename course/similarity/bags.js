@@ -42,9 +42,9 @@ export function shaderUnits(sources) {
 export const unitKey = (shader, unit) => unit.key;
 
 // The compared features of one shader: its statements and its pairs of consecutive statements.
-function features(units) {
+function features(units, order = true) {
   const out = units.map((u) => ({ key: u.norm, weight: u.weight, unit: u }));
-  for (let i = 1; i < units.length; i++) {
+  for (let i = 1; order && i < units.length; i++) {
     out.push({ key: `${units[i - 1].norm} ⏎ ${units[i].norm}`, weight: units[i - 1].weight + units[i].weight, pair: true });
   }
   return out;
@@ -54,12 +54,12 @@ function features(units) {
  * Map shader key -> { shader, bag: Map feature -> { weight, units, count }, total (the bag's
  * weight, each feature's weight times its count) } of the given units.
  */
-export function bagsOf(shaders, unitsOf = (s) => s.units) {
+export function bagsOf(shaders, unitsOf = (s) => s.units, order = true) {
   const bags = new Map();
   for (const s of shaders) {
     const bag = new Map();
     let total = 0;
-    for (const f of features(unitsOf(s))) {
+    for (const f of features(unitsOf(s), order)) {
       const entry = bag.get(f.key) ?? { weight: f.weight, units: [], count: 0 };
       if (f.unit) entry.units.push(f.unit);
       entry.count++;

@@ -8,7 +8,7 @@
 // What the handout allows without naming: itself and the API documentation. An item of the
 // section made only of these words (and small words) names no source.
 const ALLOWED = new RegExp(
-  [
+  `(?<![\\p{L}\\d])(?:${[
     'guion',
     'guión',
     'handout',
@@ -67,10 +67,10 @@ const ALLOWED = new RegExp(
     'con',
     'with',
     'mdn',
-  ].join('|'),
-  'gi',
+  ].join('|')})(?![\\p{L}\\d])`,
+  'giu',
 );
-const API_HOSTS = /^(threejs\.org|developer\.mozilla\.org|registry\.khronos\.org|www\.khronos\.org|khronos\.org|docs\.gl)$/i;
+const API_HOSTS = /^(three\.js|threejs\.org|developer\.mozilla\.org|registry\.khronos\.org|www\.khronos\.org|khronos\.org|docs\.gl)$/i;
 const URL = /\b(?:https?:\/\/)?((?:[\w-]+\.)+[a-z]{2,})(\/[^\s)>\]]*)?/gi;
 
 /** An address as compared: no scheme, no "www.", no ".git", no trailing "/", lower case. */

@@ -1,10 +1,13 @@
 // A class against pages from elsewhere (earlier years' hand-ins, public repositories, pages the
 // instructor collected: course/similarity/outside-corpus.js reads them), as JPlag and MOSS
 // compare a class with earlier submissions and a base of known code. Each hand-in's lesson page
-// is compared with the outside pages of the same lesson exactly as with a classmate's
+// is compared with the outside pages of the same lesson as with a classmate's
 // (course/similarity/bags.js: the same statements, the kit skeleton's and the common ones set
-// aside, the same weighted Jaccard score; a page of the same text is always listed), but not
-// with all of them: the pages are indexed by their winnowed k-gram fingerprints
+// aside, the weighted Jaccard index; a page of the same text is always listed) but on the
+// statements alone, without the pairs of consecutive ones: a page taken from elsewhere is
+// often disguised by reordering its independent statements, which breaks those pairs and
+// leaves every statement (`order: true` counts them as the class comparison does). Nor is it
+// compared with all of them: the pages are indexed by their winnowed k-gram fingerprints
 // (course/similarity/winnow.js, MOSS's scheme), and a hand-in is scored only against the few
 // pages that share the most fingerprints with it. Common here is what more than `commonShare`
 // of the class, or of the outside pages of that lesson, contain: thousands of solutions of the
@@ -17,7 +20,7 @@ import { fingerprints, saltOf } from './winnow.js';
 import { citationOf, CITATION_ORDER } from './citation.js';
 import { DEFAULTS } from './compare.js';
 
-export const OUTSIDE_DEFAULTS = { ...DEFAULTS, candidates: 20, perPage: 3, minShared: 2 };
+export const OUTSIDE_DEFAULTS = { ...DEFAULTS, candidates: 20, perPage: 3, minShared: 2, order: false };
 
 // A page's text as compared for identity (null when nothing of its own is left: two untouched
 // kits are not a match).
@@ -99,7 +102,7 @@ export function matchOutside(handins, outside, kitSources, options = {}) {
   for (const d of docs) {
     const at = index.get(d.lesson);
     const n = at.docs.push(d) - 1;
-    d.bags = bagsOf(d.shaders, kept);
+    d.bags = bagsOf(d.shaders, kept, opts.order);
     for (const print of printsOf(d.shaders)) {
       const list = at.byPrint.get(print);
       if (list) list.push(n);
@@ -136,7 +139,7 @@ export function matchOutside(handins, outside, kitSources, options = {}) {
       for (const n of touched) at.counts[n] = 0;
       const same = new Set(written === null ? [] : (at.byText.get(written) ?? []));
       for (const n of same) candidates.add(n);
-      const bags = bagsOf(shaders, kept);
+      const bags = bagsOf(shaders, kept, opts.order);
       const found = [];
       for (const n of candidates) {
         scored++;
