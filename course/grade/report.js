@@ -2,7 +2,8 @@
 // grades table, then per hand-in the readme's authors and hours, the warnings, the shader
 // compile errors at their HTML lines, the known mistake a failing page matches
 // (course/grade/diagnosis.js), and per scene the reference, the student's render and the
-// difference side by side. Everything from a hand-in is escaped: it is hostile input.
+// difference side by side; with --against, the matches with pages from elsewhere. Everything
+// from a hand-in is escaped: it is hostile input.
 import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
@@ -34,6 +35,7 @@ pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: p
 .diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .3rem .6rem; margin: .3rem 0; }
 .elsewhere { background: #f6efff; border-left: 4px solid #7a3fc4; padding: .3rem .6rem; margin: .3rem 0; }
 .cite-none { color: #a1161b; font-weight: 600; } .cite-other { color: #8a5a00; } .cite-cited { color: #176a2c; }
+td.cite-none, td.cite-other, td.cite-cited { white-space: nowrap; }
 `;
 
 function image(file, out, caption) {
@@ -118,7 +120,10 @@ function elsewhereBox(outside, g) {
   return `<div class="elsewhere"><b>Code from elsewhere</b> (not graded):${items.join('')}</div>`;
 }
 
-/** The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in. */
+/**
+ * The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in;
+ * `outside`: the matches with pages from elsewhere (outsideSection()), or null.
+ */
 export function reportHtml({ graded, scenes, out, lessons, restarts = 0, outside = null }) {
   const keys = lessons.map(lessonKey);
   const summary = graded

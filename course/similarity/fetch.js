@@ -50,6 +50,7 @@ function originOf(repo) {
  * label, commit (git only), added (ISO date) }].
  */
 export function fetchOutside({ out, sources, label = null, now = new Date() }) {
+  out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
   const manifestFile = path.join(out, MANIFEST);
   const manifest = fs.existsSync(manifestFile) ? JSON.parse(fs.readFileSync(manifestFile, 'utf8')) : { sources: [] };
@@ -67,7 +68,7 @@ export function fetchOutside({ out, sources, label = null, now = new Date() }) {
     fs.rmSync(target, { recursive: true, force: true });
     const entry = { folder, source: address ?? path.resolve(source), label: label ?? shown };
     if (gitSource) {
-      git(['clone', '--depth', '1', '--quiet', source, target], out);
+      git(['clone', '--depth', '1', '--quiet', local ? path.resolve(source) : source, target], out);
       entry.commit = git(['rev-parse', 'HEAD'], target);
     } else if (fs.statSync(source).isDirectory()) {
       fs.cpSync(source, target, { recursive: true, filter: (from) => path.basename(from) !== '.git' });

@@ -22,6 +22,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 ul.rare { margin: .2rem 0 .6rem; } ul.rare code { background: #fff3cd; }
 h2.part { font-size: 1.25rem; border-top: 4px solid #444; }
 .cite-none { color: #a1161b; font-weight: 600; } .cite-other { color: #8a5a00; } .cite-cited { color: #176a2c; }
+td.cite-none, td.cite-other, td.cite-cited { white-space: nowrap; }
 `;
 
 const MAX_ROWS = 60; // shared statements shown per pair

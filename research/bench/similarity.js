@@ -151,7 +151,7 @@ export function buildCorpus({ dir, handins, outsidePages, seed = 2003, copyShare
   return { dir, handins: cls, kit, copies };
 }
 
-/** Times the similarity step on a generated class and base: { rows: [{ step, seconds }], ... }. */
+/** Times the similarity step on a generated class and base: { rows: [{ step, seconds, cpu }], ... }. */
 export async function benchSimilarity({
   handins,
   outsidePages,
@@ -159,10 +159,12 @@ export async function benchSimilarity({
 }) {
   const built = buildCorpus({ dir: path.join(dir, 'outside'), handins, outsidePages });
   const rows = [];
+  // Wall time, and the CPU time this process spent (what a busy machine does not change).
   const time = async (step, run) => {
-    const started = performance.now();
+    const [started, cpu] = [performance.now(), process.cpuUsage()];
     const value = await run();
-    rows.push({ step, seconds: (performance.now() - started) / 1000 });
+    const used = process.cpuUsage(cpu);
+    rows.push({ step, seconds: (performance.now() - started) / 1000, cpu: (used.user + used.system) / 1e6 });
     return value;
   };
   const kitShaders = kitSources(built.kit);
@@ -172,7 +174,7 @@ export async function benchSimilarity({
   await time('similarity.html written', () =>
     fs.writeFileSync(path.join(dir, 'similarity.html'), similarityHtml(self, handins, outsideHtml(outside))),
   );
-  rows.push({ step: 'total', seconds: rows.reduce((s, r) => s + r.seconds, 0) });
+  rows.push({ step: 'total', seconds: rows.reduce((s, r) => s + r.seconds, 0), cpu: rows.reduce((s, r) => s + r.cpu, 0) });
   const found = new Set(outside.matches.map((m) => m.handin.id));
   fs.rmSync(dir, { recursive: true, force: true });
   return {
@@ -187,5 +189,9 @@ export async function benchSimilarity({
 
 /** The rows as a Markdown table. */
 export function similarityTable(rows) {
-  return ['| step | seconds |', '| --- | ---: |', ...rows.map((r) => `| ${r.step} | ${r.seconds.toFixed(2)} |`)].join('\n');
+  return [
+    '| step | seconds | CPU seconds |',
+    '| --- | ---: | ---: |',
+    ...rows.map((r) => `| ${r.step} | ${r.seconds.toFixed(2)} | ${r.cpu.toFixed(2)} |`),
+  ].join('\n');
 }

@@ -35,8 +35,9 @@ const { kit, solution } = readKitPages(ROOT);
 const LESSON_PAGES = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 const kitSources = Object.fromEntries(LESSON_PAGES.map((p) => [p, shaderSources(kit[p])]));
 const phongPage = (shaders) => replaceShaders(kit['phong.html'], shaders);
+// A guard against a hung command, not a tolerance: a grading on a busy machine takes minutes.
 const run = (script, args) =>
-  spawnSync(process.execPath, [path.join(ROOT, script), ...args], { cwd: tmp, encoding: 'utf8', timeout: 120_000 });
+  spawnSync(process.execPath, [path.join(ROOT, script), ...args], { cwd: tmp, encoding: 'utf8', timeout: 900_000 });
 
 describe('winnowing (Schleimer, Wilkerson, Aiken 2003)', () => {
   // Tokens that occur once each, so only the run put in on purpose is shared.
@@ -286,7 +287,7 @@ describe('the CLIs (no browser)', () => {
   });
 
   test('npm run outside builds a folder from a repository; npm run similarity compares a graded class with it', () => {
-    const built = run('tools/outside.js', [path.join(dirs.repos, `alumno${SOURCE}`), '--out', 'fetched']);
+    const built = run('tools/outside.js', [`repos/alumno${SOURCE}`, '--out', 'fetched']);
     assert.equal(built.status, 0, built.stderr);
     assert.match(built.stdout, /-> fetched\/github\.com-alumno5-vid-p3 \(label github\.com\/alumno5\/vid-p3, commit [0-9a-f]{12}\)/);
     const handins = path.join(tmp, 'class');
