@@ -61,25 +61,21 @@ const options = {
 };
 try {
   // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [
-    { grade, REPO_ROOT },
-    { openInputs },
-    { writeSimilarity },
-    { writeFeedbackPages },
-    { readOutside, parseAgainst },
-    { outsideSummary },
-  ] = await Promise.all(
+  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }, { outsideSummary }] = await Promise.all(
     [
       '../course/grade/grade.js',
       '../course/grade/handins.js',
       '../course/similarity/write.js',
       '../course/feedback/write.js',
-      '../course/similarity/outside-corpus.js',
       '../course/similarity/outside-html.js',
     ].map((m) => import(m)),
   );
-  // Read before the renders, so a wrong folder fails in a second.
-  options.against = v.against ? await readOutside(v.against.map(parseAgainst)) : null;
+  // Read before the renders, so a wrong folder fails in a second; loaded only then, as it reads
+  // earlier years' Moodle downloads (course/moodle/ stays unloaded without Moodle input).
+  if (v.against) {
+    const { readOutside, parseAgainst } = await import('../course/similarity/outside-corpus.js');
+    options.against = await readOutside(v.against.map(parseAgainst));
+  }
   const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
   let rows;
   let moodle;

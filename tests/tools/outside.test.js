@@ -270,6 +270,32 @@ describe('pages from elsewhere (no browser)', () => {
   }
 });
 
+describe('--against arguments', () => {
+  for (const [spec, expected] of [
+    ['2023=/data/moodle/2023', { label: '2023', dir: '/data/moodle/2023' }],
+    ['/data/moodle/2024.zip', { label: '2024', dir: '/data/moodle/2024.zip' }],
+    ['outside/', { label: 'outside', dir: 'outside/' }],
+  ]) {
+    test(spec, () => assert.deepEqual(parseAgainst(spec), expected));
+  }
+});
+
+describe('a page under another name (no browser)', () => {
+  test('is compared as the lesson whose kit skeleton it shares most with', async () => {
+    const dir = path.join(tmp, 'renamed-page');
+    fs.mkdirSync(dir);
+    fs.writeFileSync(path.join(dir, 'Blinn-Phong final.HTML'), phongPage(outsidePages[SOURCE].shaders));
+    const pages = await readOutside([{ label: 'blog', dir }]);
+    assert.deepEqual(
+      pages.pages.map((p) => [p.file, p.lesson]),
+      [[path.join('renamed-page', 'Blinn-Phong final.HTML'), null]],
+    );
+    const result = matchOutside(classOf(''), pages, kitSources);
+    const copy = result.matches.find((m) => m.handin.id === 'copy');
+    assert.deepEqual([copy.page, copy.outside.label, copy.score], ['phong.html', 'blog', 1]);
+  });
+});
+
 describe('the CLIs (no browser)', () => {
   test('usage and bad arguments', () => {
     for (const [script, args] of [
