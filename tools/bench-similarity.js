@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench:similarity [-- --handins N] [--outside M]: the similarity step of a grading on a
 // generated class of N hand-ins against M generated pages from elsewhere, timed part by part
-// (research/bench/similarity.js); prints a table, the machine's cores and load.
+// (benchSimilarity); prints a table, the machine's cores and load.
 // Exit codes: 0 measured, 1 the step failed, 2 bad arguments.
 import os from 'node:os';
 import { parseArgs } from 'node:util';

@@ -4,7 +4,7 @@
 // submissions", or one cut short), through the Moodle adapter (course/moodle/roundtrip.js); else
 // straight to the grader. With --against, folders or zips of pages from elsewhere (earlier years,
 // repositories: npm run outside builds one), read before any render, each hand-in compared with
-// them for similarity.html and report.html (course/similarity/outside.js); no grade depends on it.
+// them for similarity.html and report.html (matchOutside); no grade depends on it.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments.
 import os from 'node:os';
 import path from 'node:path';
@@ -71,7 +71,7 @@ try {
     ].map((m) => import(m)),
   );
   // Read before the renders, so a wrong folder fails in a second; loaded only then, as it reads
-  // earlier years' Moodle downloads (course/moodle/ stays unloaded without Moodle input).
+  // earlier years' Moodle downloads (the Moodle adapter stays unloaded without Moodle input).
   if (v.against) {
     const { readOutside, parseAgainst } = await import('../course/similarity/outside-corpus.js');
     options.against = await readOutside(v.against.map(parseAgainst));

@@ -2,7 +2,7 @@
 // npm run outside -- SOURCE... [--out DIR] [--label LABEL]
 // Builds (or adds to) a folder of pages from elsewhere for npm run grade -- --against DIR: each
 // SOURCE a git address or local repository (cloned at its last commit), a zip (an earlier
-// year's Moodle download) or a folder, recorded in DIR/outside.json (course/similarity/fetch.js).
+// year's Moodle download) or a folder, recorded in DIR/outside.json (fetchOutside).
 // Exit codes: 0 written, 1 could not (the message says why), 2 bad arguments.
 import path from 'node:path';
 import { parseArgs } from 'node:util';

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run similarity -- HANDINS... [--against [LABEL=]DIR|ZIP]... [--out DIR]
 // similarity.html again for a class already graded, without rendering: the class compared with
-// itself and, with --against, with pages from elsewhere (course/similarity/rerun.js). Grades,
+// itself and, with --against, with pages from elsewhere (similarityOnly). Grades,
 // report.html and feedback are left as the grading wrote them.
 // Exit codes: 0 written, 1 could not (the message says why), 2 bad arguments.
 import path from 'node:path';

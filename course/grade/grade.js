@@ -98,7 +98,7 @@ function checkControl(control, lessons) {
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
  * `diagnosis` returns what it drew); no grade depends on it.
- * `against`: pages from elsewhere (course/similarity/outside-corpus.js readOutside()'s), or null;
+ * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
  * reason or feedback depends on it).
  */

@@ -87,7 +87,7 @@ function readmeSection(readme) {
 }
 
 /**
- * The matches with pages from elsewhere (course/similarity/outside.js matchOutside()'s result, or
+ * The matches with pages from elsewhere (matchOutside()'s result, or
  * null without --against): a table in its order (no source named in the readme first), each row
  * linking to the hand-in's section and to the statements side by side on similarity.html. Only
  * for the instructor: no grade, reason or feedback is made from it. '' when there is none.

@@ -1,6 +1,6 @@
 // Whether a hand-in's readme names where its code came from. The handout (section 6) forbids
 // third-party code and asks that every source consulted beyond the API documentation be named
-// in the readme's "Fuentes consultadas" section (lesson/readme.js parses it). A match with a page
+// in the readme's "Fuentes consultadas" section (parseReadme reads it). A match with a page
 // from elsewhere is then one of three things for the instructor, in this order of urgency: the
 // readme names no source at all ('none'), it names sources but not this one ('other'), or it
 // names this one ('cited': the match is still listed, last, and says so).

@@ -1,10 +1,11 @@
-// Pages from elsewhere, read for course/similarity/outside.js: folders and zips the instructor
-// names with --against: earlier years' hand-ins (single hand-in zips, or Moodle's "Download all
-// submissions" zip of a whole year, whose submission folders hold the hand-in zips), clones of
-// public repositories (tools/outside.js writes them with outside.json, which names each
-// folder's repository) and pages collected by hand. Every HTML file with shader script tags is
-// one page; zips are read inside zips (a download holds hand-ins) through course/grade/archive.js,
-// under Moodle's download limits for the outermost and the hand-in limits for those inside.
+// Pages from elsewhere, read for the comparison with them (matchOutside): folders and zips the
+// instructor names with --against: earlier years' hand-ins (single hand-in zips, or Moodle's
+// "Download all submissions" zip of a whole year, whose submission folders hold the hand-in
+// zips), clones of public repositories (npm run outside writes them with outside.json, which
+// names each folder's repository) and pages collected by hand. Every HTML file with shader
+// script tags is one page; zips are read inside zips (a download holds hand-ins) through the
+// grader's zip reader, under Moodle's download limits for the outermost and the hand-in limits
+// for those inside.
 // Nothing here runs or renders a page: only its shader tags' text is read.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -27,7 +28,7 @@ export function parseAgainst(spec) {
 }
 
 /**
- * A page's shaders in the shape course/similarity/ compares ({ vertexShader: { text, firstLine },
+ * A page's shaders in the shape the similarity comparison takes ({ vertexShader: { text, firstLine },
  * fragmentShader }), or null without both: the tags with the kit's ids, else each stage's tags
  * in document order, joined (a page that draws more than the lesson's mesh).
  */

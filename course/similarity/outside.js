@@ -1,18 +1,19 @@
 // A class against pages from elsewhere (earlier years' hand-ins, public repositories, pages the
-// instructor collected: course/similarity/outside-corpus.js reads them), as JPlag and MOSS
+// instructor collected: readOutside reads them), as JPlag and MOSS
 // compare a class with earlier submissions and a base of known code. Each hand-in's lesson page
 // is compared with the outside pages of the same lesson as with a classmate's
-// (course/similarity/bags.js: the same statements, the kit skeleton's and the common ones set
+// (the same statements, the kit skeleton's and the common ones set
 // aside, the weighted Jaccard index; a page of the same text is always listed) but on the
 // statements alone, without the pairs of consecutive ones: a page taken from elsewhere is
 // often disguised by reordering its independent statements, which breaks those pairs and
 // leaves every statement (`order: true` counts them as the class comparison does). Nor is it
 // compared with all of them: the pages are indexed by their winnowed k-gram fingerprints
-// (course/similarity/winnow.js, MOSS's scheme), and a hand-in is scored only against the few
-// pages that share the most fingerprints with it. Common here is what more than `commonShare`
+// (MOSS's scheme), and a hand-in is scored only against the few pages that share the most
+// fingerprints with it (what that saves: research/bench/RESULTS.md, "Similarity against pages
+// from elsewhere"). Common here is what more than `commonShare`
 // of the class, or of the outside pages of that lesson, contain: thousands of solutions of the
 // same lesson share its unavoidable lines as a class does. A match is ordered by what the
-// readme says of it (course/similarity/citation.js), then by score. It is for a human to judge:
+// readme says of it (citationOf), then by score. It is for a human to judge:
 // nothing here reaches a grade, a reason or a student's feedback.
 import { LESSONS } from '../../lesson/pages.js';
 import { shaderUnits, unitKey, bagsOf, scoreBags, byPlace, allShared } from './bags.js';

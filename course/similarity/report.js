@@ -86,7 +86,7 @@ ${rows.join('\n')}</table>${more}`;
 
 /**
  * The whole page from compareHandins()'s result; `count` is the number of hand-ins compared;
- * `outside`, the section of matches with pages from elsewhere (course/similarity/outside-html.js), or ''.
+ * `outside`, the section of matches with pages from elsewhere (outsideHtml), or ''.
  */
 export function similarityHtml({ pairs, excluded, options }, count, outside = '') {
   const summary = pairs.length

@@ -1,9 +1,9 @@
 // The similarity page alone, for a class already graded (npm run similarity): the hand-ins are
-// opened as the grader opens them (course/grade/handins.js, Moodle's downloads unpacked by
-// course/moodle/submissions.js into a temporary folder), nothing is rendered, and
-// `out`/similarity.html is written again, with pages from elsewhere when given; the grades,
-// report.html and the feedback stay as the grading wrote them. The hand-ins get the grader's
-// ids (h001, ... in the same order), so report.html's links still lead to its sections.
+// opened as the grader opens them (openInputs; Moodle's downloads unpacked by expandBulks into
+// a temporary folder), nothing is rendered, and `out`/similarity.html is written again, with
+// pages from elsewhere when given; the grades, report.html and the feedback stay as the grading
+// wrote them. The hand-ins get the grader's ids (h001, ... in the same order), so report.html's
+// links still lead to its sections.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';

@@ -4,7 +4,7 @@
 // smallest of each window (the rightmost on a tie), once per run of windows that keep the same
 // one. Any run of at least w + k - 1 tokens two documents share yields a fingerprint both hold
 // (the paper's guarantee), and a run shorter than k yields none (its noise threshold), while
-// about 2 / (w + 1) of the k-grams are kept. course/similarity/outside.js indexes them to find,
+// about 2 / (w + 1) of the k-grams are kept. The comparison with pages from elsewhere indexes them to find,
 // among thousands of pages, the few worth comparing statement by statement.
 
 export const WINNOW = { k: 8, w: 4 };

@@ -1,7 +1,7 @@
 // grading/similarity.html from a grading's results: the shaders the grader kept of each hand-in
 // it opened (grade()'s graded[].sources, at the lines of the student's own file) against the kit
 // skeleton it composed them into (grade()'s kit), so no hand-in is opened again for it; and, with
-// pages from elsewhere (--against), each hand-in against them (course/similarity/outside.js).
+// pages from elsewhere (--against), each hand-in against them (matchOutside).
 import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS } from '../../lesson/pages.js';

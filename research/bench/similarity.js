@@ -1,9 +1,8 @@
-// The similarity benchmark (npm run bench:similarity, tools/bench-similarity.js): a class of
-// hand-ins and a base of pages from elsewhere, generated, then the similarity step of a grading
-// timed part by part: reading the outside pages from disk (zips of earlier years' hand-ins, as
-// course/similarity/outside-corpus.js reads them), matching the class against them
-// (course/similarity/outside.js: fingerprints indexed, a few candidates scored per page), the
-// class against itself (course/similarity/compare.js) and writing similarity.html.
+// The similarity benchmark (npm run bench:similarity): a class of hand-ins and a base of pages
+// from elsewhere, generated, then the similarity step of a grading timed part by part: reading
+// the outside pages from disk (zips of earlier years' hand-ins, as readOutside reads them),
+// matching the class against them (matchOutside: fingerprints indexed, a few candidates scored
+// per page), the class against itself (compareHandins) and writing similarity.html.
 //
 // The pages are the kit's three lessons with a generated body in each fragment and vertex
 // shader: statements drawn from a small GLSL grammar over the lesson's names, so no two
