@@ -25,11 +25,22 @@ async function needsMoodle(worksheet, handins) {
 /**
  * gradeClass({ inputs, out, worksheet, lang, fresh, against, root, ...grade() options }) ->
  * grade()'s result plus `outputs`: { dir, grades, report, similarity, feedback, worksheet,
- * filled, kept, unmatched, notes } (the paths as published). `fresh`: grade every hand-in again,
- * even those a cut run had finished. `against` goes to the similarity page, `lang` to the
- * feedback and the worksheet's comments.
+ * filled, kept, unmatched, notes, outside (a line on the pages from elsewhere, or null) } (the
+ * paths as published). `fresh`: grade every hand-in again, even those a cut run had finished.
+ * `against`: `--against` specs ([LABEL=]DIR|ZIP), pages from elsewhere read before any render and
+ * compared in the report and the similarity page; `lang` goes to the report, the feedback and
+ * the worksheet's comments.
  */
-export async function gradeClass({ inputs, out = 'grading', worksheet = null, lang = 'es', fresh = false, against, root, ...options }) {
+export async function gradeClass({
+  inputs,
+  out = 'grading',
+  worksheet = null,
+  lang = 'es',
+  fresh = false,
+  against = null,
+  root,
+  ...options
+}) {
   strings(lang);
   // Loaded here, not above: the grader brings in puppeteer, which a usage message does not need.
   const [{ grade, relativeToCwd, REPO_ROOT }, { openInputs }, { writeFeedbackPages }, { writeSimilarity }] = await Promise.all([
@@ -46,6 +57,10 @@ export async function gradeClass({ inputs, out = 'grading', worksheet = null, la
   // The worksheet first, so a wrong one fails in a second, not after the hand-ins are read.
   const adapter = worksheet ? await import('./moodle/roundtrip.js') : null;
   const sheet = adapter?.readSheet(worksheet) ?? null;
+  // Pages from elsewhere, read before the renders so a wrong folder fails in a second; their
+  // reader is loaded only then (it reads earlier years' Moodle downloads).
+  const outsideCorpus = against?.length ? await import('./similarity/outside-corpus.js') : null;
+  const corpus = outsideCorpus ? await outsideCorpus.readOutside(against.map(outsideCorpus.parseAgainst)) : null;
   const opened = await openInputs(inputs, root);
   const stage = stageOutput(out, { fresh });
   const moodle = (await needsMoodle(worksheet, opened.handins))
@@ -55,6 +70,8 @@ export async function gradeClass({ inputs, out = 'grading', worksheet = null, la
   const result = await grade({
     ...options,
     root,
+    lang,
+    against: corpus,
     opened: { pages: opened.pages, handins: moodle?.handins ?? opened.handins },
     out: stage.dir,
     records: stage.records,
@@ -62,7 +79,7 @@ export async function gradeClass({ inputs, out = 'grading', worksheet = null, la
   });
   const edge = moodle?.after(result);
   const label = edge?.label ?? ((g) => path.basename(g.file));
-  const similarity = writeSimilarity({ out: stage.dir, graded: result.graded, kit: result.kit, label, against });
+  const similarity = writeSimilarity({ out: stage.dir, graded: result.graded, kit: result.kit, label, outside: result.outside });
   const filled = edge?.fill?.() ?? {
     worksheet: null,
     feedback: writeFeedbackPages({ dir: path.join(stage.dir, 'feedback'), graded: result.graded, lang, people: (g) => [label(g)] }),
@@ -80,6 +97,7 @@ export async function gradeClass({ inputs, out = 'grading', worksheet = null, la
     ...filled,
     feedback: stage.final(filled.feedback),
     worksheet: filled.worksheet && stage.final(filled.worksheet),
+    outside: result.outside && (await import('./similarity/outside-html.js')).outsideSummary(result.outside),
   };
   return { ...result, outputs };
 }

@@ -10,6 +10,7 @@ import { openFrame, imagePixels, pixelsUrl } from './check.js';
 import { compiles, describeShaderError } from '../lesson/capture.js';
 import { lessonUrl, parseSize } from '../lesson/url.js';
 import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
+import { withHint } from '../js/glsl-habits.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -74,7 +75,10 @@ export function startHandin(doc = document) {
     else if (!ran(compiled)) {
       box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
       for (const e of compiled.shaderErrors)
-        box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
+        // The page speaks both languages: a GLSL ES 1.00 habit's hint in each.
+        box.append(
+          el('pre', { className: 'error', textContent: withHint(withHint(describeShaderError(e, compiled.text), e, 'es'), e, 'en') }),
+        );
     } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
     for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
     if (changes?.length) {

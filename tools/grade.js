@@ -1,6 +1,8 @@
 #!/usr/bin/env node
-// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en] [--fresh]
-// Grades a class (course/run.js) and says where the results are. Cut (Ctrl-C, SIGTERM, a closed
+// npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
+//   [--against [LABEL=]DIR]... [--fresh]
+// Grades a class (course/run.js) and says where the results are; --against compares the hand-ins
+// with pages from elsewhere (earlier years, repositories: npm run outside builds one). Cut (Ctrl-C, SIGTERM, a closed
 // terminal), it exits at once; run the same command again and it goes on where it stopped.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments,
 // 128 + the signal's number when cut.
@@ -11,7 +13,7 @@ import { parseArgs } from 'node:util';
 import { gradeClass, LANGS, progressReporter } from '../course/run.js';
 
 const USAGE =
-  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en] [--fresh]';
+  'usage: npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout SECONDS] [--worksheet WORKSHEET.csv] [--lang es|en] [--against [LABEL=]DIR|ZIP]... [--fresh]';
 const OPTIONS = {
   out: { type: 'string', default: 'grading' },
   scenes: { type: 'string', multiple: true },
@@ -19,6 +21,7 @@ const OPTIONS = {
   timeout: { type: 'string', default: '30' },
   worksheet: { type: 'string' },
   lang: { type: 'string', default: 'es' },
+  against: { type: 'string', multiple: true },
   fresh: { type: 'boolean', default: false },
   help: { type: 'boolean', short: 'h' },
 };
@@ -69,6 +72,7 @@ try {
     timeoutMs: timeout * 1000,
     worksheet: v.worksheet ?? null,
     lang: v.lang,
+    against: v.against ?? null,
     fresh: v.fresh,
     onProgress: (event) => reporter.update(event),
   });
@@ -78,6 +82,7 @@ try {
   console.log(
     `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${[outputs.grades, outputs.report, outputs.similarity].map(shown).join(', ')}`,
   );
+  if (outputs.outside) console.log(outputs.outside);
   for (const note of outputs.notes) console.log(`note: ${note}`);
   if (outputs.worksheet)
     console.log(

@@ -22,6 +22,7 @@ import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
 import { graderVersion, reuseFinished, runIdentity } from './resume.js';
+import { outsideMatches } from '../similarity/write.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
@@ -103,8 +104,8 @@ export function relativeToCwd(file) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, records, shownAs })
- * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis }. `opened` is openInputs()'s
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, against, records, shownAs, lang })
+ * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -117,6 +118,9 @@ export function relativeToCwd(file) {
  * where each hand-in finished is recorded, and an earlier run's records are reused from; their
  * images are in out/images. `shownAs(file)`: the name grades.csv gives a hand-in's file (default:
  * relative to the working folder). `lang` goes to the report.
+ * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
+ * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
+ * reason or feedback depends on it).
  */
 export async function grade({
   inputs,
@@ -130,6 +134,7 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  against = null,
   records = null,
   shownAs = relativeToCwd,
   lang = 'en',
@@ -220,9 +225,11 @@ export async function grade({
     // Counted per hand-in, so a run started again reports what an uncut one would.
     const restarts = restartsBefore + controlRestarts + restartsOf.reduce((a, b) => a + b, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, lang }));
+    const outside = against ? outsideMatches({ graded, kit, against }) : null;
+    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, outside, lang }));
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit, diagnosis: diagnosis?.stats ?? null };
+    const seconds = (Date.now() - started) / 1000;
+    return { rows, graded, control, restarts, renders, seconds, kit, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

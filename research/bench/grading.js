@@ -11,8 +11,7 @@ import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { zipSync, strToU8 } from 'fflate';
-import { formatReadme } from '../../lesson/readme.js';
+import { readmeFor, zipFiles } from './handin-zips.js';
 import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
 import { applyEdits } from '../../course/mistakes/edits.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
@@ -33,12 +32,6 @@ export const CLASS_KINDS = [
   })),
 ];
 
-/** A hand-in zip of `pages` ({ name: text }) with group `group`'s readme, as the hand-in page makes it. */
-const handinZip = (pages, group) => {
-  const readme = formatReadme({ group, authors: [{ name: `Autor ${group}`, hours: '6' }], decisions: 'Ninguna.', sources: 'El guion.' });
-  return zipSync(Object.fromEntries(Object.entries({ ...pages, 'README.md': readme }).map(([k, v]) => [k, strToU8(v)])));
-};
-
 /** Writes `count` hand-ins into `dir`: each of CLASS_KINDS in turn, over and over. */
 export function buildClass(dir, count, root = REPO_ROOT) {
   const { solution } = readKitPages(root);
@@ -49,7 +42,7 @@ export function buildClass(dir, count, root = REPO_ROOT) {
     const group = 100 + i;
     const pages = Object.fromEntries(LESSONS.map((p) => [p, p === kind.page ? kind.html(solution[p]) : solution[p]]));
     const file = path.join(dir, `VID_practica03_Grupo${group}.zip`);
-    fs.writeFileSync(file, handinZip(pages, group));
+    fs.writeFileSync(file, zipFiles({ ...pages, 'README.md': readmeFor(group) }));
     made.push({ file, kind });
   }
   return made;

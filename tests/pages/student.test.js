@@ -14,6 +14,7 @@ import { strings } from '../../js/i18n.js';
 import { KEYS, FOLDERS } from '../../js/keys.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { expectHabitHints } from '../harness/habits.js';
 
 let lab;
 before(async () => {
@@ -69,6 +70,28 @@ test('a shader error names its HTML line and quotes it; Reload shaders fixes it 
         note: 'a copy of phong.html opened with a shader error, uvgrid.png loaded as my-grid.png, then fixed with Reload shaders (R)',
       },
     });
+  } finally {
+    await opened.close();
+    await fs.rm(copy, { force: true });
+  }
+});
+
+test('each GLSL ES 1.00 habit GLSL ES 3.00 refuses is explained under its error, in Spanish and English', async () => {
+  await expectHabitHints(lab);
+});
+
+test('a page whose own file holds a habit (an own transpose): the hint is under the error when it opens, and not also a warning', async () => {
+  const original = await fs.readFile(path.join(REPO_ROOT, 'simpleTexture.html'), 'utf8');
+  const own = 'mat3 transpose(mat3 m) { return m; }\nvoid main() {';
+  const copy = path.join(REPO_ROOT, '.test-habit.html');
+  await fs.writeFile(copy, original.replace(/(id="fragmentShader"[\s\S]*?)void main\(\) \{/, `$1${own}`));
+  const opened = await openPage(lab, path.basename(copy), { lang: 'es' }, { allowErrors: true });
+  try {
+    const got = await opened.page.evaluate(() => ({
+      hints: window.lab.shaderErrors.map((e) => e.hint),
+      warnings: [...window.lab.warnings],
+    }));
+    assert.deepEqual(got, { hints: [{ id: 'builtinFunction', name: 'transpose', use: '' }], warnings: [] });
   } finally {
     await opened.close();
     await fs.rm(copy, { force: true });
