@@ -5,11 +5,13 @@ import { LESSONS, lessonKey } from '../lesson/pages.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from '../lesson/readme.js';
 import { describeChanges } from '../lesson/line-diff.js';
-import { compareFor, diffImage, limitsFor, BLOCK } from '../lesson/metric.js';
-import { openFrame, imagePixels, pixelsUrl } from './check.js';
+import { BLOCK } from '../lesson/metric.js';
+import { openFrame } from './check.js';
+import { selfCheck } from './self-check.js';
+import { selfCheckStrings, studentLanguage, percent } from './strings.js';
+import { translator } from '../js/i18n.js';
 import { compiles, describeShaderError } from '../lesson/capture.js';
 import { lessonUrl, parseSize } from '../lesson/url.js';
-import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -44,6 +46,10 @@ const ran = (compiled) => !compiled.failure && compiles(compiled);
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
+  // The self-check speaks the student's language, the compile errors in the lesson pages' words.
+  const lang = studentLanguage();
+  const t = selfCheckStrings(lang);
+  const pageWords = translator(lang);
   const state = { manifest: null, scenes: null, madeBy: null, mistakes: null, compiled: {} };
   // made-by.json says which renderer drew the references, mistakes.json the known mistakes'
   // signatures (course/grade/references.js; lesson/signature.js).
@@ -72,74 +78,28 @@ export function startHandin(doc = document) {
     const box = el('section', { className: 'page', id: `page-${lessonKey(page)}` }, el('h3', { textContent: page }));
     if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
     else if (!ran(compiled)) {
-      box.append(el('p', { className: 'bad', textContent: '✗ El shader no compila · The shader does not compile' }));
-      for (const e of compiled.shaderErrors)
-        box.append(el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text) }));
-    } else box.append(el('p', { className: 'good', textContent: '✓ Compila · Compiles' }));
+      box.append(el('p', { className: 'bad', textContent: t.notCompiled }));
+      // As the lesson page shows them: its heading, the line in the HTML file, the lines around.
+      for (const e of compiled.shaderErrors) {
+        const stage = e.stage === 'link' ? 'vertex/fragment' : e.stage;
+        box.append(
+          el('p', { className: 'bad', textContent: pageWords('shaderError', { stage, file: page }) }),
+          el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text, { lineWord: t.lineWord }) }),
+        );
+      }
+    } else box.append(el('p', { className: 'good', textContent: t.compiles }));
     for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
-    if (changes?.length) {
-      box.append(
-        el('p', {
-          className: 'warn',
-          textContent: `Cambios fuera de los shaders (se ignoran al corregir) · Changes outside the shaders (ignored when grading): ${describeChanges(changes)}`,
-        }),
-      );
-    }
+    if (changes?.length) box.append(el('p', { className: 'warn', textContent: t.changes(describeChanges(changes)) }));
     return box;
   }
 
-  async function selfCheck(page, box, frame) {
-    const table = el('div', { className: 'scenes' });
-    box.append(
-      el('p', {
-        className: 'legend',
-        textContent: 'Referencia · Reference — tu render · yours — diferencias en rojo · differences in red',
-      }),
-      table,
+  // The renderer the scenes were compared on, said once above the pages.
+  function showRenderer(renderer, limits) {
+    if (!renderer) return;
+    const limit = percent(limits.maxOffShare ?? 0, lang);
+    $('#renderer').replaceChildren(
+      el('p', { className: 'renderer', textContent: t.renderer(renderer, Boolean(limits.across), limit, BLOCK) }),
     );
-    const checked = []; // { name, pass, cells } per scene: what the known mistakes are compared with
-    let limits = {};
-    for (const scene of state.scenes?.pages?.[lessonKey(page)] ?? []) {
-      const compiled = state.compiled[page];
-      const result = scene.name === compiled.firstScene ? compiled : await frame.capture(scene.params);
-      const refUrl = new URL(`references/${lessonKey(page)}/${scene.name}.png`, HERE).href;
-      const row = el('figure', { className: 'scene' });
-      table.append(row);
-      let verdict;
-      try {
-        if (!result.png) throw new Error(result.failure ?? 'no image');
-        const [reference, mine] = await Promise.all([imagePixels(refUrl), imagePixels(result.png)]);
-        // The references' own renderer, multisampled as they were drawn, is held to the grader's
-        // rule; any other (the student's GPU, another browser, no multisampling) to the
-        // comparison across renderers (metric.js compareAcrossRenderers).
-        const renderer = result.renderer ?? compiled.renderer;
-        limits = limitsFor(state.madeBy?.renderer, renderer, { antialias: result.antialias ?? compiled.antialias });
-        const other = Boolean(limits.across);
-        const cmp = compareFor(reference, mine, limits);
-        checked.push({ name: scene.name, pass: cmp.pass, cells: cmp.pass ? null : cellDiffs(reference, mine) });
-        row.append(
-          el('img', { src: refUrl, alt: 'reference', title: 'Referencia · Reference' }),
-          el('img', { src: result.png, alt: 'yours', title: 'Tu render · Yours' }),
-        );
-        if (cmp.diffs)
-          row.append(el('img', { src: pixelsUrl(diffImage(reference, cmp.diffs)), alt: 'difference', title: 'Diferencias · Differences' }));
-        const limit = other
-          ? `; ${renderer ?? '?'}: otro renderizador que las referencias, comparación entre renderizadores y límite calibrado (${(100 * limits.maxOffShare).toFixed(2)}% de bloques ${BLOCK}×${BLOCK}) · a renderer other than the references', compared across renderers with the calibrated limit (${(100 * limits.maxOffShare).toFixed(2)}% of ${BLOCK}×${BLOCK} blocks)`
-          : `; ${renderer ?? '?'}: el de las referencias, límite del corrector · the references' renderer, the grader's limit`;
-        verdict = cmp.pass
-          ? `✓ coincide · matches (${(100 * cmp.offShare).toFixed(2)}%${limit})`
-          : `✗ difiere · differs: ${(100 * cmp.offShare).toFixed(1)}% de píxeles · of pixels${limit}`;
-        row.classList.add(cmp.pass ? 'good' : 'bad');
-      } catch (err) {
-        verdict = `sin imagen de referencia o sin render · no reference image or no render (${err.message})`;
-        checked.push({ name: scene.name, pass: false, cells: null });
-      }
-      row.append(el('figcaption', { textContent: `${scene.name}: ${verdict}` }));
-    }
-    // Which known mistake a failing page looks like, under the same limits as its scenes.
-    const entries = decodeSignatures(state.mistakes?.pages?.[lessonKey(page)]);
-    const lines = entries.length ? lookalikeLines(lookalikes({ entries, results: checked, limits })) : [];
-    if (lines.length) box.append(el('ul', { className: 'lookalike' }, ...lines.map(both)));
   }
 
   async function check({ full }) {
@@ -147,10 +107,14 @@ export function startHandin(doc = document) {
     const pages = await fetchPages();
     const changes = nonShaderChanges(pages, state.manifest);
     const results = $('#results');
-    results.replaceChildren();
+    const summary = el('ul', { className: 'summary', id: 'check-summary' });
+    results.replaceChildren(summary);
+    $('#renderer').replaceChildren();
+    const say = (page, text, good) =>
+      summary.append(el('li', { className: good ? 'good' : 'bad' }, el('b', { textContent: page }), `: ${text}`));
     for (const page of LESSONS) {
       if (typeof pages[page] !== 'string') {
-        results.append(el('p', { className: 'bad', textContent: `✗ ${page}: no se encuentra · not found` }));
+        say(page, t.notFound(page), false);
         continue;
       }
       status({ es: `Comprobando ${page}…`, en: `Checking ${page}…` });
@@ -159,7 +123,12 @@ export function startHandin(doc = document) {
         const compiled = state.compiled[page];
         const box = showPage(page, compiled, changes[page]);
         results.append(box);
-        if (full && ran(compiled)) await selfCheck(page, box, frame);
+        if (!ran(compiled)) say(page, compiled.failure ? `✗ ${compiled.failure}` : t.failsCompile, false);
+        else if (full) {
+          const checked = await selfCheck({ page, box, frame, state, lang, kitRoot: KIT_ROOT.href, here: HERE });
+          say(page, checked.line, checked.pass);
+          showRenderer(checked.renderer, checked.limits);
+        } else say(page, t.compiles, true);
       } finally {
         frame.close();
       }

@@ -131,12 +131,13 @@ export async function captureLab(request = {}, win = globalThis) {
 /**
  * One shader error ({ stage, line, message }) as text for a person: "fragment shader, line 57:
  * message", then the lines around it quoted from `text` (the HTML file the line counts in). A
- * link error (stage 'link', line null) belongs to no line: "link: message".
+ * link error (stage 'link', line null) belongs to no line: "link: message". `lineWord`: the
+ * reader's word for "line" (js/i18n.js's `line`).
  */
-export function describeShaderError({ stage, line, message }, text = '') {
+export function describeShaderError({ stage, line, message }, text = '', { lineWord = 'line' } = {}) {
   if (line === null) return `${stage}: ${message}`;
   const lines = String(text).split('\n');
-  const head = `${stage} shader, line ${line}: ${message}`;
+  const head = `${stage} shader, ${lineWord} ${line}: ${message}`;
   if (!(line >= 1 && line <= lines.length)) return head;
   const quoted = [];
   for (let n = Math.max(1, line - 1); n <= Math.min(lines.length, line + 1); n++) {

@@ -18,3 +18,13 @@ export function parseSize(size) {
   if (!match) throw new Error(`url: size must be WIDTHxHEIGHT in pixels, e.g. 512x512, got ${JSON.stringify(size)}`);
   return { width: Number(match[1]), height: Number(match[2]) };
 }
+
+/**
+ * The address parameters that reopen a grading scene as a person looks at it: the scene's own
+ * `params` at the grading `size`, the panel on, in `lang`, and `inspect` (the inspector's keys,
+ * README "Test API": inspect, inspectAs, ...) when a diagnosis names a quantity it can show.
+ * Give the result to lessonUrl().
+ */
+export function sceneParams(scene, { size, lang, inspect } = {}) {
+  return { ...scene.params, ...(inspect ?? {}), size, ui: '1', lang };
+}

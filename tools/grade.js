@@ -54,15 +54,21 @@ const options = {
   sceneFiles: v.scenes ?? [DEFAULT_SCENES],
   jobs,
   timeoutMs: timeout * 1000,
+  lang: v.lang,
   onProgress: (event) => reporter.update(event),
 };
 try {
   // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }] = await Promise.all(
-    ['../course/grade/grade.js', '../course/grade/handins.js', '../course/similarity/write.js', '../course/feedback/write.js'].map(
-      (m) => import(m),
-    ),
+  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }, { similarPairs }] = await Promise.all(
+    [
+      '../course/grade/grade.js',
+      '../course/grade/handins.js',
+      '../course/similarity/write.js',
+      '../course/feedback/write.js',
+      '../course/similarity/pairs.js',
+    ].map((m) => import(m)),
   );
+  options.similar = similarPairs;
   const opened = v.worksheet ? null : await openInputs(positionals, REPO_ROOT);
   let rows;
   let moodle;
@@ -77,7 +83,13 @@ try {
     rows = result.rows;
     moodle = {
       similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name }),
-      feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }),
+      feedback: writeFeedbackPages({
+        dir: path.join(out, 'feedback'),
+        graded: result.graded,
+        lang: v.lang,
+        people: (g) => [name(g)],
+        scenes: result.scenes,
+      }),
       notes: [],
       unmatched: [],
     };

@@ -40,6 +40,12 @@ const STRINGS = {
     looksLikeScene: (names) => `Coincide con ${names}`,
     noKnownMistake: 'No coincide con ningún error conocido del catálogo',
     diagnosis: 'Diagnóstico',
+    openScene: 'abrir en tu página',
+    withInspector: (v) => `con el inspector en ${v}`,
+    passingScenes: (n) => `${n} ${n === 1 ? 'escena que pasa' : 'escenas que pasan'}`,
+    thisFile: 'esta página',
+    whereToSave: (file) =>
+      `Los enlaces «abrir en tu página» abren tu propia página de la práctica con los parámetros de la escena: guarda ${file} en la carpeta de tu kit (junto a phong.html), sirve la carpeta con python3 -m http.server 8000 y abre http://localhost:8000/${file}.`,
   },
   en: {
     title: 'Práctica 03 — automatic grading',
@@ -77,6 +83,12 @@ const STRINGS = {
     looksLikeScene: (names) => `Matches ${names}`,
     noKnownMistake: 'No known mistake of the catalogue matches',
     diagnosis: 'Diagnosis',
+    openScene: 'open on your page',
+    withInspector: (v) => `with the inspector on ${v}`,
+    passingScenes: (n) => `${n} passing ${n === 1 ? 'scene' : 'scenes'}`,
+    thisFile: 'this page',
+    whereToSave: (file) =>
+      `The “open on your page” links open your own lesson page with the scene's parameters: save ${file} in your kit's folder (beside phong.html), serve the folder with python3 -m http.server 8000 and open http://localhost:8000/${file}.`,
   },
 };
 

@@ -9,6 +9,10 @@ import fs from 'node:fs';
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 import { commentLines } from './summary.js';
 import { escapeHtml as esc } from '../grade/report.js';
+import { readDiagnosis } from '../grade/diagnosis-read.js';
+import { lessonKey } from '../../lesson/pages.js';
+import { lessonUrl, sceneParams } from '../../lesson/url.js';
+import { sceneNote } from '../../lesson/scene-note.js';
 
 const CSS = `
 body { font: 15px/1.45 system-ui, sans-serif; margin: 0; color: #1d1d1f; background: #f4f4f6; }
@@ -30,6 +34,9 @@ figure img, .missing { width: 220px; height: 220px; border: 1px solid #bbb; back
 pre { background: #272822; color: #f8f8f2; padding: .6rem .8rem; border-radius: 6px; overflow-x: auto; font-size: 12.5px; }
 .warn { background: #fff6d5; border-left: 4px solid #d6a300; padding: .3rem .6rem; margin: .3rem 0; font-size: 13px; }
 .diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .4rem .8rem; margin: .5rem 0; }
+.where { background: #eef7ee; border-left: 4px solid #2e8540; padding: .4rem .8rem; font-size: 13px; }
+a.open { font-size: 13px; font-weight: 400; margin-left: auto; }
+details > summary { cursor: pointer; margin: .6rem 0; color: #334; }
 .diagnosis p { margin: .2rem 0; } .matches { color: #2b3f9e; font-size: 13px; margin-top: .3rem; }
 `;
 
@@ -44,7 +51,14 @@ function figure(file, caption, t) {
   return `<figure>${body}<figcaption>${esc(caption)}</figcaption></figure>`;
 }
 
-function sceneBlock(scene, t, lang, diagnosis) {
+// The lesson page of the student's kit with the scene, relative to the kit's folder (where the
+// feedback page says to save itself), the inspector on the quantity the diagnosis names.
+function sceneLink(page, scene, size, lang, inspect, t) {
+  const href = lessonUrl('.', page, sceneParams(scene, { size, lang, inspect }));
+  return `<a class="open" href="${esc(href)}" target="_blank" rel="noopener">${esc(t.openScene)} ↗</a>${inspect ? ` <span class="note">${esc(t.withInspector(inspect.inspect))}</span>` : ''}`;
+}
+
+function sceneBlock(page, scene, t, lang, diagnosis, size) {
   const badge = scene.pass ? `<span class="badge pass">${esc(t.pass)}</span>` : `<span class="badge fail">${esc(t.fail)}</span>`;
   const detail =
     scene.offShare !== null && scene.offShare !== undefined
@@ -56,13 +70,14 @@ function sceneBlock(scene, t, lang, diagnosis) {
           : scene.pass
             ? ''
             : scene.result;
-  return `<section class="scene"><h3>${esc(scene.name)} ${badge} <span class="note">${esc(t.points)}: ${formatNumber(scene.points, lang)}${detail ? ` · ${esc(detail)}` : ''}</span></h3>
-${scene.note ? `<div class="note">${esc(scene.note)}</div>` : ''}
-<div class="images">${figure(scene.images?.reference, t.reference, t)}${figure(scene.images?.student, t.student, t)}${figure(scene.images?.diff, t.difference, t)}</div>${
-    diagnosis?.matches.length && diagnosis.scenes.includes(scene.name)
-      ? `<div class="matches">${esc(t.looksLikeScene(mistakeNames(diagnosis, lang)))}</div>`
-      : ''
-  }</section>`;
+  const named = diagnosis?.matches.length && diagnosis.failing.includes(scene.name);
+  const inspect = diagnosis?.failing.includes(scene.name) ? diagnosis.inspect : null;
+  const note = sceneNote(scene.note, lang);
+  const figures = [figure(scene.images?.reference, t.reference, t), figure(scene.images?.student, t.student, t)];
+  if (!scene.pass) figures.push(figure(scene.images?.diff, t.difference, t));
+  return `<section class="scene"><h3>${esc(scene.name)} ${badge} <span class="note">${esc(t.points)}: ${formatNumber(scene.points, lang)}${detail ? ` · ${esc(detail)}` : ''}</span> ${scene.params ? sceneLink(page, scene, size, lang, inspect, t) : ''}</h3>
+${note ? `<div class="note">${esc(note)}</div>` : ''}
+<div class="images">${figures.join('')}</div>${named ? `<div class="matches">${esc(t.looksLikeScene(mistakeNames(diagnosis, lang)))}</div>` : ''}</section>`;
 }
 
 // The page's diagnosis: the mistake it matches and what to check, or that none matches.
@@ -75,21 +90,31 @@ function diagnosisBlock(diagnosis, t, lang) {
   return `<div class="diagnosis"><p><b>${esc(t.looksLike(mistakeNames(diagnosis, lang)))}</b></p>${advice}</div>`;
 }
 
-function pageBlock(page, result, t, lang) {
+function pageBlock(page, result, t, lang, scenes) {
   // Shown as the grader reported them (at the student's lines, with the lines around quoted).
   const compile = result.compileErrors.length
     ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
     : '';
   const problem = result.problem ? `<div class="warn">${esc(result.problem)}</div>` : '';
-  const scenes = result.scenes.map((s) => sceneBlock(s, t, lang, result.diagnosis)).join('\n');
-  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(result.diagnosis, t, lang)}${scenes}`;
+  const diagnosis = readDiagnosis(result);
+  // The scene's parameters, from the grading's scene files, when the caller gave them.
+  const withParams = (s) => ({ ...s, params: scenes?.pages[lessonKey(page)]?.find((x) => x.name === s.name)?.params });
+  const block = (s) => sceneBlock(page, withParams(s), t, lang, diagnosis, scenes?.size);
+  const failing = result.scenes.filter((s) => !s.pass).map(block);
+  const passing = result.scenes.filter((s) => s.pass).map(block);
+  const more = passing.length
+    ? failing.length
+      ? `<details><summary>${esc(t.passingScenes(passing.length))}</summary>${passing.join('\n')}</details>`
+      : passing.join('\n')
+    : '';
+  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(result.diagnosis, t, lang)}${failing.join('\n')}${more}`;
 }
 
 /**
  * The page for one graded hand-in (an element of grade()'s `graded`): `people` are the names
  * it is for (a group's members), `lang` 'es' or 'en', `date` the text shown as when.
  */
-export function feedbackHtml({ graded, people = [], lang, date = new Date().toISOString().slice(0, 10) }) {
+export function feedbackHtml({ graded, people = [], lang, scenes = null, fileName = null, date = new Date().toISOString().slice(0, 10) }) {
   const t = strings(lang);
   const summary = commentLines(graded, lang, { onPage: !graded.rejected })
     .map((line) => `<p>${esc(line)}</p>`)
@@ -97,7 +122,7 @@ export function feedbackHtml({ graded, people = [], lang, date = new Date().toIS
   const pages = graded.rejected
     ? ''
     : Object.entries(graded.pages)
-        .map(([page, result]) => pageBlock(page, result, t, lang))
+        .map(([page, result]) => pageBlock(page, result, t, lang, scenes))
         .join('\n');
   const warnings = (graded.warnings ?? []).map((w) => `<div class="warn">${esc(w)}</div>`).join('');
   const total = graded.rejected
@@ -112,6 +137,7 @@ export function feedbackHtml({ graded, people = [], lang, date = new Date().toIS
 ${total}
 <div class="summary">${summary}</div>
 ${warnings ? `<p><b>${esc(t.warnings)}</b></p>${warnings}` : ''}
+${scenes && !graded.rejected ? `<p class="where">${esc(t.whereToSave(fileName ?? t.thisFile))}</p>` : ''}
 ${pages}
 <p class="note">${esc(t.generated(date))}</p>
 </main></body></html>

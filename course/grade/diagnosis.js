@@ -137,7 +137,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     /**
      * The diagnosis of one graded page, or null when there is none to make (it passes, does not
      * compile, or a scene was not compared): { scenes: failing scene names, matches: [[{ id, name,
-     * what }, ...]] }, each match one mistake or a pair, closest first; no match is `matches: []`.
+     * what, inspect }, ...]] }, each match one mistake or a pair, closest first; no match is `matches: []`.
      * `scenes` are page-grade.js's results, `images` the student's decoded renders by scene name.
      */
     async diagnose({ page, scenes: results, images, worker }) {
@@ -170,7 +170,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       found.sort((x, y) => x.distance - y.distance);
       return {
         scenes: results.filter((s) => !s.pass).map((s) => s.name),
-        matches: found.map((f) => f.entries.map(({ id, name, what }) => ({ id, name, what }))),
+        matches: found.map((f) => f.entries.map(({ id, name, what, inspect }) => ({ id, name, what, inspect }))),
       };
     },
   };

@@ -88,7 +88,7 @@ function checkControl(control, lessons) {
 
 /**
  * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose })
- * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis }. `opened` is openInputs()'s
+ * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -96,7 +96,9 @@ function checkControl(control, lessons) {
  * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
- * `diagnosis` returns what it drew); no grade depends on it.
+ * `diagnosis` returns what it drew); no grade depends on it. `lang` ('es' or 'en'): report.html's
+ * language; `similar(graded, kit)`: the pairs of hand-ins its table flags as alike ([{ a, b, score }]
+ * by id; course/similarity/pairs.js), none by default.
  */
 export async function grade({
   inputs,
@@ -110,6 +112,8 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  lang = 'es',
+  similar = () => [],
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -178,9 +182,22 @@ export async function grade({
     }));
     const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts }));
+    fs.writeFileSync(
+      path.join(out, 'report.html'),
+      reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit) }),
+    );
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return { rows, graded, control, restarts, renders, seconds: (Date.now() - started) / 1000, kit, diagnosis: diagnosis?.stats ?? null };
+    return {
+      rows,
+      graded,
+      control,
+      restarts,
+      renders,
+      seconds: (Date.now() - started) / 1000,
+      kit,
+      scenes,
+      diagnosis: diagnosis?.stats ?? null,
+    };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

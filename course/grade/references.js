@@ -43,7 +43,7 @@ const round = (x) => Number(x.toPrecision(4));
 
 /**
  * The signatures file of the catalogue's drawn entries (course/grade/diagnosis.js drawn()):
- * { cell, pages: { phong: [{ id, name, what, scenes: { scene: { offShare, meanDiff, cells } } }] } }.
+ * { cell, pages: { phong: [{ id, name, what, inspect, scenes: { scene: { offShare, meanDiff, cells } } }] } }.
  * Names and what to check, numbers: never an entry's edits or images.
  */
 export function signatureFile(drawn, references) {
@@ -55,7 +55,13 @@ export function signatureFile(drawn, references) {
       const { offShare, meanDiff } = compareImages(reference, image);
       scenes[name] = { offShare: round(offShare), meanDiff: round(meanDiff), cells: encodeCells(cellDiffs(reference, image)) };
     }
-    (pages[lessonKey(mistake.page)] ??= []).push({ id: mistake.id, name: mistake.name, what: mistake.what, scenes });
+    (pages[lessonKey(mistake.page)] ??= []).push({
+      id: mistake.id,
+      name: mistake.name,
+      what: mistake.what,
+      inspect: mistake.inspect,
+      scenes,
+    });
   }
   return { cell: CELL, pages };
 }

@@ -1,117 +1,80 @@
-// report.html: one page for the instructor (and, section by section, for each group): the
-// grades table, then per hand-in the readme's authors and hours, the warnings, the shader
-// compile errors at their HTML lines, the known mistake a failing page matches
-// (course/grade/diagnosis.js), and per scene the reference, the student's render and the
-// difference side by side. Everything from a hand-in is escaped: it is hostile input.
+// report.html: the instructor's dashboard of a grading, one self-contained file (inline style
+// and a few lines of inline script; the images are the grading folder's own, at relative paths)
+// in the course's language. The page is a list of sections (REPORT_SECTIONS), each a function
+// of the class's context returning its HTML: the summary of the class, the one table of grades,
+// then each hand-in with its failing scenes; a tool adds a section by adding a function.
+// Everything from a hand-in is escaped: it is hostile input.
 import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
+import { lessonUrl, sceneParams } from '../../lesson/url.js';
 import { PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
-import { matchText } from './reason.js';
+import { formatNumber, formatPercent } from '../feedback/i18n.js';
+import { escapeHtml, relativeUrl } from './report/html.js';
+import { reportStrings } from './report/strings.js';
+import { summarySection } from './report/summary.js';
+import { tableSection } from './report/table.js';
+import { handinsSection } from './report/handin.js';
+import { REPORT_CSS } from './report/style.js';
+import { REPORT_SCRIPT } from './report/script.js';
 
-/** Text made safe for HTML: every page built from a hand-in (this one, feedback, similarity) escapes with it. */
-export const escapeHtml = (value) =>
-  String(value ?? '').replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
+export { escapeHtml };
 const esc = escapeHtml;
 
-const CSS = `
-body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5rem; color: #222; background: #fafafa; }
-h1 { font-size: 1.4rem; } h2 { font-size: 1.15rem; margin-top: 2.5rem; border-top: 2px solid #888; padding-top: .8rem; }
-h3 { font-size: 1rem; margin: 1.2rem 0 .4rem; }
-table { border-collapse: collapse; margin: .4rem 0; background: #fff; }
-th, td { border: 1px solid #ccc; padding: .25rem .5rem; text-align: left; vertical-align: top; }
-td.num { text-align: right; font-variant-numeric: tabular-nums; }
-.pass { color: #176a2c; font-weight: 600; } .fail { color: #a1161b; font-weight: 600; }
-.trouble { color: #8a5a00; font-weight: 600; background: #fff6d5; }
-.warn { background: #fff6d5; border-left: 4px solid #d6a300; padding: .3rem .6rem; margin: .2rem 0; }
-.rejected { background: #fde2e2; border-left: 4px solid #a1161b; padding: .3rem .6rem; }
-pre { background: #272822; color: #f8f8f2; padding: .6rem; overflow-x: auto; font-size: 12px; }
-pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: pre-wrap; font: 13px/1.4 system-ui, sans-serif; }
-.images { display: flex; gap: .4rem; } .images figure { margin: 0; text-align: center; font-size: 11px; color: #555; }
-.images img { width: 160px; height: 160px; image-rendering: pixelated; border: 1px solid #bbb; background: #707080; }
-.missing { width: 160px; height: 160px; display: flex; align-items: center; justify-content: center; border: 1px dashed #bbb; color: #999; }
-.note { color: #666; font-size: 12px; }
-.diagnosis { background: #eef3ff; border-left: 4px solid #3a5bd9; padding: .3rem .6rem; margin: .3rem 0; }
-`;
+/** The report's sections in order; each (ctx) => HTML. */
+export const REPORT_SECTIONS = [summarySection, tableSection, handinsSection];
 
-function image(file, out, caption) {
-  if (!file) return `<figure><div class="missing">—</div><figcaption>${esc(caption)}</figcaption></figure>`;
-  const src = path.relative(out, file).split(path.sep).map(encodeURIComponent).join('/');
-  return `<figure><img src="${src}" alt="${esc(caption)}" loading="lazy"><figcaption>${esc(caption)}</figcaption></figure>`;
+/** Each hand-in's similar others, closest first: Map id -> [{ id, label, score }]. */
+function flagsOf(similar, graded, groupLabel) {
+  const byId = new Map(graded.map((g) => [g.id, g]));
+  const flags = new Map();
+  for (const { a, b, score } of similar) {
+    if (!byId.has(a) || !byId.has(b)) continue;
+    for (const [x, y] of [
+      [a, b],
+      [b, a],
+    ])
+      flags.set(x, [...(flags.get(x) ?? []), { id: y, label: groupLabel(byId.get(y)), score }]);
+  }
+  for (const list of flags.values()) list.sort((p, q) => q.score - p.score);
+  return flags;
 }
 
-const pct = (x) => (x === null || x === undefined ? '' : `${(100 * x).toFixed(2)}%`);
-const num = (x) => (x === null || x === undefined ? '' : x.toFixed(2));
-
-// The known mistake a failing page matches, with what the student is told to check.
-function diagnosisBox(d) {
-  if (!d) return '';
-  if (!d.matches.length) return `<div class="diagnosis">No known mistake matches (failing: ${esc(d.scenes.join(', '))}).</div>`;
-  const what = [...new Map(d.matches.flat().map((m) => [m.id, m.what.en])).values()]
-    .map((w) => `<div class="note">${esc(w)}</div>`)
-    .join('');
-  return `<div class="diagnosis">Matches ${esc(matchText(d))} on ${esc(d.scenes.join(', '))}.${what}</div>`;
+/**
+ * What every section reads: { graded, scenes, lessons, lang, t (the strings), out, flags,
+ * groupLabel(g), sceneUrl(page, scene, inspect) (the lesson page with the scene, relative to
+ * `out`, null without `root`) }.
+ */
+export function reportContext({ graded, scenes, out, lessons, lang = 'en', root = null, similar = [], restarts = 0 }) {
+  const t = reportStrings(lang);
+  const groupLabel = (g) => (g.group === null || g.group === undefined ? path.basename(g.file) : t.groupTitle(g.group));
+  const base = root ? relativeUrl(out, root) || '.' : null;
+  const sceneUrl = (page, name, inspect) => {
+    const scene = scenes.pages[lessonKey(page)]?.find((s) => s.name === name);
+    return base && scene ? lessonUrl(base, page, sceneParams(scene, { size: scenes.size, lang, inspect })) : null;
+  };
+  return { graded, scenes, lessons, lang, t, out, restarts, groupLabel, sceneUrl, flags: flagsOf(similar, graded, groupLabel) };
 }
 
-function pageSection(page, r, out) {
-  const rows = r.scenes
-    .map(
-      (s) => `<tr><td>${esc(s.name)}<div class="note">${esc(s.note)}</div></td><td class="num">${s.points}</td>
-<td class="${s.pass ? 'pass' : s.trouble ? 'trouble' : 'fail'}">${esc(s.pass ? 'pass' : s.result || 'fail')}</td>
-<td class="num">${pct(s.offShare)}</td><td class="num">${num(s.meanDiff)}</td>
-<td><div class="images">${image(s.images.reference, out, 'reference')}${image(s.images.student, out, 'student')}${image(s.images.diff, out, 'difference')}</div></td></tr>`,
-    )
-    .join('\n');
-  const errors = r.compileErrors.length
-    ? `<p class="fail">Shader compile errors:</p>${r.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
-    : '';
-  const other = r.otherErrors.length ? r.otherErrors.map((e) => `<div class="warn">${esc(e)}</div>`).join('') : '';
-  const problem = r.problem ? `<div class="rejected">${esc(r.problem)}</div>` : '';
-  const lint = (r.lintWarnings ?? []).length ? `<p>Shader warnings:</p>${r.lintWarnings.map((w) => `<pre>${esc(w)}</pre>`).join('')}` : '';
-  return `<h3>${esc(page)}: ${r.score} / 100</h3>${problem}${errors}${lint}${other}${diagnosisBox(r.diagnosis)}
-<table><tr><th>scene</th><th>points</th><th>result</th><th>pixels off</th><th>mean diff</th><th>reference · student · difference</th></tr>
-${rows}</table>`;
-}
-
-function readmeSection(readme) {
-  if (!readme) return '<div class="warn">No readme in the hand-in.</div>';
-  const { authors, decisions, sources } = readme.fields;
-  const list = authors.length
-    ? `<table><tr><th>author</th><th>hours</th></tr>${authors.map((a) => `<tr><td>${esc(a.name)}</td><td class="num">${esc(Number.isNaN(a.hours) ? '?' : a.hours)}</td></tr>`).join('')}</table>`
-    : `<div class="warn">The readme (${esc(readme.name)}) lists no authors in the expected form; its text:</div><pre class="text">${esc(readme.text.slice(0, 4000))}</pre>`;
-  return `${list}<p><b>Design decisions:</b></p><pre class="text">${esc(decisions || '—')}</pre><p><b>Sources:</b></p><pre class="text">${esc(sources || '—')}</pre>`;
-}
-
-/** The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in. */
-export function reportHtml({ graded, scenes, out, lessons, restarts = 0 }) {
-  const keys = lessons.map(lessonKey);
-  const summary = graded
-    .map(
-      (
-        g,
-      ) => `<tr><td><a href="#${g.id}">${esc(g.file)}</a></td><td class="num">${esc(g.group ?? '')}</td><td class="num"><b>${g.total}</b></td>
-${lessons.map((p) => `<td class="num">${g.pages[p]?.score ?? 0}</td>`).join('')}<td>${esc(g.reason)}</td></tr>`,
-    )
-    .join('\n');
-  const sections = graded
-    .map((g) => {
-      const head = `<h2 id="${g.id}">Group ${esc(g.group ?? '?')} — ${esc(path.basename(g.file))}: ${g.total} / 100</h2>`;
-      if (g.rejected) return `${head}<div class="rejected">Not graded: ${esc(g.rejected)}</div>`;
-      const warnings = g.warnings.map((w) => `<div class="warn">${esc(w)}</div>`).join('');
-      return `${head}${readmeSection(g.readme)}${warnings}${lessons.map((p) => pageSection(p, g.pages[p], out)).join('')}`;
-    })
-    .join('\n');
+/**
+ * The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in;
+ * `lang`: 'es' or 'en'; `root`: the repository whose lesson pages the scene links open;
+ * `similar`: [{ a, b, score }] pairs of hand-in ids flagged as alike; `sections`: REPORT_SECTIONS
+ * or a list with more.
+ */
+export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
+  const ctx = reportContext(options);
+  const { t, lang, graded, scenes, restarts } = ctx;
   const count = Object.values(scenes.pages).reduce((n, list) => n + list.length, 0);
+  const rule = t.rule(formatPercent(MAX_OFF_SHARE, lang), PIXEL_THRESHOLD, formatNumber(MAX_MEAN_DIFF, lang));
   return `<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>Práctica 03 — grading report</title><style>${CSS}</style></head>
+<html lang="${lang}"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+<title>${esc(t.title)}</title><style>${REPORT_CSS}</style></head>
 <body>
-<h1>Práctica 03 — grading report</h1>
-<p class="note">${graded.length} hand-ins, ${count} scenes at ${esc(scenes.size)}. A scene passes when at most ${(100 * MAX_OFF_SHARE).toFixed(1)}%
-of its pixels differ from the reference by more than ${PIXEL_THRESHOLD}/255 (after forgiving one-pixel shifts) and the mean difference is at
-most ${MAX_MEAN_DIFF}/255; a page scores the share of its points passed. A scene marked "check this hand-in by hand" timed out or
-crashed twice, the second time on a fresh browser with three times the time limit.${restarts ? ` Browsers were restarted ${restarts} time(s).` : ''}</p>
-<table><tr><th>file</th><th>group</th><th>total</th>${keys.map((k) => `<th>${esc(k)}</th>`).join('')}<th>reason</th></tr>
-${summary}</table>
-${sections}
+<header><h1>${esc(t.title)}</h1>
+<p class="note">${esc(t.intro(graded.length, count, scenes.size))} ${esc(rule)}${restarts ? ` ${esc(t.restarts(restarts))}` : ''} ${esc(t.links)}</p></header>
+${sections.map((section) => section(ctx)).join('\n')}
+<dialog id="zoom"><h2></h2><button type="button" class="close">${esc(t.close)}</button><div class="big"></div></dialog>
+<script>${REPORT_SCRIPT}</script>
 </body></html>
 `;
 }

@@ -13,7 +13,7 @@ export const DEFAULT_SCENES = path.resolve(path.dirname(fileURLToPath(import.met
 // `size`, the panel is hidden and the language fixed so every render is the same.
 const RESERVED = ['size', 'ui', 'lang'];
 
-/** Checks a parsed scene file; returns { size, pages: { phong: [{ name, points, params, note }] } }. */
+/** Checks a parsed scene file; returns { size, pages: { phong: [{ name, points, params, note (text or { es, en }) }] } }. */
 export function validateScenes(data, file = '<scenes>') {
   const fail = (where, what) => {
     throw new Error(`scenes: ${file}: ${where}: ${what}`);
@@ -43,7 +43,12 @@ export function validateScenes(data, file = '<scenes>') {
         }
         params[key] = String(value);
       }
-      return { name: scene.name, points: scene.points, params, note: String(scene.note ?? '') };
+      // A note says what the scene checks: one text, or { es, en } for the pages students read.
+      const note =
+        scene.note && typeof scene.note === 'object'
+          ? { es: String(scene.note.es ?? ''), en: String(scene.note.en ?? '') }
+          : String(scene.note ?? '');
+      return { name: scene.name, points: scene.points, params, note };
     });
   }
   if (Object.keys(pages).length === 0) fail('pages', 'no scenes at all');

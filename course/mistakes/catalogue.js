@@ -7,7 +7,11 @@ import { ENV_MAPPING_MISTAKES } from './env-mapping.js';
 import { NORMAL_MAPPING_MISTAKES } from './normal-mapping.js';
 import { applyEdits, editsCompose } from './edits.js';
 
-/** Every entry: { id, page, name: { es, en }, what: { es, en }, edits, catches }. */
+/**
+ * Every entry: { id, page, name: { es, en }, what: { es, en }, edits, catches, inspect? }; `inspect`:
+ * the inspector's URL keys (README "Test API") that show the quantity the mistake changes, on a
+ * name every kit page declares (a varying or uniform), for the links that reopen a scene.
+ */
 export const MISTAKES = [...PHONG_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES];
 
 const byId = new Map(MISTAKES.map((m) => [m.id, m]));

@@ -8,6 +8,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-v-reversed',
     page: 'envMapping.html',
+    inspect: { inspect: 'vPosition' },
     catches: ['default', 'above'],
     name: { es: 'v del punto a la cámara', en: 'v from the point to the camera' },
     what: {
@@ -48,6 +49,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-normal-not-renormalised',
     page: 'envMapping.html',
+    inspect: { inspect: 'vNormal', inspectAs: 'length' },
     catches: ['teapot-close'],
     name: { es: 'normal sin renormalizar antes de reflect()', en: 'normal not renormalised before reflect()' },
     what: {
@@ -59,6 +61,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-no-normal-matrix',
     page: 'envMapping.html',
+    inspect: { inspect: 'vNormal' },
     catches: ['above', 'below-behind'],
     name: { es: 'normal sin normalMatrix', en: 'normal not transformed by normalMatrix' },
     what: {

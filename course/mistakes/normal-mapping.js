@@ -18,6 +18,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-bumpiness-ignored',
     page: 'normalMapping.html',
+    inspect: { inspect: 'bumpiness' },
     catches: ['bumpiness-max'],
     name: { es: 'bumpiness sin usar', en: 'bumpiness ignored' },
     what: {
@@ -29,6 +30,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-bumpiness-on-z',
     page: 'normalMapping.html',
+    inspect: { inspect: 'bumpiness' },
     catches: ['bumpiness-max'],
     name: { es: 'bumpiness también en z', en: 'bumpiness applied to z too' },
     what: {
@@ -62,6 +64,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-no-normal-matrix',
     page: 'normalMapping.html',
+    inspect: { inspect: 'vNormal' },
     catches: ['grey-bumpy', 'fixed-lights'],
     name: { es: 'normal sin normalMatrix', en: 'normal not transformed by normalMatrix' },
     what: {
@@ -73,6 +76,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-tangents-not-to-view',
     page: 'normalMapping.html',
+    inspect: { inspect: 'vTangent' },
     catches: [],
     name: { es: 'tangente y bitangente sin pasar a cámara', en: 'tangent frame not transformed to view space' },
     what: {

@@ -34,6 +34,7 @@ export const PHONG_MISTAKES = [
   {
     id: 'phong-world-space',
     page: 'phong.html',
+    inspect: { inspect: 'vPosition' },
     catches: ['side-light', 'earth-above'],
     name: { es: 'iluminación en espacio del mundo', en: 'lighting in world space' },
     what: {
@@ -49,6 +50,7 @@ export const PHONG_MISTAKES = [
   {
     id: 'phong-no-normal-matrix',
     page: 'phong.html',
+    inspect: { inspect: 'vNormal' },
     catches: ['side-light', 'earth-above'],
     name: { es: 'normal sin normalMatrix', en: 'normal not transformed by normalMatrix' },
     what: {
@@ -60,6 +62,7 @@ export const PHONG_MISTAKES = [
   {
     id: 'phong-normal-not-renormalised',
     page: 'phong.html',
+    inspect: { inspect: 'vNormal', inspectAs: 'length' },
     catches: [],
     name: { es: 'normal sin renormalizar', en: 'normal not renormalised' },
     what: {

@@ -13,7 +13,7 @@ import { grade as runGrader, REPO_ROOT } from '../grade/grade.js';
 import { openInputs } from '../grade/handins.js';
 import { strings } from '../feedback/i18n.js';
 import { feedbackHtml } from '../feedback/page.js';
-import { writeFeedbackPages } from '../feedback/write.js';
+import { writeFeedbackPages, feedbackBaseName, FEEDBACK_NAMES } from '../feedback/write.js';
 import { writeSimilarity } from '../similarity/write.js';
 import { expandBulks } from './submissions.js';
 import { readWorksheet, writeWorksheet, gradeCell } from './worksheet.js';
@@ -34,7 +34,7 @@ function readSheet(worksheet) {
 }
 
 /** The worksheet filled from the matched hand-ins, and the feedback zip; returns what moodle reports. */
-function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
+function fillWorksheet({ sheet, match, peopleOf, out, lang, scenes }) {
   const fills = new Map();
   const pages = [];
   const maxGrade = sheet.columns.maxGrade;
@@ -59,7 +59,7 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
       pages.push({
         fullname: h.person.fullname,
         participantId: row.participantId,
-        html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang }),
+        html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang, scenes, fileName: FEEDBACK_NAMES[lang] }),
       });
     }
   }
@@ -102,7 +102,7 @@ export async function gradeForMoodle({
   opened ??= await openInputs(inputs, root);
   fs.mkdirSync(out, { recursive: true });
   const { handins, submissions, notes } = await expandBulks(opened.handins, path.join(out, 'moodle', 'submissions'), opened.pages.kit);
-  const result = await grade({ ...options, opened: { pages: opened.pages, handins }, out, root });
+  const result = await grade({ ...options, lang, opened: { pages: opened.pages, handins }, out, root });
   const graded = result.graded.map((g, i) => ({ graded: g, file: path.resolve(g.file), submission: submissions[i] }));
 
   // Each hand-in labelled by its people when the worksheet knows them, else by its folder or file.
@@ -119,8 +119,20 @@ export async function gradeForMoodle({
   const moodle = { similarity, worksheet: null, feedback: null, filled: 0, kept: 0, unmatched: [], notes };
   if (!sheet) {
     // Without the worksheet a folder's number may be a group's, not a participant's: no upload zip.
-    moodle.feedback = writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang, people: (g) => [label(g)] });
+    // A Moodle download's page is named by its participant (the folder's name and id), as in the feedback zip.
+    const name = (g) => {
+      const s = byGraded.get(g).submission;
+      return s ? `${s.name}_${s.id}` : feedbackBaseName(g);
+    };
+    moodle.feedback = writeFeedbackPages({
+      dir: path.join(out, 'feedback'),
+      graded: result.graded,
+      lang,
+      people: (g) => [label(g)],
+      scenes: result.scenes,
+      name,
+    });
     return { ...result, moodle };
   }
-  return { ...result, moodle: { ...moodle, ...fillWorksheet({ sheet, match, peopleOf, out, lang }) } };
+  return { ...result, moodle: { ...moodle, ...fillWorksheet({ sheet, match, peopleOf, out, lang, scenes: result.scenes }) } };
 }

@@ -66,10 +66,8 @@ test('firefox: a solved kit passes every public scene of the self-check', { skip
       [],
       'scenes that do not match',
     );
-    assert.ok(
-      verdicts.every((v) => /calibrated limit/.test(v) && /(llvm|soft)pipe/.test(v)),
-      `Firefox is another renderer, and each verdict says so:\n${verdicts.join('\n')}`,
-    );
+    const renderer = await page.$eval('#renderer', (e) => e.textContent);
+    assert.ok(/calibrated limit/.test(renderer) && /(llvm|soft)pipe/.test(renderer), `Firefox is another renderer, said once: ${renderer}`);
   } finally {
     await page.close();
   }

@@ -417,8 +417,8 @@ test('report.html: a section per hand-in with the three images, readme authors a
   const html = fs.readFileSync(path.join(dirs.out, 'report.html'), 'utf8');
   for (const g of result.graded) assert.ok(html.includes(`id="${g.id}"`), g.file);
   assert.match(html, /Autor 1/);
-  assert.match(html, /alt="reference"[\s\S]*alt="student"[\s\S]*alt="difference"/);
-  assert.match(html, /class="diagnosis">Matches &quot;specular term without n·l&quot; on side-light\./);
+  assert.match(html, /alt="referencia"[\s\S]*alt="entrega"[\s\S]*alt="diferencia"/);
+  assert.match(html, /class="diagnosis">Parece «término especular sin n·l» en side-light\./);
   assert.doesNotMatch(html, /<script>alert/, 'hand-in text is escaped');
   for (const src of [...html.matchAll(/<img src="([^"]+)"/g)].map((m) => decodeURIComponent(m[1]))) {
     assert.ok(fs.existsSync(path.join(dirs.out, src)), `report image ${src} exists`);

@@ -20,7 +20,8 @@ import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue
 import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 import { lessonKey } from '../../lesson/pages.js';
 import { startLab } from '../../infra/browser.js';
-import { openPage, screenshot, labContext } from '../../infra/open-page.js';
+import { openPage, screenshot, labContext, openLabPage } from '../../infra/open-page.js';
+import { createSchema } from '../../js/params.js';
 import { decodePng } from '../harness/compare.js';
 import { innerText, innerTexts, fill, download } from '../harness/page-ui.js';
 
@@ -30,11 +31,12 @@ const kitDir = path.join(tmp, KIT_NAME);
 const LESSON_PAGES = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 const { solution } = readKitPages(ROOT);
 const KIT_LIMIT_BYTES = 3 * 1024 * 1024;
+const SCENES = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages;
 // page -> the mistake made in it (null: solved), and what the self-check must say of it.
 const PAGES = {
   'phong.html': {
     mistake: mistake('phong-no-ndotl-on-specular'),
-    says: [/Looks like a known mistake: “specular term without n·l”/, /Parece un error conocido: «término especular sin n·l»/],
+    says: [/Looks like a known mistake: “specular term without n·l”/],
   },
   'envMapping.html': { mistake: null, says: [] },
   'normalMapping.html': { mistake: mistake('normal-no-green-flip'), says: [/“green not flipped”/, /DirectX/] },
@@ -273,7 +275,30 @@ test('the self-check names the known mistake a failing page looks like, and says
       const text = (await innerTexts(page, `#page-${lessonKey(name)} .lookalike`)).join('\n');
       if (!says.length) assert.equal(text, '', `${name} is correct: nothing is said`);
       for (const expected of says) assert.match(text, expected, name);
+      // One summary line per page, failing scenes first, each a link to the student's own page
+      // with the scene, which opened has that state (in the browser's language, English here).
+      const line = await page.$$eval('#check-summary li', (list, n) => list.find((li) => li.textContent.startsWith(n))?.textContent, name);
+      assert.match(line, says.length ? /✗ fails \d+ of \d+ scenes: .* — looks like/ : /✓ passes all \d+ scenes/, name);
+      const links = await page.$$eval(`#page-${lessonKey(name)} .scene.bad a.open`, (list) => list.map((a) => a.href));
+      const failing = await page.$$eval(`#page-${lessonKey(name)} .scene.bad`, (list) => list.length);
+      assert.equal(links.length, failing, `${name}: a link per failing scene`);
+      assert.equal(
+        await page.$$eval(`#page-${lessonKey(name)} .scene.good img`, (list) => list.length),
+        2 * (SCENES[lessonKey(name)].length - failing),
+        'no difference image for a passing scene',
+      );
+      if (links.length) {
+        const tab = await openLabPage(lab.browser, links[0]);
+        try {
+          const state = await tab.page.evaluate(() => window.lab.state);
+          for (const [key, value] of new URL(links[0]).searchParams)
+            assert.deepEqual(state[key], createSchema().read(key, value), `${links[0]}: ${key}`);
+        } finally {
+          await tab.close();
+        }
+      }
     }
+    assert.match(await innerText(page, '#renderer'), /SwiftShader/, 'the renderer, said once');
   } finally {
     await close();
   }

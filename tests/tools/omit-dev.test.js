@@ -92,7 +92,7 @@ test('npm run grade grades a hand-in with the run-time dependencies alone: exit 
   assert.match(row, /VID_practica03_Grupo01\.zip,1,100,100,0,0,$/);
   assert.deepEqual(rest, []);
   for (const file of ['report.html', 'similarity.html']) assert.ok(fs.existsSync(path.join(out, file)), file);
-  assert.deepEqual(fs.readdirSync(path.join(out, 'feedback')), ['h001-practica03-retroalimentacion.html']);
+  assert.deepEqual(fs.readdirSync(path.join(out, 'feedback')), ['VID_practica03_Grupo01.html']);
 });
 
 test('a grading without Moodle input loads no module of course/moodle/', () => {
