@@ -73,7 +73,7 @@ export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
 <header><h1>${esc(t.title)}</h1>
 <p class="note">${esc(t.intro(graded.length, count, scenes.size))} ${esc(rule)}${restarts ? ` ${esc(t.restarts(restarts))}` : ''} ${esc(t.links)}</p></header>
 ${sections.map((section) => section(ctx)).join('\n')}
-<dialog id="zoom"><h2></h2><button type="button" class="close">${esc(t.close)}</button><div class="big"></div></dialog>
+<dialog id="zoom" data-captions="${esc(JSON.stringify([t.reference, t.student, t.difference]))}"><h2></h2><button type="button" class="close">${esc(t.close)}</button><div class="big"></div></dialog>
 <script>${REPORT_SCRIPT}</script>
 </body></html>
 `;

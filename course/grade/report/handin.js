@@ -8,16 +8,22 @@ import { formatNumber, formatPercent, mistakeNames } from '../../feedback/i18n.j
 import { sceneNote } from '../../../lesson/scene-note.js';
 import { escapeHtml as esc, relativeUrl, relativePath } from './html.js';
 
-function thumb(file, caption, ctx) {
-  if (!file) return `<figure><div class="missing">—</div><figcaption>${esc(caption)}</figcaption></figure>`;
-  return `<figure><img src="${relativeUrl(ctx.out, file)}" alt="${esc(caption)}" loading="lazy" width="128" height="128"><figcaption>${esc(caption)}</figcaption></figure>`;
+function thumb(src, caption) {
+  if (!src) return `<span class="missing" title="${esc(caption)}">—</span>`;
+  return `<img src="${src}" alt="${esc(caption)}" title="${esc(caption)}" loading="lazy" width="128" height="128">`;
 }
 
-function images(s, ctx, title) {
+// The scene's images: thumbnails for a failing scene, a button for a passing one (the page then
+// holds no image of the passing scenes until one is asked for); a click on either shows them
+// large, side by side, under the captions the dialog holds (course/grade/report/script.js reads
+// data-img: the reference's, the hand-in's and the difference's addresses, '-' for none).
+function images(s, ctx, title, label = ctx.t.showImages) {
   const { t } = ctx;
-  const figures = [thumb(s.images?.reference, t.reference, ctx), thumb(s.images?.student, t.student, ctx)];
-  if (!s.pass) figures.push(thumb(s.images?.diff, t.difference, ctx));
-  return `<button type="button" class="zoom" data-title="${esc(title)}" title="${esc(t.enlarge)}">${figures.join('')}</button>`;
+  const files = [s.images?.reference, s.images?.student, ...(s.pass ? [] : [s.images?.diff])];
+  const srcs = files.map((file) => (file ? relativeUrl(ctx.out, file) : null));
+  const data = `data-title="${esc(title)}" data-img="${esc(srcs.map((src) => src ?? '-').join(' '))}" title="${esc(t.enlarge)}"`;
+  if (s.pass) return `<button type="button" class="zoom show" ${data}>${esc(label)}</button>`;
+  return `<button type="button" class="zoom" ${data}>${srcs.map((src, i) => thumb(src, [t.reference, t.student, t.difference][i])).join('')}</button>`;
 }
 
 /** The link that opens `page` with the scene `name` of the grading, and the inspector on `inspect`. */
@@ -69,12 +75,13 @@ function pageSection(page, r, g, ctx) {
     : '';
   const other = r.otherErrors.map((e) => `<div class="warn">${esc(e)}</div>`).join('');
   const problem = r.problem ? `<div class="rejected">${esc(r.problem)}</div>` : '';
-  const rows = (list) => list.map((s) => sceneRow(page, s, d, g, ctx));
-  const shown = failing.length ? sceneTable(rows(failing), t) : `<p class="pass">${esc(t.allPass)}</p>`;
-  const more =
-    passing.length && failing.length
-      ? `<details class="passing"><summary>${esc(t.passing(passing.length))}</summary>${sceneTable(rows(passing), t)}</details>`
-      : '';
+  const rows = failing.map((s) => sceneRow(page, s, d, g, ctx));
+  const shown = failing.length ? sceneTable(rows, t) : '';
+  // The passing scenes on demand, a button each (the page stays light for a class of a hundred).
+  const buttons = passing.map((s) => images(s, ctx, `${ctx.groupLabel(g)} · ${lessonKey(page)} · ${s.name}`, s.name));
+  const more = passing.length
+    ? `<details class="passing"><summary>${esc(failing.length ? t.passing(passing.length) : t.allPass(passing.length))}</summary><p>${buttons.join(' · ')}</p></details>`
+    : '';
   const cls = r.score === 100 ? 'pass' : 'fail';
   return `<h3>${esc(lessonKey(page))}: <span class="${cls}">${esc(formatNumber(r.score, lang))} / 100</span></h3>${problem}${errors}${other}${diagnosisBox(d, ctx)}${shown}${more}${lint}`;
 }

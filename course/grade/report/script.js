@@ -39,17 +39,22 @@ function reportScript() {
     shown.textContent = shown.dataset.template.replace('{n}', n).replace('{of}', body.rows.length);
   });
   const dialog = document.getElementById('zoom');
-  document.querySelectorAll('button.zoom').forEach((button) => {
-    button.addEventListener('click', () => {
-      dialog.querySelector('h2').textContent = button.dataset.title;
-      const figures = [...button.querySelectorAll('figure')].map((f) => {
-        const copy = f.cloneNode(true);
-        copy.querySelectorAll('img').forEach((img) => img.removeAttribute('loading'));
-        return copy;
-      });
-      dialog.querySelector('.big').replaceChildren(...figures);
-      dialog.showModal();
+  // One listener for every scene's button: the page may hold thousands.
+  document.addEventListener('click', (event) => {
+    const button = event.target.closest('button.zoom');
+    if (!button) return;
+    dialog.querySelector('h2').textContent = button.dataset.title;
+    const captions = JSON.parse(dialog.dataset.captions);
+    const figures = button.dataset.img.split(' ').map((token, i) => {
+      const [src, caption] = [token === '-' ? null : token, captions[i]];
+      const figure = document.createElement('figure');
+      const body = src ? Object.assign(document.createElement('img'), { src, alt: caption }) : document.createElement('div');
+      if (!src) body.className = 'missing';
+      figure.append(body, Object.assign(document.createElement('figcaption'), { textContent: caption }));
+      return figure;
     });
+    dialog.querySelector('.big').replaceChildren(...figures);
+    dialog.showModal();
   });
   dialog.querySelector('.close').addEventListener('click', () => dialog.close());
   dialog.addEventListener('click', (event) => {

@@ -7,6 +7,7 @@ export const REPORT_CSS = `
 body { font: 14px/1.4 system-ui, sans-serif; margin: 0; padding: .8rem 1.2rem 2rem; color: #222; background: #fafafa; }
 h1 { font-size: 1.35rem; margin: 0 0 .2rem; } h2 { font-size: 1.15rem; margin: 1.2rem 0 .4rem; }
 h3 { font-size: .95rem; margin: .6rem 0 .3rem; }
+article { content-visibility: auto; contain-intrinsic-size: auto 1500px; }
 article h2 { border-top: 2px solid #888; padding-top: .6rem; margin-top: 1.8rem; } h2.part { font-size: 1.3rem; }
 .file { font-weight: 400; color: #666; font-size: .85rem; }
 table { border-collapse: collapse; background: #fff; }
@@ -27,7 +28,7 @@ pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: p
 .rate { display: inline-block; padding: 0 .35rem; margin: 1px 0; border-radius: 4px; font-size: 12px; white-space: nowrap; }
 .rate b { font-weight: 600; } .r-good { background: #dcf3e2; } .r-mid { background: #fff0c2; } .r-bad { background: #fde2e2; }
 .mistakes-box { max-height: 68vh; overflow-y: auto; }
-.mistakes { font-size: 12px; width: 100%; } .mistakes td { padding: .1rem .3rem; } .mistakes a { margin-right: .25rem; }
+.mistakes { font-size: 12px; width: 100%; } .mistakes td { padding: .1rem .3rem; } .mistakes a { margin-right: .25rem; white-space: nowrap; }
 .controls { margin: .2rem 0 .4rem; display: flex; gap: 1rem; align-items: center; }
 .controls input { font: inherit; padding: .15rem .4rem; width: 18rem; }
 .table-box { max-height: calc(100vh - 7rem); overflow-y: auto; border: 1px solid #ccc; width: max-content; max-width: 100%; }
@@ -37,9 +38,10 @@ pre.text { background: #fff; color: #222; border: 1px solid #ddd; white-space: p
 #class-table th[aria-sort='ascending'] .arrow::after { content: ' ▲'; } #class-table th[aria-sort='descending'] .arrow::after { content: ' ▼'; }
 #class-table td { padding: .12rem .45rem; } .s-full { background: #dcf3e2; } .s-mid { background: #fff6d5; } .s-low { background: #fde2e2; }
 table.scenes { margin: .3rem 0; }
+button.zoom.show { display: inline; cursor: pointer; color: #1a4fb5; text-decoration: underline; }
 button.zoom { display: flex; gap: .3rem; border: 0; padding: 0; background: none; cursor: zoom-in; font: inherit; }
 figure { margin: 0; text-align: center; font-size: 11px; color: #555; }
-figure img, .missing { width: 128px; height: 128px; image-rendering: pixelated; border: 1px solid #bbb; background: #707080; display: block; }
+button.zoom img, button.zoom .missing, figure img, .missing { width: 128px; height: 128px; image-rendering: pixelated; border: 1px solid #bbb; background: #707080; display: block; }
 .missing { display: flex; align-items: center; justify-content: center; border-style: dashed; background: #eee; color: #999; }
 a.open { font-size: 12px; margin-left: .3rem; white-space: nowrap; }
 details { margin: .3rem 0; } summary { cursor: pointer; color: #334; }
