@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench:report [-- --grading DIR | --handins N] [--runs R] [--screenshot PNG]: how heavy
 // report.html is and how fast Chromium opens it, and where its summary and class table end at
-// 1366×768 (research/bench/report-page.js); without --grading, grades the grading benchmark's
+// 1366×768; without --grading, grades the grading benchmark's
 // class of N hand-ins (default 100) first.
 // Exit codes: 0 measured, 1 could not measure, 2 bad arguments.
 import { parseArgs } from 'node:util';

@@ -1,5 +1,5 @@
 // The pairs of hand-ins report.html's table flags as alike: the same comparison as
-// similarity.html (course/similarity/compare.js), reduced to ids and scores for the grader,
+// similarity.html (compareHandins), reduced to ids and scores for the grader,
 // which takes it as a function (grade()'s `similar`) so the grader imports nothing of this room.
 import { compareHandins } from './compare.js';
 import { kitSources } from './write.js';

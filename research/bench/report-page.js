@@ -1,6 +1,6 @@
 // The report's benchmark (npm run bench:report, tools/bench-report.js): how heavy report.html is
 // and how fast Chromium opens it, for a grading folder (or a class graded for it, the grading
-// benchmark's: research/bench/grading.js), and whether the summary and the class table fit in
+// benchmark's, buildClass), and whether the summary and the class table fit in
 // the first two screens of a 1366×768 laptop.
 import fs from 'node:fs';
 import os from 'node:os';

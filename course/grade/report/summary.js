@@ -1,6 +1,6 @@
 // The class at a glance, the report's first screen: the totals as a histogram, the share of the
 // graded hand-ins that pass each page and each scene, and each known mistake with the groups
-// whose pages look like it (course/grade/diagnosis-read.js).
+// whose pages look like it.
 import { lessonKey } from '../../../lesson/pages.js';
 import { namedMistakes, readDiagnosis } from '../diagnosis-read.js';
 import { formatNumber, formatPercent } from '../../feedback/i18n.js';
