@@ -62,7 +62,7 @@ export function startHandin(doc = document) {
   const dims = () => parseSize(size());
 
   function status(message) {
-    $('#status').replaceChildren(...(message ? [both(message)] : []));
+    $('#status').replaceChildren(...(message ? [el('li', { textContent: message[lang] ?? message.en })] : []));
   }
 
   /** Opens one page and draws its first scene; records its errors. Returns the open frame. */

@@ -607,7 +607,13 @@ describe('the round trip in Chromium', () => {
       9,
       'reference, render and difference for the three scenes',
     );
-    assert.doesNotMatch(page, /(src|href)="(?!data:)/, 'nothing outside the file');
+    // Nothing outside the file but the links that reopen a scene on the student's own page, beside it in the kit.
+    assert.doesNotMatch(page, /(src|href)="(?!data:|\.\/(phong|envMapping|normalMapping)\.html\?)/, 'nothing outside the file');
+    assert.match(
+      page,
+      /<a class="open" href="\.\/(phong|envMapping|normalMapping)\.html\?[^"]*size=\d+x\d+&amp;ui=1&amp;lang=en"/,
+      'a failing scene links to the page',
+    );
     const spanish = new TextDecoder().decode(es['Ana Sanz_2001_assignfeedback_file/practica03-retroalimentacion.html']);
     assert.match(spanish, /<html lang="es">[\s\S]*Errores de compilación[\s\S]*Referencia \(solución\)[\s\S]*Tu imagen[\s\S]*Diferencia/);
   });
