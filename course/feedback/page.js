@@ -90,10 +90,15 @@ function diagnosisBlock(diagnosis, t, lang) {
   return `<div class="diagnosis"><p><b>${esc(t.looksLike(mistakeNames(diagnosis, lang)))}</b></p>${advice}</div>`;
 }
 
+// A compile error's first line (lesson/capture.js describeShaderError: "fragment shader, line 57:")
+// in the reader's words, as the lesson page says it; the message is the driver's own.
+const localHead = (text, t) =>
+  text.replace(/^(vertex|fragment) shader, line (\d+):/, (_, stage, line) => `${t.compileAt(stage, Number(line))}:`);
+
 function pageBlock(page, result, t, lang, scenes) {
   // Shown as the grader reported them (at the student's lines, with the lines around quoted).
   const compile = result.compileErrors.length
-    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(e)}</pre>`).join('')}`
+    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(localHead(e, t))}</pre>`).join('')}`
     : '';
   const problem = result.problem ? `<div class="warn">${esc(result.problem)}</div>` : '';
   const diagnosis = readDiagnosis(result);
