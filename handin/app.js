@@ -38,8 +38,9 @@ async function fetchPages() {
   return pages;
 }
 
-// The page as the grader opens it; each scene is then drawn on it through lab.reset (check.js).
-const pageUrl = (page, size) => lessonUrl(KIT_ROOT.href, page, { size, ui: '0' });
+// The page as the grader opens it, in the student's language (its warnings are shown as it words
+// them); each scene is then drawn on it through lab.reset (check.js).
+const pageUrl = (page, size, lang) => lessonUrl(KIT_ROOT.href, page, { size, ui: '0', lang });
 
 // Whether a page started and its shaders compiled: lab.shaderErrors, as data.
 const ran = (compiled) => !compiled.failure && compiles(compiled);
@@ -68,7 +69,7 @@ export function startHandin(doc = document) {
   /** Opens one page and draws its first scene; records its errors. Returns the open frame. */
   async function compile(page, text) {
     const first = state.scenes?.pages?.[lessonKey(page)]?.[0];
-    const frame = openFrame($('#stage'), pageUrl(page, size()), dims());
+    const frame = openFrame($('#stage'), pageUrl(page, size(), lang), dims());
     const result = await frame.capture(first?.params ?? null);
     state.compiled[page] = { text, ...result, firstScene: first?.name ?? null };
     return frame;
