@@ -9,6 +9,7 @@ import { pathToFileURL } from 'node:url';
 import { launchBrowser, closeBrowser } from '../../infra/browser.js';
 import { buildClass } from './grading.js';
 import { grade } from '../../course/grade/grade.js';
+import { sampleTreeCpu } from './process-cpu.js';
 
 const SCREEN = { width: 1366, height: 768 };
 
@@ -23,7 +24,8 @@ function folderBytes(dir) {
 
 /**
  * Measures `grading`/report.html `runs` times in one Chromium: { handins, bytes, imageBytes,
- * loads: [{ domContentLoaded, load } ms from navigation start], summaryBottom, tableBottom (px
+ * loads: [{ domContentLoaded, load } ms from navigation start], cpuPerOpen (CPU seconds of the
+ * browser per opening, screenshots included), summaryBottom, tableBottom (px
  * from the top at 1366×768), screen }. `screenshot`: a file for the first screen.
  */
 export async function measureReport({ grading, runs = 5, screenshot = null }) {
@@ -33,6 +35,9 @@ export async function measureReport({ grading, runs = 5, screenshot = null }) {
   try {
     const loads = [];
     let layout = null;
+    // CPU seconds of the browser's processes over the openings: what a busy machine does not
+    // inflate, unlike the wall clock.
+    const cpu = sampleTreeCpu({ everyMs: 200 });
     for (let i = 0; i < runs; i++) {
       const page = await browser.newPage();
       await page.setViewport(SCREEN);
@@ -52,12 +57,14 @@ export async function measureReport({ grading, runs = 5, screenshot = null }) {
       }
       await page.close();
     }
+    const cpuPerOpen = cpu.stop() / runs;
     const imagesDir = path.join(grading, 'images');
     return {
       handins: (html.match(/<article>/g) ?? []).length,
       bytes: Buffer.byteLength(html),
       imageBytes: fs.existsSync(imagesDir) ? folderBytes(imagesDir) : 0,
       loads,
+      cpuPerOpen,
       ...layout,
       screen: SCREEN,
     };
@@ -83,8 +90,8 @@ export function reportTable(m) {
   const load = median(m.loads.map((l) => l.load));
   const dcl = median(m.loads.map((l) => l.domContentLoaded));
   return [
-    '| hand-ins | report.html MB | images MB | DOMContentLoaded ms (median) | load ms (median) | summary ends px | table ends px | two screens px |',
-    '|---:|---:|---:|---:|---:|---:|---:|---:|',
-    `| ${m.handins} | ${mb(m.bytes)} | ${mb(m.imageBytes)} | ${dcl.toFixed(0)} | ${load.toFixed(0)} | ${Math.round(m.summaryBottom)} | ${Math.round(m.tableBottom)} | ${2 * m.screen.height} |`,
+    '| hand-ins | report.html MB | images MB | DOMContentLoaded ms (median) | load ms (median) | CPU s per opening | load average | summary ends px | table ends px | two screens px |',
+    '|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|',
+    `| ${m.handins} | ${mb(m.bytes)} | ${mb(m.imageBytes)} | ${dcl.toFixed(0)} | ${load.toFixed(0)} | ${m.cpuPerOpen.toFixed(2)} | ${os.loadavg()[0].toFixed(1)} | ${Math.round(m.summaryBottom)} | ${Math.round(m.tableBottom)} | ${2 * m.screen.height} |`,
   ].join('\n');
 }
