@@ -112,7 +112,7 @@ function pageBlock(page, result, t, lang, scenes) {
       ? `<details><summary>${esc(t.passingScenes(passing.length))}</summary>${passing.join('\n')}</details>`
       : passing.join('\n')
     : '';
-  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(result.diagnosis, t, lang)}${failing.join('\n')}${more}`;
+  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(diagnosis, t, lang)}${failing.join('\n')}${more}`;
 }
 
 /**

@@ -6,6 +6,7 @@
 // feedback page (course/feedback/page.js) shows them above the scenes; Moodle's worksheet
 // comment (course/moodle/comment.js) is the same lines.
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
+import { readDiagnosis } from '../grade/diagnosis-read.js';
 
 const MAX_SCENES = 5; // failing scenes named per page; the feedback page lists them all
 const MAX_ERRORS = 2; // compile errors quoted per page
@@ -60,7 +61,7 @@ export function commentLines(graded, lang, { onPage = false } = {}) {
         line += `. ${t.failing}: ${named.join(', ')}`;
       }
       if (untried.length) line += `. ${t.skipped}: ${untried.map((s) => s.name).join(', ')}`;
-      line += diagnosisText(result.diagnosis, t, lang);
+      line += diagnosisText(readDiagnosis(result), t, lang);
     }
     lines.push(`${line}.`.replace(/\.\.$/, '.'));
   }
