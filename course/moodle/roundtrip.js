@@ -122,7 +122,7 @@ export async function gradeForMoodle({
     // A Moodle download's page is named by its participant (the folder's name and id), as in the feedback zip.
     const name = (g) => {
       const s = byGraded.get(g).submission;
-      return s ? `${s.name}_${s.id}` : feedbackBaseName(g);
+      return s ? [s.name, s.id].filter((part) => part !== null && part !== undefined && part !== '').join('_') : feedbackBaseName(g);
     };
     moodle.feedback = writeFeedbackPages({
       dir: path.join(out, 'feedback'),
