@@ -72,8 +72,6 @@ test('the table filters by text, typed after a click or reached with Tab', async
   assert.equal(shown.length, expected, `rows naming ${name}`);
   assert.ok(shown.every((text) => text.includes(name)));
   assert.match(await page.$eval('#shown', (e) => e.textContent), new RegExp(`^${expected} de ${CLASS}$`));
-  await page.$eval('#filter', (e) => e.blur());
-  await page.evaluate(() => document.querySelector('#filter').previousElementSibling?.focus?.());
   await page.focus('#class-table thead button[data-key="group"]');
   await page.keyboard.down('Shift');
   await page.keyboard.press('Tab');
