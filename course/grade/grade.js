@@ -20,6 +20,7 @@ import { totalScore, gradesCsv } from './score.js';
 import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
+import { outsideMatches } from '../similarity/write.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
@@ -87,8 +88,8 @@ function checkControl(control, lessons) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose })
- * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis }. `opened` is openInputs()'s
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against })
+ * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -99,6 +100,9 @@ function checkControl(control, lessons) {
  * `diagnosis` returns what it drew); no grade depends on it. `lang` ('es' or 'en'): report.html's
  * language; `similar(graded, kit)`: the pairs of hand-ins its table flags as alike ([{ a, b, score }]
  * by id; course/similarity/pairs.js), none by default.
+ * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
+ * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
+ * reason or feedback depends on it).
  */
 export async function grade({
   inputs,
@@ -114,6 +118,7 @@ export async function grade({
   diagnose = true,
   lang = 'es',
   similar = () => [],
+  against = null,
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -182,22 +187,14 @@ export async function grade({
     }));
     const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
+    const outside = against ? outsideMatches({ graded, kit, against }) : null;
     fs.writeFileSync(
       path.join(out, 'report.html'),
-      reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit) }),
+      reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit), outside }),
     );
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
-    return {
-      rows,
-      graded,
-      control,
-      restarts,
-      renders,
-      seconds: (Date.now() - started) / 1000,
-      kit,
-      scenes,
-      diagnosis: diagnosis?.stats ?? null,
-    };
+    const seconds = (Date.now() - started) / 1000;
+    return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

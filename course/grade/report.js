@@ -16,12 +16,13 @@ import { tableSection } from './report/table.js';
 import { handinsSection } from './report/handin.js';
 import { REPORT_CSS } from './report/style.js';
 import { REPORT_SCRIPT } from './report/script.js';
+import { outsideSection, OUTSIDE_CSS } from './report/outside.js';
 
-export { escapeHtml };
+export { escapeHtml, outsideSection };
 const esc = escapeHtml;
 
-/** The report's sections in order; each (ctx) => HTML. */
-export const REPORT_SECTIONS = [summarySection, tableSection, handinsSection];
+/** The report's sections in order; each (ctx) => HTML ('' for none): with --against, the pages from elsewhere after the table. */
+export const REPORT_SECTIONS = [summarySection, tableSection, (ctx) => outsideSection(ctx.outside), handinsSection];
 
 /** Each hand-in's similar others, closest first: Map id -> [{ id, label, score }]. */
 function flagsOf(similar, graded, groupLabel) {
@@ -40,11 +41,11 @@ function flagsOf(similar, graded, groupLabel) {
 }
 
 /**
- * What every section reads: { graded, scenes, lessons, lang, t (the strings), out, flags,
+ * What every section reads: { graded, scenes, lessons, lang, t (the strings), out, flags, outside,
  * groupLabel(g), sceneUrl(page, scene, inspect) (the lesson page with the scene, relative to
  * `out`, null without `root`) }.
  */
-export function reportContext({ graded, scenes, out, lessons, lang = 'en', root = null, similar = [], restarts = 0 }) {
+export function reportContext({ graded, scenes, out, lessons, lang = 'en', root = null, similar = [], restarts = 0, outside = null }) {
   const t = reportStrings(lang);
   const groupLabel = (g) => (g.group === null || g.group === undefined ? path.basename(g.file) : t.groupTitle(g.group));
   const base = root ? relativeUrl(out, root) || '.' : null;
@@ -52,13 +53,14 @@ export function reportContext({ graded, scenes, out, lessons, lang = 'en', root 
     const scene = scenes.pages[lessonKey(page)]?.find((s) => s.name === name);
     return base && scene ? lessonUrl(base, page, sceneParams(scene, { size: scenes.size, lang, inspect })) : null;
   };
-  return { graded, scenes, lessons, lang, t, out, restarts, groupLabel, sceneUrl, flags: flagsOf(similar, graded, groupLabel) };
+  return { graded, scenes, lessons, lang, t, out, restarts, outside, groupLabel, sceneUrl, flags: flagsOf(similar, graded, groupLabel) };
 }
 
 /**
  * The whole report. `graded`: grade()'s per hand-in results; `out`: the folder it lives in;
  * `lang`: 'es' or 'en'; `root`: the repository whose lesson pages the scene links open;
- * `similar`: [{ a, b, score }] pairs of hand-in ids flagged as alike; `sections`: REPORT_SECTIONS
+ * `similar`: [{ a, b, score }] pairs of hand-in ids flagged as alike; `outside`: the matches with
+ * pages from elsewhere (outsideMatches()'s, or null); `sections`: REPORT_SECTIONS
  * or a list with more.
  */
 export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
@@ -68,7 +70,7 @@ export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
   const rule = t.rule(formatPercent(MAX_OFF_SHARE, lang), PIXEL_THRESHOLD, formatNumber(MAX_MEAN_DIFF, lang));
   return `<!DOCTYPE html>
 <html lang="${lang}"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
-<title>${esc(t.title)}</title><style>${REPORT_CSS}</style></head>
+<title>${esc(t.title)}</title><style>${REPORT_CSS}${OUTSIDE_CSS}</style></head>
 <body>
 <header><h1>${esc(t.title)}</h1>
 <p class="note">${esc(t.intro(graded.length, count, scenes.size))} ${esc(rule)}${restarts ? ` ${esc(t.restarts(restarts))}` : ''} ${esc(t.links)}</p></header>

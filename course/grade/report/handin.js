@@ -7,6 +7,7 @@ import { readDiagnosis } from '../diagnosis-read.js';
 import { formatNumber, formatPercent, mistakeNames } from '../../feedback/i18n.js';
 import { sceneNote } from '../../../lesson/scene-note.js';
 import { escapeHtml as esc, relativeUrl, relativePath } from './html.js';
+import { elsewhereBox } from './outside.js';
 
 function thumb(src, caption) {
   if (!src) return `<span class="missing" title="${esc(caption)}">—</span>`;
@@ -102,7 +103,7 @@ export function handinsSection(ctx) {
     const head = `<h2 id="${g.id}">${esc(ctx.groupLabel(g))} <span class="file">${esc(relativePath(ctx.out, g.file))}</span>: ${esc(formatNumber(g.total, lang))} / 100</h2>`;
     if (g.rejected) return `<article>${head}<div class="rejected">${esc(t.notGraded(g.rejected))}</div></article>`;
     const warnings = g.warnings.map((w) => `<div class="warn">${esc(w)}</div>`).join('');
-    return `<article>${head}${readmeBlock(g.readme, t)}${warnings}${lessons.map((p) => pageSection(p, g.pages[p], g, ctx)).join('')}</article>`;
+    return `<article>${head}${readmeBlock(g.readme, t)}${elsewhereBox(ctx.outside, g)}${warnings}${lessons.map((p) => pageSection(p, g.pages[p], g, ctx)).join('')}</article>`;
   });
   return `<section id="handins"><h2 class="part">${esc(t.handins)}</h2>${sections.join('\n')}</section>`;
 }
