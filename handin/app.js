@@ -12,6 +12,7 @@ import { selfCheckStrings, studentLanguage, percent } from './strings.js';
 import { translator } from '../js/i18n.js';
 import { compiles, describeShaderError } from '../lesson/capture.js';
 import { lessonUrl, parseSize } from '../lesson/url.js';
+import { withHint } from '../js/glsl-habits.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
@@ -80,12 +81,16 @@ export function startHandin(doc = document) {
     if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
     else if (!ran(compiled)) {
       box.append(el('p', { className: 'bad', textContent: t.notCompiled }));
-      // As the lesson page shows them: its heading, the line in the HTML file, the lines around.
+      // As the lesson page shows them: its heading, the line in the HTML file, the lines around, and
+      // the hint of a GLSL ES 1.00 habit that explains the error.
       for (const e of compiled.shaderErrors) {
         const stage = e.stage === 'link' ? 'vertex/fragment' : e.stage;
         box.append(
           el('p', { className: 'bad', textContent: pageWords('shaderError', { stage, file: page }) }),
-          el('pre', { className: 'error', textContent: describeShaderError(e, compiled.text, { lineWord: t.lineWord }) }),
+          el('pre', {
+            className: 'error',
+            textContent: withHint(describeShaderError(e, compiled.text, { lineWord: t.lineWord }), e, lang),
+          }),
         );
       }
     } else box.append(el('p', { className: 'good', textContent: t.compiles }));

@@ -8,6 +8,7 @@
 import fs from 'node:fs';
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 import { commentLines } from './summary.js';
+import { withHint } from '../../js/glsl-habits.js';
 import { escapeHtml as esc } from '../grade/report.js';
 import { readDiagnosis } from '../grade/diagnosis-read.js';
 import { lessonKey } from '../../lesson/pages.js';
@@ -98,7 +99,7 @@ const localHead = (text, t) =>
 function pageBlock(page, result, t, lang, scenes) {
   // Shown as the grader reported them (at the student's lines, with the lines around quoted).
   const compile = result.compileErrors.length
-    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e) => `<pre>${esc(localHead(e, t))}</pre>`).join('')}`
+    ? `<p><b>${esc(t.compileErrors)}</b></p>${result.compileErrors.map((e, i) => `<pre>${esc(withHint(localHead(e, t), result.shaderErrors?.[i], lang))}</pre>`).join('')}`
     : '';
   const problem = result.problem ? `<div class="warn">${esc(result.problem)}</div>` : '';
   const diagnosis = readDiagnosis(result);

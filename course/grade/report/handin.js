@@ -8,6 +8,7 @@ import { formatNumber, formatPercent, mistakeNames } from '../../feedback/i18n.j
 import { sceneNote } from '../../../lesson/scene-note.js';
 import { escapeHtml as esc, relativeUrl, relativePath } from './html.js';
 import { elsewhereBox } from './outside.js';
+import { withHint } from '../../../js/glsl-habits.js';
 
 function thumb(src, caption) {
   if (!src) return `<span class="missing" title="${esc(caption)}">—</span>`;
@@ -70,7 +71,9 @@ function pageSection(page, r, g, ctx) {
   const failing = r.scenes.filter((s) => !s.pass);
   const passing = r.scenes.filter((s) => s.pass);
   const pre = (list) => list.map((e) => `<pre>${esc(e)}</pre>`).join('');
-  const errors = r.compileErrors.length ? `<p class="fail">${esc(t.compileErrors)}</p>${pre(r.compileErrors)}` : '';
+  // A GLSL ES 1.00 habit that explains an error is said under it, in the report's language.
+  const hinted = r.compileErrors.map((e, i) => withHint(e, r.shaderErrors?.[i], lang));
+  const errors = r.compileErrors.length ? `<p class="fail">${esc(t.compileErrors)}</p>${pre(hinted)}` : '';
   const lint = r.lintWarnings?.length
     ? `<details><summary>${esc(t.shaderWarnings)} (${r.lintWarnings.length})</summary>${pre(r.lintWarnings)}</details>`
     : '';
