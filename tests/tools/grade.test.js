@@ -384,7 +384,7 @@ test('a GLSL ES 1.00 habit: the hint reaches the errors as data, the report, and
   );
   assert.match(page.compileErrors.join('\n'), /^> \d+ \| mat3 transpose\(mat3 m\) \{$/m);
   const report = fs.readFileSync(path.join(dirs.out, 'report.html'), 'utf8');
-  assert.ok(report.includes(esc(hintText(hint, 'en'))), 'report.html says the hint');
+  assert.ok(report.includes(esc(hintText(hint, 'es'))), 'report.html says the hint');
   for (const lang of ['es', 'en']) {
     assert.ok(commentLines(graded, lang).join('\n').includes(hintText(hint, lang)), `${lang} feedback lines`);
     assert.ok(feedbackHtml({ graded, lang }).includes(esc(hintText(hint, lang))), `${lang} feedback page`);
