@@ -68,6 +68,10 @@ const STRINGS = {
     inspect_missed: 'not reached',
     inspect_showing: 'Showing {name}. Hover (or tap) a pixel for its value.',
     inspect_probeMiss: '({x}, {y}): not on the mesh',
+    inspect_drawn: 'drawn:',
+    inspect_vertex: 'vertex shader',
+    inspect_column: 'column {k}',
+    inspect_product: 'matrix · vector',
     watchFile: 'Watching the file needs the page served over HTTP (npm start or python3 -m http.server), not opened as a file://.',
   },
   es: {
@@ -137,6 +141,10 @@ const STRINGS = {
     inspect_missed: 'no alcanzado',
     inspect_showing: 'Se muestra {name}. Pasa el ratón (o toca) un píxel para ver su valor.',
     inspect_probeMiss: '({x}, {y}): fuera de la malla',
+    inspect_drawn: 'dibujado:',
+    inspect_vertex: 'vertex shader',
+    inspect_column: 'columna {k}',
+    inspect_product: 'matriz · vector',
     watchFile: 'Para vigilar el fichero la página debe servirse por HTTP (npm start o python3 -m http.server), no abrirse como file://.',
   },
 };

@@ -248,7 +248,7 @@ export const KEYS = {
       'uniform float bumpiness = 2^valor: multiplica x e y del mapa de normales.',
     ),
   },
-  // The inspector (js/inspector/): a variable of the student's fragment shader shown as colour,
+  // The inspector (js/inspector/): a variable of the student's shaders shown as colour,
   // as the handout's debugging advice says. Applied by the inspector, which lab.js lets finish
   // (it loads the parser on first use) before the frame; 'frame' is the schema's name for a key
   // read when drawing.
@@ -303,6 +303,33 @@ export const KEYS = {
     tip: label(
       'How the value becomes colour: a vector as 0.5 + 0.5·v or raw, its length or one component on the signed scale.',
       'Cómo se convierte el valor en color: un vector como 0.5 + 0.5·v o tal cual, su longitud o una componente en la escala con signo.',
+    ),
+  },
+  inspectColumn: {
+    ...integer(-1),
+    default: 0,
+    apply: 'frame',
+    folder: 'inspect',
+    label: label('Matrix column', 'Columna de la matriz'),
+    tip: label(
+      'A matrix is shown one column at a time (0 is the first), or with -1 applied to the vector below.',
+      'Una matriz se muestra columna a columna (0 es la primera), o con -1 aplicada al vector de abajo.',
+    ),
+  },
+  inspectVector: {
+    ...text,
+    default: '0,0,1',
+    apply: 'frame',
+    folder: 'inspect',
+    check: (v) => {
+      const parts = String(v).split(',');
+      return parts.length <= 4 && parts.every((x) => x.trim() !== '' && Number.isFinite(Number(x)));
+    },
+    expected: 'one to four numbers separated by commas, e.g. 0,0,1 (missing ones are 0)',
+    label: label('Matrix × vector', 'Matriz × vector'),
+    tip: label(
+      'With column -1: the matrix times this vector (x,y,z,w; missing ones are 0), e.g. 0,0,1 through the tangent-to-view matrix gives its normal.',
+      'Con la columna -1: la matriz por este vector (x,y,z,w; los que falten valen 0), p. ej. 0,0,1 por la matriz tangente→cámara da su normal.',
     ),
   },
   inspectRange: {

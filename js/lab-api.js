@@ -38,7 +38,8 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     extend,
     /**
      * The inspector (README, "Inspector"): with no argument, a Promise of { variables, chosen,
-     * error, scale, survey }; with a variable id or name, or { variable, at, iteration, as, range },
+     * error, scale, survey }; with a variable id or name, or { variable, at, iteration, as, range,
+     * column, vector } (a matrix's column, or -1 and the vector it is applied to, [x, y, z] or '0,0,1'),
      * chooses it (as lab.set of the inspect keys; '' or null: none) and settles after the frame.
      */
     async inspect(spec) {
@@ -74,8 +75,16 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
 /** lab.inspect's argument as the inspect keys (a name alone: its last statement, every iteration). */
 function inspectParams(spec) {
   if (spec === null || typeof spec === 'string') return { inspect: spec ?? '', inspectAt: 0, inspectIteration: -1 };
-  const { variable = '', at = 0, iteration = -1, as = 'auto', range = 'auto' } = spec;
-  return { inspect: variable, inspectAt: at, inspectIteration: iteration, inspectAs: as, inspectRange: String(range) };
+  const { variable = '', at = 0, iteration = -1, as = 'auto', range = 'auto', column = 0, vector = '0,0,1' } = spec;
+  return {
+    inspect: variable,
+    inspectAt: at,
+    inspectIteration: iteration,
+    inspectAs: as,
+    inspectColumn: column,
+    inspectVector: Array.isArray(vector) ? vector.join(',') : String(vector),
+    inspectRange: String(range),
+  };
 }
 
 /**

@@ -5,7 +5,7 @@
 import { SHOWS } from './glsl.js';
 
 /** The state keys of the inspector, in row order. */
-export const INSPECT_KEYS = ['inspect', 'inspectAt', 'inspectIteration', 'inspectAs', 'inspectRange'];
+export const INSPECT_KEYS = ['inspect', 'inspectAt', 'inspectIteration', 'inspectAs', 'inspectColumn', 'inspectVector', 'inspectRange'];
 
 /** What instrument() needs from the state. */
 export const captureOf = (state) => ({ variable: state.inspect, at: state.inspectAt, iteration: state.inspectIteration });
@@ -18,6 +18,7 @@ const PICKS = { x: 0, y: 1, z: 2, w: 3, length: 4 };
  * when the variable has no such component.
  */
 export function showOf(variable, as = 'auto') {
+  // A matrix shows a vector (a column, or the matrix times a vector) of as many rows.
   const { base, size } = variable;
   if (as in PICKS) {
     if (PICKS[as] < 4 && PICKS[as] >= size)
@@ -33,6 +34,12 @@ export function scaleOf(range, survey) {
   if (range !== 'auto') return Number(range);
   const largest = Math.max(Math.abs(survey?.min ?? 0), Math.abs(survey?.max ?? 0));
   return largest > 0 && Number.isFinite(largest) ? largest : 1;
+}
+
+/** The inspectVector text ('0,0,1') as the four components of labInspectVector, missing ones 0. */
+export function vectorOf(text) {
+  const parts = String(text).split(',').map(Number);
+  return [0, 1, 2, 3].map((k) => (Number.isFinite(parts[k]) ? parts[k] : 0));
 }
 
 /** A probed vec4 as the variable's own value: a number, a boolean, an integer, or an array. */

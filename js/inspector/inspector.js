@@ -1,7 +1,8 @@
 // "Inspect any variable": the handout's debugging advice ("Consideraciones adicionales:
 // Debugging": show the values you doubt as colour) for the student's own variables. The page's
-// fragment shader is parsed (lazily: the parser is loaded the first time the inspector is used),
-// a copy captures the chosen variable (js/inspector/instrument.js), and the mesh wears that copy
+// shaders are parsed (lazily: the parser is loaded the first time the inspector is used), a copy
+// captures the chosen variable (js/inspector/instrument.js: of the fragment shader, or of the
+// vertex shader with a fragment shader that draws what it carries), and the mesh wears that copy
 // instead of the lesson material while a variable is chosen. The copy's compile errors are the
 // inspector's: they never reach lab.shaderErrors. With no variable chosen nothing of this runs,
 // so the lesson's picture is the same bytes as without the inspector.
@@ -10,7 +11,7 @@ import * as THREE from 'three';
 import { MARK, MODES } from './glsl.js';
 import { analyse, instrument } from './instrument.js';
 import { describeVariables } from './variables.js';
-import { captureOf, showOf, scaleOf, valueOf } from './choice.js';
+import { captureOf, showOf, scaleOf, valueOf, vectorOf } from './choice.js';
 import { createPasses } from './passes.js';
 
 let parserLoad = null;
@@ -30,12 +31,14 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     labInspectPick: { value: 0 },
     labInspectSize: { value: 1 },
     labInspectRange: { value: 1 },
+    labInspectColumn: { value: 0 },
+    labInspectVector: { value: new THREE.Vector4(0, 0, 1, 0) },
   };
   const material = new THREE.ShaderMaterial({ side: THREE.FrontSide });
   let parser = null;
   let built = null; // { variable, point } of the copy the material holds
-  let tried = null; // { fragment, version, key } of the last build, whether it worked or not
-  let variables = { fragment: null, list: [] };
+  let tried = null; // { vertex, fragment, version, key } of the last build, whether it worked or not
+  let variables = { vertex: null, fragment: null, list: [] };
   let active = false;
   let error = null; // the build's: the parser, a variable not there, the copy's compile errors
   let colourError = null; // the colouring's: a component the variable does not have
@@ -53,21 +56,32 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
   };
   scene.setOverride(() => (active ? material : null));
 
-  /** The variables of the fragment shader on the page now (parsed once per text). */
+  /** The variables of the shaders on the page now, the fragment shader's first (parsed once per text). */
   function listed() {
-    const fragment = shaders.sources.fragment;
-    if (variables.fragment !== fragment) {
-      try {
-        variables = { fragment, list: analyse(parser, fragment).variables };
-      } catch (e) {
-        variables = { fragment, list: [] };
-        error = e.message;
+    const { vertex, fragment } = shaders.sources;
+    if (variables.fragment !== fragment || variables.vertex !== vertex) {
+      variables = { vertex, fragment, list: [] };
+      // Each stage on its own: a vertex shader the parser cannot read leaves the fragment's list.
+      for (const [stage, source] of [
+        ['fragment', fragment],
+        ['vertex', vertex],
+      ]) {
+        try {
+          variables.list.push(...analyse(parser, source, stage).variables);
+        } catch (e) {
+          error ??= e.message;
+        }
       }
     }
     return variables.list;
   }
 
-  const signature = () => ({ fragment: shaders.sources.fragment, version: scene.material.version, key: JSON.stringify(captureOf(state)) });
+  const signature = () => ({
+    vertex: shaders.sources.vertex,
+    fragment: shaders.sources.fragment,
+    version: scene.material.version,
+    key: JSON.stringify(captureOf(state)),
+  });
 
   function setActive(on) {
     if (active === on) return;
@@ -78,13 +92,14 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
   /** Builds the copy for the current state and sources, and compiles it; false if it cannot. */
   function rebuild() {
     tried = signature();
-    const { fragment } = tried;
+    const { vertex, fragment } = tried;
     built = null;
     error = null;
     listed();
     try {
-      const made = instrument(parser, fragment, captureOf(state));
-      material.vertexShader = scene.material.vertexShader;
+      const made = instrument(parser, { vertex, fragment }, captureOf(state));
+      // The lesson material's vertex shader is the page's through the plugins' wrappers.
+      material.vertexShader = made.vertex ?? scene.material.vertexShader;
       material.fragmentShader = made.source;
       material.defines = { ...scene.material.defines };
       material.uniforms = { ...scene.material.uniforms, ...own };
@@ -106,6 +121,8 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     own.labInspectShow.value = show;
     own.labInspectPick.value = pick;
     own.labInspectSize.value = built.variable.size;
+    own.labInspectColumn.value = state.inspectColumn;
+    own.labInspectVector.value.fromArray(vectorOf(state.inspectVector));
   }
 
   // Each frame while a variable is shown: follow new sources (Reload, lab.setShaders, a new
@@ -175,8 +192,10 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
               id: built.variable.id,
               type: built.variable.type,
               point: describeVariables([built.variable])[0].points[built.variable.points.indexOf(built.point)],
+              stage: built.variable.stage,
               iteration: state.inspectIteration,
               as: state.inspectAs,
+              ...(built.variable.columns ? { column: state.inspectColumn, vector: vectorOf(state.inspectVector) } : {}),
               range: state.inspectRange,
             }
           : null;
@@ -188,10 +207,14 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
         survey: active ? survey : null,
       };
     },
-    /** The value at CSS pixel (x, y) of the canvas and the layer's inputs there (lab.probe). */
+    /**
+     * The value at CSS pixel (x, y) of the canvas and the layer's inputs there (lab.probe); a
+     * matrix's value is its columns, and `shown` the vector drawn (a column or the product).
+     */
     probe(x, y) {
-      const found = passes.probe(active ? material : null, x, y);
       const variable = active ? built.variable : null;
+      const found = passes.probe(active ? material : null, x, y, variable?.columns ?? 0);
+      const reached = variable && found.reached;
       return {
         x,
         y,
@@ -199,7 +222,8 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
         reached: found.reached,
         variable: variable?.id ?? null,
         type: variable?.type ?? null,
-        value: variable && found.reached ? valueOf(variable, found.value) : null,
+        value: reached ? (variable.columns ? found.columns.map((c) => c.slice(0, variable.size)) : valueOf(variable, found.value)) : null,
+        ...(variable?.columns ? { shown: reached ? valueOf(variable, found.value) : null } : {}),
         inputs: found.inputs,
       };
     },

@@ -4,13 +4,18 @@
 // inspector's own errors (a copy that did not compile, a variable that is gone after Reload).
 
 import { COLOURS, SHOWS } from './glsl.js';
-import { showOf } from './choice.js';
+import { showOf, vectorOf } from './choice.js';
 
 const css = ([r, g, b]) => `rgb(${[r, g, b].map((c) => Math.round(c * 255)).join(',')})`;
 /** A float32 printed so it reads back as the same float32 (9 significant digits). */
 export const full = (x) =>
   typeof x === 'number' && Number.isFinite(x) && !Number.isInteger(x) ? String(Number(x.toPrecision(9))) : String(x);
 const vector = (v) => (Array.isArray(v) ? `(${v.map(full).join(', ')})` : full(v));
+/** What a matrix shows under the state: its column k, or M times the chosen vector. */
+const matrixPart = (variable, state) =>
+  state.inspectColumn >= 0 && state.inspectColumn < variable.columns
+    ? `[${state.inspectColumn}]`
+    : ` · ${vector(vectorOf(state.inspectVector).slice(0, variable.columns))}`;
 
 function element(tag, className, text = '') {
   const node = document.createElement(tag);
@@ -59,7 +64,7 @@ export function createInspectLegend(container, { t, state }) {
         element(
           'div',
           'lab-inspect-title',
-          `${variable.name} (${variable.type}, ${variable.scope}) ${t('inspect_after', { text: point.text })}${iteration}`,
+          `${variable.name}${variable.columns ? matrixPart(variable, state) : ''} (${variable.type}, ${variable.stage === 'vertex' ? `${t('inspect_vertex')}, ` : ''}${variable.scope}) ${t('inspect_after', { text: point.text })}${iteration}`,
         ),
       );
       const { show } = showOf(variable, state.inspectAs);
@@ -86,9 +91,13 @@ export function createInspectLegend(container, { t, state }) {
 
   function describeProbe(p) {
     if (!p.covered) return t('inspect_probeMiss', { x: p.x, y: p.y });
-    const value = p.variable ? `${p.variable} = ${p.reached ? vector(p.value) : t('inspect_missed')}\n` : '';
-    const { position, normal, uv } = p.inputs;
-    return `(${p.x}, ${p.y}): ${value}position ${vector(position)}\nnormal ${vector(normal)}\nuv ${vector(uv)}`;
+    // A matrix by columns, one a line, then the vector drawn.
+    const shown = p.shown === undefined ? '' : `\n  ${t('inspect_drawn')} ${vector(p.shown)}`;
+    const matrix = Array.isArray(p.value?.[0]) ? `\n${p.value.map((c, k) => `  [${k}] ${vector(c)}`).join('\n')}${shown}` : null;
+    const value = p.variable ? `${p.variable} = ${p.reached ? (matrix ?? vector(p.value)) : t('inspect_missed')}\n` : '';
+    const { position, normal, uv, tangent, bitangent } = p.inputs;
+    const frame = tangent ? `\ntangent ${vector(tangent)}\nbitangent ${vector(bitangent)}` : '';
+    return `(${p.x}, ${p.y}): ${value}position ${vector(position)}\nnormal ${vector(normal)}${frame}\nuv ${vector(uv)}`;
   }
 
   return {

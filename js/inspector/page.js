@@ -27,7 +27,11 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
     onChange: () => {
       legend.update(inspector);
       // The dropdowns follow the shader's variables and the chosen one's statements.
-      const now = JSON.stringify([inspector.list.map((v) => v.id), inspector.points().map((p) => p.text)]);
+      const now = JSON.stringify([
+        inspector.list.map((v) => v.id),
+        inspector.points().map((p) => p.text),
+        inspector.built?.variable.columns,
+      ]);
       if (now !== shownChoices) {
         shownChoices = now;
         panel()?.setChoices();
@@ -42,13 +46,21 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
   function choices(key) {
     if (key === 'inspect') {
       const list = inspector.list;
-      const entries = list.map((v) => [`${v.scope === 'global' ? v.kind : v.scope} · ${v.name} (${v.type})`, v.id]);
+      const stage = (v) => (v.stage === 'vertex' ? `${t('inspect_vertex')} · ` : '');
+      const entries = list.map((v) => [`${stage(v)}${v.scope === 'global' ? v.kind : v.scope} · ${v.name} (${v.type})`, v.id]);
       if (state.inspect && !list.some((v) => v.id === state.inspect)) entries.push([state.inspect, state.inspect]);
       return { [t('inspect_none')]: '', ...Object.fromEntries(entries) };
     }
     if (key === 'inspectAt') {
       const points = inspector.points();
       return { [t('inspect_last')]: 0, ...Object.fromEntries(points.map((p, i) => [`${i + 1}: ${p.text.slice(0, 48)}`, i + 1])) };
+    }
+    if (key === 'inspectColumn') {
+      const columns = inspector.built?.variable.columns || 4;
+      return {
+        ...Object.fromEntries(Array.from({ length: columns }, (_, k) => [t('inspect_column', { k }), k])),
+        [t('inspect_product')]: -1,
+      };
     }
     if (key === 'inspectIteration') {
       return { [t('inspect_every')]: -1, ...Object.fromEntries(Array.from({ length: ITERATIONS }, (_, k) => [String(k), k])) };

@@ -8,25 +8,36 @@
 import * as THREE from 'three';
 import { MODES, CLASSES } from './glsl.js';
 
-// The layer's inputs at a pixel, computed as the lessons' vertex shaders do (view space).
+// The layer's inputs at a pixel: in view space as the lessons' vertex shaders compute them
+// (tangent and bitangent as normalMapping's, by the upper 3x3 of the model-view matrix), and the
+// attributes themselves, interpolated, in the mesh's own space: with the model-view matrix they
+// give a float64 reference for whatever a vertex shader computes from them.
+const PARTS = ['position', 'normal', 'uv', 'tangent', 'bitangent', 'objectPosition', 'objectNormal', 'objectTangent', 'objectBitangent'];
 const INPUTS_VERTEX = `
-varying vec3 vLabPosition;
-varying vec3 vLabNormal;
-varying vec2 vLabUv;
+attribute vec3 tangent;
+attribute vec3 bitangent;
+varying vec3 vLab[${PARTS.length}];
 void main() {
   vec4 viewPosition = modelViewMatrix * vec4(position, 1.0);
   gl_Position = projectionMatrix * viewPosition;
-  vLabPosition = viewPosition.xyz;
-  vLabNormal = normalMatrix * normal;
-  vLabUv = uv;
+  vLab[0] = viewPosition.xyz;
+  vLab[1] = normalMatrix * normal;
+  vLab[2] = vec3(uv, 0.0);
+  vLab[3] = mat3(modelViewMatrix) * tangent;
+  vLab[4] = mat3(modelViewMatrix) * bitangent;
+  vLab[5] = position;
+  vLab[6] = normal;
+  vLab[7] = tangent;
+  vLab[8] = bitangent;
 }`;
 const INPUTS_FRAGMENT = `
 uniform int labInputsPart;
-varying vec3 vLabPosition;
-varying vec3 vLabNormal;
-varying vec2 vLabUv;
+varying vec3 vLab[${PARTS.length}];
 void main() {
-  vec3 value = labInputsPart == 0 ? vLabPosition : labInputsPart == 1 ? vLabNormal : vec3(vLabUv, 0.0);
+  vec3 value = vLab[0];
+${PARTS.slice(1)
+  .map((_, k) => `  if (labInputsPart == ${k + 1}) value = vLab[${k + 1}];`)
+  .join('\n')}
   gl_FragColor = vec4(value, 1.0);
 }`;
 
@@ -128,28 +139,58 @@ export function createPasses({ viewer, mesh }) {
       return { covered, reached, counts, min: covered && min <= max ? min : null, max: covered && min <= max ? max : null };
     },
     /**
-     * At CSS pixel (x, y) of the canvas: { covered, reached, value (4 floats), inputs: { position,
-     * normal, uv } } read from float targets; `material` may be null (inputs only).
+     * At CSS pixel (x, y) of the canvas: { covered, reached, value (4 floats), columns (of a
+     * matrix with `columns` columns: 4 floats each), inputs: { position, normal, uv, and on a
+     * mesh with tangents tangent and bitangent (view space); object: the attributes in the
+     * mesh's space; modelView: the matrix (column-major, float32) } } read from float targets;
+     * `material` may be null (inputs only).
      */
-    probe(material, x, y) {
+    probe(material, x, y, columns = 0) {
       const ratio = renderer.getPixelRatio();
       const eye = pixelCamera(Math.floor(x * ratio), Math.floor(y * ratio));
       const part = (p) => {
         inputs.uniforms.labInputsPart.value = p;
       };
       inputs.wireframe = mesh.material.wireframe;
-      const [position, normal, uv] = readPixel(inputs, eye, part, [0, 1, 2]);
-      const covered = position[3] === 1;
+      const tangents = Boolean(mesh.geometry.attributes.tangent && mesh.geometry.attributes.bitangent);
+      const parts = PARTS.map((name, k) => k).filter((k) => tangents || !/tangent/i.test(PARTS[k]));
+      const read = readPixel(inputs, eye, part, parts);
+      const at = Object.fromEntries(parts.map((k, i) => [PARTS[k], read[i].slice(0, PARTS[k] === 'uv' ? 2 : 3)]));
+      const covered = read[0][3] === 1;
+      const modelView = new THREE.Matrix4().multiplyMatrices(camera.matrixWorldInverse, mesh.matrixWorld);
       const found = {
         covered,
         reached: false,
         value: null,
-        inputs: covered ? { position: position.slice(0, 3), normal: normal.slice(0, 3), uv: uv.slice(0, 2) } : null,
+        inputs: covered
+          ? {
+              position: at.position,
+              normal: at.normal,
+              uv: at.uv,
+              ...(tangents ? { tangent: at.tangent, bitangent: at.bitangent } : {}),
+              object: Object.fromEntries(
+                Object.entries(at)
+                  .filter(([name]) => name.startsWith('object'))
+                  .map(([name, v]) => [name[6].toLowerCase() + name.slice(7), v]),
+              ),
+              modelView: Array.from(new Float32Array(modelView.elements)),
+            }
+          : null,
       };
       if (!material) return found;
+      const { uniforms } = material;
       const mode = (m) => {
-        material.uniforms.labInspectMode.value = m;
+        uniforms.labInspectMode.value = m;
       };
+      // A matrix: each column in turn, then the vector shown (the column chosen, or M·v).
+      const chosen = uniforms.labInspectColumn.value;
+      found.columns = [];
+      for (let k = 0; k < columns; k++) {
+        uniforms.labInspectColumn.value = k;
+        const [xyz, w] = readPixel(material, eye, mode, [MODES.xyz, MODES.w]);
+        found.columns.push([xyz[0], xyz[1], xyz[2], w[0]]);
+      }
+      uniforms.labInspectColumn.value = chosen;
       const [xyz, w] = readPixel(material, eye, mode, [MODES.xyz, MODES.w]);
       mode(MODES.colour);
       found.reached = xyz[3] === 1;

@@ -1,13 +1,16 @@
-// The variables of a fragment shader a student may doubt, read from its syntax tree
+// The variables of a shader a student may doubt, read from its syntax tree
 // (@shaderfrog/glsl-parser, parsed with includeLocation): the locals of each function and loop,
-// the function parameters, the varyings and the shader's own uniforms, each with the statements
-// that set it (a declaration with a value, an assignment `=`, `+=`, `.xy *=`, `++`). The handout's
+// the function parameters, the shader's own uniforms, and its inputs and outputs (in a fragment
+// shader the varyings it reads; in a vertex shader the attributes it reads and the varyings it
+// writes), each with the statements that set it (a declaration with a value, an assignment `=`,
+// `+=`, `.xy *=`, `++`). The handout's
 // debugging advice ("Consideraciones adicionales: Debugging") is to show such a value as colour;
 // js/inspector/instrument.js inserts the capture after one of these statements.
 // Pure: no DOM, so Node tests run it on the lessons' shaders.
 
-// Types the inspector can show: base type and number of components. Matrices, samplers and
-// structs have no colour of their own and are left out of the list.
+// Types the inspector can show: base type and number of components (of a column, for a matrix).
+// A matrix is shown one column at a time or applied to a vector (js/inspector/glsl.js); samplers
+// and structs have no colour of their own and are left out of the list.
 const TYPES = {
   float: ['float', 1],
   vec2: ['float', 2],
@@ -22,6 +25,16 @@ const TYPES = {
   bvec3: ['bool', 3],
   bvec4: ['bool', 4],
 };
+// matCxR has C columns of R rows (GLSL ES 3.00 section 4.1.6); matN is matNxN.
+const MATRICES = {};
+for (const c of [2, 3, 4]) {
+  for (const r of [2, 3, 4]) MATRICES[`mat${c}x${r}`] = { columns: c, rows: r };
+  MATRICES[`mat${c}`] = { columns: c, rows: c };
+}
+for (const [type, { rows }] of Object.entries(MATRICES)) TYPES[type] = ['float', rows];
+
+/** The prefix of a vertex shader variable's id: a colon is in no GLSL name, so no id clashes. */
+export const VERTEX_PREFIX = 'vertex:';
 
 const typeName = (specified) => specified?.specifier?.specifier?.token ?? specified?.specifier?.token ?? null;
 const qualifiersOf = (specified) => (specified?.qualifiers ?? []).map((q) => q.token ?? q.qualifier?.token).filter(Boolean);
@@ -56,16 +69,18 @@ function assigned(expression) {
 }
 
 /**
- * The variables of `ast` (parsed from `source`), in the order they are declared: [{ id, name,
- * type, base, size, kind ('uniform' | 'varying' | 'parameter' | 'loop index' | 'local'), scope
- * ('global', a function's name, or 'for' inside a loop), array (its length's text, or null), line,
- * points: [{ line, text, loop }] }]. A point is a place its value can be captured: after a
- * statement that sets it, or on entry (uniforms and varyings on entry to main, a parameter on
- * entry to its function, a loop index at the top of each iteration); `loop` is the index of the
- * innermost loop around it, when that loop declares one. Each point also holds `list` and `at`,
- * where in this tree a capture goes (js/inspector/instrument.js).
+ * The variables of `ast` (parsed from `source`, a `stage` shader), in the order they are
+ * declared: [{ id, name, type, base, size, columns (a matrix's, else 0), stage, kind ('uniform' |
+ * 'varying' | 'attribute' | 'output' | 'parameter' | 'loop index' | 'local'), scope ('global', a
+ * function's name, or 'for' inside a loop), array (its length's text, or null), line, points:
+ * [{ line, text, loop }] }]; a vertex shader's ids start with VERTEX_PREFIX. A point is a place
+ * its value can be captured: after a statement that sets it, or on entry (uniforms, varyings
+ * and attributes on entry to main, a parameter on entry to its function, a loop index at the top
+ * of each iteration); a vertex shader's outputs only after the statements that write them.
+ * `loop` is the index of the innermost loop around it, when that loop declares one. Each point
+ * also holds `list` and `at`, where in this tree a capture goes (js/inspector/instrument.js).
  */
-export function listVariables(ast, source) {
+export function listVariables(ast, source, stage = 'fragment') {
   const variables = [];
   const ids = new Map(); // id -> how many so far, so a second loop's `l` is 'for 2.l'
   const globals = [];
@@ -74,7 +89,7 @@ export function listVariables(ast, source) {
   function add(name, specified, { kind, scope, array = null, line }) {
     const type = typeName(specified);
     if (!TYPES[type]) return null;
-    const base = scope === 'global' ? name : `${scope}.${name}`;
+    const base = `${stage === 'vertex' ? VERTEX_PREFIX : ''}${scope === 'global' ? name : `${scope}.${name}`}`;
     const seen = ids.get(base) ?? 0;
     ids.set(base, seen + 1);
     const variable = {
@@ -83,6 +98,8 @@ export function listVariables(ast, source) {
       type,
       base: TYPES[type][0],
       size: TYPES[type][1],
+      columns: MATRICES[type]?.columns ?? 0,
+      stage,
       kind,
       scope,
       array,
@@ -93,18 +110,23 @@ export function listVariables(ast, source) {
     return variable;
   }
 
+  // A global's kind by its qualifiers; `in` and `out` are GLSL ES 3.00's words for attribute
+  // and varying in a vertex shader, for varying in a fragment shader.
+  function globalKind(qualifiers) {
+    if (qualifiers.includes('uniform')) return 'uniform';
+    if (stage === 'vertex') {
+      if (qualifiers.some((q) => q === 'attribute' || q === 'in')) return 'attribute';
+      if (qualifiers.some((q) => q === 'varying' || q === 'out')) return 'output';
+      return null;
+    }
+    return qualifiers.some((q) => q === 'varying' || q === 'in') ? 'varying' : null;
+  }
+
   function declare(list, blocks, context, statement) {
     const qualifiers = qualifiersOf(list.specified_type);
     for (const d of list.declarations ?? []) {
       const array = d.quantifier?.[0]?.expression ? textOf(source, d.quantifier[0].expression) : null;
-      const kind =
-        context.scope === 'global'
-          ? qualifiers.includes('uniform')
-            ? 'uniform'
-            : qualifiers.some((q) => q === 'varying' || q === 'in')
-              ? 'varying'
-              : null
-          : 'local';
+      const kind = context.scope === 'global' ? globalKind(qualifiers) : 'local';
       if (!kind || (qualifiers.includes('const') && context.scope === 'global')) continue;
       const variable = add(d.identifier.identifier, list.specified_type, {
         kind,
@@ -114,7 +136,8 @@ export function listVariables(ast, source) {
       });
       if (!variable) continue;
       blocks[blocks.length - 1].set(variable.name, variable);
-      if (kind !== 'local') globals.push(variable);
+      // An output holds nothing on entry: it is seen after the statements that write it.
+      if (kind !== 'local' && kind !== 'output') globals.push(variable);
       else if (d.initializer && statement) variable.points.push(point(statement, context, source));
     }
   }
@@ -223,7 +246,7 @@ export function listVariables(ast, source) {
     }
     block(body, blocks, { scope, loop: null });
   }
-  // Uniforms and varyings hold one value through the whole shader: read it on entry to main.
+  // Uniforms, varyings and attributes hold one value through the whole shader: read it on entry to main.
   if (mainBody) {
     for (const v of globals)
       v.points.push({ line: v.line, text: `${v.name} (on entry to main)`, loop: null, list: mainBody, at: 0, entry: true });
