@@ -17,7 +17,20 @@ import { launchFirefox, running } from '../../infra/firefox.js';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
-import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
+import {
+  PROBE_CASES,
+  PIXELS,
+  TIGHT,
+  light,
+  halfway,
+  nDotH,
+  probeAll,
+  coveredPixels,
+  worstDifference,
+  choiceOf,
+  rowName,
+} from '../harness/probe-float64.js';
+import { COLOURS } from '../../js/inspector/glsl.js';
 import { compareImages } from '../../lesson/metric.js';
 import { RESEARCH_PLUGIN } from '../../research/plugin.js';
 
@@ -170,7 +183,7 @@ test(
 // (tests/harness/probe-float64.js): llvmpipe computes in fp32 as SwiftShader does, so no wider
 // bound is needed (each subtest reports its largest difference). A wrong variable must fail
 // them by far: the rows of WRONG probe one variable against another's formula.
-const PROBED = ['phong.html', 'envMapping.html'];
+const PROBED = ['phong.html', 'envMapping.html', 'normalMapping.html'];
 const WRONG = [
   ['for.l', 0, halfway(0), 'h'],
   ['for.h', 0, light(0), 'l'],
@@ -183,9 +196,10 @@ for (const pagePath of PROBED) {
     try {
       const covered = await coveredPixels(opened.page);
       assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
-      for (const [variable, iteration, formula, tolerance] of probes) {
-        await t.test(`${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''}`, async (s) => {
-          const worst = worstDifference(await probeAll(opened.page, { variable, iteration }, covered), variable, formula);
+      for (const row of probes) {
+        const [variable, , formula, tolerance, , field] = row;
+        await t.test(rowName(row), async (s) => {
+          const worst = worstDifference(await probeAll(opened.page, choiceOf(row), covered), variable, formula, field);
           s.diagnostic(`largest relative difference ${worst.toExponential(2)} (limit ${tolerance})`);
           assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
         });
@@ -224,10 +238,11 @@ test('firefox: sqrt of a negative number on half the sphere shows the NaN colour
     assert.ok(counts.nan > 0.35 * covered && counts.nan < 0.65 * covered, `NaN on ${counts.nan} of ${covered} pixels, not about half`);
     assert.equal(counts.finite + counts.nan + counts.posInf + counts.negInf, reached);
     const png = decodePng(await screenshot(page));
-    let green = 0;
-    for (let i = 0; i < png.data.length; i += 4) if (png.data[i] === 0 && png.data[i + 1] === 255 && png.data[i + 2] === 0) green += 1;
+    const nan = COLOURS.nan.map((c) => Math.round(c * 255));
+    let shown = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (nan.every((c, k) => png.data[i + k] === c)) shown += 1;
     // The canvas is antialiased, the float target is not: the region's edge pixels blend.
-    assert.ok(Math.abs(green - counts.nan) < 0.05 * counts.nan, `${green} NaN-green pixels on screen, ${counts.nan} counted`);
+    assert.ok(Math.abs(shown - counts.nan) < 0.05 * counts.nan, `${shown} pixels of the NaN colour on screen, ${counts.nan} counted`);
     // The picture: the Inspect folder open and the others closed, the probe over the NaN half.
     await page.evaluate(() => {
       const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];

@@ -1,8 +1,10 @@
 // The float64 side of the inspector's probe checks (js/inspector/, README "Inspector"), shared by
 // tests/pages/inspector.test.js (Chromium) and tests/engines/firefox.test.js: the lesson's
 // quantities (handout §3: n, l, v, h, n·l, n·h, the Blinn-Phong sum I; the mirror direction r of
-// envMapping) evaluated in Node from the inputs lab.probe reports at a pixel (view-space position,
-// normal, uv) and the lights of lab.uniforms, and how far the probed value is from them.
+// envMapping; section 5: the vertex shader's view-space tangent and the fragment shader's
+// tangent-to-view matrix of normalMapping) evaluated in Node from the inputs lab.probe reports at
+// a pixel (view-space position, normal, uv; the mesh's own attributes and the model-view matrix)
+// and the lights of lab.uniforms, and how far the probed value is from them.
 import { add, sub, scale, dot, normalize } from '../../research/reference/vec3.js';
 import { srgbDecode } from '../../research/reference/color.js';
 
@@ -18,7 +20,8 @@ export const PIXELS = 20;
 export const TIGHT = 1e-6;
 export const POW = 3e-5;
 
-// Each takes q = { position, normal, uv, roughness, lights: [{ position, color }] }.
+// Each takes q = { position, normal, uv, object: { position, normal, tangent, bitangent },
+// modelView (16 numbers, column-major), roughness, lights: [{ position, color }] }.
 export const light = (k) => (q) => normalize(sub(q.lights[k].position, q.position));
 export const toCamera = (q) => normalize(scale(q.position, -1));
 export const fromCamera = (q) => normalize(q.position);
@@ -41,6 +44,22 @@ export function sum(q) {
   return I;
 }
 
+/** The model-view matrix times [x, y, z, w] (column-major, as GLSL's mat4 * vec4). */
+const modelViewTimes = (m, [x, y, z, w]) => [0, 1, 2, 3].map((r) => m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r] * w);
+/** The vertex shader's view-space position: modelViewMatrix * vec4(position, 1.0). */
+export const viewPosition = (q) => modelViewTimes(q.modelView, [...q.object.position, 1]);
+/** A direction along the surface in view space, as normalMapping's vertex shader: mat3(modelViewMatrix) * t. */
+const along = (name) => (q) => modelViewTimes(q.modelView, [...q.object[name], 0]).slice(0, 3);
+export const viewTangent = along('tangent');
+export const viewBitangent = along('bitangent');
+/** The tangent-to-view matrix by columns, normalize of each interpolated direction (section 5). */
+export const tangentToView = (q) => [normalize(viewTangent(q)), normalize(viewBitangent(q)), normalize(q.normal)];
+/** That matrix times (1, 2, 3): T + 2B + 3N, the product the inspector draws for a chosen vector. */
+export const tangentToViewTimes123 = (q) => {
+  const [T, B, N] = tangentToView(q);
+  return add(add(T, scale(B, 2)), scale(N, 3));
+};
+
 /** GLSL's reflect(v, n) of the view direction about the normal (envMapping's r). */
 export function mirror(q) {
   const v = normalize(q.position);
@@ -48,7 +67,9 @@ export function mirror(q) {
   return sub(v, scale(n, 2 * dot(n, v)));
 }
 
-// page -> its params and [variable, iteration, float64 value from the probe's inputs, tolerance]
+// page -> its params and [variable, iteration, float64 value from the probe's inputs, tolerance,
+// and optionally the rest of the choice (a matrix's column or vector), the probe's field compared
+// ('value', or 'shown': the vector a matrix draws)]
 export const PROBE_CASES = {
   'phong.html': {
     params: { texture: 'none' },
@@ -66,12 +87,18 @@ export const PROBE_CASES = {
     ],
   },
   'normalMapping.html': {
-    params: { texture: 'none' },
+    // A camera off the axes: the model-view matrix is a real rotation.
+    params: { texture: 'none', camera: '1.5,2,4' },
     probes: [
       ['main.N', -1, phongN, TIGHT],
       ['main.v', -1, toCamera, TIGHT],
       ['for.l', 0, light(0), TIGHT],
       ['for.h', 1, halfway(1), TIGHT],
+      ['main.tangentToView', -1, tangentToView, TIGHT],
+      ['main.tangentToView', -1, tangentToViewTimes123, TIGHT, { column: -1, vector: '1,2,3' }, 'shown'],
+      ['vertex:vTangent', -1, viewTangent, TIGHT],
+      ['vertex:vBitangent', -1, viewBitangent, TIGHT],
+      ['vertex:main.viewPosition', -1, viewPosition, TIGHT],
     ],
   },
   'envMapping.html': {
@@ -122,21 +149,37 @@ export async function coveredPixels(page, count = PIXELS) {
 
 const f32 = (v) => (Array.isArray(v) ? v.map(Math.fround) : Math.fround(v));
 
+/** How a test names a PROBE_CASES row: its variable, iteration and the rest of its choice. */
+export const rowName = ([variable, iteration, , , rest]) =>
+  `${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''}${rest ? ` ${JSON.stringify(rest)}` : ''}`;
+
+/** The choice of a PROBE_CASES row, as lab.inspect takes it. */
+export const choiceOf = ([variable, iteration, , , rest = {}]) => ({ variable, iteration, ...rest });
+
 /**
- * The largest difference between the probed values of `results` (probeAll's) and `formula` in
- * float64 from each probe's own inputs, relative to the expected value's largest component.
- * The lights go in as the float32 uniforms the GPU holds. Throws, naming `variable`, when a probe
- * is for another variable, was not reached, or has another number of components.
+ * The largest difference between the probed values of `results` (probeAll's; `field` of each
+ * probe) and `formula` in float64 from each probe's own inputs, relative to the expected value's
+ * largest component. The lights go in as the float32 uniforms the GPU holds. Throws, naming
+ * `variable`, when a probe is for another variable, was not reached, or has another number of
+ * components.
  */
-export function worstDifference(results, variable, formula) {
+export function worstDifference(results, variable, formula, field = 'value') {
   let worst = 0;
   for (const { probe, lights, roughness } of results) {
     if (probe.variable !== variable) throw new Error(`probe-float64: probed ${probe.variable}, expected ${variable}`);
     if (!probe.reached) throw new Error(`probe-float64: (${probe.x}, ${probe.y}): ${variable} not reached`);
-    const { position, normal, uv } = probe.inputs;
-    const q = { position, normal, uv, roughness, lights: lights.map((l) => ({ position: f32(l.position), color: f32(l.color) })) };
-    const expected = [formula(q)].flat();
-    const got = [probe.value].flat();
+    const { position, normal, uv, object, modelView } = probe.inputs;
+    const q = {
+      position,
+      normal,
+      uv,
+      object,
+      modelView,
+      roughness,
+      lights: lights.map((l) => ({ position: f32(l.position), color: f32(l.color) })),
+    };
+    const expected = [formula(q)].flat(2);
+    const got = [probe[field]].flat(2);
     if (got.length !== expected.length)
       throw new Error(`probe-float64: ${variable}: ${got.length} components, expected ${expected.length}`);
     const size = Math.max(...expected.map(Math.abs)) || 1;

@@ -15,8 +15,20 @@ import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, expectMatchesReference, exactDiffs } from '../harness/compare.js';
 import { madeBy } from '../harness/made-by.js';
 import { sub, length } from '../../research/reference/vec3.js';
-import { GRID, PIXELS, PROBE_CASES, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
+import {
+  GRID,
+  PIXELS,
+  PROBE_CASES,
+  TIGHT,
+  toCamera,
+  probeAll,
+  coveredPixels,
+  worstDifference,
+  choiceOf,
+  rowName,
+} from '../harness/probe-float64.js';
 import { POLL_MS } from '../../js/inspector/watch.js';
+import { COLOURS } from '../../js/inspector/glsl.js';
 
 let lab;
 const pages = new Map();
@@ -53,13 +65,14 @@ test('a page that does not inspect never loads the parser; the first lab.inspect
 });
 
 for (const [pagePath, { params, probes }] of Object.entries(PROBE_CASES)) {
-  for (const [variable, iteration, formula, tolerance] of probes) {
-    test(`${pagePath}: lab.probe of ${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''} = float64 formula at ${PIXELS} pixels`, async () => {
+  for (const row of probes) {
+    const [variable, , formula, tolerance, , field] = row;
+    test(`${pagePath}: lab.probe of ${rowName(row)} = float64 formula at ${PIXELS} pixels`, async () => {
       const { page } = await warm(pagePath);
       await page.evaluate((p) => window.lab.reset(p), params);
       const covered = await coveredPixels(page);
       assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
-      const worst = worstDifference(await probeAll(page, { variable, iteration }, covered), variable, formula);
+      const worst = worstDifference(await probeAll(page, choiceOf(row), covered), variable, formula, field);
       assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
     });
   }
@@ -112,10 +125,11 @@ test('phong.html: sqrt of a negative number on half the sphere shows the NaN col
   const { counts, covered } = report.survey;
   assert.ok(counts.nan > 0.35 * covered && counts.nan < 0.65 * covered, `NaN on ${counts.nan} of ${covered} pixels, not about half`);
   assert.equal(counts.finite + counts.nan + counts.posInf + counts.negInf, report.survey.reached);
-  let green = 0;
-  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] === 0 && png.data[i + 1] === 255 && png.data[i + 2] === 0) green += 1;
+  const nan = COLOURS.nan.map((c) => Math.round(c * 255));
+  let shown = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (nan.every((c, k) => png.data[i + k] === c)) shown += 1;
   // The canvas is antialiased, the float target is not: the region's edge pixels blend.
-  assert.ok(Math.abs(green - counts.nan) < 0.05 * counts.nan, `${green} NaN-green pixels on screen, ${counts.nan} counted`);
+  assert.ok(Math.abs(shown - counts.nan) < 0.05 * counts.nan, `${shown} pixels of the NaN colour on screen, ${counts.nan} counted`);
 });
 
 test("phong.html: the inspector's compile errors are its own, never lab.shaderErrors, and the lesson is drawn", async () => {
@@ -133,6 +147,86 @@ test("phong.html: the inspector's compile errors are its own, never lab.shaderEr
   await page.evaluate(() => window.lab.inspect(null));
 });
 
+test("normalMapping.html: its matrices and its vertex shader's locals and outputs are listed by what the shaders declare, and shown", async () => {
+  const { page } = await warm('normalMapping.html');
+  await page.evaluate(() => window.lab.reset({ texture: 'none', camera: '1.5,2,4' }));
+  const { variables } = await page.evaluate(() => window.lab.inspect());
+  const matrices = variables.filter((v) => v.stage === 'fragment' && /^mat/.test(v.type));
+  assert.deepEqual(
+    matrices.map((v) => [v.id, v.type, v.columns, v.kind]),
+    [['main.tangentToView', 'mat3', 3, 'local']],
+  );
+  const vertex = variables.filter((v) => v.stage === 'vertex');
+  assert.deepEqual(
+    vertex.map((v) => [v.id, v.kind, v.points.length]),
+    [
+      ['vertex:tangent', 'attribute', 1],
+      ['vertex:bitangent', 'attribute', 1],
+      ['vertex:vPosition', 'output', 1],
+      ['vertex:vNormal', 'output', 1],
+      ['vertex:vTangent', 'output', 1],
+      ['vertex:vBitangent', 'output', 1],
+      ['vertex:vUv', 'output', 1],
+      ['vertex:main.viewPosition', 'local', 1],
+    ],
+  );
+  // Each column of the matrix is its own picture; column 2 and the matrix times (0, 0, 1) are N.
+  const pictures = [];
+  for (const choice of [0, 1, 2, -1].map((column) => ({ variable: 'main.tangentToView', column, vector: '0,0,1' }))) {
+    const report = await page.evaluate((c) => window.lab.inspect(c), choice);
+    assert.deepEqual([report.error, report.survey.reached], [null, report.survey.covered], JSON.stringify(choice));
+    pictures.push(await screenshot(page));
+  }
+  assert.ok(!pictures[0].equals(pictures[1]) && !pictures[1].equals(pictures[2]), 'the columns look the same');
+  assert.ok(pictures[2].equals(pictures[3]), 'the matrix times (0, 0, 1) is not its third column');
+  // The vertex shader's tangent, carried by a varying of the inspector's, is what the fragment
+  // shader receives in its own vTangent.
+  const pixels = GRID.slice(16, 33);
+  const [carried, received] = [await probeAll(page, 'vertex:vTangent', pixels), await probeAll(page, 'vTangent', pixels)];
+  let compared = 0;
+  for (let i = 0; i < pixels.length; i++) {
+    if (!carried[i].probe.covered) continue;
+    compared += 1;
+    const apart = Math.max(...carried[i].probe.value.map((c, k) => Math.abs(c - received[i].probe.value[k])));
+    assert.ok(apart <= TIGHT, `(${pixels[i]}): the carried tangent is ${apart} from the varying`);
+  }
+  assert.ok(compared > 10, `only ${compared} pixels on the mesh`);
+  await page.evaluate(() => window.lab.inspect(null));
+});
+
+test('phong.html: a capture before an early return of main is still drawn where that return ran', async () => {
+  const { page } = await warm('phong.html');
+  await page.evaluate(() => window.lab.reset({ texture: 'none' }));
+  const found = await page.evaluate(async () => {
+    const vertex = document.getElementById('vertexShader').textContent;
+    const fragment = document.getElementById('fragmentShader').textContent;
+    // The left half of the canvas ends main early, in a block and in a bare if.
+    const early = fragment.replace(
+      'vec3 v = normalize(-vPosition);',
+      'vec3 v = normalize(-vPosition);\n  if (gl_FragCoord.x < 200.0) { gl_FragColor = vec4(1.0); return; }\n  if (gl_FragCoord.x < 256.0) return;',
+    );
+    await window.lab.setShaders({ vertex, fragment: early });
+    const report = await window.lab.inspect('main.v');
+    const probes = [];
+    for (const x of [190, 230, 290]) probes.push(await window.lab.probe(x, 256));
+    return { error: report.error, survey: report.survey, probes, shaderErrors: window.lab.shaderErrors.length };
+  });
+  await page.evaluate(async () => {
+    await window.lab.inspect(null);
+    await window.lab.setShaders({
+      vertex: document.getElementById('vertexShader').textContent,
+      fragment: document.getElementById('fragmentShader').textContent,
+    });
+  });
+  assert.deepEqual([found.error, found.shaderErrors], [null, 0]);
+  assert.equal(found.survey.reached, found.survey.covered, 'pixels that returned early show as not reached');
+  for (const probe of found.probes) {
+    assert.ok(probe.reached, `(${probe.x}, ${probe.y}) not reached`);
+    const worst = worstDifference([{ probe, lights: [], roughness: null }], 'main.v', toCamera);
+    assert.ok(worst <= TIGHT, `(${probe.x}, ${probe.y}): main.v off by ${worst.toExponential(2)}`);
+  }
+});
+
 const { SCENES: PHONG } = await import('./scenes/phong.js');
 const REFERENCES = {
   'simpleTexture.html': 'earth-default',
@@ -140,7 +234,13 @@ const REFERENCES = {
   'envMapping.html': 'default',
   'normalMapping.html': 'default',
 };
-const VARIABLE = { 'simpleTexture.html': 'vUv', 'phong.html': 'main.I', 'envMapping.html': 'main.r', 'normalMapping.html': 'main.n' };
+// Each inspected in turn; normalMapping's also by its matrix and its vertex shader's tangent.
+const VARIABLES = {
+  'simpleTexture.html': ['vUv'],
+  'phong.html': ['main.I'],
+  'envMapping.html': ['main.r'],
+  'normalMapping.html': ['main.n', { variable: 'main.tangentToView', column: -1, vector: '0,0,1' }, 'vertex:vTangent'],
+};
 for (const [pagePath, name] of Object.entries(REFERENCES)) {
   test(`${pagePath}: inspection off gives the reference image ${name} back, byte for byte`, async () => {
     const { page } = await warm(pagePath);
@@ -149,9 +249,15 @@ for (const [pagePath, name] of Object.entries(REFERENCES)) {
     const scene = SCENES.find((s) => s.name === name);
     await page.evaluate((p) => window.lab.reset(p), Object.fromEntries(Object.entries(scene.params).map(([k, v]) => [k, String(v)])));
     const before = await screenshot(page);
-    await page.evaluate((v) => window.lab.inspect(v), VARIABLE[pagePath]);
-    const inspected = await screenshot(page);
-    assert.ok(exactDiffs(decodePng(inspected), decodePng(before)).differing > 1000, 'inspecting did not change the picture');
+    for (const variable of VARIABLES[pagePath]) {
+      const { error } = await page.evaluate((v) => window.lab.inspect(v), variable);
+      assert.equal(error, null, JSON.stringify(variable));
+      const inspected = await screenshot(page);
+      assert.ok(
+        exactDiffs(decodePng(inspected), decodePng(before)).differing > 1000,
+        `inspecting ${JSON.stringify(variable)} did not change the picture`,
+      );
+    }
     await page.evaluate(() => window.lab.inspect(null));
     const after = await screenshot(page);
     assert.ok(after.equals(before), "the picture after inspection is not the lesson's");
@@ -167,7 +273,7 @@ for (const [pagePath, name] of Object.entries(REFERENCES)) {
 test('watching the file: saving a copy of phong.html reloads its shaders within 2 s, camera and controls kept', async () => {
   // A copy served from a temporary root: the repository's page is never written.
   const root = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-watch-'));
-  for (const dir of ['js', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
+  for (const dir of ['js', 'data', 'handin', 'lesson', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
   const file = path.join(root, 'phong.html');
   const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
   fs.writeFileSync(file, html);

@@ -11,10 +11,11 @@ import { describeVariables } from '../../js/inspector/variables.js';
 import { showOf, scaleOf, valueOf } from '../../js/inspector/choice.js';
 import { SHOWS, MARK } from '../../js/inspector/glsl.js';
 
-const fragmentOf = (page) =>
-  /<script type="x-shader\/x-fragment" id="fragmentShader">([\s\S]*?)<\/script>/.exec(
+const shaderOf = (page, stage) =>
+  new RegExp(`<script type="x-shader/x-${stage}" id="${stage}Shader">([\\s\\S]*?)</script>`).exec(
     fs.readFileSync(new URL(`../../${page}.html`, import.meta.url), 'utf8'),
   )[1];
+const fragmentOf = (page) => shaderOf(page, 'fragment');
 
 // page -> variables that must be listed, with [kind, number of statements that set them]
 const LISTED = {
@@ -30,7 +31,13 @@ const LISTED = {
     vNormal: ['varying', 1],
   },
   envMapping: { 'main.color': ['local', 2], 'main.r': ['local', 1] },
-  normalMapping: { 'main.nTangent': ['local', 3], 'main.N': ['local', 1], 'for.h': ['local', 1] },
+  normalMapping: { 'main.nTangent': ['local', 3], 'main.N': ['local', 1], 'for.h': ['local', 1], 'main.tangentToView': ['local', 1] },
+};
+// page -> its vertex shader's variables, with [kind, number of statements that set them]
+const VERTEX_LISTED = {
+  simpleTexture: { 'vertex:vUv': ['output', 1] },
+  phong: { 'vertex:vNormal': ['output', 1], 'vertex:main.viewPosition': ['local', 1] },
+  normalMapping: { 'vertex:tangent': ['attribute', 1], 'vertex:vTangent': ['output', 1], 'vertex:vBitangent': ['output', 1] },
 };
 test('a statement is labelled by its own text, without the comments and blank lines after it', () => {
   const source = 'void main() {\n  float a = 1.0;\n  // TODO: more\n  /* a note */\n\n  a += 2.0; // why\n  gl_FragColor = vec4(a);\n}\n';
@@ -49,9 +56,92 @@ for (const [page, expected] of Object.entries(LISTED)) {
       assert.ok(v, `${id} not listed (listed: ${list.map((x) => x.id).join(', ')})`);
       assert.deepEqual([v.kind, v.points.length], [kind, points], id);
     }
-    assert.ok(!list.some((v) => /sampler|mat/.test(v.type)), 'samplers and matrices have no colour');
+    assert.ok(!list.some((v) => /sampler/.test(v.type)), 'samplers have no colour');
+    assert.ok(list.every((v) => v.stage === 'fragment' && v.columns === (/^mat/.test(v.type) ? Number(v.type[3]) : 0)));
   });
 }
+
+for (const [page, expected] of Object.entries(VERTEX_LISTED)) {
+  test(`${page}: the vertex shader's locals, attributes and outputs, outputs only after the statements that write them`, () => {
+    const list = describeVariables(analyse(parser, shaderOf(page, 'vertex'), 'vertex').variables);
+    for (const [id, [kind, points]] of Object.entries(expected)) {
+      const v = list.find((x) => x.id === id);
+      assert.ok(v, `${id} not listed (listed: ${list.map((x) => x.id).join(', ')})`);
+      assert.deepEqual([v.kind, v.points.length, v.stage], [kind, points, 'vertex'], id);
+      assert.equal(
+        v.points.some((p) => p.entry),
+        kind !== 'output' && kind !== 'local',
+        id,
+      );
+    }
+  });
+}
+
+test('matrices of every shape are listed with their columns, and shown by column or times a vector', () => {
+  const source =
+    'uniform mat4 m4;\nvoid main() {\n  mat2x3 a = mat2x3(1.0);\n  mat3 b = mat3(2.0);\n  gl_FragColor = vec4(a * vec2(1.0), b[0].x) + m4[0];\n}\n';
+  const list = describeVariables(analyse(parser, source).variables);
+  assert.deepEqual(
+    list.map((v) => [v.id, v.type, v.size, v.columns]),
+    [
+      ['m4', 'mat4', 4, 4],
+      ['main.a', 'mat2x3', 3, 2],
+      ['main.b', 'mat3', 3, 3],
+    ],
+  );
+  const { source: copy } = instrument(parser, source, { variable: 'main.a' });
+  assert.match(copy, /mat2x3 a = mat2x3\(1\.0\);\s*labInspectValue = labInspectMatrix\(a\);/);
+  assert.match(
+    copy,
+    /vec4 labInspectMatrix\(mat2x3 m\) \{\s*if \(labInspectColumn == 0\) return vec4\(m\[0\], 0\.0\);\s*if \(labInspectColumn == 1\) return vec4\(m\[1\], 0\.0\);\s*return vec4\(m \* labInspectVector\.xy, 0\.0\);\s*\}/,
+  );
+  assert.match(instrument(parser, source, { variable: 'm4' }).source, /return vec4\(m \* labInspectVector\);/);
+});
+
+test('normalMapping: a vertex shader variable is captured in a copy of the vertex shader and carried to the picture by a varying', () => {
+  const sources = { vertex: shaderOf('normalMapping', 'vertex'), fragment: fragmentOf('normalMapping') };
+  const made = instrument(parser, sources, { variable: 'vertex:vTangent' });
+  assert.equal(made.variable.stage, 'vertex');
+  assert.match(made.vertex, /varying vec4 labInspectCarried;\s*varying float labInspectCarriedHit;/);
+  assert.match(made.vertex, /void main\(\) \{\s*labInspectCarried = vec4\(0\.0\); labInspectCarriedHit = 0\.0;/);
+  assert.match(
+    made.vertex,
+    /vTangent = mat3\(modelViewMatrix\) \* tangent;\s*labInspectCarried = vec4\(vTangent, 0\.0\); labInspectCarriedHit = 1\.0;/,
+  );
+  assert.match(made.source, /labInspectValue = labInspectCarried;\s*labInspectHit = labInspectCarriedHit > 0\.9999;/);
+  // A name the fragment shader also has is the fragment shader's; the prefix names the vertex's.
+  assert.equal(instrument(parser, sources, { variable: 'vTangent' }).vertex, null);
+  assert.equal(instrument(parser, sources, { variable: 'viewPosition' }).variable.id, 'vertex:main.viewPosition');
+  // The fragment-only form (a string) never reads a vertex shader.
+  assert.throws(
+    () => instrument(parser, sources.fragment, { variable: 'vertex:vTangent' }),
+    /the fragment shader has no variable 'vertex:vTangent'/,
+  );
+});
+
+test('every return of main writes the captured value first, in a block, a bare if, an else and a loop', () => {
+  const source = [
+    'void main() {',
+    '  float a = 1.0;',
+    '  if (a > 2.0) return;',
+    '  else if (a > 1.5) { gl_FragColor = vec4(0.0); return; }',
+    '  else return;',
+    '  for (int i = 0; i < 2; i++) return;',
+    '  gl_FragColor = vec4(a);',
+    '}',
+    'float f() { return 1.0; }',
+    '',
+  ].join('\n');
+  const { source: copy } = instrument(parser, source, { variable: 'main.a' });
+  const output = 'gl_FragColor = labInspectOutput(labInspectValue, labInspectHit);';
+  const main = copy.slice(copy.indexOf('void main'), copy.indexOf('float f()'));
+  // Four returns and the end of main.
+  assert.equal(main.split(output).length - 1, 5, main);
+  assert.equal(main.split('return;').length - 1, 4);
+  for (const text of main.split('return;').slice(0, -1))
+    assert.ok(text.trimEnd().endsWith(output), `a return without the output before it: ${text}`);
+  assert.match(copy, /float f\(\) \{ return 1\.0; \}/);
+});
 
 test("the lessons' fragment shaders round-trip byte for byte through the parser", () => {
   for (const page of Object.keys(LISTED))
