@@ -227,6 +227,36 @@ test('phong.html: a capture before an early return of main is still drawn where 
   }
 });
 
+// The matrix picture of README "Inspector": normalMapping's tangent-to-view matrix applied to
+// (0, 0, 1), which gives the normal N, with the Inspect folder open and the probe listing the
+// matrix by columns, in Spanish. UPDATE=1 writes it to docs/inspector-matrix-es.png, otherwise to
+// tests/output/pages/.
+test('normalMapping.html: the picture of a matrix inspected, with its columns probed', async () => {
+  const opened = await openPage(lab, 'normalMapping.html', { lang: 'es', ui: 1, size: '1024x768', camera: '0.9,1.2,2.4' });
+  try {
+    const { page } = opened;
+    const report = await page.evaluate(() => window.lab.inspect({ variable: 'main.tangentToView', column: -1, vector: '0,0,1' }));
+    assert.equal(report.error, null);
+    await page.evaluate(() => {
+      const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];
+      for (const element of document.querySelectorAll('*')) {
+        if (element.children.length === 0 && titles.includes(element.textContent.trim())) element.click();
+      }
+    });
+    // lil-gui animates a folder opening or closing under its class lil-transition.
+    await page.waitForFunction(() => !document.querySelector('.lil-transition'), { timeout: 5000 });
+    await page.mouse.move(540, 360);
+    await page.waitForFunction(() => document.body.innerText.includes('main.tangentToView = '), { timeout: 5000 });
+    const text = await page.evaluate(() => document.querySelector('.lab-inspect').innerText);
+    assert.match(text, /\[0\] \(.*\)\n\s*\[1\] \(.*\)\n\s*\[2\] \(.*\)\n\s*dibujado: \(/);
+    const file = path.join(REPO_ROOT, process.env.UPDATE ? 'docs' : 'tests/output/pages', 'inspector-matrix-es.png');
+    fs.mkdirSync(path.dirname(file), { recursive: true });
+    await page.screenshot({ path: file });
+  } finally {
+    await opened.close();
+  }
+});
+
 const { SCENES: PHONG } = await import('./scenes/phong.js');
 const REFERENCES = {
   'simpleTexture.html': 'earth-default',
