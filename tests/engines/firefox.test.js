@@ -24,6 +24,7 @@ import {
   light,
   halfway,
   nDotH,
+  tangentToView,
   probeAll,
   coveredPixels,
   worstDifference,
@@ -184,11 +185,22 @@ test(
 // bound is needed (each subtest reports its largest difference). A wrong variable must fail
 // them by far: the rows of WRONG probe one variable against another's formula.
 const PROBED = ['phong.html', 'envMapping.html', 'normalMapping.html'];
-const WRONG = [
-  ['for.l', 0, halfway(0), 'h'],
-  ['for.h', 0, light(0), 'l'],
-  ['for.nDotL', 0, nDotH(0), 'n·h'],
-];
+// A matrix read by rows instead of columns, and a tangent left in the mesh's space, must fail too.
+const transposed = (q) => {
+  const m = tangentToView(q);
+  return [0, 1, 2].map((r) => m.map((column) => column[r]));
+};
+const WRONG = {
+  'phong.html': [
+    ['for.l', 0, halfway(0), 'h'],
+    ['for.h', 0, light(0), 'l'],
+    ['for.nDotL', 0, nDotH(0), 'n·h'],
+  ],
+  'normalMapping.html': [
+    ['main.tangentToView', -1, transposed, 'matrix by rows'],
+    ['vertex:vTangent', -1, (q) => q.object.tangent, "tangent in the mesh's space"],
+  ],
+};
 for (const pagePath of PROBED) {
   const { params, probes } = PROBE_CASES[pagePath];
   test(`firefox: ${pagePath}: lab.probe = the float64 formula at ${PIXELS} pixels, for each variable`, { skip: noFirefox }, async (t) => {
@@ -204,8 +216,7 @@ for (const pagePath of PROBED) {
           assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
         });
       }
-      if (pagePath !== 'phong.html') return;
-      for (const [variable, iteration, formula, against] of WRONG) {
+      for (const [variable, iteration, formula, against] of WRONG[pagePath] ?? []) {
         await t.test(`${variable} against the float64 ${against} fails the bound`, async (s) => {
           const worst = worstDifference(await probeAll(opened.page, { variable, iteration }, covered), variable, formula);
           s.diagnostic(`largest relative difference ${worst.toExponential(2)}`);
