@@ -227,35 +227,55 @@ test('phong.html: a capture before an early return of main is still drawn where 
   }
 });
 
-// The matrix picture of README "Inspector": normalMapping's tangent-to-view matrix applied to
-// (0, 0, 1), which gives the normal N, with the Inspect folder open and the probe listing the
-// matrix by columns, in Spanish. UPDATE=1 writes it to docs/inspector-matrix-es.png, otherwise to
+// The pictures of README "Inspector", in Spanish, with the Inspect folder open and the probe
+// under the pointer: a float of a loop at one iteration (phong's n·l of light 0), and
+// normalMapping's tangent-to-view matrix applied to (0, 0, 1), which gives the normal N, with the
+// probe listing the matrix by columns. UPDATE=1 writes them to docs/, otherwise to
 // tests/output/pages/.
-test('normalMapping.html: the picture of a matrix inspected, with its columns probed', async () => {
-  const opened = await openPage(lab, 'normalMapping.html', { lang: 'es', ui: 1, size: '1024x768', camera: '0.9,1.2,2.4' });
-  try {
-    const { page } = opened;
-    const report = await page.evaluate(() => window.lab.inspect({ variable: 'main.tangentToView', column: -1, vector: '0,0,1' }));
-    assert.equal(report.error, null);
-    await page.evaluate(() => {
-      const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];
-      for (const element of document.querySelectorAll('*')) {
-        if (element.children.length === 0 && titles.includes(element.textContent.trim())) element.click();
-      }
-    });
-    // lil-gui animates a folder opening or closing under its class lil-transition.
-    await page.waitForFunction(() => !document.querySelector('.lil-transition'), { timeout: 5000 });
-    await page.mouse.move(540, 360);
-    await page.waitForFunction(() => document.body.innerText.includes('main.tangentToView = '), { timeout: 5000 });
-    const text = await page.evaluate(() => document.querySelector('.lab-inspect').innerText);
-    assert.match(text, /\[0\] \(.*\)\n\s*\[1\] \(.*\)\n\s*\[2\] \(.*\)\n\s*dibujado: \(/);
-    const file = path.join(REPO_ROOT, process.env.UPDATE ? 'docs' : 'tests/output/pages', 'inspector-matrix-es.png');
-    fs.mkdirSync(path.dirname(file), { recursive: true });
-    await page.screenshot({ path: file });
-  } finally {
-    await opened.close();
-  }
-});
+const PICTURES = [
+  {
+    file: 'inspector-es.png',
+    page: 'phong.html',
+    params: { texture: 'none', camera: '0,0,2.5' },
+    choice: { variable: 'for.nDotL', iteration: 0 },
+    pointer: [620, 470],
+    shows: /for\.nDotL = \d/,
+  },
+  {
+    file: 'inspector-matrix-es.png',
+    page: 'normalMapping.html',
+    params: { camera: '0.9,1.2,2.4' },
+    choice: { variable: 'main.tangentToView', column: -1, vector: '0,0,1' },
+    pointer: [540, 360],
+    shows: /main\.tangentToView = \n\s*\[0\] \(.*\)\n\s*\[1\] \(.*\)\n\s*\[2\] \(.*\)\n\s*dibujado: \(/,
+  },
+];
+for (const { file, page: pagePath, params, choice, pointer, shows } of PICTURES) {
+  test(`${pagePath}: the picture ${file} of ${choice.variable} inspected, probed under the pointer`, async () => {
+    const opened = await openPage(lab, pagePath, { lang: 'es', ui: 1, size: '1024x768', ...params });
+    try {
+      const { page } = opened;
+      const report = await page.evaluate((c) => window.lab.inspect(c), choice);
+      assert.equal(report.error, null);
+      await page.evaluate(() => {
+        const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];
+        for (const element of document.querySelectorAll('*')) {
+          if (element.children.length === 0 && titles.includes(element.textContent.trim())) element.click();
+        }
+      });
+      // lil-gui animates a folder opening or closing under its class lil-transition.
+      await page.waitForFunction(() => !document.querySelector('.lil-transition'), { timeout: 5000 });
+      await page.mouse.move(...pointer);
+      await page.waitForFunction(() => document.querySelector('.lab-inspect-probe'), { timeout: 5000 });
+      assert.match(await page.evaluate(() => document.querySelector('.lab-inspect').innerText), shows);
+      const out = path.join(REPO_ROOT, process.env.UPDATE ? 'docs' : 'tests/output/pages', file);
+      fs.mkdirSync(path.dirname(out), { recursive: true });
+      await page.screenshot({ path: out });
+    } finally {
+      await opened.close();
+    }
+  });
+}
 
 const { SCENES: PHONG } = await import('./scenes/phong.js');
 const REFERENCES = {

@@ -8,7 +8,8 @@ import fs from 'node:fs';
 import * as parser from '@shaderfrog/glsl-parser';
 import { analyse, instrument } from '../../js/inspector/instrument.js';
 import { describeVariables } from '../../js/inspector/variables.js';
-import { showOf, scaleOf, valueOf } from '../../js/inspector/choice.js';
+import { showOf, scaleOf, valueOf, vectorOf } from '../../js/inspector/choice.js';
+import { KEYS } from '../../js/keys.js';
 import { SHOWS, MARK } from '../../js/inspector/glsl.js';
 
 const shaderOf = (page, stage) =>
@@ -207,4 +208,13 @@ test('a component the variable does not have is an error; the scale and the prob
   assert.deepEqual(valueOf({ base: 'float', size: 3 }, [1, 2, 3, 0]), [1, 2, 3]);
   assert.equal(valueOf({ base: 'bool', size: 1 }, [1, 0, 0, 0]), true);
   assert.equal(valueOf({ base: 'int', size: 1 }, [2.0000002, 0, 0, 0]), 2);
+});
+
+test('the vector a matrix is applied to: one to four numbers, the missing ones 0', () => {
+  assert.deepEqual(vectorOf('0,0,1'), [0, 0, 1, 0]);
+  assert.deepEqual(vectorOf(' 1, -2.5e-1 ,3,4'), [1, -0.25, 3, 4]);
+  assert.deepEqual(vectorOf('2'), [2, 0, 0, 0]);
+  const { check } = KEYS.inspectVector;
+  for (const ok of ['0,0,1', '1', '1,2,3,4', ' -1.5 , 2e3 ']) assert.ok(check(ok), ok);
+  for (const bad of ['', '1,,2', 'a,b', '1,2,3,4,5', '0,0,Infinity']) assert.ok(!check(bad), bad);
 });
