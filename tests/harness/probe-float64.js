@@ -1,5 +1,5 @@
-// The float64 side of the inspector's probe checks (js/inspector/, README "Inspector"), shared by
-// tests/pages/inspector.test.js (Chromium) and tests/engines/firefox.test.js: the lesson's
+// The float64 side of the inspector's probe checks (README "Inspector"), shared by the
+// inspector's page tests in Chromium and the Firefox engine tests: the lesson's
 // quantities (handout §3: n, l, v, h, n·l, n·h, the Blinn-Phong sum I; the mirror direction r of
 // envMapping; section 5: the vertex shader's view-space tangent and the fragment shader's
 // tangent-to-view matrix of normalMapping) evaluated in Node from the inputs lab.probe reports at
