@@ -17,8 +17,8 @@ export const CLASSES = ['finite', 'nan', 'posInf', 'negInf'];
 // The colours as drawn: bytes of the canvas (the renderer does not convert: js/viewer.js).
 // NaN, +Inf, -Inf and the two ends of the signed scale are at least 30 apart in CIEDE2000, every
 // pair, for normal vision and for protanopes, deuteranopes and tritanopes (Machado et al. 2009,
-// severity 1; tests/unit/colour-vision.test.js): -Inf a deep blue past the scale's blue end, +Inf
-// white past its orange end, NaN a brick red off both. "Not reached" is a grey checker.
+// severity 1; the colour-vision unit test measures it): -Inf a deep blue past the scale's blue
+// end, +Inf white past its orange end, NaN a brick red off both. "Not reached" is a grey checker.
 const BYTES = {
   nan: [169, 51, 0],
   posInf: [255, 255, 255],

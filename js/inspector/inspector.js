@@ -1,7 +1,7 @@
 // "Inspect any variable": the handout's debugging advice ("Consideraciones adicionales:
 // Debugging": show the values you doubt as colour) for the student's own variables. The page's
 // shaders are parsed (lazily: the parser is loaded the first time the inspector is used), a copy
-// captures the chosen variable (js/inspector/instrument.js: of the fragment shader, or of the
+// captures the chosen variable (instrument(): of the fragment shader, or of the
 // vertex shader with a fragment shader that draws what it carries), and the mesh wears that copy
 // instead of the lesson material while a variable is chosen. The copy's compile errors are the
 // inspector's: they never reach lab.shaderErrors. With no variable chosen nothing of this runs,

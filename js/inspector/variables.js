@@ -9,7 +9,7 @@
 // Pure: no DOM, so Node tests run it on the lessons' shaders.
 
 // Types the inspector can show: base type and number of components (of a column, for a matrix).
-// A matrix is shown one column at a time or applied to a vector (js/inspector/glsl.js); samplers
+// A matrix is shown one column at a time or applied to a vector (matrixFunction()); samplers
 // and structs have no colour of their own and are left out of the list.
 const TYPES = {
   float: ['float', 1],
