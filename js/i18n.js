@@ -93,13 +93,17 @@ const STRINGS = {
     inspect_probeMiss: '({x}, {y}): not on the mesh',
     inspect_statement: 'line {line}: {text}',
     inspectError_unreadable:
-      'The inspector could not read the fragment shader (line {line}): {message}. Fix the shader (Reload) or choose no variable.',
+      'The inspector could not read the {stage} shader (line {line}): {message}. Fix the shader (Reload) or choose no variable.',
     inspectError_unreadableNoLine:
-      'The inspector could not read the fragment shader: {message}. Fix the shader (Reload) or choose no variable.',
-    inspectError_noVariable: "The fragment shader has no variable '{name}' to show; choose one of: {list}.",
-    inspectError_noMain: 'The fragment shader has no main(); add one.',
+      'The inspector could not read the {stage} shader: {message}. Fix the shader (Reload) or choose no variable.',
+    inspectError_noVariable: "The shaders have no variable '{name}' to show; choose one of: {list}.",
+    inspectError_noMain: 'The {stage} shader has no main(); add one.',
     inspectError_noComponent: '{name} is a {type}: it has no .{as}; choose another component.',
     inspectError_copyFailed: 'The copy of your shader with the capture did not compile: {log}',
+    inspect_drawn: 'drawn:',
+    inspect_vertex: 'vertex shader',
+    inspect_column: 'column {k}',
+    inspect_product: 'matrix · vector',
     watchFile: 'Watching the file needs the page served over HTTP (npm start or python3 -m http.server), not opened as a file://.',
   },
   es: {
@@ -194,13 +198,17 @@ const STRINGS = {
     inspect_probeMiss: '({x}, {y}): fuera de la malla',
     inspect_statement: 'línea {line}: {text}',
     inspectError_unreadable:
-      'El inspector no ha podido leer el fragment shader (línea {line}): {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
+      'El inspector no ha podido leer el {stage} shader (línea {line}): {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
     inspectError_unreadableNoLine:
-      'El inspector no ha podido leer el fragment shader: {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
-    inspectError_noVariable: "El fragment shader no tiene ninguna variable '{name}' que mostrar; elige una de: {list}.",
-    inspectError_noMain: 'El fragment shader no tiene main(); añade una.',
+      'El inspector no ha podido leer el {stage} shader: {message}. Corrige el shader (Recargar) o no elijas ninguna variable.',
+    inspectError_noVariable: "Los shaders no tienen ninguna variable '{name}' que mostrar; elige una de: {list}.",
+    inspectError_noMain: 'El {stage} shader no tiene main(); añade una.',
     inspectError_noComponent: '{name} es un {type}: no tiene .{as}; elige otra componente.',
     inspectError_copyFailed: 'La copia de tu shader con la captura no ha compilado: {log}',
+    inspect_drawn: 'dibujado:',
+    inspect_vertex: 'vertex shader',
+    inspect_column: 'columna {k}',
+    inspect_product: 'matriz · vector',
     watchFile: 'Para vigilar el fichero la página debe servirse por HTTP (npm start o python3 -m http.server), no abrirse como file://.',
   },
 };
