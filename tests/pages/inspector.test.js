@@ -466,7 +466,7 @@ test('phong.html in Spanish: the inspector speaks Spanish with HTML lines; the i
   try {
     await page.waitForFunction(() => document.querySelector('.lab-inspect-error'), { timeout: 5000 });
     const missing = await page.evaluate(() => document.querySelector('.lab-inspect-error').textContent);
-    assert.match(missing, /^El fragment shader no tiene ninguna variable 'TBN' que mostrar; elige una de: .*main\.v/);
+    assert.match(missing, /^Los shaders no tienen ninguna variable 'TBN' que mostrar; elige una de: .*main\.v.*vertex:main\.viewPosition/);
     await page.evaluate(() => window.lab.set({ inspect: 'main.v' }));
     const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
     const tagLine = html.split('\n').findIndex((l) => l.includes('id="fragmentShader"')) + 1;
