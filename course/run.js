@@ -71,6 +71,7 @@ export async function gradeClass({
     ...options,
     root,
     lang,
+    similar: (await import('./similarity/pairs.js')).similarPairs,
     against: corpus,
     opened: { pages: opened.pages, handins: moodle?.handins ?? opened.handins },
     out: stage.dir,
@@ -82,7 +83,14 @@ export async function gradeClass({
   const similarity = writeSimilarity({ out: stage.dir, graded: result.graded, kit: result.kit, label, outside: result.outside });
   const filled = edge?.fill?.() ?? {
     worksheet: null,
-    feedback: writeFeedbackPages({ dir: path.join(stage.dir, 'feedback'), graded: result.graded, lang, people: (g) => [label(g)] }),
+    feedback: writeFeedbackPages({
+      dir: path.join(stage.dir, 'feedback'),
+      graded: result.graded,
+      lang,
+      people: (g) => [label(g)],
+      scenes: result.scenes,
+      ...(edge ? { name: edge.feedbackName } : {}),
+    }),
     filled: 0,
     kept: 0,
     unmatched: [],

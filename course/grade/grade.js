@@ -104,8 +104,8 @@ export function relativeToCwd(file) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, against, records, shownAs, lang })
- * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis, outside }. `opened` is openInputs()'s
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs })
+ * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -117,7 +117,9 @@ export function relativeToCwd(file) {
  * `diagnosis` returns what it drew); no grade depends on it. `records` (default none): the folder
  * where each hand-in finished is recorded, and an earlier run's records are reused from; their
  * images are in out/images. `shownAs(file)`: the name grades.csv gives a hand-in's file (default:
- * relative to the working folder). `lang` goes to the report.
+ * relative to the working folder). `lang` ('es' or 'en'): report.html's language; `similar(graded,
+ * kit)`: the pairs of hand-ins its table flags as alike ([{ a, b, score }] by id;
+ * course/similarity/pairs.js), none by default.
  * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
  * reason or feedback depends on it).
@@ -134,10 +136,11 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  lang = 'es',
+  similar = () => [],
   against = null,
   records = null,
   shownAs = relativeToCwd,
-  lang = 'en',
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -226,10 +229,13 @@ export async function grade({
     const restarts = restartsBefore + controlRestarts + restartsOf.reduce((a, b) => a + b, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, outside, lang }));
+    fs.writeFileSync(
+      path.join(out, 'report.html'),
+      reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit), outside }),
+    );
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
     const seconds = (Date.now() - started) / 1000;
-    return { rows, graded, control, restarts, renders, seconds, kit, diagnosis: diagnosis?.stats ?? null, outside };
+    return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

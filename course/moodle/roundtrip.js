@@ -9,6 +9,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { feedbackHtml } from '../feedback/page.js';
+import { feedbackBaseName, FEEDBACK_NAMES } from '../feedback/write.js';
 import { expandBulks } from './submissions.js';
 import { readWorksheet, writeWorksheet, gradeCell } from './worksheet.js';
 import { matchParticipants } from './match.js';
@@ -29,7 +30,7 @@ export function readSheet(worksheet) {
 }
 
 /** The worksheet filled from the matched hand-ins, and the feedback zip; returns what moodle reports. */
-function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
+function fillWorksheet({ sheet, match, peopleOf, out, lang, scenes }) {
   const fills = new Map();
   const pages = [];
   const maxGrade = sheet.columns.maxGrade;
@@ -54,7 +55,7 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
       pages.push({
         fullname: h.person.fullname,
         participantId: row.participantId,
-        html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang }),
+        html: feedbackHtml({ graded: shown, people: peopleOf.get(h.graded) ?? [], lang, scenes, fileName: FEEDBACK_NAMES[lang] }),
       });
     }
   }
@@ -77,7 +78,8 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang }) {
  * course/grade/handins.js openInputs()'s; `handins` are its hand-ins with each bulk download
  * unpacked into out/moodle/submissions/, for the grader; `notes` what the instructor is told
  * about the download. after(grade()'s result) -> { label(graded) (the people a hand-in is
- * for, else its submission folder or file), fill() } where fill() writes the worksheet and the
+ * for, else its submission folder or file), feedbackName(graded) (a page without the worksheet is
+ * named by its participant, the folder's name and id, as in the feedback zip), fill() } where fill() writes the worksheet and the
  * feedback zip and returns { worksheet, feedback, filled, kept, unmatched }, or is null without
  * a worksheet (a folder's number may then be a group's: there is nothing to upload).
  */
@@ -97,7 +99,15 @@ export async function openMoodle({ opened, sheet = null, out, lang }) {
       const byGraded = new Map(graded.map((h) => [h.graded, h]));
       const label = (g) =>
         (peopleOf.get(g) ?? (byGraded.get(g).submission ? [byGraded.get(g).submission.name] : [path.basename(g.file)])).join(', ');
-      return { label, fill: sheet ? () => fillWorksheet({ sheet, match, peopleOf, out, lang }) : null };
+      const feedbackName = (g) => {
+        const s = byGraded.get(g).submission;
+        return s ? [s.name, s.id].filter((part) => part !== null && part !== undefined && part !== '').join('_') : feedbackBaseName(g);
+      };
+      return {
+        label,
+        feedbackName,
+        fill: sheet ? () => fillWorksheet({ sheet, match, peopleOf, out, lang, scenes: result.scenes }) : null,
+      };
     },
   };
 }
