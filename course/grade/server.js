@@ -7,8 +7,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { resolveRequestPath, mimeType } from '../../infra/static-server.js';
 
-// What a lesson page may load from the repository, besides its own page.
-const SHARED = ['js/', 'data/', 'node_modules/three/', 'node_modules/lil-gui/'];
+// What a lesson page may load from the repository, besides its own page (js/ imports lesson/).
+const SHARED = ['js/', 'lesson/', 'data/', 'node_modules/three/', 'node_modules/lil-gui/'];
 const SHARED_ID = 'shared';
 
 /**
