@@ -92,7 +92,8 @@ export function strings(lang) {
  */
 export function mistakeNames(diagnosis, lang) {
   const t = strings(lang);
-  return diagnosis.matches.map((pair) => pair.map((m) => t.quote(m.name[lang])).join(' + ')).join(t.either);
+  const names = diagnosis.matches.map((pair) => pair.map((m) => t.quote(m.name[lang])).join(' + ')).join(t.either);
+  return diagnosis.partial && diagnosis.rest ? `${names}; ${diagnosis.rest.text[lang]}` : names;
 }
 
 /** What to check for each mistake a diagnosis names, once each, in `lang`. */

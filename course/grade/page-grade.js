@@ -9,6 +9,7 @@ import { compareImages, diffImage } from '../../lesson/metric.js';
 import { decodePng, encodePng } from '../../infra/png.js';
 import { compiles, describeShaderError } from '../../lesson/capture.js';
 import { pageScore } from './score.js';
+import { drawHandin, handinJob } from './render.js';
 
 /**
  * An HTML text holding only the two shader tags, each tag's text beginning at the line where
@@ -61,16 +62,15 @@ export async function gradePage({ worker, page, prepared, scenes, references, ou
     for (const entry of result.scenes) entry.result = `not graded: ${prepared.problem}`;
     return result;
   }
-  const job = {
-    kind: 'handin',
+  const job = handinJob({
     page,
     kitUrl,
     shaders: prepared.shaders,
     html: lineMap(prepared.tagLines),
     composedFile,
     lineDelta: prepared.lineDelta,
-  };
-  const rendered = await worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure) });
+  });
+  const rendered = await drawHandin(worker, job, scenes);
   const { compile } = rendered;
   if (compile) {
     result.shaderErrors = compile.shaderErrors;

@@ -1,6 +1,7 @@
 // The `reason` cell of grades.csv (and of report.html's table), for the instructor, in English:
 // per page what went wrong, and for a page that compiles but fails scenes, those scenes and the
-// known mistake they match (course/grade/diagnosis.js), or that none does.
+// known mistakes they match (course/grade/diagnosis.js), in part with what else differs, or that
+// none does.
 
 /** `"a"`, `"a" + "b"` for a pair, joined by "or" when several match alike. */
 export function matchText(diagnosis, lang = 'en') {
@@ -18,8 +19,15 @@ export function pageReason(page, r) {
   if (failing.length) {
     const scenes = failing.join(', ');
     const d = r.diagnosis;
-    if (d?.matches.length) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
-    else if (d) parts.push(`${page}: ${r.score} — no known mistake matches; fails ${scenes}`);
+    if (d?.matches.length && !d.partial) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
+    else if (d?.matches.length)
+      parts.push(
+        `${page}: ${r.score} — partly matches ${matchText(d)}, and ${d.rest?.text.en ?? 'something else differs too'}; fails ${scenes}`,
+      );
+    else if (d)
+      parts.push(
+        `${page}: ${r.score} — no known mistake matches${d.rest ? ` (${d.rest.text.en.replace(/^something else differs too: /, '')})` : ''}; fails ${scenes}`,
+      );
     else parts.push(`${page}: ${r.score} — fails ${scenes}`);
   }
   return parts.join('; ');

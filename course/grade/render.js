@@ -15,6 +15,7 @@
 // a cold start (browser, three.js, meshes) was measured at 24 s.
 import { openLabPage, pageUrl, pngBytes } from '../../infra/open-page.js';
 import { PageTimeout } from '../../infra/timeout.js';
+import { compiles } from '../../lesson/capture.js';
 import { createBrowserSlot } from './browser-pool.js';
 
 export const RETRY_FACTOR = 3;
@@ -218,6 +219,21 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       await slot.close();
     },
   };
+}
+
+/**
+ * The job that draws a lesson page with shaders of its own (a hand-in's, or the solution's with
+ * known mistakes made) on the kit page at `kitUrl`: `html` is what lab.shaderErrors counts lines
+ * in, `composedFile` the page loaded where the kit page has no lab.setShaders, `lineDelta` what
+ * its lines are off from the student's file.
+ */
+export function handinJob({ page, kitUrl, shaders, html, composedFile, lineDelta = { vertex: 0, fragment: 0 } }) {
+  return { kind: 'handin', page, kitUrl, shaders, html, composedFile, lineDelta };
+}
+
+/** Draws `job` (handinJob) on `scenes` with `worker`, skipping the scenes when its shaders do not compile. */
+export function drawHandin(worker, job, scenes) {
+  return worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure) });
 }
 
 /** `jobs` render workers, each with a browser and a mount of its own (w1, w2, ...). */

@@ -1,14 +1,53 @@
 // The catalogue of known mistakes (course/grade/README.md, "Diagnosis"): every entry a named,
-// bilingual transform of a lesson's solution page. The grader renders each on every grading
-// scene and names the one a failing page matches; tests/tools/mistakes.test.js shows each
-// compiles and fails at least two public scenes. Never shipped (course/kit/leaks.js).
-import { PHONG_MISTAKES } from './phong.js';
+// bilingual transform of a lesson's solution page, most generated from the lessons' structure
+// (course/mistakes/kinds.js over course/mistakes/steps.js), the rest the lessons' own steps. The
+// grader renders each on every grading scene and names the set a failing page's renders are
+// explained by (course/grade/explain.js); tests/tools/mistakes.test.js shows each compiles and
+// fails at least two public scenes, or says what it cannot be told from. Never shipped
+// (course/kit/leaks.js).
+import { generatedMistakes } from './kinds.js';
+import { LIT_MISTAKES } from './phong.js';
 import { ENV_MAPPING_MISTAKES } from './env-mapping.js';
 import { NORMAL_MAPPING_MISTAKES } from './normal-mapping.js';
 import { applyEdits, editsCompose } from './edits.js';
 
-/** Every entry: { id, page, name: { es, en }, what: { es, en }, edits, catches }. */
-export const MISTAKES = [...PHONG_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES];
+// `catches`: the public scenes (lesson/scenes.json) that must fail an entry in every engine
+// (tests/engines/calibration.test.js), under the limits of a renderer other than the
+// references' too (lesson/metric.js); the calibration draws the entries that have them.
+const CATCHES = {
+  'phong-no-inverse-square': ['default', 'side-light'],
+  'phong-no-ndotl-on-specular': ['side-light', 'rough'],
+  'phong-world-space': ['side-light', 'earth-above'],
+  'phong-normal-object-space': ['side-light', 'earth-above'],
+  'phong-texture-not-decoded': ['default', 'earth-above'],
+  'phong-output-not-encoded': ['default', 'earth-above'],
+  'env-normal-object-space': ['above', 'below-behind'],
+  'env-normal-not-normalised': ['teapot-close'],
+  'normal-texture-decoded-twice': ['default', 'bumpiness-max'],
+  'normal-texture-not-decoded': ['default', 'bumpiness-max'],
+  'normal-normal-object-space': ['grey-bumpy', 'fixed-lights'],
+};
+
+/**
+ * The public scenes cannot tell these entries apart from another (`same`: named together, "… or
+ * …") or show them at all (`unseen`: the solution's renders; never drawn), with why.
+ */
+export const INDISTINCT = {
+  'normal-bumpiness-on-z': { same: 'normal-bumpiness-ignored', why: 'normalize() undoes a scale of all three components' },
+  'normal-v-reversed': { same: 'normal-no-specular', why: 'with v away from the camera, n·h is 0 wherever the light is' },
+  'env-v-not-normalised': { unseen: true, why: 'reflect(k v, n) = k reflect(v, n), and a cube-map lookup ignores the length' },
+  'normal-geometric-normal-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
+  'normal-tangent-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
+};
+
+/** Every entry: { id, page, kind, name: { es, en }, what: { es, en }, edits, catches }. */
+export const MISTAKES = [...generatedMistakes(), ...LIT_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES].map((m) => ({
+  ...m,
+  catches: m.catches ?? CATCHES[m.id] ?? [],
+}));
+
+/** The entries a diagnosis draws: all but those no public scene shows. */
+export const DRAWN = MISTAKES.filter((m) => !INDISTINCT[m.id]?.unseen);
 
 const byId = new Map(MISTAKES.map((m) => [m.id, m]));
 
@@ -19,7 +58,7 @@ export function mistake(id) {
   return found;
 }
 
-/** The solution page `html` with the mistakes `entries` (one, or a pair) made. */
+/** The solution page `html` with the mistakes `entries` (one or several) made. */
 export function withMistakes(html, entries) {
   return entries.reduce((text, m) => applyEdits(text, m.edits, `${m.page}, mistake ${m.id}`), html);
 }
@@ -27,6 +66,11 @@ export function withMistakes(html, entries) {
 /** Whether the mistakes `a` and `b` can be made together in one page. */
 export function canPair(a, b) {
   return a !== b && a.page === b.page && editsCompose(a.edits, b.edits);
+}
+
+/** Whether every two of `entries` can be made together. */
+export function canCombine(entries) {
+  return entries.every((a, i) => entries.slice(i + 1).every((b) => canPair(a, b)));
 }
 
 export { applyEdits };

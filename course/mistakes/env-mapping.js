@@ -8,6 +8,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-v-reversed',
     page: 'envMapping.html',
+    kind: 'sign',
     catches: ['default', 'above'],
     name: { es: 'v del punto a la cámara', en: 'v from the point to the camera' },
     what: {
@@ -19,6 +20,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-not-mirrored',
     page: 'envMapping.html',
+    kind: 'mirror',
     catches: ['default', 'above'],
     name: { es: 'mapa de entorno con x invertida', en: 'environment looked up with x mirrored' },
     what: {
@@ -30,6 +32,7 @@ export const ENV_MAPPING_MISTAKES = [
   {
     id: 'env-reflection-per-vertex',
     page: 'envMapping.html',
+    kind: 'per-vertex',
     catches: ['teapot-close'],
     name: { es: 'reflexión calculada por vértice', en: 'reflection computed per vertex' },
     what: {
@@ -42,29 +45,51 @@ export const ENV_MAPPING_MISTAKES = [
         'vNormal = normalMatrix * normal;',
         'vNormal = normalMatrix * normal;\n  vReflect = reflect(normalize(viewPosition.xyz), normalize(vNormal));',
       ],
-      ['vec3 r = reflect(v, n);', 'vec3 r = vReflect;'],
+      // The fragment shader's reflect(v, n) then returns vReflect (reflect(I, 0) = I), so a mistake
+      // made on r (the mirror) still composes with this one.
+      ['vec3 v = normalize(vPosition);', 'vec3 v = vReflect;'],
+      [
+        `vec3 n = normalLength2 > 1e-12 ? vNormal * inversesqrt(normalLength2)
+                                 : normalize(cross(dFdx(vPosition), dFdy(vPosition)));`,
+        'vec3 n = vec3(0.0);',
+      ],
     ],
   },
   {
-    id: 'env-normal-not-renormalised',
+    id: 'env-reflect-swapped',
     page: 'envMapping.html',
-    catches: ['teapot-close'],
-    name: { es: 'normal sin renormalizar antes de reflect()', en: 'normal not renormalised before reflect()' },
+    kind: 'arguments',
+    name: { es: 'argumentos de reflect() intercambiados', en: "reflect()'s arguments swapped" },
     what: {
-      es: 'reflect() supone una normal unitaria y la interpolada no lo es: normalízala en el fragment shader antes de reflejar.',
-      en: 'reflect() assumes a unit normal and the interpolated one is not: normalise it in the fragment shader before reflecting.',
+      es: 'reflect(I, N) refleja el vector incidente I respecto de la normal N: reflect(v, n), en ese orden.',
+      en: 'reflect(I, N) reflects the incident vector I about the normal N: reflect(v, n), in that order.',
     },
-    edits: [['vec3 r = reflect(v, n);', 'vec3 r = reflect(v, vNormal);']],
+    edits: [['vec3 r = reflect(v, n);', 'vec3 r = reflect(n, v);']],
   },
   {
-    id: 'env-no-normal-matrix',
+    id: 'env-output-alpha-zero',
     page: 'envMapping.html',
-    catches: ['above', 'below-behind'],
-    name: { es: 'normal sin normalMatrix', en: 'normal not transformed by normalMatrix' },
+    kind: 'factor',
+    name: { es: 'alfa de salida 0', en: 'output alpha 0' },
     what: {
-      es: 'La normal se pasa en espacio del objeto; en el vertex shader hay que llevarla a espacio de la cámara con normalMatrix.',
-      en: 'The normal is passed in object space; the vertex shader must bring it to view space with normalMatrix.',
+      es: 'gl_FragColor debe tener alfa 1: con alfa 0 el lienzo es transparente y no se ve el color calculado (se lee negro).',
+      en: 'gl_FragColor must have alpha 1: with alpha 0 the canvas is transparent and the colour computed is not seen (it reads back black).',
     },
-    edits: [['vNormal = normalMatrix * normal;', 'vNormal = normal;']],
+    edits: [['gl_FragColor = vec4(color, 1.0);', 'gl_FragColor = vec4(color, 0.0);']],
+  },
+  {
+    id: 'env-world-space',
+    page: 'envMapping.html',
+    kind: 'space',
+    name: { es: 'reflexión en espacio del mundo', en: 'reflection in world space' },
+    what: {
+      es: 'El mapa de entorno está fijo a la cámara: refleja en espacio de la cámara (modelViewMatrix, normalMatrix), no del mundo.',
+      en: 'The environment is fixed to the camera: reflect in view space (modelViewMatrix, normalMatrix), not in world space.',
+    },
+    edits: [
+      ['vPosition = viewPosition.xyz;', 'vPosition = (modelMatrix * vec4(position, 1.0)).xyz;'],
+      ['vNormal = normalMatrix * normal;', 'vNormal = mat3(modelMatrix) * normal;'],
+      ['vec3 v = normalize(vPosition);', 'vec3 v = normalize(vPosition - cameraPosition);'],
+    ],
   },
 ];

@@ -1,12 +1,14 @@
 // The mistakes students make in normalMapping.html (handout, section 5: the normal read from a
 // DirectX-style tangent-space map, x and y scaled by bumpiness, brought to view space by the
-// T, B, N frame, then the Blinn-Phong sum of section 3), as edits of the solution's shader text.
+// T, B, N frame, then the Blinn-Phong sum of section 3), as edits of the solution's shader text: those of its own
+// steps; the lighting's and the transforms' are generated (course/mistakes/kinds.js).
 // `catches`: as in course/mistakes/phong.js.
 
 export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-no-green-flip',
     page: 'normalMapping.html',
+    kind: 'sign',
     catches: ['bumpiness-max'],
     name: { es: 'verde sin invertir', en: 'green not flipped' },
     what: {
@@ -18,6 +20,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-bumpiness-ignored',
     page: 'normalMapping.html',
+    kind: 'factor',
     catches: ['bumpiness-max'],
     name: { es: 'bumpiness sin usar', en: 'bumpiness ignored' },
     what: {
@@ -29,6 +32,7 @@ export const NORMAL_MAPPING_MISTAKES = [
   {
     id: 'normal-bumpiness-on-z',
     page: 'normalMapping.html',
+    kind: 'factor',
     catches: ['bumpiness-max'],
     name: { es: 'bumpiness también en z', en: 'bumpiness applied to z too' },
     what: {
@@ -38,50 +42,15 @@ export const NORMAL_MAPPING_MISTAKES = [
     edits: [['nTangent.xy *= bumpiness;', 'nTangent *= bumpiness;']],
   },
   {
-    id: 'normal-diffuse-decoded-twice',
+    id: 'normal-texel-not-centred',
     page: 'normalMapping.html',
-    catches: ['default', 'bumpiness-max'],
-    name: { es: 'textura decodificada dos veces', en: 'texture decoded from sRGB twice' },
-    what: {
-      es: 'from_sRGB() se aplica dos veces al color de la textura difusa: basta una.',
-      en: "from_sRGB() is applied twice to the diffuse texture's colour: once is enough.",
-    },
-    edits: [['from_sRGB(texture2D(diffuseTexture, vUv).rgb)', 'from_sRGB(from_sRGB(texture2D(diffuseTexture, vUv).rgb))']],
-  },
-  {
-    id: 'normal-texture-not-decoded',
-    page: 'normalMapping.html',
-    catches: ['default', 'bumpiness-max'],
-    name: { es: 'textura sin decodificar de sRGB', en: 'texture not decoded from sRGB' },
-    what: {
-      es: 'El color de la textura difusa está en sRGB: pásalo por from_sRGB() antes de usarlo como c_diff.',
-      en: "The diffuse texture's colour is stored in sRGB: pass it through from_sRGB() before using it as c_diff.",
-    },
-    edits: [['vec3 cDiff = from_sRGB(texture2D(diffuseTexture, vUv).rgb);', 'vec3 cDiff = texture2D(diffuseTexture, vUv).rgb;']],
-  },
-  {
-    id: 'normal-no-normal-matrix',
-    page: 'normalMapping.html',
-    catches: ['grey-bumpy', 'fixed-lights'],
-    name: { es: 'normal sin normalMatrix', en: 'normal not transformed by normalMatrix' },
-    what: {
-      es: 'La normal geométrica se pasa en espacio del objeto; en el vertex shader hay que llevarla a espacio de la cámara con normalMatrix.',
-      en: 'The geometric normal is passed in object space; the vertex shader must bring it to view space with normalMatrix.',
-    },
-    edits: [['vNormal = normalMatrix * normal;', 'vNormal = normal;']],
-  },
-  {
-    id: 'normal-tangents-not-to-view',
-    page: 'normalMapping.html',
+    kind: 'factor',
     catches: [],
-    name: { es: 'tangente y bitangente sin pasar a cámara', en: 'tangent frame not transformed to view space' },
+    name: { es: 'texel del mapa sin centrar', en: 'normal-map texel not centred' },
     what: {
-      es: 'La tangente y la bitangente llegan en espacio del objeto: transfórmalas a espacio de la cámara en el vertex shader (con la parte 3×3 de modelViewMatrix).',
-      en: 'The tangent and bitangent arrive in object space: transform them to view space in the vertex shader (by the upper 3×3 of modelViewMatrix).',
+      es: 'Un texel del mapa está en [0, 1]: réstale 0.5 (o usa 2·t − 1) para obtener una dirección en [−1, 1].',
+      en: 'A normal-map texel is in [0, 1]: subtract 0.5 (or take 2·t − 1) to get a direction in [−1, 1].',
     },
-    edits: [
-      ['vTangent = mat3(modelViewMatrix) * tangent;', 'vTangent = tangent;'],
-      ['vBitangent = mat3(modelViewMatrix) * bitangent;', 'vBitangent = bitangent;'],
-    ],
+    edits: [['vec3 nTangent = texture2D(normalMap, vUv).rgb - 0.5;', 'vec3 nTangent = texture2D(normalMap, vUv).rgb;']],
   },
 ];

@@ -30,8 +30,9 @@ export function candidates(page, root = REPO_ROOT) {
       fails: [],
       html: applyEdits(solution, v.edits, `${page}, ${v.name}`),
     })),
-    // A mistake's `catches` are the scenes meant to catch it in every engine.
-    ...MISTAKES.filter((m) => m.page === page).map((m) => ({
+    // A mistake's `catches` are the scenes meant to catch it in every engine; those with none are
+    // subtle ones only the grader's own renderer is asked to show (tests/tools/mistakes.test.js).
+    ...MISTAKES.filter((m) => m.page === page && m.catches.length).map((m) => ({
       name: m.id,
       correct: false,
       fails: m.catches,

@@ -111,7 +111,7 @@ export async function benchGrading({
         // On an idle machine with `jobs` cores the CPU time would be the wall time, shared out.
         idleProjection100: (cpuStartup + 100 * cpuPerHandin) / Math.min(jobs, os.availableParallelism()),
         load,
-        pairsDrawn: result.diagnosis?.pairs ?? 0,
+        setsDrawn: result.diagnosis?.sets ?? 0,
         catalogueSeconds: result.diagnosis?.renderSeconds ?? 0,
       };
       confusion ??= confusionOf(made, result.graded);

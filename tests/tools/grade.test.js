@@ -17,7 +17,7 @@ import { progressReporter } from '../../course/grade/progress.js';
 import { CSV_COLUMNS } from '../../course/grade/score.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
-import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
+import { MISTAKES, DRAWN, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { feedbackHtml } from '../../course/feedback/page.js';
 import { strings } from '../../course/feedback/i18n.js';
@@ -261,8 +261,8 @@ test('two mistakes in one page are named as the pair, drawn once for the run', (
     pageReason(byFile(PAIR_FILE), 'phong.html'),
     'phong.html: 0 — matches "texture not decoded from sRGB" + "output not encoded to sRGB" on default, side-light',
   );
-  assert.ok(result.diagnosis.pairs >= 1, `pairs drawn: ${result.diagnosis.pairs}`);
-  assert.equal(result.diagnosis.entries, MISTAKES.length);
+  assert.ok(result.diagnosis.sets >= 1, `sets drawn: ${result.diagnosis.sets}`);
+  assert.equal(result.diagnosis.entries, DRAWN.length);
 });
 
 test('a page that compiles and matches no known mistake says so, with its failing scenes', () => {
