@@ -8,7 +8,7 @@
 // Then the set is named when it explains the student's renders (explains()), or named as a part
 // with what else differs (partly), or not at all. Pure: images in, decisions out; drawing a set
 // is the caller's `drawSet`.
-import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
+import { compareImages, PIXEL_THRESHOLD, CLEAR_RGB } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 
 export const MAX_SET = 4;
@@ -20,7 +20,7 @@ export const RESIDUAL_OFF = 0.01;
 export const RESIDUAL_SHARE = 0.25;
 /** Every passing scene: the set's render passes against the student's, within PASSING_FACTOR x the grading limit. */
 export const PASSING_FACTOR = 3;
-/** A part: the residual, summed over the failing scenes, at most PART_SHARE of the difference. */
+/** A part: the residual at most PART_SHARE of the difference, summed over the failing scenes and on each. */
 export const PART_SHARE = 0.5;
 // Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
 const SAME_L1 = 0.05;
@@ -72,15 +72,34 @@ export function residuals(images, student, names) {
  * smaller than the student's difference from the solution; on every passing scene the set's
  * render near the student's. `difference` and `residual`: residuals() of the solution and the set.
  */
-export function explains(residual, difference, failing) {
+export function explains(residual, difference, failing, { off = RESIDUAL_OFF, share = RESIDUAL_SHARE } = {}) {
   return Object.entries(residual).every(([n, r]) =>
-    failing.has(n)
-      ? r.offShare <= RESIDUAL_OFF && r.meanDiff <= RESIDUAL_SHARE * difference[n].meanDiff
-      : r.offShare <= PASSING_FACTOR * 0.001,
+    failing.has(n) ? r.offShare <= off && r.meanDiff <= share * difference[n].meanDiff : r.offShare <= PASSING_FACTOR * 0.001,
   );
 }
 
 const total = (res, names) => names.reduce((s, n) => s + res[n].meanDiff, 0);
+
+// A part: the residual at most PART_SHARE of the difference in sum and on every failing scene.
+const isPart = (residual, difference, names) =>
+  total(residual, names) <= PART_SHARE * total(difference, names) &&
+  names.every((n) => residual[n].meanDiff <= PART_SHARE * difference[n].meanDiff);
+
+// Whether an entry's renders show nothing of the surface (black, or transparent: alpha 0): such an
+// entry would explain a part of any dark page, so it is named only when it explains all of it.
+function blank(images, reference) {
+  return Object.entries(images).every(([n, { data }]) => {
+    const r = reference[n].data;
+    let lit = 0;
+    let bright = 0;
+    for (let i = 0; i < data.length; i += 4 * STRIDE) {
+      if (r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2]) continue;
+      lit++;
+      if (data[i + 3] > 0 && Math.max(data[i], data[i + 1], data[i + 2]) > 8) bright++;
+    }
+    return bright <= 0.01 * lit;
+  });
+}
 
 /**
  * explainPage({ reference, student, failing: Set, singles: [{ entry, images, fails: Set }], drawSet(entries) ->
@@ -133,7 +152,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     ? 'none'
     : explains(residual, difference, failing)
       ? 'explained'
-      : total(residual, failingNames) <= PART_SHARE * total(difference, failingNames)
+      : isPart(residual, difference, failingNames) && !set.some((m) => blank(pool.find((s) => s.entry === m).images, reference))
         ? 'part'
         : 'none';
   return { set, alternatives: alternativesOf(set, pool), verdict, residual, difference, drawn, images };

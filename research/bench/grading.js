@@ -92,7 +92,7 @@ export async function benchGrading({
       load.push(os.loadavg()[0]);
       const perHandin = (seconds - startup) / count;
       // Renders after the start-up: the hand-ins' and the control's (the references are start-up).
-      // The catalogue's entries and pairs are drawn with the hand-ins, when a page first fails.
+      // The catalogue's entries and sets are drawn with the hand-ins, when a page first fails.
       const afterStartup = result.renders - perScenes - (result.diagnosis?.entryRenders ?? 0);
       const perRender = (seconds - startup) / afterStartup;
       const row = {
@@ -177,11 +177,11 @@ export function confusionTable(rows) {
 export function gradingTable(rows) {
   const f = (x, d = 1) => x.toFixed(d);
   return [
-    '| --jobs | hand-ins | renders | pairs drawn | total s | start-up s (catalogue) | s per hand-in | s per render (wall) | s per render (worker) | projected for 100 | CPU s per hand-in | CPU s per render | 100 on an idle machine | load average (1 min) before → after |',
+    '| --jobs | hand-ins | renders | sets drawn | total s | start-up s (catalogue) | s per hand-in | s per render (wall) | s per render (worker) | projected for 100 | CPU s per hand-in | CPU s per render | 100 on an idle machine | load average (1 min) before → after |',
     '|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|',
     ...rows.map(
       (r) =>
-        `| ${r.jobs} | ${r.handins} | ${r.renders} | ${r.pairsDrawn} | ${f(r.seconds)} | ${f(r.startup)} (${f(r.catalogueSeconds)}) | ${f(r.perHandin, 2)} | ${f(r.perRender, 3)} | ${f(r.workerPerRender, 3)} | ${f(r.projection100, 0)} s | ${f(r.cpuPerHandin, 2)} | ${f(r.cpuPerRender, 3)} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`,
+        `| ${r.jobs} | ${r.handins} | ${r.renders} | ${r.setsDrawn} | ${f(r.seconds)} | ${f(r.startup)} (${f(r.catalogueSeconds)}) | ${f(r.perHandin, 2)} | ${f(r.perRender, 3)} | ${f(r.workerPerRender, 3)} | ${f(r.projection100, 0)} s | ${f(r.cpuPerHandin, 2)} | ${f(r.cpuPerRender, 3)} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`,
     ),
   ].join('\n');
 }

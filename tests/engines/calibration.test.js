@@ -1,4 +1,4 @@
-// The grading metric, calibrated on every engine here (research/bench/calibration.js, the same
+// The grading metric, calibrated on every engine here (course/grade/calibration.js, the same
 // run as npm run calibrate): in each engine the solution and its correct rewrites pass every
 // public scene against the Chromium references the self-check ships, and every wrong variant
 // fails each scene meant to catch it, under the limits the self-check applies to that renderer
@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
-import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../research/bench/calibration.js';
+import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../course/grade/calibration.js';
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without

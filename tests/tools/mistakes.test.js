@@ -1,75 +1,57 @@
 // The catalogue of known mistakes (course/mistakes/), in Chromium on the public scenes at their
 // size: every entry compiles and fails at least two public scenes under the grading metric,
-// among them the scenes meant to catch it (`catches`), and every correct rewrite passes them
-// all; and the self-check's signatures (lesson/signature.js, as the kit ships them) name each
-// entry's own renders as that entry and a correct page as nothing. One page per lesson stays
-// open; each candidate's shaders are swapped in with lab.setShaders and each scene drawn with
-// lab.reset (research/bench/calibration.js drawAll).
+// among them the scenes meant to catch it (`catches`), or draws what the catalogue says it cannot
+// be told from; every correct rewrite passes them all; the diagnosis names sampled entries and
+// combinations as themselves; and the self-check's signatures (lesson/signature.js, as the kit
+// ships them) name each entry's own renders as that entry, closest, and a correct page as
+// nothing. One page per lesson stays open (research/bench/draw-catalogue.js).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
-import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { openPage, pngBytes } from '../../infra/open-page.js';
-import { decodePng } from '../../infra/png.js';
+import { startLab } from '../../infra/browser.js';
 import { compareImages } from '../../lesson/metric.js';
 import { cellDiffs, decodeSignatures, lookalikes } from '../../lesson/signature.js';
 import { signatureFile } from '../../course/grade/references.js';
-import { shaderSources } from '../../lesson/shader-tags.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
+import { MISTAKES, DRAWN, INDISTINCT } from '../../course/mistakes/catalogue.js';
+import { explainPage } from '../../course/grade/explain.js';
+import { drawer } from '../../research/bench/draw-catalogue.js';
+import { sampleCombinations, judge } from '../../research/bench/diagnosis.js';
 import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
 
 const scenes = loadScenes([DEFAULT_SCENES]);
 const CANDIDATES = [
-  ...MISTAKES.map((m) => ({ name: m.id, page: m.page, wrong: true, catches: m.catches, html: (s) => withMistakes(s, [m]) })),
-  ...CORRECT_REWRITES.map((c) => ({ name: c.name, page: c.page, wrong: false, catches: [], html: (s) => applyEdits(s, c.edits, c.name) })),
+  ...MISTAKES.map((m) => ({ name: m.id, page: m.page, wrong: true, catches: m.catches, mistake: m })),
+  ...CORRECT_REWRITES.map((c) => ({ name: c.name, page: c.page, wrong: false, catches: [], edits: c.edits })),
 ];
-const results = new Map(); // name -> { compiled, scenes: { name: { pass, offShare, cells } } }
+const results = new Map(); // name -> { compiled, images, scenes: { name: { pass, offShare, cells } } }
 const drawnMistakes = []; // { mistake, images }, for signatureFile
 const referenceImages = {}; // page -> scene -> { image }
+const drawers = {}; // page -> research/bench/draw-catalogue.js drawer, for the combinations
 let lab;
 
 before(async () => {
   lab = await startLab();
   for (const page of LESSONS) {
-    const list = scenes.pages[lessonKey(page)];
-    const solution = fs.readFileSync(path.join(REPO_ROOT, page), 'utf8');
-    const opened = await openPage(lab, page, { size: scenes.size, ui: '0', lang: 'en' });
-    try {
-      const draw = async () => {
-        const images = {};
-        for (const scene of list) images[scene.name] = decodePng(pngBytes((await opened.capture({ params: scene.params })).png));
-        return images;
-      };
-      const references = await draw();
-      referenceImages[page] = Object.fromEntries(Object.entries(references).map(([name, image]) => [name, { image }]));
-      for (const c of CANDIDATES.filter((x) => x.page === page)) {
-        const html = c.html(solution);
-        const sources = shaderSources(html);
-        const compiled = await opened.capture({
-          shaders: { vertex: sources.vertexShader, fragment: sources.fragmentShader, html },
-          snapshot: false,
-        });
-        const ok = !compiled.failure && compiled.shaderErrors.length === 0;
-        const entry = { compiled: ok ? true : (compiled.failure ?? compiled.shaderErrors[0].message), scenes: {} };
-        if (ok) {
-          const images = await draw();
-          for (const [name, image] of Object.entries(images)) {
-            const { pass, offShare } = compareImages(references[name], image);
-            entry.scenes[name] = { pass, offShare, cells: pass ? null : cellDiffs(references[name], image) };
-          }
-          if (c.wrong) drawnMistakes.push({ mistake: MISTAKES.find((m) => m.id === c.name), images });
-        }
-        results.set(c.name, entry);
+    const d = await drawer(lab, page, scenes);
+    drawers[page] = d;
+    referenceImages[page] = Object.fromEntries(Object.entries(d.references).map(([name, image]) => [name, { image }]));
+    for (const c of CANDIDATES.filter((x) => x.page === page)) {
+      const drawn = await d.draw(c.wrong ? [c.mistake] : applyEdits(d.solution, c.edits, c.name));
+      const entry = { compiled: drawn.compiled, images: drawn.images, scenes: {} };
+      for (const [name, image] of Object.entries(drawn.images ?? {})) {
+        const { pass, offShare } = compareImages(d.references[name], image);
+        entry.scenes[name] = { pass, offShare, cells: pass ? null : cellDiffs(d.references[name], image) };
       }
-    } finally {
-      await opened.close();
+      if (c.wrong && drawn.images && !INDISTINCT[c.name]?.unseen) drawnMistakes.push({ mistake: c.mistake, images: drawn.images });
+      results.set(c.name, entry);
     }
   }
 });
-after(() => lab?.close());
+after(async () => {
+  for (const d of Object.values(drawers)) await d.close();
+  await lab?.close();
+});
 
 const failing = (r) =>
   Object.entries(r.scenes)
@@ -78,33 +60,96 @@ const failing = (r) =>
 
 for (const c of CANDIDATES) {
   const among = c.catches.length ? `, ${c.catches.join(' and ')} among them` : '';
-  test(`${c.wrong ? 'mistake' : 'correct rewrite'} ${c.name} (${c.page}) ${c.wrong ? `fails >= 2 public scenes${among}` : 'passes every public scene'}`, (t) => {
+  const indistinct = INDISTINCT[c.name];
+  const claim = !c.wrong
+    ? 'passes every public scene'
+    : indistinct?.unseen
+      ? 'passes every public scene, as the catalogue says'
+      : indistinct?.same
+        ? `draws the images of ${indistinct.same}, as the catalogue says`
+        : `fails >= 2 public scenes${among}`;
+  test(`${c.wrong ? 'mistake' : 'correct rewrite'} ${c.name} (${c.page}) ${claim}`, (t) => {
     const r = results.get(c.name);
     assert.equal(r.compiled, true, 'compiles');
     const fails = failing(r);
     t.diagnostic(`fails: ${fails.join(', ') || 'none'}`);
-    if (!c.wrong) return assert.deepEqual(fails, []);
+    if (!c.wrong || indistinct?.unseen) return assert.deepEqual(fails, []);
+    if (indistinct?.same) {
+      const other = results.get(indistinct.same).images;
+      for (const [name, image] of Object.entries(r.images))
+        assert.ok(compareImages(other[name], image).pass, `${name} differs from ${indistinct.same}`);
+      return;
+    }
     assert.ok(fails.length >= 2, `fails ${fails.length} public scene(s): ${fails.join(', ')}`);
     for (const scene of c.catches) assert.equal(r.scenes[scene]?.pass, false, `${scene} is meant to catch it`);
   });
 }
 
+// The diagnosis (course/grade/explain.js) on the catalogue: a sample of entries alone and of
+// combinations of two to four (seeded, research/bench/diagnosis.js; npm run bench:diagnosis
+// measures them all), each drawn as a student's page and explained against the catalogue.
+const SAMPLE = { singles: 2, combos: 1 }; // per page
+for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
+  test(`the diagnosis names sampled entries and combinations of ${page} as themselves, and nothing wrong`, async (t) => {
+    const d = drawers[page];
+    const singles = DRAWN.filter((m) => m.page === page).map((entry) => {
+      const r = results.get(entry.id);
+      const fails = new Set(
+        Object.entries(r.scenes)
+          .filter(([, s]) => !s.pass)
+          .map(([n]) => n),
+      );
+      return { entry, images: r.images, fails };
+    });
+    const visible = singles.filter((s) => s.fails.size && !INDISTINCT[s.entry.id]);
+    const cache = new Map();
+    const drawSet = async (set) => {
+      const key = set
+        .map((m) => m.id)
+        .sort()
+        .join('+');
+      if (!cache.has(key)) cache.set(key, (await d.draw(set)).images);
+      return cache.get(key);
+    };
+    const truths = [
+      ...visible.filter((_, i) => i % Math.ceil(visible.length / SAMPLE.singles) === 0).map((s) => [s.entry]),
+      ...sampleCombinations(
+        visible.map((s) => s.entry),
+        SAMPLE.combos,
+        7,
+      ),
+    ];
+    for (const truth of truths) {
+      const student = await drawSet(truth);
+      const failing = new Set(Object.keys(student).filter((n) => !compareImages(d.references[n], student[n]).pass));
+      const found = await explainPage({ reference: d.references, student, failing, singles, drawSet });
+      const verdict = judge(found, truth);
+      t.diagnostic(`${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`);
+      assert.notEqual(verdict, 'wrong', `${truth.map((m) => m.id).join(' + ')} named ${found.set.map((m) => m.id).join(' + ')}`);
+      assert.ok(
+        ['right', 'same render'].includes(verdict),
+        `${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`,
+      );
+    }
+  });
+}
+
+let signatures = null; // the kit's file, made once
 // Entries that draw the same images as another (bumpiness ignored, and on z too) are named together.
 for (const c of CANDIDATES) {
   test(`the self-check's signatures name ${c.name} ${c.wrong ? 'as itself' : 'as nothing'}`, () => {
-    const file = JSON.parse(JSON.stringify(signatureFile(drawnMistakes, referenceImages)));
+    signatures ??= JSON.parse(JSON.stringify(signatureFile(drawnMistakes, referenceImages)));
+    const file = signatures;
     assert.ok(!JSON.stringify(file).includes('edits'), 'no edits in the signatures');
     const entries = decodeSignatures(file.pages[lessonKey(c.page)]);
     const mine = Object.entries(results.get(c.name).scenes).map(([name, s]) => ({ name, pass: s.pass, cells: s.cells }));
     const found = lookalikes({ entries, results: mine });
-    if (!c.wrong) return assert.equal(found, null);
+    if (!c.wrong || INDISTINCT[c.name]?.unseen) return assert.equal(found, null);
+    const own = found.find((m) => m.id === c.name);
+    assert.ok(own, `named: ${found.map((m) => `${m.id} ${m.distance.toFixed(3)}`).join(', ') || 'nothing'}`);
     assert.ok(
-      found.some((m) => m.id === c.name),
-      `named: ${found.map((m) => `${m.id} ${m.distance.toFixed(3)}`).join(', ') || 'nothing'}`,
-    );
-    assert.ok(
-      found.every((m) => m.distance < 0.01),
-      'only what draws the same images',
+      found.every((m) => m.distance >= own.distance - 1e-9 || m.id === INDISTINCT[c.name]?.same),
+      `closest: ${found.map((m) => `${m.id} ${m.distance.toFixed(3)}`).join(', ')}`,
     );
   });
 }

@@ -15,9 +15,9 @@ import { parseSize } from '../../lesson/url.js';
 import { decodePng } from '../../infra/png.js';
 import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
-import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { CORRECT_REWRITES, applyEdits } from '../../course/grade/variants.js';
-import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
+import { loadScenes, DEFAULT_SCENES } from './scenes.js';
+import { CORRECT_REWRITES, applyEdits } from './variants.js';
+import { MISTAKES, withMistakes } from '../mistakes/catalogue.js';
 
 /** The candidates of one lesson page: the solution, then its variants, each with its HTML. */
 export function candidates(page, root = REPO_ROOT) {
