@@ -11,12 +11,19 @@ import { lessonKey } from '../../lesson/pages.js';
 import { compareImages } from '../../lesson/metric.js';
 import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 import { decodePng } from '../../infra/png.js';
-import { DRAWN, withMistakes } from '../mistakes/catalogue.js';
+import { DRAWN, MISTAKES, withMistakes } from '../mistakes/catalogue.js';
 import { drawHandin, handinJob, runWorkers } from './render.js';
 import { explainPage } from './explain.js';
-import { describeRemainder, remainderText } from './remainder.js';
+import { describeRemainder, remainderText, remainderWhere } from './remainder.js';
 
-const restOf = (rest) => rest && { ...rest, text: { en: remainderText(rest, 'en'), es: remainderText(rest, 'es') } };
+const restOf = (rest) =>
+  rest && {
+    ...rest,
+    text: { en: remainderText(rest, 'en'), es: remainderText(rest, 'es') },
+    where: { en: remainderWhere(rest, 'en'), es: remainderWhere(rest, 'es') },
+  };
+// A set's members in the catalogue's order, so a set reads the same however it was found.
+const inOrder = (set) => [...set].sort((a, b) => MISTAKES.indexOf(a) - MISTAKES.indexOf(b));
 const brief = ({ id, name, what }) => ({ id, name, what });
 const keyOf = (entries) =>
   entries
@@ -119,7 +126,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       const named = found.verdict !== 'none';
       return {
         scenes: results.filter((s) => !s.pass).map((s) => s.name),
-        matches: named ? found.alternatives.map((set) => set.map(brief)) : [],
+        matches: named ? found.alternatives.map((set) => inOrder(set).map(brief)) : [],
         partial: found.verdict === 'part',
         rest:
           found.verdict === 'explained'

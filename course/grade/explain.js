@@ -4,7 +4,8 @@
 // closest to the student's (predicted, nothing drawn), among the best BEAM of which (and
 // BEAM more failing just the scenes still unexplained) the set with it is drawn and the closest
 // kept. A step must take the residual (what still differs from
-// the student's renders) down by IMPROVE at least, or the search stops; it stops too once the set explains the page, at most MAX_SET entries.
+// the student's renders) down by IMPROVE at least, and leave no scene further from them, or the
+// search stops; it stops too once the set explains the page, at most MAX_SET entries.
 // Then the set is named when it explains the student's renders (explains()), or named as a part
 // with what else differs (partly), or not at all. Pure: images in, decisions out; drawing a set
 // is the caller's `drawSet`.
@@ -54,8 +55,15 @@ function predictedDistance(setImages, entryImages, reference, student, names) {
   return sum;
 }
 
-const distance = (images, student, names) =>
-  names.reduce((sum, n) => sum + l1(images[n].data, student[n].data, student[n].width, student[n].height), 0);
+const sceneDistances = (images, student, names) =>
+  names.map((n) => l1(images[n].data, student[n].data, student[n].width, student[n].height));
+const sum = (xs) => xs.reduce((a, b) => a + b, 0);
+
+// Whether a step leaves no scene further from the student's than before (within NOISE per
+// sampled channel and 5 %): a mistake the student made brings each scene closer or leaves it.
+const NOISE = 0.05;
+const noWorse = (next, before, student, names) =>
+  names.every((n, i) => next[i] <= 1.05 * before[i] + NOISE * 0.75 * (student[n].width / STRIDE) * (student[n].height / STRIDE) * 4);
 
 /** Per scene, the comparison of `images` with the student's: { offShare, meanDiff, pass }. */
 export function residuals(images, student, names) {
@@ -112,7 +120,8 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   const failingNames = names.filter((n) => failing.has(n));
   let set = [];
   let images = reference;
-  let current = distance(reference, student, names);
+  let scenesNow = sceneDistances(reference, student, names);
+  let current = sum(scenesNow);
   let drawn = 0;
   const pool = singles.filter((s) => s.images);
   const difference = residuals(reference, student, names);
@@ -139,11 +148,12 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       const got = set.length ? await drawSet(entries) : s.images;
       if (set.length) drawn++;
       if (!got) continue;
-      const d = distance(got, student, names);
-      if (!best || d < best.d) best = { entries, images: got, d };
+      const per = sceneDistances(got, student, names);
+      const d = sum(per);
+      if (noWorse(per, scenesNow, student, names) && (!best || d < best.d)) best = { entries, images: got, d, per };
     }
     if (!best || best.d > IMPROVE * current) break;
-    ({ entries: set, images, d: current } = best);
+    ({ entries: set, images, d: current, per: scenesNow } = best);
   }
   if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
   const residual = residuals(images, student, names);

@@ -78,18 +78,24 @@ const WORDS = {
   en: {
     kind: { brighter: 'brighter', darker: 'darker', colour: 'another colour', mirrored: 'mirrored' },
     region: { highlights: 'in the highlights', away: 'on the side away from the lights', all: 'all over' },
-    text: (k, r, scenes, v) => `something else differs too: ${k} ${r} on ${scenes} (Inspect: ${v})`,
+    where: (k, r, scenes, v) => `${k}${r ? ` ${r}` : ''} on ${scenes} (Inspect: ${v})`,
+    also: 'something else differs too',
   },
   es: {
     kind: { brighter: 'más claro', darker: 'más oscuro', colour: 'de otro color', mirrored: 'reflejado' },
     region: { highlights: 'en los brillos', away: 'en el lado opuesto a las luces', all: 'en toda la superficie' },
-    text: (k, r, scenes, v) => `algo más difiere también: ${k} ${r} en ${scenes} (Inspeccionar: ${v})`,
+    where: (k, r, scenes, v) => `${k}${r ? ` ${r}` : ''} en ${scenes} (Inspeccionar: ${v})`,
+    also: 'algo más difiere también',
   },
 };
 
-/** The remainder in words, in `lang` ('en' or 'es'). */
-export function remainderText(rest, lang = 'en') {
+/** Where and how the renders differ, in `lang` ('en' or 'es'): "darker in the highlights on …". */
+export function remainderWhere(rest, lang = 'en') {
   const w = WORDS[lang];
-  const region = rest.kind === 'mirrored' ? '' : w.region[rest.region];
-  return w.text(w.kind[rest.kind], region, rest.scenes.join(', '), rest.variable).replace('  ', ' ');
+  return w.where(w.kind[rest.kind], rest.kind === 'mirrored' ? '' : w.region[rest.region], rest.scenes.join(', '), rest.variable);
+}
+
+/** The remainder of a part, in `lang`: "something else differs too: darker … on …". */
+export function remainderText(rest, lang = 'en') {
+  return `${WORDS[lang].also}: ${remainderWhere(rest, lang)}`;
 }

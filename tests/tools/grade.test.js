@@ -268,7 +268,7 @@ test('two mistakes in one page are named as the pair, drawn once for the run', (
 test('a page that compiles and matches no known mistake says so, with its failing scenes', () => {
   assert.match(
     rowOf('Grupo02.zip').reason,
-    /^phong\.html: 0 — no known mistake matches; fails default, side-light; envMapping\.html: 0 — no known mistake matches; fails default, above; normalMapping\.html: 0 — no known mistake matches; fails default, bumpiness-max$/,
+    /^phong\.html: 0 — no known mistake matches; differs: [^;]+ on default, side-light \(Inspect: \w+\); fails default, side-light; envMapping\.html: 0 — no known mistake matches; differs: [^;]+; fails default, above; normalMapping\.html: 0 — no known mistake matches; differs: [^;]+; fails default, bumpiness-max$/,
   );
 });
 
