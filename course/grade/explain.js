@@ -88,10 +88,13 @@ export function explains(residual, difference, failing, { off = RESIDUAL_OFF, sh
 
 const total = (res, names) => names.reduce((s, n) => s + res[n].meanDiff, 0);
 
-// A part: the residual at most PART_SHARE of the difference in sum and on every failing scene.
+// A part: the residual at most PART_SHARE of the difference in sum and on every failing scene,
+// and explained outright on at least one failing scene (what else differs is somewhere, not
+// everywhere: a set that is only somewhat like the page everywhere is not named).
 const isPart = (residual, difference, names) =>
   total(residual, names) <= PART_SHARE * total(difference, names) &&
-  names.every((n) => residual[n].meanDiff <= PART_SHARE * difference[n].meanDiff);
+  names.every((n) => residual[n].meanDiff <= PART_SHARE * difference[n].meanDiff) &&
+  names.some((n) => residual[n].pass);
 
 // Whether an entry's renders show nothing of the surface (black, or transparent: alpha 0): such an
 // entry would explain a part of any dark page, so it is named only when it explains all of it.
