@@ -1,10 +1,10 @@
-// The catalogue of known mistakes (course/mistakes/), in Chromium on the public scenes at their
+// The catalogue of known mistakes (MISTAKES), in Chromium on the public scenes at their
 // size: every entry compiles and fails at least two public scenes under the grading metric,
 // among them the scenes meant to catch it (`catches`), or draws what the catalogue says it cannot
-// be told from; every correct rewrite passes them all; the diagnosis names sampled entries and
-// combinations as themselves; and the self-check's signatures (lesson/signature.js, as the kit
-// ships them) name each entry's own renders as that entry, closest, and a correct page as
-// nothing. One page per lesson stays open (research/bench/draw-catalogue.js).
+// be told from (INDISTINCT); every correct rewrite passes them all; the diagnosis (explainPage)
+// names sampled entries and combinations as themselves; and the self-check's signatures
+// (decodeSignatures, as the kit ships them) name each entry's own renders as that entry, closest,
+// and a correct page as nothing. One page per lesson stays open (drawer).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab } from '../../infra/browser.js';

@@ -1,4 +1,4 @@
-// The dependency rules of .dependency-cruiser.cjs, on a small tree of the repository's rooms: each
+// The dependency rules of the dependency-cruiser config, on a small tree of the repository's rooms: each
 // import that points up is caught by the rule named for it, and the imports that point down pass.
 // (`npm run lint`, which `npm test` runs first, applies the same rules to the repository.)
 import { test } from 'node:test';
@@ -15,10 +15,12 @@ const config = createRequire(import.meta.url)('../../.dependency-cruiser.cjs');
 const CASES = [
   ['js/viewer.js', '../course/grade/grade.js', 'shipped-tree-is-closed'],
   ['handin/app.js', '../infra/open-page.js', 'shipped-tree-is-closed'],
-  ['js/viewer.js', '../handin/app.js', 'layer-is-the-floor'],
+  ['js/viewer.js', '../handin/app.js', 'handin-is-the-students-page'],
   ['lesson/metric.js', '../js/viewer.js', 'lesson-core-is-pure'],
-  ['lesson/capture.js', '../handin/app.js', 'lesson-core-is-pure'],
+  ['lesson/capture.js', '../js/keys.js', 'lesson-core-is-pure'],
   ['js/keys.js', '../lesson/capture.js', null],
+  ['research/bench/run.js', '../../handin/bundle.js', 'handin-is-the-students-page'],
+  ['tests/unit/x.test.js', '../../handin/bundle.js', null],
   ['infra/browser.js', '../tools/ensure-chromium.js', 'infra-below-course'],
   ['course/grade/grade.js', '../../research/bench/run.js', 'course-below-research'],
   ['course/grade/grade.js', '../moodle/bulk.js', 'grader-knows-no-moodle'],
