@@ -3,7 +3,7 @@
 // scene of its page, by the render workers and on the pages the hand-ins are drawn on: when a page
 // of its lesson first fails (a class that passes draws none), or all at once for the kit's
 // signatures (render()). A failing page's renders are then explained by a set of up to four
-// entries (course/grade/explain.js), each set drawn at most once per run (cached). A page that
+// entries (explainPage), each set drawn at most once per run (cached). A page that
 // passes every scene is never compared: a correct page is never given a mistake.
 import fs from 'node:fs';
 import path from 'node:path';

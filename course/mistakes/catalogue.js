@@ -1,8 +1,8 @@
 // The catalogue of known mistakes (course/grade/README.md, "Diagnosis"): every entry a named,
 // bilingual transform of a lesson's solution page, most generated from the lessons' structure
-// (course/mistakes/kinds.js over course/mistakes/steps.js), the rest the lessons' own steps. The
+// (generatedMistakes over the lessons' steps), the rest the lessons' own steps. The
 // grader renders each on every grading scene and names the set a failing page's renders are
-// explained by (course/grade/explain.js); tests/tools/mistakes.test.js shows each compiles and
+// explained by (explainPage); the catalogue's test shows each compiles and
 // fails at least two public scenes, or says what it cannot be told from. Never shipped
 // (course/kit/leaks.js).
 import { generatedMistakes } from './kinds.js';

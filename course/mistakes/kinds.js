@@ -1,5 +1,5 @@
 // The kinds of mistake real students make, each defined once on the quantity or step it affects
-// (course/mistakes/steps.js) and made on every lesson page that has it: a vector not of unit
+// (the lessons' steps) and made on every lesson page that has it: a vector not of unit
 // length, a transform in the wrong space, as a point or in the wrong order, a conversion missed or
 // done twice, a factor of the Blinn-Phong sum left out or wrong, a sign, two steps in the wrong
 // order. Each entry is { id, page, kind, name: { es, en }, what: { es, en }, edits, catches }.

@@ -2,7 +2,7 @@
 // computes, by the text of the solution page that computes it. A quantity shared by lessons is
 // listed once with each page's text: normal mapping lights its surface as phong.html does
 // (handout, section 5: the lighting "as in section 3"), so every step of the Blinn-Phong sum is on
-// both pages and every mistake made on it is made on both (course/mistakes/kinds.js).
+// both pages and every mistake made on it is made on both (generatedMistakes).
 
 /** The page prefix of an entry's id. */
 export const PREFIX = { 'phong.html': 'phong', 'envMapping.html': 'env', 'normalMapping.html': 'normal' };
