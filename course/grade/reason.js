@@ -25,9 +25,7 @@ export function pageReason(page, r) {
         `${page}: ${r.score} — partly matches ${matchText(d)}, and ${d.rest?.text.en ?? 'something else differs too'}; fails ${scenes}`,
       );
     else if (d)
-      parts.push(
-        `${page}: ${r.score} — no known mistake matches${d.rest ? ` (${d.rest.text.en.replace(/^something else differs too: /, '')})` : ''}; fails ${scenes}`,
-      );
+      parts.push(`${page}: ${r.score} — no known mistake matches${d.rest ? `; differs: ${d.rest.where.en}` : ''}; fails ${scenes}`);
     else parts.push(`${page}: ${r.score} — fails ${scenes}`);
   }
   return parts.join('; ');
