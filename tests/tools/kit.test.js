@@ -16,7 +16,7 @@ import { renderReferenceSet, SIGNATURES } from '../../course/grade/references.js
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
+import { DRAWN, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
 import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 import { lessonKey } from '../../lesson/pages.js';
 import { startLab } from '../../infra/browser.js';
@@ -243,7 +243,8 @@ test("the kit ships each mistake's signature on its page's public scenes, never 
   const file = JSON.parse(fs.readFileSync(path.join(kitDir, 'handin/references', SIGNATURES), 'utf8'));
   const text = JSON.stringify(file);
   const scenes = JSON.parse(fs.readFileSync(DEFAULT_SCENES, 'utf8')).pages;
-  for (const m of MISTAKES) {
+  // Every entry a diagnosis draws (those no public scene shows have nothing to sign).
+  for (const m of DRAWN) {
     const entry = file.pages[lessonKey(m.page)].find((e) => e.id === m.id);
     assert.ok(entry, `${m.id} has a signature`);
     assert.deepEqual(Object.keys(entry.scenes).sort(), scenes[lessonKey(m.page)].map((s) => s.name).sort());
