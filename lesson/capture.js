@@ -17,7 +17,7 @@ export const compiles = (capture) => capture.shaderErrors.length === 0 && captur
 
 /**
  * captureLab(request, win = the page's global) -> {
- *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message }], warnings,
+ *   started, failure (text or null), errors, shaderErrors: [{ stage, line, message, hint }], warnings,
  *   png (data URL or null), compiled (what lab.setShaders said, else null), contextLost,
  *   renderer (the WebGL context's unmasked RENDERER string, or null),
  *   api: { reset, setShaders } }.
@@ -123,6 +123,8 @@ export async function captureLab(request = {}, win = globalThis) {
     stage: String(e.stage),
     line: e.line === null || e.line === undefined ? null : Number(e.line),
     message: String(e.message),
+    // The GLSL ES 1.00 habit behind the error, as data (js/glsl-habits.js words it): { id, name, use }.
+    hint: e.hint ? { id: String(e.hint.id), name: String(e.hint.name ?? ''), use: String(e.hint.use ?? '') } : null,
   }));
   result.warnings = Array.from(lab.warnings ?? [], String);
   return result;
@@ -131,12 +133,13 @@ export async function captureLab(request = {}, win = globalThis) {
 /**
  * One shader error ({ stage, line, message }) as text for a person: "fragment shader, line 57:
  * message", then the lines around it quoted from `text` (the HTML file the line counts in). A
- * link error (stage 'link', line null) belongs to no line: "link: message".
+ * link error (stage 'link', line null) belongs to no line: "link: message". `lineWord`: the
+ * reader's word for "line" (js/i18n.js's `line`).
  */
-export function describeShaderError({ stage, line, message }, text = '') {
+export function describeShaderError({ stage, line, message }, text = '', { lineWord = 'line' } = {}) {
   if (line === null) return `${stage}: ${message}`;
   const lines = String(text).split('\n');
-  const head = `${stage} shader, line ${line}: ${message}`;
+  const head = `${stage} shader, ${lineWord} ${line}: ${message}`;
   if (!(line >= 1 && line <= lines.length)) return head;
   const quoted = [];
   for (let n = Math.max(1, line - 1); n <= Math.min(lines.length, line + 1); n++) {

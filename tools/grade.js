@@ -57,19 +57,23 @@ const options = {
   sceneFiles: v.scenes ?? [DEFAULT_SCENES],
   jobs,
   timeoutMs: timeout * 1000,
+  lang: v.lang,
   onProgress: (event) => reporter.update(event),
 };
 try {
   // Loaded once the arguments are good: the grader brings in puppeteer, which a usage message does not need.
-  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }, { outsideSummary }] = await Promise.all(
-    [
-      '../course/grade/grade.js',
-      '../course/grade/handins.js',
-      '../course/similarity/write.js',
-      '../course/feedback/write.js',
-      '../course/similarity/outside-html.js',
-    ].map((m) => import(m)),
-  );
+  const [{ grade, REPO_ROOT }, { openInputs }, { writeSimilarity }, { writeFeedbackPages }, { outsideSummary }, { similarPairs }] =
+    await Promise.all(
+      [
+        '../course/grade/grade.js',
+        '../course/grade/handins.js',
+        '../course/similarity/write.js',
+        '../course/feedback/write.js',
+        '../course/similarity/outside-html.js',
+        '../course/similarity/pairs.js',
+      ].map((m) => import(m)),
+    );
+  options.similar = similarPairs;
   // Read before the renders, so a wrong folder fails in a second; loaded only then, as it reads
   // earlier years' Moodle downloads (the Moodle adapter stays unloaded without Moodle input).
   if (v.against) {
@@ -97,7 +101,13 @@ try {
     ({ rows, outside } = result);
     moodle = {
       similarity: writeSimilarity({ out, graded: result.graded, kit: result.kit, label: name, outside }),
-      feedback: writeFeedbackPages({ dir: path.join(out, 'feedback'), graded: result.graded, lang: v.lang, people: (g) => [name(g)] }),
+      feedback: writeFeedbackPages({
+        dir: path.join(out, 'feedback'),
+        graded: result.graded,
+        lang: v.lang,
+        people: (g) => [name(g)],
+        scenes: result.scenes,
+      }),
       notes: [],
       unmatched: [],
     };

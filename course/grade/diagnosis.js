@@ -24,7 +24,7 @@ const restOf = (rest) =>
   };
 // A set's members in the catalogue's order, so a set reads the same however it was found.
 const inOrder = (set) => [...set].sort((a, b) => MISTAKES.indexOf(a) - MISTAKES.indexOf(b));
-const brief = ({ id, name, what }) => ({ id, name, what });
+const brief = ({ id, name, what, inspect }) => ({ id, name, what, inspect });
 const keyOf = (entries) =>
   entries
     .map((m) => m.id)
@@ -104,7 +104,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     /**
      * The diagnosis of one graded page, or null when there is none to make (it passes, does not
      * compile, or a scene was not compared): { scenes: failing scene names, matches: [[{ id, name,
-     * what }, ...]] (the set named, and its look-alikes in its place; [] when none), partial (the
+     * what, inspect }, ...]] (the set named, and its look-alikes in its place; [] when none), partial (the
      * set explains part of the difference), rest (what else differs, remainder.js), residual }.
      * `scenes` are page-grade.js's results, `images` the student's decoded renders by scene name.
      */

@@ -88,8 +88,8 @@ function checkControl(control, lessons) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, against })
- * -> { rows, graded, control, restarts, renders, seconds, kit, diagnosis, outside }. `opened` is openInputs()'s
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against })
+ * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
  * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
@@ -97,7 +97,9 @@ function checkControl(control, lessons) {
  * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
  * onProgress({ done, total, file, total100, elapsedMs }) after the references and each hand-in.
  * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
- * `diagnosis` returns what it drew); no grade depends on it.
+ * `diagnosis` returns what it drew); no grade depends on it. `lang` ('es' or 'en'): report.html's
+ * language; `similar(graded, kit)`: the pairs of hand-ins its table flags as alike ([{ a, b, score }]
+ * by id; course/similarity/pairs.js), none by default.
  * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
  * reason or feedback depends on it).
@@ -114,6 +116,8 @@ export async function grade({
   launch,
   workRoot = os.tmpdir(),
   diagnose = true,
+  lang = 'es',
+  similar = () => [],
   against = null,
 }) {
   const started = Date.now();
@@ -184,10 +188,13 @@ export async function grade({
     const restarts = workers.reduce((n, w) => n + w.restarts, 0);
     fs.writeFileSync(path.join(out, 'grades.csv'), gradesCsv(rows));
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
-    fs.writeFileSync(path.join(out, 'report.html'), reportHtml({ graded, scenes, out, lessons, restarts, outside }));
+    fs.writeFileSync(
+      path.join(out, 'report.html'),
+      reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit), outside }),
+    );
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
     const seconds = (Date.now() - started) / 1000;
-    return { rows, graded, control, restarts, renders, seconds, kit, diagnosis: diagnosis?.stats ?? null, outside };
+    return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await Promise.all(workers.map((w) => w.close()));
     await server.close();

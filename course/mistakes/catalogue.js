@@ -40,11 +40,26 @@ export const INDISTINCT = {
   'normal-tangent-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
 };
 
-/** Every entry: { id, page, kind, name: { es, en }, what: { es, en }, edits, catches }. */
-export const MISTAKES = [...generatedMistakes(), ...LIT_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES].map((m) => ({
-  ...m,
-  catches: m.catches ?? CATCHES[m.id] ?? [],
-}));
+// `inspect`: the inspector's URL keys (README "Test API") that show the quantity a mistake
+// changes, on a name every kit page declares (a varying or uniform), for the links that reopen a
+// scene; by the kind of mistake and what it is made on.
+function inspectOf(m) {
+  if (/-world-space$|-v-reversed$/.test(m.id)) return { inspect: 'vPosition' };
+  if (/-normal-not-normalised$/.test(m.id) && m.page !== 'normalMapping.html') return { inspect: 'vNormal', inspectAs: 'length' };
+  if (/-normal-(object-space|as-point|wrong-order)$/.test(m.id)) return { inspect: 'vNormal' };
+  if (/-tangent-frame-/.test(m.id)) return { inspect: 'vTangent' };
+  if (/bumpiness/.test(m.id)) return { inspect: 'bumpiness' };
+  return undefined;
+}
+
+/**
+ * Every entry: { id, page, kind, name: { es, en }, what: { es, en }, edits, catches, inspect? }
+ * (`inspect`: inspectOf).
+ */
+export const MISTAKES = [...generatedMistakes(), ...LIT_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES].map((m) => {
+  const inspect = m.inspect ?? inspectOf(m);
+  return { ...m, catches: m.catches ?? CATCHES[m.id] ?? [], ...(inspect ? { inspect } : {}) };
+});
 
 /** The entries a diagnosis draws: all but those no public scene shows. */
 export const DRAWN = MISTAKES.filter((m) => !INDISTINCT[m.id]?.unseen);

@@ -1,7 +1,8 @@
 // "Inspect any variable": the handout's debugging advice ("Consideraciones adicionales:
 // Debugging": show the values you doubt as colour) for the student's own variables. The page's
-// fragment shader is parsed (lazily: the parser is loaded the first time the inspector is used),
-// a copy captures the chosen variable (js/inspector/instrument.js), and the mesh wears that copy
+// shaders are parsed (lazily: the parser is loaded the first time the inspector is used), a copy
+// captures the chosen variable (instrument(): of the fragment shader, or of the
+// vertex shader with a fragment shader that draws what it carries), and the mesh wears that copy
 // instead of the lesson material while a variable is chosen. The copy's compile errors are the
 // inspector's: they never reach lab.shaderErrors. With no variable chosen nothing of this runs,
 // so the lesson's picture is the same bytes as without the inspector.
@@ -10,8 +11,9 @@ import * as THREE from 'three';
 import { MARK, MODES } from './glsl.js';
 import { analyse, instrument } from './instrument.js';
 import { describeVariables } from './variables.js';
-import { captureOf, showOf, scaleOf, valueOf } from './choice.js';
+import { captureOf, showOf, scaleOf, valueOf, vectorOf } from './choice.js';
 import { createPasses } from './passes.js';
+import { errorData } from './errors.js';
 
 let parserLoad = null;
 /** The parser, imported on first use (it is most of a megabyte: not on every page load). */
@@ -30,15 +32,19 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     labInspectPick: { value: 0 },
     labInspectSize: { value: 1 },
     labInspectRange: { value: 1 },
+    labInspectColumn: { value: 0 },
+    labInspectVector: { value: new THREE.Vector4(0, 0, 1, 0) },
   };
   const material = new THREE.ShaderMaterial({ side: THREE.FrontSide });
   let parser = null;
   let built = null; // { variable, point } of the copy the material holds
-  let tried = null; // { fragment, version, key } of the last build, whether it worked or not
-  let variables = { fragment: null, list: [] };
+  let tried = null; // { vertex, fragment, version, key } of the last build, whether it worked or not
+  let variables = { vertex: null, fragment: null, list: [] };
   let active = false;
   let error = null; // the build's: the parser, a variable not there, the copy's compile errors
   let colourError = null; // the colouring's: a component the variable does not have
+  let errorWhy = null; // their data (js/inspector/errors.js), for the page's language
+  let colourWhy = null;
   let survey = null;
 
   // Route compile errors: a program holding the capture is the inspector's, any other the lesson's.
@@ -48,26 +54,39 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     const logs = [vertexShader, fragmentShader]
       .filter((s) => !gl.getShaderParameter(s, gl.COMPILE_STATUS))
       .map((s) => gl.getShaderInfoLog(s));
-    error = `inspector: the copy of your shader with the capture did not compile: ${(logs.join('\n') || gl.getProgramInfoLog(program)).trim()}`;
+    const log = (logs.join('\n') || gl.getProgramInfoLog(program)).trim();
+    error = `inspector: the copy of your shader with the capture did not compile: ${log}`;
+    errorWhy = { code: 'copyFailed', vars: { log } };
     return undefined;
   };
   scene.setOverride(() => (active ? material : null));
 
-  /** The variables of the fragment shader on the page now (parsed once per text). */
+  /** The variables of the shaders on the page now, the fragment shader's first (parsed once per text). */
   function listed() {
-    const fragment = shaders.sources.fragment;
-    if (variables.fragment !== fragment) {
-      try {
-        variables = { fragment, list: analyse(parser, fragment).variables };
-      } catch (e) {
-        variables = { fragment, list: [] };
-        error = e.message;
+    const { vertex, fragment } = shaders.sources;
+    if (variables.fragment !== fragment || variables.vertex !== vertex) {
+      variables = { vertex, fragment, list: [] };
+      // Each stage on its own: a vertex shader the parser cannot read leaves the fragment's list.
+      for (const [stage, source] of [
+        ['fragment', fragment],
+        ['vertex', vertex],
+      ]) {
+        try {
+          variables.list.push(...analyse(parser, source, stage).variables);
+        } catch (e) {
+          if (!error) [error, errorWhy] = [e.message, errorData(e)];
+        }
       }
     }
     return variables.list;
   }
 
-  const signature = () => ({ fragment: shaders.sources.fragment, version: scene.material.version, key: JSON.stringify(captureOf(state)) });
+  const signature = () => ({
+    vertex: shaders.sources.vertex,
+    fragment: shaders.sources.fragment,
+    version: scene.material.version,
+    key: JSON.stringify(captureOf(state)),
+  });
 
   function setActive(on) {
     if (active === on) return;
@@ -78,13 +97,15 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
   /** Builds the copy for the current state and sources, and compiles it; false if it cannot. */
   function rebuild() {
     tried = signature();
-    const { fragment } = tried;
+    const { vertex, fragment } = tried;
     built = null;
     error = null;
+    errorWhy = null;
     listed();
     try {
-      const made = instrument(parser, fragment, captureOf(state));
-      material.vertexShader = scene.material.vertexShader;
+      const made = instrument(parser, { vertex, fragment }, captureOf(state));
+      // The lesson material's vertex shader is the page's through the plugins' wrappers.
+      material.vertexShader = made.vertex ?? scene.material.vertexShader;
       material.fragmentShader = made.source;
       material.defines = { ...scene.material.defines };
       material.uniforms = { ...scene.material.uniforms, ...own };
@@ -94,6 +115,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
       passes.trial(material);
     } catch (e) {
       error = e.message;
+      errorWhy = errorData(e);
     }
     setActive(built !== null && error === null && !scene.failed);
     onChange();
@@ -106,6 +128,8 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     own.labInspectShow.value = show;
     own.labInspectPick.value = pick;
     own.labInspectSize.value = built.variable.size;
+    own.labInspectColumn.value = state.inspectColumn;
+    own.labInspectVector.value.fromArray(vectorOf(state.inspectVector));
   }
 
   // Each frame while a variable is shown: follow new sources (Reload, lab.setShaders, a new
@@ -121,6 +145,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
       colourError = null;
     } catch (e) {
       colourError = e.message;
+      colourWhy = errorData(e);
       setActive(false);
       onChange();
       return undefined;
@@ -175,8 +200,10 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
               id: built.variable.id,
               type: built.variable.type,
               point: describeVariables([built.variable])[0].points[built.variable.points.indexOf(built.point)],
+              stage: built.variable.stage,
               iteration: state.inspectIteration,
               as: state.inspectAs,
+              ...(built.variable.columns ? { column: state.inspectColumn, vector: vectorOf(state.inspectVector) } : {}),
               range: state.inspectRange,
             }
           : null;
@@ -188,10 +215,14 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
         survey: active ? survey : null,
       };
     },
-    /** The value at CSS pixel (x, y) of the canvas and the layer's inputs there (lab.probe). */
+    /**
+     * The value at CSS pixel (x, y) of the canvas and the layer's inputs there (lab.probe); a
+     * matrix's value is its columns, and `shown` the vector drawn (a column or the product).
+     */
     probe(x, y) {
-      const found = passes.probe(active ? material : null, x, y);
       const variable = active ? built.variable : null;
+      const found = passes.probe(active ? material : null, x, y, variable?.columns ?? 0);
+      const reached = variable && found.reached;
       return {
         x,
         y,
@@ -199,7 +230,8 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
         reached: found.reached,
         variable: variable?.id ?? null,
         type: variable?.type ?? null,
-        value: variable && found.reached ? valueOf(variable, found.value) : null,
+        value: reached ? (variable.columns ? found.columns.map((c) => c.slice(0, variable.size)) : valueOf(variable, found.value)) : null,
+        ...(variable?.columns ? { shown: reached ? valueOf(variable, found.value) : null } : {}),
         inputs: found.inputs,
       };
     },
@@ -208,6 +240,11 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     },
     get error() {
       return error ?? colourError;
+    },
+    /** The error shown, as { data: { code, vars } or null, text }, or null (js/inspector/errors.js). */
+    get errorInfo() {
+      if (error) return { data: errorWhy, text: error };
+      return colourError ? { data: colourWhy, text: colourError } : null;
     },
     get built() {
       return active ? built : null;
