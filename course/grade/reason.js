@@ -1,7 +1,8 @@
 // The `reason` cell of grades.csv (and of report.html's table), for the instructor, in English:
 // per page what went wrong, and for a page that compiles but fails scenes, those scenes and the
-// known mistake they match (course/grade/diagnosis.js), or that none does. A page that does not
-// compile because of a GLSL ES 1.00 habit says which, from the errors' data (their hint).
+// known mistakes they match (createDiagnosis), in part with what else differs, or that none does.
+// A page that does not compile because of a GLSL ES 1.00 habit says which, from the errors' data
+// (their hint).
 import { errorHints } from '../../js/glsl-habits.js';
 
 /** `"a"`, `"a" + "b"` for a pair, joined by "or" when several match alike. */
@@ -23,8 +24,13 @@ export function pageReason(page, r) {
   if (failing.length) {
     const scenes = failing.join(', ');
     const d = r.diagnosis;
-    if (d?.matches.length) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
-    else if (d) parts.push(`${page}: ${r.score} — no known mistake matches; fails ${scenes}`);
+    if (d?.matches.length && !d.partial) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
+    else if (d?.matches.length)
+      parts.push(
+        `${page}: ${r.score} — partly matches ${matchText(d)}, and ${d.rest?.text.en ?? 'something else differs too'}; fails ${scenes}`,
+      );
+    else if (d)
+      parts.push(`${page}: ${r.score} — no known mistake matches${d.rest ? `; differs: ${d.rest.where.en}` : ''}; fails ${scenes}`);
     else parts.push(`${page}: ${r.score} — fails ${scenes}`);
   }
   return parts.join('; ');

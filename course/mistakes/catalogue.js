@@ -1,18 +1,68 @@
 // The catalogue of known mistakes (course/grade/README.md, "Diagnosis"): every entry a named,
-// bilingual transform of a lesson's solution page. The grader renders each on every grading
-// scene and names the one a failing page matches; tests/tools/mistakes.test.js shows each
-// compiles and fails at least two public scenes. Never shipped (course/kit/leaks.js).
-import { PHONG_MISTAKES } from './phong.js';
+// bilingual transform of a lesson's solution page, most generated from the lessons' structure
+// (generatedMistakes over the lessons' steps), the rest the lessons' own steps. The
+// grader renders each on every grading scene and names the set a failing page's renders are
+// explained by (explainPage); the catalogue's test shows each compiles and
+// fails at least two public scenes, or says what it cannot be told from. Never shipped
+// (course/kit/leaks.js).
+import { generatedMistakes } from './kinds.js';
+import { LIT_MISTAKES } from './phong.js';
 import { ENV_MAPPING_MISTAKES } from './env-mapping.js';
 import { NORMAL_MAPPING_MISTAKES } from './normal-mapping.js';
 import { applyEdits, editsCompose } from './edits.js';
 
+// `catches`: the public scenes (lesson/scenes.json) that must fail an entry in every engine
+// (tests/engines/calibration.test.js), under the limits of a renderer other than the
+// references' too (lesson/metric.js); the calibration draws the entries that have them.
+const CATCHES = {
+  'phong-no-inverse-square': ['default', 'side-light'],
+  'phong-no-ndotl-on-specular': ['side-light', 'rough'],
+  'phong-world-space': ['side-light', 'earth-above'],
+  'phong-normal-object-space': ['side-light', 'earth-above'],
+  'phong-texture-not-decoded': ['default', 'earth-above'],
+  'phong-output-not-encoded': ['default', 'earth-above'],
+  'env-normal-object-space': ['above', 'below-behind'],
+  'env-normal-not-normalised': ['teapot-close'],
+  'normal-texture-decoded-twice': ['default', 'bumpiness-max'],
+  'normal-texture-not-decoded': ['default', 'bumpiness-max'],
+  'normal-normal-object-space': ['grey-bumpy', 'fixed-lights'],
+};
+
 /**
- * Every entry: { id, page, name: { es, en }, what: { es, en }, edits, catches, inspect? }; `inspect`:
- * the inspector's URL keys (README "Test API") that show the quantity the mistake changes, on a
- * name every kit page declares (a varying or uniform), for the links that reopen a scene.
+ * The public scenes cannot tell these entries apart from another (`same`: named together, "… or
+ * …") or show them at all (`unseen`: the solution's renders; never drawn), with why.
  */
-export const MISTAKES = [...PHONG_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES];
+export const INDISTINCT = {
+  'normal-bumpiness-on-z': { same: 'normal-bumpiness-ignored', why: 'normalize() undoes a scale of all three components' },
+  'normal-v-reversed': { same: 'normal-no-specular', why: 'with v away from the camera, n·h is 0 wherever the light is' },
+  'env-v-not-normalised': { unseen: true, why: 'reflect(k v, n) = k reflect(v, n), and a cube-map lookup ignores the length' },
+  'normal-geometric-normal-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
+  'normal-tangent-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
+};
+
+// `inspect`: the inspector's URL keys (README "Test API") that show the quantity a mistake
+// changes, on a name every kit page declares (a varying or uniform), for the links that reopen a
+// scene; by the kind of mistake and what it is made on.
+function inspectOf(m) {
+  if (/-world-space$|-v-reversed$/.test(m.id)) return { inspect: 'vPosition' };
+  if (/-normal-not-normalised$/.test(m.id) && m.page !== 'normalMapping.html') return { inspect: 'vNormal', inspectAs: 'length' };
+  if (/-normal-(object-space|as-point|wrong-order)$/.test(m.id)) return { inspect: 'vNormal' };
+  if (/-tangent-frame-/.test(m.id)) return { inspect: 'vTangent' };
+  if (/bumpiness/.test(m.id)) return { inspect: 'bumpiness' };
+  return undefined;
+}
+
+/**
+ * Every entry: { id, page, kind, name: { es, en }, what: { es, en }, edits, catches, inspect? }
+ * (`inspect`: inspectOf).
+ */
+export const MISTAKES = [...generatedMistakes(), ...LIT_MISTAKES, ...ENV_MAPPING_MISTAKES, ...NORMAL_MAPPING_MISTAKES].map((m) => {
+  const inspect = m.inspect ?? inspectOf(m);
+  return { ...m, catches: m.catches ?? CATCHES[m.id] ?? [], ...(inspect ? { inspect } : {}) };
+});
+
+/** The entries a diagnosis draws: all but those no public scene shows. */
+export const DRAWN = MISTAKES.filter((m) => !INDISTINCT[m.id]?.unseen);
 
 const byId = new Map(MISTAKES.map((m) => [m.id, m]));
 
@@ -23,7 +73,7 @@ export function mistake(id) {
   return found;
 }
 
-/** The solution page `html` with the mistakes `entries` (one, or a pair) made. */
+/** The solution page `html` with the mistakes `entries` (one or several) made. */
 export function withMistakes(html, entries) {
   return entries.reduce((text, m) => applyEdits(text, m.edits, `${m.page}, mistake ${m.id}`), html);
 }
@@ -31,6 +81,11 @@ export function withMistakes(html, entries) {
 /** Whether the mistakes `a` and `b` can be made together in one page. */
 export function canPair(a, b) {
   return a !== b && a.page === b.page && editsCompose(a.edits, b.edits);
+}
+
+/** Whether every two of `entries` can be made together. */
+export function canCombine(entries) {
+  return entries.every((a, i) => entries.slice(i + 1).every((b) => canPair(a, b)));
 }
 
 export { applyEdits };

@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
-import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../research/bench/calibration.js';
+import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../course/grade/calibration.js';
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without

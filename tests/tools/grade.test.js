@@ -19,7 +19,7 @@ import { readKitPages } from '../../course/kit/pages.js';
 import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
 import { applyEdits } from '../../course/mistakes/edits.js';
 import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
-import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
+import { MISTAKES, DRAWN, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { feedbackHtml } from '../../course/feedback/page.js';
 import { strings } from '../../course/feedback/i18n.js';
@@ -283,14 +283,14 @@ test('two mistakes in one page are named as the pair, drawn once for the run', (
     pageReason(byFile(PAIR_FILE), 'phong.html'),
     'phong.html: 0 — matches "texture not decoded from sRGB" + "output not encoded to sRGB" on default, side-light',
   );
-  assert.ok(result.diagnosis.pairs >= 1, `pairs drawn: ${result.diagnosis.pairs}`);
-  assert.equal(result.diagnosis.entries, MISTAKES.length);
+  assert.ok(result.diagnosis.sets >= 1, `sets drawn: ${result.diagnosis.sets}`);
+  assert.equal(result.diagnosis.entries, DRAWN.length);
 });
 
 test('a page that compiles and matches no known mistake says so, with its failing scenes', () => {
   assert.match(
     rowOf('Grupo02.zip').reason,
-    /^phong\.html: 0 — no known mistake matches; fails default, side-light; envMapping\.html: 0 — no known mistake matches; fails default, above; normalMapping\.html: 0 — no known mistake matches; fails default, bumpiness-max$/,
+    /^phong\.html: 0 — no known mistake matches; differs: [^;]+ on default, side-light \(Inspect: \w+\); fails default, side-light; envMapping\.html: 0 — no known mistake matches; differs: [^;]+; fails default, above; normalMapping\.html: 0 — no known mistake matches; differs: [^;]+; fails default, bumpiness-max$/,
   );
 });
 

@@ -15,10 +15,10 @@ import { parseSize } from '../../lesson/url.js';
 import { decodePng } from '../../infra/png.js';
 import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
-import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
-import { applyEdits } from '../../course/mistakes/edits.js';
-import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
+import { loadScenes, DEFAULT_SCENES } from './scenes.js';
+import { CORRECT_REWRITES } from '../mistakes/rewrites.js';
+import { applyEdits } from '../mistakes/edits.js';
+import { MISTAKES, withMistakes } from '../mistakes/catalogue.js';
 
 /** The candidates of one lesson page: the solution, then its variants, each with its HTML. */
 export function candidates(page, root = REPO_ROOT) {
@@ -31,8 +31,9 @@ export function candidates(page, root = REPO_ROOT) {
       fails: [],
       html: applyEdits(solution, v.edits, `${page}, ${v.name}`),
     })),
-    // A mistake's `catches` are the scenes meant to catch it in every engine.
-    ...MISTAKES.filter((m) => m.page === page).map((m) => ({
+    // A mistake's `catches` are the scenes meant to catch it in every engine; those with none are
+    // subtle ones only the grader's own renderer is asked to show (tests/tools/mistakes.test.js).
+    ...MISTAKES.filter((m) => m.page === page && m.catches.length).map((m) => ({
       name: m.id,
       correct: false,
       fails: m.catches,
