@@ -83,19 +83,20 @@ const versionOf = async (browser) => (await browser.version()).split('/').pop();
 /**
  * Starts the static server on `root` (default: repo root) at a free port and launches
  * `engine` ('chromium' | 'firefox'; the rest of the options are launchBrowser's or
- * launchFirefox's), or serves `root` to the `browser` of another Chromium session (its close()
- * then leaves that browser open): a second root for the same file costs a server, not a launch.
- * @returns {Promise<{ server, browser, baseUrl, engine, version, display, plugins, launchMs, close(): Promise<void> }>}
+ * launchFirefox's), or serves `root` to the `browser` of another session (its close() then
+ * leaves that browser open): a second root for the same file costs a server, not a launch.
+ * `imports`: import-map entries the server adds to every page (research/entry.js's, say).
+ * @returns {Promise<{ server, browser, baseUrl, engine, version, display, launchMs, close(): Promise<void> }>}
  */
-export async function startLab({ engine = 'chromium', root = REPO_ROOT, plugins = [], browser: shared = null, ...launchOptions } = {}) {
+export async function startLab({ engine = 'chromium', root = REPO_ROOT, imports = null, browser: shared = null, ...launchOptions } = {}) {
   if (engine !== 'chromium' && engine !== 'firefox') throw new Error(`browser: unknown engine "${engine}" (known: chromium, firefox)`);
-  const server = await startServer({ root, port: 0 });
+  const server = await startServer({ root, port: 0, imports });
   const started = Date.now();
   let browser = shared;
   let firefox = null;
   let version;
   try {
-    if (engine === 'firefox') {
+    if (engine === 'firefox' && !shared) {
       firefox = await launchFirefox(launchOptions);
       browser = firefox.browser;
     }
@@ -114,8 +115,6 @@ export async function startLab({ engine = 'chromium', root = REPO_ROOT, plugins 
     engine,
     version,
     display: firefox?.display ?? null,
-    // Plugins every page opened through this session loads (infra/open-page.js).
-    plugins,
     launchMs: Date.now() - started,
     // Idempotent, so an after() hook and a failing test can both call it.
     close() {

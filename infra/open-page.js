@@ -1,7 +1,6 @@
 // The Node half of opening a lesson page, for the tests, the grader and the benchmarks, in either
 // engine (infra/browser.js startLab): a fresh page in the context its browser's pages share, the
-// page's own trouble collected (infra/page-errors.js), `plugins` named before the page's scripts
-// run, every step under a time limit (infra/timeout.js); the in-page half (wait for window.lab
+// page's own trouble collected (infra/page-errors.js), every step under a time limit (infra/timeout.js); the in-page half (wait for window.lab
 // and its ready, collect errors, shader errors, warnings and a snapshot) is handin/capture.js's
 // captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
@@ -45,7 +44,7 @@ export function labContext(browser) {
 }
 
 /**
- * openLabPage(browser, url, { plugins, timeout, consoleErrors, context }) opens `url` in a new
+ * openLabPage(browser, url, { timeout, consoleErrors, context }) opens `url` in a new
  * page of `context` (default: labContext(browser)) and resolves once window.lab.ready has
  * settled, with { page, context, url, first (captureLab's result, no snapshot), loadMs, errors(),
  * capture(request, ms), close() }. errors(): what the page reported outside window.lab
@@ -53,19 +52,13 @@ export function labContext(browser) {
  * the errors() since the previous capture. A step over its time limit throws PageTimeout;
  * nothing else about the page throws.
  */
-export async function openLabPage(browser, url, { plugins = [], timeout = READY_TIMEOUT_MS, consoleErrors = true, context = null } = {}) {
+export async function openLabPage(browser, url, { timeout = READY_TIMEOUT_MS, consoleErrors = true, context = null } = {}) {
   let page = null;
   // Bounded: closing a page whose GPU process hangs may never finish (course/grade/browser-pool.js).
   const close = () => settleWithin(page?.close(), CLOSE_LIMIT_MS);
   try {
     const started = Date.now();
     page = await (context ?? (await labContext(browser))).newPage();
-    // Plugins (js/plugins.js) are named before the page's scripts run, so their keys are read
-    // from the URL like the page's own: the research room's variants (research/page/plugin.js).
-    if (plugins.length)
-      await page.evaluateOnNewDocument((list) => {
-        window.labPlugins = list;
-      }, plugins);
     const collected = collectPageErrors(page, { consoleErrors });
     let seen = 0;
     const capture = async (request = {}, ms = timeout) => {
@@ -104,16 +97,11 @@ export function urlValues(params) {
  * reset(params) is lab.reset with the values as the URL would carry them (every key back to the
  * page's default, then these), so one page stands for a page opened at that address.
  */
-export async function openPage(
-  lab,
-  pagePath,
-  params = {},
-  { allowErrors = false, timeout = READY_TIMEOUT_MS, plugins = lab.plugins ?? [] } = {},
-) {
+export async function openPage(lab, pagePath, params = {}, { allowErrors = false, timeout = READY_TIMEOUT_MS } = {}) {
   const url = pageUrl(lab.baseUrl, pagePath, params);
   let opened;
   try {
-    opened = await openLabPage(lab.browser, url, { plugins, timeout });
+    opened = await openLabPage(lab.browser, url, { timeout });
   } catch (err) {
     throw new Error(`open-page: ${url}: while waiting for the page: ${err.message.split('\n')[0]}`, { cause: err });
   }

@@ -70,7 +70,17 @@ export function resolveRequestPath(root, rawUrl) {
   return { filePath, decoded, rawPath };
 }
 
-async function handle(root, req, res) {
+/**
+ * The HTML text with `imports` (specifier -> URL) added to its import map, on the line that opens
+ * the map's "imports", so every other line keeps its number (shader errors cite them). A page
+ * without an import map is returned unchanged.
+ */
+export function withImports(html, imports) {
+  const entries = Object.entries(imports).map(([from, to]) => ` ${JSON.stringify(from)}: ${JSON.stringify(to)},`);
+  return html.replace(/("imports"\s*:\s*\{)/, (opening) => `${opening}${entries.join('')}`);
+}
+
+async function handle(root, imports, req, res) {
   if (req.method !== 'GET' && req.method !== 'HEAD') {
     send(res, 405, `405 Method Not Allowed: ${req.method}`, { Allow: 'GET, HEAD' });
     return;
@@ -97,14 +107,17 @@ async function handle(root, req, res) {
     send(res, 404, `404 Not Found: ${target.decoded}`);
     return;
   }
+  // A page gets the server's import-map entries (a room's own entry in place of the page's).
+  const html =
+    imports && /\.html?$/i.test(filePath) ? Buffer.from(withImports(await fs.promises.readFile(filePath, 'utf8'), imports)) : null;
   res.writeHead(200, {
     'Content-Type': mimeType(filePath),
-    'Content-Length': stat.size,
+    'Content-Length': html?.length ?? stat.size,
     // no-store: students edit shaders and reload; a cached file would hide their change.
     'Cache-Control': 'no-store',
   });
-  if (req.method === 'HEAD') {
-    res.end();
+  if (req.method === 'HEAD' || html) {
+    res.end(req.method === 'HEAD' ? undefined : html);
     return;
   }
   const stream = fs.createReadStream(filePath);
@@ -113,10 +126,11 @@ async function handle(root, req, res) {
 }
 
 /**
- * Serves `root` over HTTP. Resolves once listening; port 0 picks a free port.
+ * Serves `root` over HTTP. Resolves once listening; port 0 picks a free port. `imports`
+ * (specifier -> URL, or null): entries added to the import map of every page served (withImports).
  * @returns {Promise<{ url: string, port: number, close(): Promise<void> }>}
  */
-export function startServer({ root, port = 0, host = '127.0.0.1' } = {}) {
+export function startServer({ root, port = 0, host = '127.0.0.1', imports = null } = {}) {
   if (!root) {
     return Promise.reject(new Error('static server: startServer needs { root }, the folder to serve'));
   }
@@ -125,7 +139,7 @@ export function startServer({ root, port = 0, host = '127.0.0.1' } = {}) {
     return Promise.reject(new Error(`static server: root ${absRoot} is not a folder; pass the folder to serve`));
   }
   const server = http.createServer((req, res) => {
-    handle(absRoot, req, res).catch((err) => {
+    handle(absRoot, imports, req, res).catch((err) => {
       if (!res.headersSent) send(res, 500, `500 Internal Server Error: ${err.message}`);
       else res.destroy();
     });

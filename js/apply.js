@@ -1,13 +1,20 @@
-// The handlers that turn a state key into a change of the scene. Each row of js/keys.js names
-// one of these (`apply`); a plugin's row brings its own function. A handler resolves to true
-// (the change took), false (it was refused: the caller restores the state) or null (a newer
-// change of the same key superseded it while it loaded).
+// How a state key acts on the page, one function per kind of row: each row of the settings table
+// carries its own (`apply`), so a value goes from its row straight to where it acts. A function
+// is called as apply(page, key, file?) after the state holds the new value (`file`: a File a
+// student dropped into the row's slot) and resolves to true (the change took), false (it was
+// refused: the caller restores the state) or null (a newer change of the same key superseded it
+// while it loaded). `page`: { state, rows, scene, viewer, messages, t, tangents, inspector,
+// watcher }, the parts js/lab.js makes.
 
 import { VertexNormalsHelper } from 'three/addons/helpers/VertexNormalsHelper.js';
 import { VertexTangentsHelper } from 'three/addons/helpers/VertexTangentsHelper.js';
-import { uniformsOf, toUniform } from './keys.js';
-import { LIGHTS } from './material.js';
 import { loadMesh, loadTexture, loadCubeMap, meshUrl, defaultDiffuse, flatNormalMap, release } from './assets.js';
+
+/** The uniforms a row feeds: its `uniform`, one name or a list of them (the lights). */
+export const uniformsOf = (row) => (row.uniform === undefined ? [] : [row.uniform].flat());
+
+/** What the shader receives for a row's value: 2^value for a log2 slider, else the value. */
+export const toUniform = (row, value) => (row.log2 ? 2 ** value : value);
 
 // Texture keys: what loads them (given the renderer: a cube map is copied on the GPU, js/assets.js),
 // what stands in for "none", the message when a load fails.
@@ -25,152 +32,143 @@ const HELPERS = {
 // What loading() gives when a newer change of the same key started while it loaded.
 const SUPERSEDED = Symbol('superseded');
 
-/** The names a row of js/keys.js may give as `apply`. */
-export const HANDLER_NAMES = [
-  'lights',
-  'mesh',
-  'texture',
-  'environment',
-  'axes',
-  'material',
-  'helpers',
-  'uniform',
-  'camera',
-  'frame',
-  'start',
-];
+// Per page: key -> token of the newest load (a slow old load cannot win a race), and the helpers drawn.
+const books = new WeakMap();
+const bookOf = (page) => books.get(page) ?? books.set(page, { latest: {}, helpers: {} }).get(page);
 
-/** The handler of a row, or an error naming the key: a key nobody applies is a bug, not a no-op. */
-export function handlerName(key, row) {
-  if (typeof row.apply === 'function' || HANDLER_NAMES.includes(row.apply)) return row.apply;
-  throw new Error(`keys: '${key}' has apply ${JSON.stringify(row.apply)}; use one of ${HANDLER_NAMES.join(', ')} or a function`);
+/**
+ * Runs a load under a "Loading …" line: { value } when it loaded (value may be null: "none"),
+ * SUPERSEDED when a newer change of the key started meanwhile, false (with the key's message)
+ * when it failed.
+ */
+async function loading(page, key, name, load, onError) {
+  const { latest } = bookOf(page);
+  const token = {};
+  latest[key] = token;
+  const line = page.messages.show(page.t('loading', { file: name }), { kind: 'info' });
+  try {
+    const value = await load();
+    return latest[key] === token ? { value } : SUPERSEDED;
+  } catch (error) {
+    if (latest[key] !== token) return SUPERSEDED;
+    onError(error);
+    return false;
+  } finally {
+    line.remove();
+  }
+}
+
+/** A uniform row (exposure, roughness, bumpiness): sets its uniforms, if the shaders declared them. */
+export function setUniform({ rows, state, scene }, key) {
+  for (const name of uniformsOf(rows[key])) {
+    const uniform = scene.declared[name];
+    if (uniform) uniform.value = toUniform(rows[key], state[key]);
+  }
+  return true;
+}
+
+/** An array row with a #define for its length (the lights): one entry per light, which recompiles. */
+export function resizeArrays({ scene, state }, key) {
+  scene.resize(key, state[key]);
+  return true;
+}
+
+/** A texture row: loads the image (or its stand-in for none) and binds it to its sampler. */
+export async function bindTexture(page, key, file) {
+  const { rows, state, scene, viewer, messages, t } = page;
+  const uniform = scene.declared[rows[key].uniform];
+  if (!uniform) return true; // the shaders do not sample it: nothing is loaded
+  const slot = TEXTURES[key];
+  const value = state[key];
+  const name = file?.name ?? value;
+  const loaded = await loading(
+    page,
+    key,
+    name,
+    async () => (file || value !== 'none' ? slot.load(file ?? value, viewer.renderer) : slot.none()),
+    () => messages.show(t(slot.error, { file: name }), { kind: 'error' }),
+  );
+  if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
+  const texture = loaded.value; // null: no cube map
+  // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.
+  if (texture) viewer.renderer.initTexture(texture);
+  release(uniform.value);
+  uniform.value = texture;
+  if (key === 'envMap') scene.environment?.update(texture, state.showEnvironment);
+  return true;
+}
+
+/** A helper row (normals, tangents, their length): draws the line helpers again. */
+export function drawHelpers(page) {
+  const { state, scene, viewer } = page;
+  const { helpers } = bookOf(page);
+  for (const [key, { make, attribute }] of Object.entries(HELPERS)) {
+    if (helpers[key]) {
+      viewer.scene.remove(helpers[key]);
+      helpers[key].dispose();
+      helpers[key] = null;
+    }
+    if (!state[key] || !scene.mesh.geometry.attributes[attribute]) continue;
+    helpers[key] = make(scene.mesh, state.normalLength);
+    viewer.scene.add(helpers[key]);
+  }
+  return true;
 }
 
 /**
- * The handlers of one page. `scene` is js/scene.js's lesson scene, `viewer` js/viewer.js's,
- * `messages` js/messages.js's, `t` the translator, `state` the page state, `rows` its schema.
- * Returns apply(key, file?): file is a File a student dropped, else state[key] is applied.
+ * Puts a mesh on the page: `load()` resolves to { geometry, info } (js/mesh.js), shown as `name`
+ * while it loads. The mesh row's own function loads a file; another entry may give its own load.
  */
-export function createApplier({ scene, viewer, messages, t, state, rows, tangents }) {
-  const { mesh } = scene;
-  const latest = {}; // key -> token of the newest load, so a slow old load cannot win a race
-  const helpers = {};
+export async function showMesh(page, name, load) {
+  const { scene, messages, t } = page;
+  const loaded = await loading(page, 'mesh', name, load, (error) =>
+    messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }),
+  );
+  if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
+  const { geometry, info } = loaded.value;
+  release(scene.mesh.geometry);
+  scene.mesh.geometry = geometry;
+  drawHelpers(page);
+  scene.meshInfo = info;
+  messages.show(t('meshInfo', { file: info.name, vertices: info.vertices, triangles: info.triangles }), { kind: 'notice' });
+  if (info.generatedUVs) messages.show(t('generatedUVs', { file: info.name }), { kind: 'info' });
+  if (info.generatedNormals) messages.show(t('generatedNormals', { file: info.name }), { kind: 'info' });
+  return true;
+}
 
-  function updateHelpers() {
-    for (const [key, { make, attribute }] of Object.entries(HELPERS)) {
-      if (helpers[key]) {
-        viewer.scene.remove(helpers[key]);
-        helpers[key].dispose();
-        helpers[key] = null;
-      }
-      if (!state[key] || !mesh.geometry.attributes[attribute]) continue;
-      helpers[key] = make(mesh, state.normalLength);
-      viewer.scene.add(helpers[key]);
-    }
-    return true;
-  }
+/** The mesh row: a bundled mesh, a path, or the student's dropped file. */
+export const loadMeshFile = (page, key, file) =>
+  showMesh(page, file?.name ?? page.state.mesh, () => loadMesh(file ?? meshUrl(page.state.mesh), { tangents: page.tangents }));
 
-  /**
-   * Runs a load under a "Loading …" line: { value } when it loaded (value may be null: "none"),
-   * SUPERSEDED when a newer change of the key started meanwhile, false (with the key's message)
-   * when it failed.
-   */
-  async function loading(key, name, load, onError) {
-    const token = {};
-    latest[key] = token;
-    const line = messages.show(t('loading', { file: name }), { kind: 'info' });
-    try {
-      const value = await load();
-      return latest[key] === token ? { value } : SUPERSEDED;
-    } catch (error) {
-      if (latest[key] !== token) return SUPERSEDED;
-      onError(error);
-      return false;
-    } finally {
-      line.remove();
-    }
-  }
+/** A row that changes which material the mesh wears, or how (debug view, wireframe). */
+export function chooseMaterial({ scene }) {
+  scene.updateMaterial();
+  return true;
+}
 
-  async function applyMesh(key, file) {
-    const name = file?.name ?? state.mesh;
-    const loaded = await loading(
-      'mesh',
-      name,
-      async () => (!file && (await scene.meshSource?.(state))) || loadMesh(file ?? meshUrl(state.mesh), { tangents }),
-      (error) => messages.show(t('badObj', { file: name, reason: error.message }), { kind: 'error' }),
-    );
-    if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
-    const { geometry, info } = loaded.value;
-    release(mesh.geometry);
-    mesh.geometry = geometry;
-    updateHelpers();
-    scene.meshInfo = info;
-    messages.show(t('meshInfo', { file: info.name, vertices: info.vertices, triangles: info.triangles }), { kind: 'notice' });
-    if (info.generatedUVs) messages.show(t('generatedUVs', { file: info.name }), { kind: 'info' });
-    if (info.generatedNormals) messages.show(t('generatedNormals', { file: info.name }), { kind: 'info' });
-    return true;
-  }
+/** "Show environment": the cube map behind the mesh. */
+export function showEnvironment({ scene, state }) {
+  scene.environment?.update(scene.declared.environmentMap?.value ?? null, state.showEnvironment);
+  return true;
+}
 
-  async function applyTexture(key, file) {
-    const uniform = scene.uniform(rows[key].uniform);
-    if (!uniform) return true; // the shaders do not sample it: nothing is loaded
-    const slot = TEXTURES[key];
-    const value = state[key];
-    const name = file?.name ?? value;
-    const loaded = await loading(
-      key,
-      name,
-      async () => (file || value !== 'none' ? slot.load(file ?? value, viewer.renderer) : slot.none()),
-      () => messages.show(t(slot.error, { file: name }), { kind: 'error' }),
-    );
-    if (loaded === false || loaded === SUPERSEDED) return loaded === false ? false : null;
-    const texture = loaded.value; // null: no cube map
-    // Uploaded now, not at the next draw, so a frame that settles a Promise samples it.
-    if (texture) viewer.renderer.initTexture(texture);
-    release(uniform.value);
-    uniform.value = texture;
-    if (key === 'envMap') scene.environment?.update(texture, state.showEnvironment);
-    return true;
-  }
+/** "Show axes". */
+export function showAxes({ viewer, state }) {
+  viewer.axes.visible = state.axes;
+  return true;
+}
 
-  const handlers = {
-    lights: (key) => {
-      scene.resize(key, (state.lights ?? LIGHTS).length);
-      return true;
-    },
-    mesh: applyMesh,
-    texture: applyTexture,
-    environment: () => {
-      scene.environment?.update(scene.uniform(rows.envMap.uniform)?.value ?? null, state.showEnvironment);
-      return true;
-    },
-    axes: () => {
-      viewer.axes.visible = state.axes;
-      return true;
-    },
-    material: () => {
-      scene.updateMaterial();
-      return true;
-    },
-    helpers: updateHelpers,
-    uniform: (key) => {
-      for (const name of uniformsOf(rows[key])) {
-        const uniform = scene.uniform(name);
-        if (uniform) uniform.value = toUniform(rows[key], state[key]);
-      }
-      return true;
-    },
-    camera: () => {
-      viewer.setCamera(state.camera);
-      return true;
-    },
-    // Read before every frame (fixLights) or once at start (size, ui, lang).
-    frame: () => true,
-    start: () => true,
-  };
+/** The camera row: the camera moves there, looking at the origin. */
+export function placeCamera({ viewer, state }) {
+  viewer.setCamera(state.camera);
+  return true;
+}
 
-  return function apply(key, file) {
-    const how = handlerName(key, rows[key]);
-    return typeof how === 'function' ? how(key, file) : handlers[how](key, file);
-  };
+/** An inspect row: the inspector shows the chosen variable as the state says (js/inspector/). */
+export const inspectVariable = ({ inspector }) => inspector.apply();
+
+/** The watch row: the page's file is polled while it is on (js/inspector/watch.js). */
+export function watchFile({ watcher, state }) {
+  watcher.update(state.watch);
+  return true;
 }

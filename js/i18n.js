@@ -155,7 +155,7 @@ export function pickLanguage(requested, browserLanguages = []) {
 
 /**
  * Returns a translator for one language: t('badObj', { file, reason }). `extra` ({ en: {}, es: {} })
- * holds a plugin's strings (js/plugins.js), looked up after the page's own.
+ * holds the strings of rows another entry adds to the page, looked up after the page's own.
  */
 export function translator(lang, extra = {}) {
   const table = STRINGS[lang] ?? STRINGS.en;

@@ -1,14 +1,27 @@
 // Every state key of a lesson page, declared once: how the URL spells it (parse/format), its
-// default and range, the uniform it feeds, the handler that applies it (js/apply.js), the panel
-// folder it sits in and its labels. The order of the rows is the order keys are applied (the
-// mesh before the helpers drawn on it) and the order of the panel. URL parameters, the panel
-// and lab.set() all read this table (README, "Test API"); a plugin (js/plugins.js) adds rows of
-// its own. Pure: no DOM, so Node tests import it.
+// default and range, the uniform it feeds, how it applies, the panel folder it sits in and its
+// labels. The order of the rows is the order keys are applied (the mesh before the helpers drawn
+// on it) and the order of the panel. URL parameters, the panel and lab.set() all read this table
+// (README, "Test API"). No DOM, so Node tests import it.
 //
 // A row's `uniform` is the one place a uniform is named: the lesson material (js/material.js)
 // has it on every page whose shaders declare it. Slider values are kept in slider units (log2
-// where `log2` is set), exactly as the URL carries them; toUniform() turns them into what the
-// shader receives.
+// where `log2` is set), exactly as the URL carries them; the row's apply function turns them
+// into what the shader receives.
+
+import {
+  setUniform,
+  resizeArrays,
+  bindTexture,
+  drawHelpers,
+  loadMeshFile,
+  chooseMaterial,
+  showEnvironment,
+  showAxes,
+  placeCamera,
+  inspectVariable,
+  watchFile,
+} from './apply.js';
 
 export const bool = { parse: (s) => s === '1' || s === 'true', format: (v) => (v ? '1' : '0') };
 export const text = { parse: (s) => s, format: (v) => v };
@@ -57,15 +70,10 @@ const integer = (min) => ({
   expected: `a whole number from ${min}`,
 });
 
-/** The uniforms a row feeds: its `uniform`, one name or a list of them (the lights). */
-export const uniformsOf = (row) => (row.uniform === undefined ? [] : [row.uniform].flat());
-
-/** What the shader receives for a row's value: 2^value for a log2 slider, else the value. */
-export const toUniform = (row, value) => (row.log2 ? 2 ** value : value);
-
-// Handbook of the columns: apply names a handler of js/apply.js ('start': read once when the
-// page starts; 'frame': read before every frame); folder: the panel folder (null: URL and
-// lab.set only); uniform: the uniform(s) the handler sets; define: the #define holding the
+// Handbook of the columns: apply, the function that makes the value act (js/apply.js, one per
+// kind of row), or readAt instead for a value that is only read ('start': once when the page
+// starts; 'frame': before every frame); folder: the panel folder (null: URL and lab.set only);
+// uniform: the uniform(s) the row sets; define: the #define holding the
 // length of the row's array uniforms (an array's size is a constant expression, GLSL ES 1.00
 // section 4.1.9). The handout's sections: the lights (3), exposure (2), roughness holding 1/m
 // (3, footnote 3), bumpiness (5).
@@ -75,13 +83,13 @@ export const KEYS = {
     default: null,
     uniform: ['lightPositions', 'lightColors'],
     define: 'NUM_LIGHTS',
-    apply: 'lights',
+    apply: resizeArrays,
     folder: null,
   },
   mesh: {
     ...text,
     default: 'sphere',
-    apply: 'mesh',
+    apply: loadMeshFile,
     folder: 'model',
     label: label('Mesh', 'Malla'),
     tip: label(
@@ -93,7 +101,7 @@ export const KEYS = {
     ...text,
     default: 'none',
     uniform: 'diffuseTexture',
-    apply: 'texture',
+    apply: bindTexture,
     folder: 'textures',
     label: label('Diffuse texture', 'Textura difusa'),
     tip: label(
@@ -105,7 +113,7 @@ export const KEYS = {
     ...text,
     default: 'none',
     uniform: 'normalMap',
-    apply: 'texture',
+    apply: bindTexture,
     folder: 'textures',
     label: label('Normal map', 'Mapa de normales'),
     tip: label(
@@ -117,7 +125,7 @@ export const KEYS = {
     ...text,
     default: 'none',
     uniform: 'environmentMap',
-    apply: 'texture',
+    apply: bindTexture,
     folder: 'textures',
     label: label('Environment map', 'Mapa de entorno'),
     tip: label('The cube map bound to uniform samplerCube environmentMap.', 'El cube map asignado a uniform samplerCube environmentMap.'),
@@ -125,7 +133,7 @@ export const KEYS = {
   showEnvironment: {
     ...bool,
     default: false,
-    apply: 'environment',
+    apply: showEnvironment,
     folder: 'view',
     label: label('Show environment', 'Mostrar entorno'),
     tip: label(
@@ -136,7 +144,7 @@ export const KEYS = {
   axes: {
     ...bool,
     default: true,
-    apply: 'axes',
+    apply: showAxes,
     folder: 'view',
     label: label('Show axes', 'Mostrar ejes'),
     tip: label('World axes: x red, y green, z blue, length 1.5.', 'Ejes del mundo: x rojo, y verde, z azul, longitud 1.5.'),
@@ -144,7 +152,7 @@ export const KEYS = {
   wireframe: {
     ...bool,
     default: false,
-    apply: 'material',
+    apply: chooseMaterial,
     folder: 'view',
     label: label('Wireframe', 'Alambre (wireframe)'),
     tip: label("Draws the triangles' edges only.", 'Dibuja sólo las aristas de los triángulos.'),
@@ -152,7 +160,7 @@ export const KEYS = {
   normals: {
     ...bool,
     default: false,
-    apply: 'helpers',
+    apply: drawHelpers,
     folder: 'view',
     label: label('Show normals', 'Mostrar normales'),
     tip: label(
@@ -163,7 +171,7 @@ export const KEYS = {
   showTangents: {
     ...bool,
     default: false,
-    apply: 'helpers',
+    apply: drawHelpers,
     folder: 'view',
     label: label('Show tangents', 'Mostrar tangentes'),
     tip: label(
@@ -176,7 +184,7 @@ export const KEYS = {
     default: 0.3,
     min: 0.02,
     max: 0.5,
-    apply: 'helpers',
+    apply: drawHelpers,
     folder: 'view',
     label: label('Normal length', 'Longitud de normales'),
     tip: label('Length of the normal and tangent lines.', 'Longitud de las líneas de normales y tangentes.'),
@@ -184,7 +192,7 @@ export const KEYS = {
   fixLights: {
     ...bool,
     default: false,
-    apply: 'frame',
+    readAt: 'frame',
     folder: 'view',
     label: label('Fix lights to camera', 'Fijar luces a la cámara'),
     tip: label(
@@ -195,7 +203,7 @@ export const KEYS = {
   debugView: {
     ...text,
     default: 'none',
-    apply: 'material',
+    apply: chooseMaterial,
     folder: 'view',
     label: label('Debug view', 'Vista de depuración'),
     tip: label(
@@ -210,7 +218,7 @@ export const KEYS = {
     max: 18,
     log2: true,
     uniform: 'exposure',
-    apply: 'uniform',
+    apply: setUniform,
     folder: 'shading',
     label: label('Exposure (log2)', 'Exposición (log2)'),
     tip: label(
@@ -225,7 +233,7 @@ export const KEYS = {
     max: 0,
     log2: true,
     uniform: 'roughness',
-    apply: 'uniform',
+    apply: setUniform,
     folder: 'shading',
     label: label('Roughness (log2)', 'Rugosidad (log2)'),
     tip: label(
@@ -240,7 +248,7 @@ export const KEYS = {
     max: 4,
     log2: true,
     uniform: 'bumpiness',
-    apply: 'uniform',
+    apply: setUniform,
     folder: 'shading',
     label: label('Bumpiness (log2)', 'Relieve (log2)'),
     tip: label(
@@ -249,13 +257,12 @@ export const KEYS = {
     ),
   },
   // The inspector (js/inspector/): a variable of the student's fragment shader shown as colour,
-  // as the handout's debugging advice says. Applied by the inspector, which lab.js lets finish
-  // (it loads the parser on first use) before the frame; 'frame' is the schema's name for a key
-  // read when drawing.
+  // as the handout's debugging advice says. Its rows resolve once the inspector has its program
+  // (it loads the parser on first use), so the frame drawn after them shows the variable.
   inspect: {
     ...text,
     default: '',
-    apply: 'frame',
+    apply: inspectVariable,
     folder: 'inspect',
     label: label('Variable', 'Variable'),
     tip: label(
@@ -266,7 +273,7 @@ export const KEYS = {
   inspectAt: {
     ...integer(0),
     default: 0,
-    apply: 'frame',
+    apply: inspectVariable,
     folder: 'inspect',
     label: label('After statement', 'Tras la sentencia'),
     tip: label(
@@ -277,7 +284,7 @@ export const KEYS = {
   inspectIteration: {
     ...integer(-1),
     default: -1,
-    apply: 'frame',
+    apply: inspectVariable,
     folder: 'inspect',
     label: label('Loop iteration', 'Iteración del bucle'),
     tip: label(
@@ -288,7 +295,7 @@ export const KEYS = {
   inspectAs: {
     ...choice(['auto', 'raw', 'length', 'x', 'y', 'z', 'w']),
     default: 'auto',
-    apply: 'frame',
+    apply: inspectVariable,
     folder: 'inspect',
     valueLabels: {
       auto: label('0.5 + 0.5·v (vectors), scale (floats)', '0.5 + 0.5·v (vectores), escala (floats)'),
@@ -308,7 +315,7 @@ export const KEYS = {
   inspectRange: {
     ...text,
     default: 'auto',
-    apply: 'frame',
+    apply: inspectVariable,
     folder: 'inspect',
     check: (v) => v === 'auto' || (Number(v) > 0 && Number.isFinite(Number(v))),
     expected: "'auto' or a positive number R (the scale runs from -R to R)",
@@ -321,7 +328,7 @@ export const KEYS = {
   watch: {
     ...bool,
     default: true,
-    apply: 'frame',
+    apply: watchFile,
     folder: 'tools',
     label: label('Watch the file', 'Vigilar el fichero'),
     tip: label(
@@ -329,13 +336,13 @@ export const KEYS = {
       'Recarga los shaders cuando guardas el fichero de esta página (lo mira dos veces por segundo mientras la pestaña está visible).',
     ),
   },
-  camera: { ...vector, default: [0, 0, 5], length: 3, apply: 'camera', folder: null },
-  size: { ...size, default: null, apply: 'start', folder: null },
+  camera: { ...vector, default: [0, 0, 5], length: 3, apply: placeCamera, folder: null },
+  size: { ...size, default: null, readAt: 'start', folder: null },
   // 0: the canvas without multisampling, which WebGL leaves to the browser (WebGL 2.0 spec,
   // section 5.2: antialias is a request); the self-check's calibration draws both ways.
-  antialias: { ...bool, default: true, apply: 'start', folder: null },
-  ui: { ...bool, default: true, apply: 'start', folder: null },
-  lang: { ...text, default: '', apply: 'start', folder: null },
+  antialias: { ...bool, default: true, readAt: 'start', folder: null },
+  ui: { ...bool, default: true, readAt: 'start', folder: null },
+  lang: { ...text, default: '', readAt: 'start', folder: null },
 };
 
 // Panel folders in the order they appear, with their titles.

@@ -7,10 +7,9 @@ import * as THREE from 'three';
 /**
  * config: the page's startLab config; viewer, scene, shaders, control, messages: the page's
  * parts (js/viewer.js, js/scene.js, js/shaders.js, js/state.js, js/messages.js); state: the
- * page state; extend(plugin): js/lab.js's; loadFile(slot, file): js/page-tools.js's; inspector:
- * js/inspector/inspector.js's.
+ * page state; loadFile(slot, file): js/page-tools.js's; inspector: js/inspector/inspector.js's.
  */
-export function createLabApi({ config, viewer, scene, shaders, control, messages, state, extend, loadFile, inspector }) {
+export function createLabApi({ config, viewer, scene, shaders, control, messages, state, loadFile, inspector }) {
   return {
     /** Assets loaded and on the GPU, shaders compiled, first frame drawn (settles even when a shader fails). */
     ready: null,
@@ -34,8 +33,6 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
      * they compiled.
      */
     setShaders: (sources, options) => shaders.set(sources, options),
-    /** Installs a plugin (js/plugins.js) into the running page; settles after its keys are applied. */
-    extend,
     /**
      * The inspector (README, "Inspector"): with no argument, a Promise of { variables, chosen,
      * error, scale, survey }; with a variable id or name, or { variable, at, iteration, as, range },

@@ -1,6 +1,9 @@
 // startLab(): what a lesson page calls after its shaders. It builds the viewer and the lesson's
 // scene, reads the state from the URL, applies it, builds the panel and exposes the test API as
-// window.lab (README, "Test API"). Each part is its own module; this file only tells the story.
+// window.lab (README, "Test API"). Each part is its own module; this file only tells the story,
+// in two halves: createLab() makes the page's parts, runLab() starts them. An entry of another
+// room that draws the lesson its own way (research/page/index.js) runs the same two halves with
+// its rows added between them, so nothing here knows of it.
 
 import { KEYS, FOLDERS } from './keys.js';
 import { createSchema } from './params.js';
@@ -10,11 +13,9 @@ import { createMessages } from './messages.js';
 import { createLessonScene } from './scene.js';
 import { createShaders } from './shaders.js';
 import { readSources } from './shader-reload.js';
-import { createApplier } from './apply.js';
 import { createStateControl } from './state.js';
 import { createPanel } from './panel.js';
 import { createPageTools } from './page-tools.js';
-import { requestedPlugins, mergePlugin } from './plugins.js';
 import { createLabApi, labWithoutWebGL } from './lab-api.js';
 import { createPageInspector, watchByDefault } from './inspector/page.js';
 
@@ -23,12 +24,21 @@ import { createPageInspector, watchByDefault } from './inspector/page.js';
  *           vertexShader = 'vertexShader', fragmentShader = 'fragmentShader' (script ids) }
  * The uniforms are those of the rows (js/keys.js) that the shaders declare (js/material.js).
  */
-export function startLab(config) {
+export const startLab = (config) => runLab(createLab(config));
+
+/**
+ * The page's parts, made and joined, nothing applied yet. Returns the page: { config, rows,
+ * folders, strings (by language, looked up after the page's own), schema, search, pageDefaults,
+ * state, t, messages, viewer, scene, shaders, inspector, watcher, control, panelKeys,
+ * buildPanel(), lab }; the rows' apply functions are given it (js/apply.js). Without WebGL 2,
+ * only { config, lab }.
+ */
+export function createLab(config) {
   const rows = { ...KEYS };
   const folders = { ...FOLDERS };
-  const strings = {}; // plugins' strings, by language
+  const strings = {};
   const schema = createSchema(rows);
-  const search = location.search; // kept: a plugin installed later reads its keys from it
+  const search = location.search; // kept: rows added later read their values from it
   // Watching the file is on for a student's tab, off for tools and frames (js/inspector/watch.js).
   const pageDefaults = { watch: watchByDefault(), ...config.defaults };
   const { state } = schema.parse(search, pageDefaults);
@@ -48,13 +58,14 @@ export function startLab(config) {
     viewer = createViewer(document.body, { size: state.size, antialias: state.antialias });
   } catch (error) {
     messages.show(t('noWebGL', { reason: error.message }), { kind: 'error' });
-    return (window.lab = labWithoutWebGL(config, messages.errors[0]));
+    return { config, lab: labWithoutWebGL(config, messages.errors[0]) };
   }
   const ids = { vertex: config.vertexShader ?? 'vertexShader', fragment: config.fragmentShader ?? 'fragmentShader' };
   const sources = readSources(ids);
   const tangents = Boolean(config.tangents);
   const scene = createLessonScene({ viewer, sources, rows, state, tangents, t });
-  const shaders = createShaders({
+  const page = { config, rows, folders, strings, schema, search, pageDefaults, state, lang, t, messages, viewer, scene, tangents };
+  page.shaders = createShaders({
     ids,
     sources,
     scene,
@@ -62,90 +73,81 @@ export function startLab(config) {
     messages,
     t,
     pageName,
-    reapply: (keys) => control.applyKeys(keys, { draw: false }),
+    reapply: (keys) => page.control.applyKeys(keys, { draw: false }),
   });
   let panel = null;
-  const inspecting = createPageInspector({ viewer, scene, shaders, messages, state, t, panel: () => panel });
-  const applyRow = createApplier({ scene, viewer, messages, t, state, rows, tangents });
-  const apply = (key, file) => (inspecting.handles(key) ? inspecting.apply(key) : applyRow(key, file));
-  const control = createStateControl({
+  const inspecting = createPageInspector({ viewer, scene, shaders: page.shaders, messages, state, t, panel: () => panel });
+  page.inspector = inspecting.inspector;
+  page.watcher = inspecting.watcher;
+  page.control = createStateControl({
     schema,
+    page,
     state,
     pageDefaults,
-    apply,
     after: () => panel?.refresh(),
     render: () => viewer.requestRender(),
   });
-  const tools = createPageTools({
+  const { control } = page;
+  page.tools = createPageTools({
     viewer,
     scene,
     pageName,
     messages,
     t,
-    reload: () => shaders.reload(),
+    reload: () => page.shaders.reload(),
     setCamera: (camera) => control.set({ camera }),
     loadFile: (slot, file) => control.loadFile(slot, file),
   });
-  const shown = [...config.controls, 'watch'];
-
-  function buildPanel() {
+  page.panelKeys = [...config.controls, 'watch'];
+  page.buildPanel = () => {
     panel?.destroy();
     if (!state.ui) return;
     panel = createPanel({
       rows,
       folders,
-      keys: shown,
+      keys: page.panelKeys,
       state,
       lang,
       t,
-      actions: tools.actions,
+      actions: page.tools.actions,
       debugViews: scene.debugViews,
-      onChange: (key, value) => control.set({ [key]: value }),
-      onLoad: tools.pickFile,
+      set: control.set,
+      onLoad: page.tools.pickFile,
       inspector: inspecting.panelOptions,
     });
-  }
-
-  /** Installs a plugin: its keys join the schema, take their URL values, and are applied. */
-  async function install(plugin) {
-    const offered = mergePlugin(plugin, { rows, folders, strings, lesson: config.lesson });
-    const fromUrl = schema.parse(search, pageDefaults).state;
-    for (const key of Object.keys(plugin.keys ?? {})) state[key] = fromUrl[key];
-    shown.push(...offered);
-    await plugin.install({ lesson: config.lesson, tangents, state, viewer, scene, shaders, messages, t, lab, reapply: control.applyKeys });
-    return Object.keys(plugin.keys ?? {});
-  }
-  const extend = async (plugin) => {
-    await control.applyKeys(await install(plugin));
-    buildPanel();
   };
-
-  const lab = createLabApi({
+  page.lab = createLabApi({
     config,
     viewer,
     scene,
-    shaders,
+    shaders: page.shaders,
     control,
     messages,
     state,
-    extend,
-    loadFile: tools.loadFile,
-    inspector: inspecting.inspector,
+    loadFile: page.tools.loadFile,
+    inspector: page.inspector,
   });
+  return page;
+}
+
+/** Starts a page createLab() made: the URL's problems said, the panel built, every row applied. */
+export function runLab(page) {
+  const { lab, viewer } = page;
+  if (!viewer) return (window.lab = lab);
+  const { schema, search, pageDefaults, messages, t, state, control, rows } = page;
   lab.ready = (async () => {
-    for (const plugin of await requestedPlugins()) await install(plugin);
     const { problems, unknown } = schema.parse(search, pageDefaults);
     for (const problem of problems) messages.show(t('badValue', { problem }), { kind: 'notice' });
     const params = new URLSearchParams(search);
     for (const key of unknown) messages.show(t('notAnOption', { key, value: params.get(key) }), { kind: 'notice' });
-    tools.acceptDrops(config.controls);
+    page.tools.acceptDrops(page.config.controls);
     viewer.controls.addEventListener('change', () => {
       state.camera = viewer.camera.position.toArray();
       control.updateUrl();
     });
-    buildPanel();
-    await Promise.all([control.applyKeys(Object.keys(rows)), shaders.lint()]);
-    await shaders.settled();
+    page.buildPanel();
+    await Promise.all([control.applyKeys(Object.keys(rows)), page.shaders.lint()]);
+    await page.shaders.settled();
   })();
   window.lab = lab;
   return lab;

@@ -9,7 +9,7 @@
 
 import * as THREE from 'three';
 import { isClosed } from './closed-mesh.js';
-import { uniformsOf, toUniform } from './keys.js';
+import { uniformsOf, toUniform, bindTexture, resizeArrays } from './apply.js';
 import { declarations, stripComments } from './shader-lint.js';
 
 // The original course's two point lights, in world space (handout, section 3).
@@ -24,24 +24,25 @@ export function declaredUniforms({ vertex, fragment }) {
   return new Set(declared.filter((d) => d.qualifier === 'uniform').map((d) => d.name));
 }
 
-// A uniform's value until its key is applied, by the handler of the row that feeds it
-// (js/apply.js): a texture is bound when it has loaded, the lights are one vector each. Any other
-// row starts at its default, as the shader receives it.
-const FIRST_VALUE = {
-  texture: () => null,
-  lights: () => LIGHTS.map(() => new THREE.Vector3()),
-};
-const firstValue = (row) => (row.apply in FIRST_VALUE ? FIRST_VALUE[row.apply]() : toUniform(row, row.default));
+// A uniform's value until its key is applied, by the kind of its row: a texture is bound when it
+// has loaded, the lights are one vector each. Any other row starts at its default, as the shader
+// receives it.
+const FIRST_VALUE = new Map([
+  [bindTexture, () => null],
+  [resizeArrays, () => LIGHTS.map(() => new THREE.Vector3())],
+]);
+const firstValue = (row) => (FIRST_VALUE.has(row.apply) ? FIRST_VALUE.get(row.apply)() : toUniform(row, row.default));
 
 /**
- * The lesson material over `rows` (the page's schema, read again at each declare(), so a
- * plugin's rows count from the next change of the sources). Returns { material, declare(sources),
- * uniform(name), resize(key, count) }; material.uniforms is changed in place (lab.uniforms is it).
+ * The lesson material over `rows` (the page's schema, read again at each declare(), so rows
+ * added later count from the next change of the sources). Returns { material,
+ * declare(sources), declared, resize(key, count) }; material.uniforms is changed in place
+ * (lab.uniforms is it).
  */
 export function createLessonMaterial({ sources, rows }) {
   const uniforms = {};
-  // Every uniform a source has declared, kept when a later source drops it: the handlers keep
-  // its value current, so declaring it again brings back the texture or file it had.
+  // Every uniform a source has declared, kept when a later source drops it: its row keeps the
+  // value current, so declaring it again brings back the texture or file it had.
   const made = {};
   const material = new THREE.ShaderMaterial({
     vertexShader: sources.vertex,
@@ -90,8 +91,8 @@ export function createLessonMaterial({ sources, rows }) {
   return {
     material,
     declare,
-    /** The uniform `name`, if a source has declared it: what a handler sets (js/apply.js). */
-    uniform: (name) => made[name],
+    /** name -> uniform, every one a source has declared: what the rows' apply functions set. */
+    declared: made,
     /**
      * Gives the array uniforms of row `key` (the lights) `count` entries. Their #define then
      * changes, which recompiles: lab.set({ lights }) does, the accuracy sweeps put lights on and

@@ -1,7 +1,7 @@
 // The control panel (lil-gui), derived from the rows of the state keys (js/keys.js): each page
 // shows the keys it lists, in their folders and in row order, with the row's label and tooltip.
 // Controllers are bound to a copy of the state, so a change the page refuses (js/state.js) is
-// undone on the panel too: `onChange(key, value)` asks for a change, and `refresh()` copies the
+// undone on the panel too: `set({ key: value })` asks for a change, and `refresh()` copies the
 // state back and redraws the panel (after lab.set, a drop, a refused load).
 
 import GUI from 'lil-gui';
@@ -33,14 +33,14 @@ function addControl(folder, key, row, state, options) {
 
 /**
  * Builds the panel. rows: the page's schema rows; folders: folder name -> { en, es } title;
- * keys: the keys this page shows; lang, t: the language and translator; onChange(key, value)
- * when a control asks for a value; onLoad(key) when a loader button is pressed; actions: the tools'
+ * keys: the keys this page shows; lang, t: the language and translator; set({ key: value })
+ * when a control asks for a value (js/state.js's); onLoad(key) when a loader button is pressed; actions: the tools'
  * functions; debugViews: the views the page offers. Every control has a tooltip.
  * inspector: { keys, choices(key) (a key's dropdown, or null), status (an element shown in the
  * folder), onOpen() } (js/inspector/): its folder is on every page, closed until opened or a
  * variable is chosen, and its dropdowns follow the shader (setChoices).
  */
-export function createPanel({ rows, folders, keys, state, lang, t, onChange, onLoad, actions, debugViews, inspector = null }) {
+export function createPanel({ rows, folders, keys, state, lang, t, set, onLoad, actions, debugViews, inspector = null }) {
   const gui = new GUI({ title: document.title });
   const shown = { ...state };
   const listed = new Set(keys);
@@ -80,7 +80,7 @@ export function createPanel({ rows, folders, keys, state, lang, t, onChange, onL
     const row = rows[key];
     const controller = addControl(folder, key, row, shown, { t, lang, debugViews, inspectChoices });
     label(controller, key, row.label[lang] ?? row.label.en, row.tip[lang] ?? row.tip.en);
-    controller.onChange((value) => onChange(key, value));
+    controller.onChange((value) => set({ [key]: value }));
     return controller;
   }
 

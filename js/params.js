@@ -1,31 +1,16 @@
-// The page state as the URL, the panel and lab.set() share it (README, "Test API"), over the
-// table of keys in js/keys.js (plus the rows a plugin adds). Pure: no DOM, so Node tests import it.
-import { KEYS, toUniform } from './keys.js';
+// The page state as the URL carries it (README, "Test API"), over the table of keys in js/keys.js
+// (or a page's own copy of it, with rows another entry added). No DOM, so Node tests import it.
+import { KEYS } from './keys.js';
+import { toUniform } from './apply.js';
+import { checkValue } from './state.js';
 
 /**
  * A schema over `rows` (key -> row of js/keys.js). Returns the functions that read, check and
  * write state with exactly those keys.
  */
 export function createSchema(rows = KEYS) {
-  const known = () => Object.keys(rows).join(', ');
-
   /** Checks one value; returns it (clamped to the slider range) or throws naming the key. */
-  function validate(key, value) {
-    const row = rows[key];
-    if (!row) throw new Error(`params: unknown parameter '${key}' (known: ${known()})`);
-    if (row.min !== undefined) {
-      if (!Number.isFinite(value)) throw new Error(`params: ${key} must be a number, got '${value}'`);
-      return Math.min(row.max, Math.max(row.min, value));
-    }
-    if (row.values && !row.values.includes(value)) {
-      throw new Error(`params: ${key} must be one of ${row.values.join(', ')}, got '${value}'`);
-    }
-    if (row.length && !(Array.isArray(value) && value.length === row.length && value.every(Number.isFinite))) {
-      throw new Error(`params: ${key} must be ${row.length} numbers separated by commas, e.g. 0,0,5`);
-    }
-    if (row.check && !row.check(value)) throw new Error(`params: ${key} must be ${row.expected}`);
-    return value;
-  }
+  const validate = (key, value) => checkValue(rows, key, value);
 
   /** A value from the URL (string) or from a caller (already typed), checked. */
   const read = (key, raw) => validate(key, typeof raw === 'string' && rows[key] ? rows[key].parse(raw) : raw);
@@ -85,7 +70,6 @@ export function uniformValue(key, value, rows = KEYS) {
 
 // The schema of the shipped layer alone (what Node tests and the course tools read).
 const base = createSchema(KEYS);
-export const PARAMS = KEYS;
 export const { validate, defaults } = base;
 export const formatParams = base.format;
 /** The base schema's parse, with unknown keys reported as problems (as the page reports them). */

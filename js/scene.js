@@ -1,6 +1,6 @@
 // The lesson's scene: the student's material on the mesh, the back-face pass, the lights put
 // in view space each frame, the environment background, and which material the mesh wears
-// (a debug view, the warning colour after a compile error, a plugin's stand-in, or the lesson's).
+// (a debug view, the warning colour after a compile error, the inspector's capture, or the lesson's).
 
 import * as THREE from 'three';
 import { createLessonMaterial, createBackFaces, updateLights, LIGHTS } from './material.js';
@@ -29,7 +29,7 @@ export function createLessonScene({ viewer, sources, rows, state, tangents, t })
 
   const environment = material.uniforms.environmentMap ? createEnvironmentBackground(viewer.camera) : null;
   if (environment) viewer.scene.add(environment.object);
-  const debugViews = createDebugViews({ lightPositions: lesson.uniform('lightPositions') ?? { value: [] } });
+  const debugViews = createDebugViews({ lightPositions: lesson.declared.lightPositions ?? { value: [] } });
   const showLegend = createLegend(document.body, t);
   const warning = new THREE.MeshBasicMaterial({
     color: new THREE.Color().setHex(WARNING_COLOR, THREE.LinearSRGBColorSpace), // these bytes on screen
@@ -44,15 +44,16 @@ export function createLessonScene({ viewer, sources, rows, state, tangents, t })
     environment,
     meshInfo: null,
     debugViews: availableViews({ tangents, lights: Boolean(material.uniforms.lightPositions) }),
-    /** A plugin's source of generated meshes: (state) => { geometry, info } | null (js/plugins.js). */
-    meshSource: null,
     /** The uniforms of new sources, before they compile: the keys to apply (js/material.js). */
     declare: lesson.declare,
-    /** The uniform a key's handler sets, if the shaders have declared it. */
-    uniform: lesson.uniform,
-    /** `count` entries in the array uniforms of key `key` (the lights). */
-    resize: lesson.resize,
-    /** The material on the mesh, chosen again after anything that affects the choice. */
+    /** name -> uniform, every one the shaders have declared: what the rows set. */
+    declared: lesson.declared,
+    /** One entry per light of `lights` (the course's two when null) in the array uniforms of `key`. */
+    resize: (key, lights) => lesson.resize(key, (lights ?? LIGHTS).length),
+    /**
+     * The material on the mesh, chosen again after anything that affects the choice; always
+     * called through this object, so an entry that draws the lesson another way can wrap it.
+     */
     updateMaterial() {
       mesh.material = debugViews(state.debugView) ?? (failed ? warning : (override() ?? material));
       mesh.material.wireframe = state.wireframe;
@@ -67,7 +68,7 @@ export function createLessonScene({ viewer, sources, rows, state, tangents, t })
     get failed() {
       return failed;
     },
-    /** A plugin's stand-in for the lesson material: () => material | null. */
+    /** A stand-in for the lesson material (the inspector's capture): () => material | null. */
     setOverride(fn) {
       override = fn;
       scene.updateMaterial();

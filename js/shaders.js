@@ -13,7 +13,6 @@ import { fetchShaderSources } from './shader-reload.js';
  * sources declare for the first time (js/state.js's applyKeys, without drawing).
  */
 export function createShaders({ ids, sources, scene, viewer, messages, t, pageName, reapply }) {
-  const wrappers = []; // (source, stage) => source: a plugin's prelude (js/plugins.js)
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors
   const warnings = []; // lint warnings, as shown: lab.warnings
   const ownHtml = () =>
@@ -35,11 +34,10 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     },
   });
 
-  /** Gives the lesson material the current sources, through the plugins' wrappers. */
+  /** Gives the lesson material the current sources. */
   function compile() {
-    const wrap = (stage) => wrappers.reduce((s, w) => w(s, stage), sources[stage]);
-    scene.material.vertexShader = wrap('vertex');
-    scene.material.fragmentShader = wrap('fragment');
+    scene.material.vertexShader = sources.vertex;
+    scene.material.fragmentShader = sources.fragment;
     scene.material.needsUpdate = true;
   }
 
@@ -81,14 +79,8 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     sources,
     errors,
     warnings,
-    compile,
     lint,
     settled: () => capture.settled(),
-    /** A plugin's prelude around the student's text (strict math, say); recompiles. */
-    addWrapper(wrapper) {
-      wrappers.push(wrapper);
-      compile();
-    },
     /** Reload shaders: reads the page's file again; keeps everything else as it is. */
     async reload() {
       let fresh;

@@ -1,13 +1,38 @@
 // Changing the page state: lab.set(), lab.reset(), a panel control and a dropped file all come
-// through here. Keys are applied in the order of their rows (js/keys.js); a key whose
-// application fails (a mesh that does not load, say) goes back to the value on screen, so the
-// state, the panel and the address always describe what is drawn.
+// through here. A value is checked against its row (js/keys.js), stored, and handed to the
+// row's apply function, in the order of the rows; a key whose application fails (a mesh that
+// does not load, say) goes back to the value on screen, so the state, the panel and the address
+// always describe what is drawn. A row with `readAt` instead of `apply` is only stored: the
+// frame (or the page's start) reads it.
 
 /**
- * schema: js/params.js's; state: the page state (mutated in place); pageDefaults: the page's;
- * apply(key, file?): js/apply.js's; after(): redraws the panel; render(): a Promise of a frame.
+ * Checks one value of `rows[key]`; returns it (clamped to the slider range) or throws naming the
+ * key. The one check of a value, whether it comes from the URL (js/params.js), lab.set or the panel.
  */
-export function createStateControl({ schema, state, pageDefaults, apply, after, render }) {
+export function checkValue(rows, key, value) {
+  const row = rows[key];
+  if (!row) throw new Error(`params: unknown parameter '${key}' (known: ${Object.keys(rows).join(', ')})`);
+  if (row.min !== undefined) {
+    if (!Number.isFinite(value)) throw new Error(`params: ${key} must be a number, got '${value}'`);
+    return Math.min(row.max, Math.max(row.min, value));
+  }
+  if (row.values && !row.values.includes(value)) {
+    throw new Error(`params: ${key} must be one of ${row.values.join(', ')}, got '${value}'`);
+  }
+  if (row.length && !(Array.isArray(value) && value.length === row.length && value.every(Number.isFinite))) {
+    throw new Error(`params: ${key} must be ${row.length} numbers separated by commas, e.g. 0,0,5`);
+  }
+  if (row.check && !row.check(value)) throw new Error(`params: ${key} must be ${row.expected}`);
+  return value;
+}
+
+/**
+ * schema: js/params.js's (its rows are the page's, read live); page: what the rows' apply
+ * functions are given (js/apply.js); state: the page state (mutated in place); pageDefaults:
+ * the page's; after(): redraws the panel; render(): a Promise of a frame.
+ */
+export function createStateControl({ schema, page, state, pageDefaults, after, render }) {
+  const { rows } = schema;
   const fromFile = new Set(); // keys holding a student's file: not expressible in the URL
   let urlTimer = null;
 
@@ -23,11 +48,12 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
   const applied = {}; // key -> the last value that took: what the screen shows
 
   /**
-   * Waits for `key`'s handler; if it refused the change, the key goes back to what the screen
-   * shows (the last value that took, else `previous`), and a student's file stays out of the URL.
+   * Waits for `key`'s row to apply; if it refused the change, the key goes back to what the
+   * screen shows (the last value that took, else `previous`), and a student's file stays out of
+   * the URL. A row that is only read takes any checked value.
    */
   async function settle(key, value, previous, wasFile, file) {
-    const took = await apply(key, file);
+    const took = rows[key].readAt ? true : await rows[key].apply(page, key, file);
     if (took === true) applied[key] = value;
     // Only undo our own value: a newer change of the key may have landed meanwhile.
     if (took === false && state[key] === value) {
@@ -38,13 +64,13 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
   }
 
   /**
-   * Applies `values` (key -> checked value): every value is in the state before any handler
-   * runs (a handler may read another key of the same change), the handlers start in row order,
+   * Applies `values` (key -> checked value): every value is in the state before any row applies
+   * (a row may read another key of the same change), the rows start applying in row order,
    * and one frame is drawn after them all, unless `draw` is false: then the caller draws (a
    * tool's lab.snapshot() right after), and the frame nobody would see is not drawn first.
    */
   async function applyAll(values, { draw = true } = {}) {
-    const keys = Object.keys(schema.rows).filter((k) => k in values);
+    const keys = Object.keys(rows).filter((k) => k in values);
     const before = keys.map((k) => ({ previous: state[k], wasFile: fromFile.delete(k) }));
     for (const k of keys) state[k] = values[k];
     const results = await Promise.all(keys.map((k, i) => settle(k, values[k], before[i].previous, before[i].wasFile)));
@@ -58,8 +84,9 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
   function checked(params) {
     return Object.fromEntries(
       Object.entries(params).map(([key, raw]) => {
-        if (!schema.rows[key]) throw new Error(`lab.set: unknown key '${key}' (known: ${Object.keys(schema.rows).join(', ')})`);
-        return [key, schema.read(key, raw)];
+        const row = rows[key];
+        if (!row) throw new Error(`lab.set: unknown key '${key}' (known: ${Object.keys(rows).join(', ')})`);
+        return [key, checkValue(rows, key, typeof raw === 'string' ? row.parse(raw) : raw)];
       }),
     );
   }
@@ -74,17 +101,16 @@ export function createStateControl({ schema, state, pageDefaults, apply, after, 
       const wanted = { ...schema.defaults(pageDefaults), ...checked(params) };
       const changed = {};
       for (const [key, value] of Object.entries(wanted)) {
-        if (schema.rows[key].apply === 'start') continue;
+        if (rows[key].readAt === 'start') continue;
         const same =
-          value === state[key] ||
-          (value !== null && state[key] !== null && schema.rows[key].format(value) === schema.rows[key].format(state[key]));
+          value === state[key] || (value !== null && state[key] !== null && rows[key].format(value) === rows[key].format(state[key]));
         if (!same || fromFile.has(key)) changed[key] = value;
       }
       return applyAll(changed, options);
     },
     /**
-     * Applies `keys` as the state holds them: the page's start, a plugin's keys, the keys of the
-     * uniforms new shaders declare. options: { draw }.
+     * Applies `keys` as the state holds them: the page's start, rows added to a running page, the
+     * keys of the uniforms new shaders declare. options: { draw }.
      */
     applyKeys: (keys, options) => applyAll(Object.fromEntries(keys.map((k) => [k, state[k]])), options),
     /** A student's file into a slot (mesh, texture, normalMap), as a drop does. */

@@ -110,6 +110,25 @@ describe('static-server.js', () => {
     assert.equal((await rawGet(server.port, '/%zz')).status, 400);
   });
 
+  test("with `imports`, a page's import map gains the entries on its own line; other files are as stored", async () => {
+    const page = ['<script type="importmap">', '{ "imports": {', '  "three": "./three.js"', '} }', '</script>', 'line six'].join('\n');
+    fs.writeFileSync(path.join(site, 'lesson.html'), page);
+    const mapped = await startServer({ root: site, imports: { './js/index.js': '/room/index.js' } });
+    try {
+      const served = await rawGet(mapped.port, '/lesson.html');
+      assert.equal(Number(served.headers['content-length']), Buffer.byteLength(served.body));
+      const lines = served.body.split('\n');
+      assert.equal(lines.length, 6, 'no line added');
+      assert.equal(lines[1], '{ "imports": { "./js/index.js": "/room/index.js",');
+      assert.deepEqual(JSON.parse(lines.slice(1, 4).join('\n')).imports, { './js/index.js': '/room/index.js', three: './three.js' });
+      assert.equal((await rawGet(mapped.port, '/index.html')).body, '<p>home</p>', 'a page without an import map is unchanged');
+      assert.equal((await rawGet(mapped.port, '/main.js')).body, 'export const x = 1;');
+      assert.equal((await rawGet(server.port, '/lesson.html')).body, page, 'a server without imports serves the page as stored');
+    } finally {
+      await mapped.close();
+    }
+  });
+
   test('a busy port is reported as EADDRINUSE', async () => {
     await assert.rejects(startServer({ root: site, port: server.port }), { code: 'EADDRINUSE' });
   });

@@ -5,7 +5,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { PARAMS, validate } from '../../js/params.js';
+import { validate } from '../../js/params.js';
+import { KEYS } from '../../js/keys.js';
 import { LESSONS, lessonKey } from '../../js/lessons.js';
 
 export const DEFAULT_SCENES = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../handin/scenes.json');
@@ -35,9 +36,9 @@ export function validateScenes(data, file = '<scenes>') {
       const params = {};
       for (const [key, value] of Object.entries(scene.params ?? {})) {
         if (RESERVED.includes(key)) fail(where, `"${key}" is set by the grader; remove it`);
-        if (!PARAMS[key]) fail(where, `unknown parameter "${key}" (known: ${Object.keys(PARAMS).join(', ')})`);
+        if (!KEYS[key]) fail(where, `unknown parameter "${key}" (known: ${Object.keys(KEYS).join(', ')})`);
         try {
-          validate(key, PARAMS[key].parse(String(value)));
+          validate(key, KEYS[key].parse(String(value)));
         } catch (err) {
           fail(where, err.message);
         }

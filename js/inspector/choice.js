@@ -4,9 +4,6 @@
 
 import { SHOWS } from './glsl.js';
 
-/** The state keys of the inspector, in row order. */
-export const INSPECT_KEYS = ['inspect', 'inspectAt', 'inspectIteration', 'inspectAs', 'inspectRange'];
-
 /** What instrument() needs from the state. */
 export const captureOf = (state) => ({ variable: state.inspect, at: state.inspectAt, iteration: state.inspectIteration });
 

@@ -1,20 +1,24 @@
 // The inspector and the file watcher on a lesson page: their parts made and joined (legend,
-// panel folder, hovering probe, the handlers of their keys), so js/lab.js only plugs them in.
+// panel folder, hovering probe), so js/lab.js only plugs them in. Their rows (js/keys.js) apply
+// themselves through the `inspector` and `watcher` made here.
 
+import { KEYS } from '../keys.js';
+import { inspectVariable } from '../apply.js';
 import { createInspector } from './inspector.js';
-import { INSPECT_KEYS } from './choice.js';
 import { createInspectLegend } from './legend.js';
 import { createWatcher } from './watch.js';
 
-export { INSPECT_KEYS };
 export { watchByDefault } from './watch.js';
+
+// The inspector's rows, in row order: those it applies.
+const INSPECTED = Object.keys(KEYS).filter((key) => KEYS[key].apply === inspectVariable);
 
 // Iterations a panel offers; the URL and lab.set take any (one past the loop shows "not reached").
 const ITERATIONS = 8;
 
 /**
  * viewer, scene, shaders, messages, state, t: the page's parts. panel(): the page's panel (or
- * null). Returns { inspector, handles(key), apply(key), panelOptions }.
+ * null). Returns { inspector, watcher, panelOptions }.
  */
 export function createPageInspector({ viewer, scene, shaders, messages, state, t, panel }) {
   const legend = createInspectLegend(document.body, { t, state });
@@ -74,14 +78,9 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
 
   return {
     inspector,
-    handles: (key) => INSPECT_KEYS.includes(key) || key === 'watch',
-    apply(key) {
-      if (key !== 'watch') return inspector.apply();
-      watcher.update(state.watch);
-      return true;
-    },
+    watcher,
     panelOptions: {
-      keys: [...INSPECT_KEYS],
+      keys: INSPECTED,
       choices,
       status: legend.status,
       onOpen: async () => {

@@ -5,7 +5,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../plugin.js';
+import { RESEARCH_ENTRY } from '../entry.js';
 import { openPage } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../../infra/png.js';
 import { compareOnMask, rgbValues } from '../reference/image-diff.js';
@@ -71,7 +71,7 @@ export async function measureScene(opened, { page, name }, { outDir = DEFAULT_OU
  */
 export async function runAccuracy({ scenes = ACCURACY_SCENES, size = '512x512', outDir = DEFAULT_OUT, lab = null, ...options } = {}) {
   const owned = !lab;
-  lab ??= await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab ??= await startLab({ imports: RESEARCH_ENTRY });
   const rows = [];
   try {
     for (const scene of scenes) {

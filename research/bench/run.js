@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../plugin.js';
+import { RESEARCH_ENTRY } from '../entry.js';
 import { openPage } from '../../infra/open-page.js';
 import { compareOnMask, rgbValues, erode } from '../reference/image-diff.js';
 import { meshFromObj } from '../../js/mesh.js';
@@ -175,7 +175,7 @@ export async function runBench({
   screenshots = true,
   log = () => {},
 } = {}) {
-  const lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  const lab = await startLab({ imports: RESEARCH_ENTRY });
   const meta = {
     date: new Date().toISOString().slice(0, 16).replace('T', ' '),
     cpus: os.cpus().length,

@@ -1,24 +1,25 @@
-// The research room's plugin for a lesson page (js/plugins.js is the extension point): the
-// accuracy / speed variants (research/page/variants.js), the error view, the frame-time readout,
-// strict math, and lab.geometryPass(). Tools load it with
-// `window.labPlugins = ['/research/page/plugin.js']` before the page starts
-// (infra/open-page.js's `plugins` option), or `await lab.extend((await import(url)).default)`.
-// It never touches the student's material: a variant is a material of its own that the page
-// wears instead (scene.setOverride), and strict math wraps the sources at compile time.
+// The research room's plugin for a lesson page, installed by the research entry (index.js): the
+// accuracy / speed variants (variants.js), the error view, the frame-time readout, strict math,
+// and lab.geometryPass(). It never touches the student's text or material: a variant is a
+// material of its own that the mesh wears instead (the scene's choice of material, wrapped), the
+// tessellated sphere comes through the page's own mesh row (wrapped), and strict math is added
+// when three.js compiles the lesson's program (Material.onBeforeCompile).
 
+import { showMesh } from '../../js/apply.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS, RESEARCH_STRINGS, isDefault } from './keys.js';
 import { buildVariant, describeSpec, sphereMesh, SHADER_KEYS } from './variants.js';
 import { withStrictMath } from './strict-math.js';
 
-// The page this module was installed into (a page loads it once) applies the rows' keys.
-let applyOnPage = async () => true;
+// page -> the function that applies a research key on it.
+const appliers = new WeakMap();
 
-/** Installs the variants into a page. host: what js/lab.js gives a plugin. */
-function install(host) {
-  const { state, scene, viewer, shaders, messages, lesson, tangents } = host;
+/** Installs the variants into a page (js/lab.js createLab's parts). */
+function install(page) {
+  const { state, scene, viewer, shaders, messages, tangents, rows } = page;
+  const { lesson } = page.config;
   const offered = new Set(Object.keys(RESEARCH_KEYS).filter((k) => !RESEARCH_KEYS[k].lessons || RESEARCH_KEYS[k].lessons.includes(lesson)));
   // error-view.js and stats.js draw with the page's viewer, mesh and lesson material.
-  const page = { viewer, mesh: scene.mesh, material: scene.material, t: host.t };
+  const parts = { viewer, mesh: scene.mesh, material: scene.material, t: page.t };
   let current = null; // { variant, key }
   let errorView = null;
   let stats = null;
@@ -46,17 +47,38 @@ function install(host) {
     }
     scene.updateMaterial();
   }
-  scene.setOverride(() => current?.variant?.material ?? null);
+  // Where the mesh would wear the lesson's material, it wears the variant's.
+  const chooseMaterial = scene.updateMaterial;
+  scene.updateMaterial = () => {
+    chooseMaterial();
+    const variant = current?.variant?.material;
+    if (variant && scene.mesh.material === scene.material) {
+      scene.mesh.material = variant;
+      variant.wireframe = state.wireframe;
+    }
+  };
 
   // The bundled sphere at another tessellation goes through the page's own mesh pipeline. What
-  // the mesh handler last asked for is kept, so a change of both keys loads the mesh once.
+  // the mesh row last asked for is kept, so a change of both keys loads the mesh once.
   let meshFor = null; // the sphereSegments of the newest mesh load
-  scene.meshSource = () => {
-    meshFor = state.sphereSegments;
-    return state.mesh === 'sphere' && state.sphereSegments > 0 ? sphereMesh(state.sphereSegments, { tangents }) : null;
+  const loadMeshFile = rows.mesh.apply;
+  rows.mesh = {
+    ...rows.mesh,
+    apply(p, key, file) {
+      if (file) return loadMeshFile(p, key, file);
+      meshFor = state.sphereSegments;
+      if (state.mesh !== 'sphere' || !(state.sphereSegments > 0)) return loadMeshFile(p, key);
+      return showMesh(p, state.mesh, () => sphereMesh(state.sphereSegments, { tangents }));
+    },
   };
-  // Strict math wraps the student's text when the key is on (the wrapper reads the state).
-  shaders.addWrapper((source) => (state.strictMath ? withStrictMath(source) : source));
+  // Strict math is added to the student's text as three.js compiles it, when the key is on; the
+  // cache key keeps one program each way.
+  scene.material.onBeforeCompile = (shader) => {
+    if (!state.strictMath) return;
+    shader.vertexShader = withStrictMath(shader.vertexShader);
+    shader.fragmentShader = withStrictMath(shader.fragmentShader);
+  };
+  scene.material.customProgramCacheKey = () => (state.strictMath ? 'strictMath' : '');
 
   /** Geometry the error view's reference is drawn on: the bundled sphere stands for any tessellation. */
   function referenceGeometry() {
@@ -79,31 +101,34 @@ function install(host) {
       messages.show(`research plugin: ${key}=${state[key]} is not offered on ${lesson}; ignored`, { kind: 'notice' });
       return true;
     }
-    if (key === 'strictMath') shaders.compile();
+    if (key === 'strictMath') scene.material.needsUpdate = true;
     if (key === 'sphereSegments') {
       if (state.mesh !== 'sphere' || meshFor === state.sphereSegments) return true;
-      return host.reapply(['mesh']).then((took) => took.mesh);
+      return page.control.applyKeys(['mesh']).then((took) => took.mesh);
     }
     if (SHADER_KEYS.includes(key)) rebuild();
     if (key === 'errorView' && (state.errorView || errorView)) {
-      errorView ??= (await import('./error-view.js')).createErrorView(page, { referenceGeometry });
+      errorView ??= (await import('./error-view.js')).createErrorView(parts, { referenceGeometry });
       errorView.setEnabled(state.errorView);
     }
     if (key === 'stats' && (state.stats || stats)) {
-      stats ??= (await import('./stats.js')).createStats(page, { label: () => describeSpec(spec()) });
+      stats ??= (await import('./stats.js')).createStats(parts, { label: () => describeSpec(spec()) });
       stats.setEnabled(state.stats);
     }
     return true;
   }
-  applyOnPage = apply;
+  appliers.set(page, apply);
 
-  /** Float render of the mesh's geometry (research/page/geometry-pass.js). */
-  host.lab.geometryPass = (options) => import('./geometry-pass.js').then((m) => m.geometryPass(host.lab, options));
+  /** Float render of the mesh's geometry (geometry-pass.js). */
+  page.lab.geometryPass = (options) => import('./geometry-pass.js').then((m) => m.geometryPass(page.lab, options));
 }
+
+/** The one apply function of the research rows: the page's research applies the key. */
+const applyResearch = (page, key) => appliers.get(page)(key);
 
 export default {
   name: 'research',
-  keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([key, row]) => [key, { ...row, apply: (k) => applyOnPage(k) }])),
+  keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([key, row]) => [key, { ...row, apply: applyResearch }])),
   folders: RESEARCH_FOLDERS,
   strings: RESEARCH_STRINGS,
   install,

@@ -11,7 +11,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage } from '../../infra/open-page.js';
 import { measureScene } from '../../research/accuracy/run.js';
 import { ACCURACY_SCENES, GOALS } from '../../research/accuracy/scenes.js';
@@ -31,7 +31,7 @@ const CASES = [
 
 let lab;
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
 });
 after(async () => lab?.close());
 

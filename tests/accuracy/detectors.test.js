@@ -9,7 +9,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { readPageTextures } from '../../research/accuracy/page-state.js';
 import { checkState } from '../../research/accuracy/sweep.js';
@@ -31,7 +31,7 @@ const MUTATIONS = {
 
 let lab;
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
 });
 after(async () => lab?.close());
 

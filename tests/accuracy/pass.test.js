@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePass, coverageMask, vec3At } from '../../research/reference/float-pass.js';
 import { loadImage } from '../../research/reference/texture.js';
@@ -32,7 +32,7 @@ const PIXEL = (2 * 5 * Math.tan((35 * Math.PI) / 180)) / W;
 
 let lab;
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
 });
 after(async () => lab?.close());
 

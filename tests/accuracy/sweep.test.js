@@ -13,9 +13,9 @@
 import { test, describe, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage } from '../../infra/open-page.js';
-import { PARAMS } from '../../js/params.js';
+import { KEYS } from '../../js/keys.js';
 import { writeFixtures } from '../../research/accuracy/fixtures.js';
 import { readPageTextures } from '../../research/accuracy/page-state.js';
 import { checkState } from '../../research/accuracy/sweep.js';
@@ -71,7 +71,7 @@ const CONDITIONS = [
   },
 ];
 
-const value = (key, level) => (level === 'min' ? PARAMS[key].min : level === 'max' ? PARAMS[key].max : PARAMS[key].default);
+const value = (key, level) => (level === 'min' ? KEYS[key].min : level === 'max' ? KEYS[key].max : KEYS[key].default);
 /** The three slider rows of condition c on a page. */
 function sliderRows(page, c) {
   return [0, 1, 2].map((row) => Object.fromEntries(SLIDERS[page].map((key, k) => [key, value(key, LEVELS[(row + c + k) % 3])])));
@@ -97,7 +97,7 @@ test('the sweep design: under every condition each slider of each page takes its
 let lab, fixtures;
 before(async () => {
   fixtures = writeFixtures(REPO_ROOT);
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
 });
 after(async () => lab?.close());
 

@@ -19,7 +19,7 @@ import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 import { PROBE_CASES, PIXELS, TIGHT, light, halfway, nDotH, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
 import { compareImages } from '../../handin/metric.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 
 const { PNG } = pngjs;
 const SIZE = '256x256';
@@ -142,14 +142,23 @@ for (const { page, maxOffShare, maxMeanDiff } of PAGES) {
   });
 }
 
-test('firefox: window.labPlugins is set before the page runs (research plugin reads mipmaps=0)', { skip: noFirefox }, async () => {
-  const opened = await openPage(firefox, 'phong.html', { size: SIZE, mipmaps: '0' }, { plugins: [RESEARCH_PLUGIN] });
-  try {
-    assert.equal(await opened.page.evaluate(() => window.lab.state.mipmaps), false);
-  } finally {
-    await opened.close();
-  }
-});
+test(
+  'firefox: the research entry takes the place of js/index.js through the import map (it reads mipmaps=0)',
+  { skip: noFirefox },
+  async () => {
+    const research = await startLab({ engine: 'firefox', browser: firefox.browser, imports: RESEARCH_ENTRY });
+    try {
+      const opened = await openPage(research, 'phong.html', { size: SIZE, mipmaps: '0' });
+      try {
+        assert.equal(await opened.page.evaluate(() => window.lab.state.mipmaps), false);
+      } finally {
+        await opened.close();
+      }
+    } finally {
+      await research.close();
+    }
+  },
+);
 
 test(
   'firefox: every public scene, measured (ENGINE_SCENES=1)',

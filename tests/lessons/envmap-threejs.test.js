@@ -16,7 +16,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { engines } from '../../infra/engines.js';
 import { openPage, pngBytes } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
@@ -38,8 +38,8 @@ const ENGINES = engines();
 let lab;
 const others = {}; // engine -> session, for the engines after Chromium
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
   fs.mkdirSync(OUTPUT, { recursive: true });
 });
 after(async () => {

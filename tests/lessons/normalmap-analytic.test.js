@@ -13,7 +13,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import pngjs from 'pngjs';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
 import { engines } from '../../infra/engines.js';
@@ -71,8 +71,8 @@ before(async () => {
     for (let i = 0; i < 64; i++) png.data.set([...rgb, 255], 4 * i);
     fs.writeFileSync(path.join(REPO_ROOT, mapPath(name)), pngjs.PNG.sync.write(png));
   }
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
 });
 // One page per engine at BASE for the checks below: each one sets the map and the bumpiness it
 // draws (render()), the only keys they change.

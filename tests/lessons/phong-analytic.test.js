@@ -14,9 +14,10 @@ import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { engines } from '../../infra/engines.js';
 import { openPage } from '../../infra/open-page.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { decodePng, encodePng } from '../harness/compare.js';
-import { uniformValue, PARAMS } from '../../js/params.js';
+import { uniformValue } from '../../js/params.js';
+import { KEYS } from '../../js/keys.js';
 import { blinnPhong } from '../../research/reference/blinn-phong.js';
 import { srgbEncode3, srgbDecode } from '../../research/reference/color.js';
 import { worldToView, directionToView, viewMatrixElements } from '../../research/reference/camera.js';
@@ -63,7 +64,7 @@ const sessions = {};
 const pages = {};
 before(async () => {
   for (const engine of ENGINES) {
-    sessions[engine] = await startLab({ engine, plugins: [RESEARCH_PLUGIN] });
+    sessions[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
     fs.mkdirSync(outputOf(engine), { recursive: true });
   }
 });
@@ -115,9 +116,9 @@ for (const engine of ENGINES)
     test(`${engine === 'chromium' ? '' : `${engine}: `}§3 phong: ${name}: every covered pixel within ${MAX_LSB} LSB of the float64 Blinn-Phong formula`, async (t) => {
       const OUTPUT = outputOf(engine);
       const state = {
-        exposure: PARAMS.exposure.default,
-        roughness: PARAMS.roughness.default,
-        camera: PARAMS.camera.default.join(','),
+        exposure: KEYS.exposure.default,
+        roughness: KEYS.roughness.default,
+        camera: KEYS.camera.default.join(','),
         ...params,
       };
       const opened = await showScene(engine, params);

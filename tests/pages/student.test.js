@@ -13,13 +13,18 @@ import { innerText, clickText, download } from '../harness/page-ui.js';
 import { strings } from '../../js/i18n.js';
 import { KEYS, FOLDERS } from '../../js/keys.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 
 let lab;
+let research; // the same browser, pages served with the research entry
 before(async () => {
   lab = await startLab();
+  research = await startLab({ browser: lab.browser, imports: RESEARCH_ENTRY });
 });
-after(async () => lab?.close());
+after(async () => {
+  await research?.close();
+  await lab?.close();
+});
 
 const until = (page, fn, arg) => page.waitForFunction(fn, { timeout: 15000 }, arg);
 const GOOD_LINE = '  vec3 v = normalize(-vPosition);';
@@ -138,13 +143,13 @@ function expectedText(lang) {
   };
 }
 for (const lang of ['es', 'en']) {
-  for (const plugins of [[], [RESEARCH_PLUGIN]]) {
-    test(`lang=${lang}${plugins.length ? ', research plugin loaded' : ''}: every label and tooltip of the panel is in that language`, async () => {
+  for (const withResearch of [false, true]) {
+    test(`lang=${lang}${withResearch ? ', research entry' : ''}: every label and tooltip of the panel is in that language`, async () => {
       const want = expectedText(lang);
       const other = expectedText(lang === 'es' ? 'en' : 'es');
       for (const pagePath of PAGES) {
         // A small canvas: what is read here is the panel, which does not depend on it.
-        const opened = await openPage(lab, pagePath, { ui: 1, lang, size: '128x128' }, { plugins });
+        const opened = await openPage(withResearch ? research : lab, pagePath, { ui: 1, lang, size: '128x128' });
         try {
           const controls = await opened.page.evaluate(() =>
             [...document.querySelectorAll('.lil-gui .lil-controller')].map((c) => ({
@@ -156,8 +161,8 @@ for (const lang of ['es', 'en']) {
           assert.ok(controls.length >= 8, `${pagePath}: only ${controls.length} controls found`);
           assert.equal(
             controls.some((c) => c.key in RESEARCH_KEYS),
-            plugins.length > 0,
-            `${pagePath}: research controls only with the plugin`,
+            withResearch,
+            `${pagePath}: research controls only with the research entry`,
           );
           for (const { key, name, title } of controls) {
             assert.equal(name, want.name(key), `${pagePath}: label of ${key}`);

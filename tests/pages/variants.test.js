@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { startLab } from '../../infra/browser.js';
-import { RESEARCH_PLUGIN } from '../../research/plugin.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 import { innerText } from '../harness/page-ui.js';
@@ -19,7 +19,7 @@ import { RESEARCH_KEYS } from '../../research/page/keys.js';
 
 let lab;
 before(async () => {
-  lab = await startLab({ plugins: [RESEARCH_PLUGIN] });
+  lab = await startLab({ imports: RESEARCH_ENTRY });
 });
 after(async () => lab?.close());
 

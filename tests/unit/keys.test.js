@@ -1,25 +1,56 @@
 // The table of state keys (js/keys.js) and the research plugin's rows (research/page/keys.js):
-// every key is applied by some handler, every control a student sees is labelled in both
-// languages, the uniforms the rows name are the contract's, and a plugin cannot declare a key
-// twice or one without a handler.
+// every key carries how it applies (or says where it is read), every control a student sees is
+// labelled in both languages, the uniforms the rows name are the contract's, and a plugin cannot
+// declare a key twice or one that cannot apply.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { KEYS, FOLDERS, parseSize, uniformsOf, toUniform } from '../../js/keys.js';
+import { KEYS, FOLDERS, parseSize } from '../../js/keys.js';
 import { createSchema } from '../../js/params.js';
-import { HANDLER_NAMES, handlerName } from '../../js/apply.js';
-import { mergePlugin } from '../../js/plugins.js';
+import * as apply from '../../js/apply.js';
+import { uniformsOf, toUniform, setUniform, bindTexture, resizeArrays, showMesh } from '../../js/apply.js';
+import { mergePlugin } from '../../research/page/extend.js';
+import research from '../../research/page/plugin.js';
 import { RESEARCH_KEYS, RESEARCH_FOLDERS } from '../../research/page/keys.js';
 
-test('every key of the shipped layer names a handler of js/apply.js', () => {
+// The kinds of row: the functions js/apply.js exports that take (page, key, file), not its helpers.
+const HELPERS = [uniformsOf, toUniform, showMesh];
+const KINDS = new Set(Object.values(apply).filter((f) => typeof f === 'function' && !HELPERS.includes(f)));
+
+/** Why a row cannot apply itself, or null: an apply function of a kind, or a place that reads it. */
+function cannotApply(row) {
+  if (row.readAt !== undefined) return ['start', 'frame'].includes(row.readAt) && !row.apply ? null : `readAt ${row.readAt} with apply`;
+  if (typeof row.apply !== 'function') return `apply is ${JSON.stringify(row.apply)}, not a function`;
+  return KINDS.has(row.apply) ? null : 'apply is not one of the kinds of js/apply.js';
+}
+
+test('every key of the shipped layer applies through a kind of js/apply.js, or is read at start or by the frame', () => {
+  for (const [key, row] of Object.entries(KEYS)) assert.equal(cannotApply(row), null, key);
+  assert.ok(KINDS.has(setUniform) && KINDS.has(bindTexture) && KINDS.size >= 10, [...KINDS].map((f) => f.name).join(', '));
+});
+
+const CANNOT = [
+  ['no apply', { default: 0 }, /apply is undefined/],
+  ['a name instead of a function', { apply: 'uniform' }, /apply is "uniform"/],
+  ['a function of no kind', { apply: () => true }, /not one of the kinds/],
+  ['read somewhere else', { readAt: 'later' }, /readAt later/],
+];
+for (const [name, row, why] of CANNOT) {
+  test(`a row with ${name} cannot apply, and says so`, () => assert.match(cannotApply(row), why));
+}
+
+test('a row that sets a uniform names it, and only such rows do', () => {
+  const setsUniform = new Set([setUniform, bindTexture, resizeArrays]);
   for (const [key, row] of Object.entries(KEYS)) {
-    assert.ok(HANDLER_NAMES.includes(row.apply), `${key}: apply ${JSON.stringify(row.apply)} is no handler`);
-    assert.equal(handlerName(key, row), row.apply);
+    assert.equal(setsUniform.has(row.apply), uniformsOf(row).length > 0, key);
+    assert.equal(row.apply === resizeArrays, Boolean(row.define), `${key}: an array row has its #define`);
   }
 });
 
-test('a key without a handler is an error naming it, not a silent no-op', () => {
-  assert.throws(() => handlerName('glow', { default: 0 }), /keys: 'glow' has apply undefined; use one of/);
-  assert.throws(() => handlerName('glow', { apply: 'unifrom' }), /'glow' has apply "unifrom"/);
+test('the research rows apply through the research plugin', () => {
+  for (const [key, row] of Object.entries(research.keys)) {
+    assert.equal(typeof row.apply, 'function', key);
+    assert.equal(row.apply, research.keys.strictMath.apply, `${key}: one function for the research rows`);
+  }
 });
 
 // README, "Uniforms (names are a contract)": the rows name each one once, and nothing else.
@@ -80,12 +111,7 @@ test('the shipped schema has no research key; with the plugin merged it reads th
   const shipped = createSchema(rows).parse(search);
   assert.deepEqual(shipped.unknown, ['shading', 'strictMath']);
   assert.ok(!Object.keys(RESEARCH_KEYS).some((k) => k in KEYS), 'no research key in js/keys.js');
-  const plugin = {
-    name: 'research',
-    keys: Object.fromEntries(Object.entries(RESEARCH_KEYS).map(([k, r]) => [k, { ...r, apply: () => true }])),
-    install() {},
-  };
-  const offered = mergePlugin(plugin, { rows, folders: { ...FOLDERS }, strings: {}, lesson: 'envMapping' });
+  const offered = mergePlugin(research, { rows, folders: { ...FOLDERS }, strings: {}, lesson: 'envMapping' });
   assert.ok(!offered.includes('shading') && offered.includes('mipmaps'), 'envMapping offers mipmaps, not Gouraud');
   const merged = createSchema(rows).parse(search);
   assert.deepEqual(merged.unknown, []);
@@ -100,7 +126,11 @@ const BAD_PLUGINS = [
     { name: 'x', keys: { exposure: { apply: () => true } }, install() {} },
     /x declares 'exposure', which the page already has/,
   ],
-  ['a row without apply', { name: 'x', keys: { glow: { default: 0 } }, install() {} }, /x: key 'glow' needs an apply\(key\) function/],
+  [
+    'a row without apply',
+    { name: 'x', keys: { glow: { default: 0 } }, install() {} },
+    /x: key 'glow' needs an apply\(page, key\) function/,
+  ],
 ];
 for (const [name, plugin, message] of BAD_PLUGINS) {
   test(`a plugin with ${name} is refused`, () => {

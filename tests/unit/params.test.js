@@ -1,6 +1,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { parseParams, formatParams, uniformValue, PARAMS } from '../../js/params.js';
+import { parseParams, formatParams, uniformValue } from '../../js/params.js';
+import { KEYS } from '../../js/keys.js';
 import { translator, pickLanguage } from '../../js/i18n.js';
 
 const PARSE_CASES = [
@@ -33,7 +34,7 @@ for (const [search, message] of BAD_CASES) {
     assert.equal(problems.length, 1);
     assert.match(problems[0], message);
     const key = new URLSearchParams(search).keys().next().value;
-    if (PARAMS[key]) assert.deepEqual(state[key], PARAMS[key].default);
+    if (KEYS[key]) assert.deepEqual(state[key], KEYS[key].default);
   });
 }
 

@@ -93,7 +93,7 @@ test('new sources bring their uniforms (the keys to apply), drop the others, in 
 
   assert.deepEqual(lesson.declare(original), []);
   assert.deepEqual(names(lesson.material), ['diffuseTexture']);
-  assert.equal(lesson.uniform('roughness'), made, 'the handler still reaches it');
+  assert.equal(lesson.declared.roughness, made, 'its row still reaches it');
   assert.deepEqual(lesson.declare(rough), [], 'declared before: its value is current, nothing to apply');
   assert.equal(uniforms.roughness, made);
   assert.equal(uniforms.roughness.value, 0.25);
@@ -102,7 +102,7 @@ test('new sources bring their uniforms (the keys to apply), drop the others, in 
 test('declaring the lights on an unlit page adds both arrays and NUM_LIGHTS; dropping them removes it', () => {
   const envMapping = sourcesOf(solution['envMapping.html']);
   const lesson = createLessonMaterial({ sources: envMapping, rows: KEYS });
-  assert.equal(lesson.uniform('lightPositions'), undefined);
+  assert.equal(lesson.declared.lightPositions, undefined);
   const lit = withFragment(envMapping, (f) => `uniform vec3 lightPositions[NUM_LIGHTS];\nuniform vec3 lightColors[NUM_LIGHTS];\n${f}`);
   assert.deepEqual(lesson.declare(lit), ['lights']);
   assert.deepEqual(lesson.material.defines, { NUM_LIGHTS: LIGHTS.length });
