@@ -1,5 +1,5 @@
 // The lesson's ShaderMaterial: the GLSL from the page's script tags, and the uniforms its
-// program declares among those the state keys feed (js/keys.js `uniform`), no others: a scene
+// program declares among those the state keys feed (a settings row's `uniform`), no others: a scene
 // models only what its shaders use (no lights on envMapping, NUM_LIGHTS only where the lights
 // are declared). three.js ignores a uniform the program does not declare, but a texture bound
 // to it would still be loaded. ShaderMaterial (not RawShaderMaterial) so three.js declares its
@@ -50,8 +50,8 @@ export function createLessonMaterial({ sources, rows }) {
     uniforms,
     defines: {},
     // Front faces only: the back faces of a closed mesh are hidden, and running the lesson's
-    // shader on them cost about 40% of the frame (research/bench/RESULTS.md). They are drawn
-    // by the cheap flat pass below instead.
+    // shader on them is a large share of the frame (bench RESULTS, "Back faces"). They are
+    // drawn by the cheap flat pass below instead.
     side: THREE.FrontSide,
   });
 

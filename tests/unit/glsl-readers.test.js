@@ -1,4 +1,4 @@
-// Where the project's one GLSL parser (@shaderfrog/glsl-parser, js/glsl-parse.js) reads the
+// Where the project's one GLSL parser (@shaderfrog/glsl-parser, through parseGlsl) reads the
 // lessons and where a small reader stays in its place: the page-load lint's declarations are held
 // equal to the parser's on every lesson shader (solution and kit); the leak scanner reads pieces
 // of GLSL in JavaScript strings and the similarity tokens read hand-ins that do not compile,
@@ -10,9 +10,9 @@ import { fileURLToPath } from 'node:url';
 import * as parser from '@shaderfrog/glsl-parser';
 import { parseGlsl, parseOptions } from '../../js/glsl-parse.js';
 import { declarations, stripComments } from '../../js/shader-lint.js';
-import { PAGES, SHADER_IDS } from '../../js/lessons.js';
+import { PAGES, SHADER_IDS } from '../../lesson/pages.js';
 import { START, OUTPUT } from '../../js/inspector/glsl.js';
-import { shaderSources } from '../../handin/shader-tags.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { findLeaks } from '../../course/kit/leaks.js';
 import { statements, tokenize } from '../../course/similarity/glsl-tokens.js';

@@ -4,7 +4,8 @@
 // declare a key twice or one that cannot apply.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { KEYS, FOLDERS, parseSize } from '../../js/keys.js';
+import { KEYS, FOLDERS } from '../../js/keys.js';
+import { parseSize } from '../../lesson/url.js';
 import { createSchema } from '../../js/params.js';
 import * as apply from '../../js/apply.js';
 import { uniformsOf, toUniform, setUniform, bindTexture, resizeArrays, showMesh } from '../../js/apply.js';
@@ -139,6 +140,6 @@ for (const [name, plugin, message] of BAD_PLUGINS) {
 }
 
 test('size is parsed once, as WIDTHxHEIGHT', () => {
-  assert.deepEqual(parseSize('512x256'), [512, 256]);
+  assert.deepEqual(parseSize('512x256'), { width: 512, height: 256 });
   assert.throws(() => parseSize('512'), /size must be WIDTHxHEIGHT/);
 });

@@ -1,4 +1,4 @@
-// The lesson material's uniforms (js/material.js): the rows of js/keys.js name them, the page's
+// The lesson material's uniforms: the settings rows (KEYS) name them, the page's
 // shaders decide which exist. Read from the real pages, as solution and as the kit students get,
 // and from those pages' shaders edited the way a student edits them before Reload shaders.
 import { test } from 'node:test';
@@ -6,9 +6,9 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { KEYS } from '../../js/keys.js';
-import { PAGES, SHADER_IDS } from '../../js/lessons.js';
+import { PAGES, SHADER_IDS } from '../../lesson/pages.js';
 import { createLessonMaterial, declaredUniforms, LIGHTS } from '../../js/material.js';
-import { shaderSources } from '../../handin/shader-tags.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 import { readKitPages } from '../../course/kit/pages.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
