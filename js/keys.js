@@ -69,8 +69,8 @@ const integer = (min) => ({
   expected: `a whole number from ${min}`,
 });
 
-// Handbook of the columns: apply, the function that makes the value act (js/apply.js, one per
-// kind of row), or readAt instead for a value that is only read ('start': once when the page
+// Handbook of the columns: apply, the function that makes the value act (one per kind of
+// row), or readAt instead for a value that is only read ('start': once when the page
 // starts; 'frame': before every frame); folder: the panel folder (null: URL and lab.set only);
 // uniform: the uniform(s) the row sets; define: the #define holding the
 // length of the row's array uniforms (an array's size is a constant expression, GLSL ES 1.00

@@ -2,8 +2,8 @@
 // scene, reads the state from the URL, applies it, builds the panel and exposes the test API as
 // window.lab (README, "Test API"). Each part is its own module; this file only tells the story,
 // in two halves: createLab() makes the page's parts, runLab() starts them. An entry of another
-// room that draws the lesson its own way (research/page/index.js) runs the same two halves with
-// its rows added between them, so nothing here knows of it.
+// room that draws the lesson its own way runs the same two halves with its rows added between
+// them, so nothing here knows of it.
 
 import { KEYS, FOLDERS } from './keys.js';
 import { createSchema } from './params.js';

@@ -1,6 +1,6 @@
 // The inspector and the file watcher on a lesson page: their parts made and joined (legend,
-// panel folder, hovering probe), so js/lab.js only plugs them in. Their rows (js/keys.js) apply
-// themselves through the `inspector` and `watcher` made here.
+// panel folder, hovering probe), so js/lab.js only plugs them in. Their rows apply themselves
+// through the `inspector` and `watcher` made here.
 
 import { KEYS } from '../keys.js';
 import { inspectVariable } from '../apply.js';

@@ -1,5 +1,5 @@
 // The research room's plugin for a lesson page, installed by the research entry (index.js): the
-// accuracy / speed variants (variants.js), the error view, the frame-time readout, strict math,
+// accuracy / speed variants, the error view, the frame-time readout, strict math,
 // and lab.geometryPass(). It never touches the student's text or material: a variant is a
 // material of its own that the mesh wears instead (the scene's choice of material, wrapped), the
 // tessellated sphere comes through the page's own mesh row (wrapped), and strict math is added
@@ -119,7 +119,7 @@ function install(page) {
   }
   appliers.set(page, apply);
 
-  /** Float render of the mesh's geometry (geometry-pass.js). */
+  /** Float render of the mesh's geometry. */
   page.lab.geometryPass = (options) => import('./geometry-pass.js').then((m) => m.geometryPass(page.lab, options));
 }
 

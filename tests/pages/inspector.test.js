@@ -167,7 +167,7 @@ for (const [pagePath, name] of Object.entries(REFERENCES)) {
 test('watching the file: saving a copy of phong.html reloads its shaders within 2 s, camera and controls kept', async () => {
   // A copy served from a temporary root: the repository's page is never written.
   const root = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-watch-'));
-  for (const dir of ['js', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
+  for (const dir of ['js', 'lesson', 'data', 'handin', 'node_modules']) fs.symlinkSync(path.join(REPO_ROOT, dir), path.join(root, dir));
   const file = path.join(root, 'phong.html');
   const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
   fs.writeFileSync(file, html);
