@@ -86,7 +86,7 @@ const versionOf = async (browser) => (await browser.version()).split('/').pop();
  * launchFirefox's), or serves `root` to the `browser` of another session (its close() then
  * leaves that browser open): a second root for the same file costs a server, not a launch.
  * `imports`: import-map entries the server adds to every page (research/entry.js's, say).
- * @returns {Promise<{ server, browser, baseUrl, engine, version, display, launchMs, close(): Promise<void> }>}
+ * @returns {Promise<{ server, browser, baseUrl, engine, version, display, imports, launchMs, close(): Promise<void> }>}
  */
 export async function startLab({ engine = 'chromium', root = REPO_ROOT, imports = null, browser: shared = null, ...launchOptions } = {}) {
   if (engine !== 'chromium' && engine !== 'firefox') throw new Error(`browser: unknown engine "${engine}" (known: chromium, firefox)`);
@@ -115,6 +115,7 @@ export async function startLab({ engine = 'chromium', root = REPO_ROOT, imports 
     engine,
     version,
     display: firefox?.display ?? null,
+    imports,
     launchMs: Date.now() - started,
     // Idempotent, so an after() hook and a failing test can both call it.
     close() {

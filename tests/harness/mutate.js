@@ -6,6 +6,7 @@ import path from 'node:path';
 import assert from 'node:assert/strict';
 import { REPO_ROOT } from '../../infra/browser.js';
 import { openPage } from '../../infra/open-page.js';
+import { withImports } from '../../infra/static-server.js';
 
 /** The page's HTML with `line` (which must occur exactly once) replaced by `replacement`. */
 export function mutatedHtml(pagePath, line, replacement) {
@@ -20,7 +21,9 @@ export function mutatedHtml(pagePath, line, replacement) {
  * running. Returns openPage's result.
  */
 export async function openMutatedPage(lab, pagePath, params, { line, replacement, marker }) {
-  const body = mutatedHtml(pagePath, line, replacement);
+  // As the session's server would serve it (with its import-map entries: the research entry).
+  const mutated = mutatedHtml(pagePath, line, replacement);
+  const body = lab.imports ? withImports(mutated, lab.imports) : mutated;
   const opened = await openPage(lab, pagePath, params);
   const { page } = opened;
   // Request interception (pptr.dev, Page.setRequestInterception) answers this page's own URL with
