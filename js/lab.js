@@ -18,6 +18,7 @@ import { createPanel } from './panel.js';
 import { createPageTools } from './page-tools.js';
 import { createLabApi, labWithoutWebGL } from './lab-api.js';
 import { createPageInspector, watchByDefault } from './inspector/page.js';
+import { installCanvasKeys } from './canvas-keys.js';
 
 /**
  * config: { lesson: 'phong' | …, controls: [state keys], defaults: {state}, tangents: bool,
@@ -51,7 +52,7 @@ export function createLab(config) {
       .split('/')
       .pop()
       .replace(/\.html?$/, '') || 'lab';
-  const messages = createMessages(document.body, { dismissLabel: t('dismiss') });
+  const messages = createMessages(document.body, { dismissLabel: t('dismiss'), warningsLabel: (n) => t('warnings', { n }) });
 
   let viewer;
   try {
@@ -60,6 +61,7 @@ export function createLab(config) {
     messages.show(t('noWebGL', { reason: error.message }), { kind: 'error' });
     return { config, lab: labWithoutWebGL(config, messages.errors[0]) };
   }
+  installCanvasKeys(viewer, { label: t('canvasLabel') });
   const ids = { vertex: config.vertexShader ?? 'vertexShader', fragment: config.fragmentShader ?? 'fragmentShader' };
   const sources = readSources(ids);
   const tangents = Boolean(config.tangents);
@@ -73,6 +75,7 @@ export function createLab(config) {
     messages,
     t,
     pageName,
+    lang,
     reapply: (keys) => page.control.applyKeys(keys, { draw: false }),
   });
   let panel = null;

@@ -3,6 +3,7 @@
 // Pure: no DOM, so Node tests check the rules.
 
 import { SHOWS } from './glsl.js';
+import { inspectorError } from './errors.js';
 
 /** What instrument() needs from the state. */
 export const captureOf = (state) => ({ variable: state.inspect, at: state.inspectAt, iteration: state.inspectIteration });
@@ -18,7 +19,11 @@ export function showOf(variable, as = 'auto') {
   const { base, size } = variable;
   if (as in PICKS) {
     if (PICKS[as] < 4 && PICKS[as] >= size)
-      throw new Error(`inspector: ${variable.name} is a ${variable.type}, it has no .${as}; choose another component`);
+      throw inspectorError(
+        'noComponent',
+        { name: variable.name, type: variable.type, as },
+        `inspector: ${variable.name} is a ${variable.type}, it has no .${as}; choose another component`,
+      );
     return { show: SHOWS.scale, pick: PICKS[as] };
   }
   if (size === 1) return base === 'bool' ? { show: SHOWS.bool, pick: 0 } : { show: SHOWS.scale, pick: 0 };
