@@ -10,11 +10,12 @@ export const errorData = (error) => (error?.code ? { code: error.code, vars: err
 
 /**
  * The text of an inspector error for the page: `data` ({ code, vars }) in the page's language
- * through `t`, its `line` (in the fragment shader) through `pageLine`; else `text` as it is.
+ * through `t`, its `line` (in the shader of its `stage`, the fragment's when none) through
+ * `pageLine(stage, line)`; else `text` as it is.
  */
-export function errorText({ data, text }, t, pageLine = (line) => line) {
+export function errorText({ data, text }, t, pageLine = (stage, line) => line) {
   if (!data) return text;
-  const vars = { ...data.vars };
-  if (Number.isInteger(vars.line)) vars.line = pageLine(vars.line);
+  const vars = { stage: 'fragment', ...data.vars };
+  if (Number.isInteger(vars.line)) vars.line = pageLine(vars.stage, vars.line);
   return t(`inspectError_${data.code}${data.code === 'unreadable' && vars.line === undefined ? 'NoLine' : ''}`, vars);
 }

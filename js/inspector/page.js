@@ -25,7 +25,7 @@ const ITERATIONS = 8;
  * null). Returns { inspector, watcher, panelOptions }.
  */
 export function createPageInspector({ viewer, scene, shaders, messages, state, t, panel }) {
-  const legend = createInspectLegend(document.body, { t, state, pageLine: (line) => shaders.pageLine('fragment', line) });
+  const legend = createInspectLegend(document.body, { t, state, pageLine: shaders.pageLine });
   let shownChoices = '';
   const inspector = createInspector({
     viewer,
@@ -35,7 +35,11 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
     onChange: () => {
       legend.update(inspector);
       // The dropdowns follow the shader's variables and the chosen one's statements.
-      const now = JSON.stringify([inspector.list.map((v) => v.id), inspector.points().map((p) => p.text)]);
+      const now = JSON.stringify([
+        inspector.list.map((v) => v.id),
+        inspector.points().map((p) => p.text),
+        inspector.built?.variable.columns,
+      ]);
       if (now !== shownChoices) {
         shownChoices = now;
         panel()?.setChoices();
@@ -59,14 +63,23 @@ export function createPageInspector({ viewer, scene, shaders, messages, state, t
   function choices(key) {
     if (key === 'inspect') {
       const list = inspector.list;
-      const entries = list.map((v) => [`${v.scope === 'global' ? v.kind : v.scope} · ${v.name} (${v.type})`, v.id]);
+      const stage = (v) => (v.stage === 'vertex' ? `${t('inspect_vertex')} · ` : '');
+      const entries = list.map((v) => [`${stage(v)}${v.scope === 'global' ? v.kind : v.scope} · ${v.name} (${v.type})`, v.id]);
       if (state.inspect && !list.some((v) => v.id === state.inspect)) entries.push([state.inspect, state.inspect]);
       return { [t('inspect_none')]: '', ...Object.fromEntries(entries) };
     }
     if (key === 'inspectAt') {
       const points = inspector.points();
-      const label = (p) => t('inspect_statement', { line: shaders.pageLine('fragment', p.line), text: p.text.slice(0, 48) });
+      const shown = inspector.list.find((v) => v.id === state.inspect)?.stage ?? 'fragment';
+      const label = (p) => t('inspect_statement', { line: shaders.pageLine(shown, p.line), text: p.text.slice(0, 48) });
       return { [t('inspect_last')]: 0, ...Object.fromEntries(points.map((p, i) => [label(p), i + 1])) };
+    }
+    if (key === 'inspectColumn') {
+      const columns = inspector.built?.variable.columns || 4;
+      return {
+        ...Object.fromEntries(Array.from({ length: columns }, (_, k) => [t('inspect_column', { k }), k])),
+        [t('inspect_product')]: -1,
+      };
     }
     if (key === 'inspectIteration') {
       return { [t('inspect_every')]: -1, ...Object.fromEntries(Array.from({ length: ITERATIONS }, (_, k) => [String(k), k])) };

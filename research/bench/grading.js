@@ -1,6 +1,6 @@
 // The grading benchmark (npm run bench:grading, tools/bench-grading.js): a class of hand-ins
 // built from the solution, each known mistake alone (course/mistakes/) and each correct rewrite
-// (course/grade/variants.js), graded with each --jobs, timed. It reports seconds per hand-in
+// (course/mistakes/rewrites.js), graded with each --jobs, timed. It reports seconds per hand-in
 // and per render, the start-up (browsers, references, the catalogue) apart from the per-hand-in
 // cost, the projection for 100 hand-ins, and the load average, since a busy machine is slower;
 // and the confusion table of the diagnosis: what each hand-in's pages were named as.
@@ -11,7 +11,9 @@ import { grade, REPO_ROOT } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES, loadScenes } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { readmeFor, zipFiles } from './handin-zips.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { sampleTreeCpu } from './process-cpu.js';
 

@@ -15,7 +15,7 @@ import path from 'node:path';
 import { readKitPages } from '../../course/kit/pages.js';
 import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { readmeFor, zipFiles } from './handin-zips.js';
 import { readOutside } from '../../course/similarity/outside-corpus.js';
 import { matchOutside } from '../../course/similarity/outside.js';
 import { compareHandins } from '../../course/similarity/compare.js';

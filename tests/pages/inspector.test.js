@@ -16,11 +16,23 @@ import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng, expectMatchesReference, exactDiffs } from '../harness/compare.js';
 import { madeBy } from '../harness/made-by.js';
 import { sub, length } from '../../research/reference/vec3.js';
-import { GRID, PIXELS, PROBE_CASES, probeAll, coveredPixels, worstDifference } from '../harness/probe-float64.js';
+import {
+  GRID,
+  PIXELS,
+  PROBE_CASES,
+  TIGHT,
+  toCamera,
+  probeAll,
+  coveredPixels,
+  worstDifference,
+  choiceOf,
+  rowName,
+} from '../harness/probe-float64.js';
 import { POLL_MS } from '../../js/inspector/watch.js';
 import { ORBIT_STEP as ORBIT } from '../../js/canvas-keys.js';
 import { strings } from '../../js/i18n.js';
 import { SHIPPED_FOLDERS } from '../../course/kit/build.js';
+import { COLOURS } from '../../js/inspector/glsl.js';
 
 let lab;
 const pages = new Map();
@@ -57,13 +69,14 @@ test('a page that does not inspect never loads the parser; the first lab.inspect
 });
 
 for (const [pagePath, { params, probes }] of Object.entries(PROBE_CASES)) {
-  for (const [variable, iteration, formula, tolerance] of probes) {
-    test(`${pagePath}: lab.probe of ${variable}${iteration >= 0 ? ` at iteration ${iteration}` : ''} = float64 formula at ${PIXELS} pixels`, async () => {
+  for (const row of probes) {
+    const [variable, , formula, tolerance, , field] = row;
+    test(`${pagePath}: lab.probe of ${rowName(row)} = float64 formula at ${PIXELS} pixels`, async () => {
       const { page } = await warm(pagePath);
       await page.evaluate((p) => window.lab.reset(p), params);
       const covered = await coveredPixels(page);
       assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
-      const worst = worstDifference(await probeAll(page, { variable, iteration }, covered), variable, formula);
+      const worst = worstDifference(await probeAll(page, choiceOf(row), covered), variable, formula, field);
       assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);
     });
   }
@@ -116,10 +129,11 @@ test('phong.html: sqrt of a negative number on half the sphere shows the NaN col
   const { counts, covered } = report.survey;
   assert.ok(counts.nan > 0.35 * covered && counts.nan < 0.65 * covered, `NaN on ${counts.nan} of ${covered} pixels, not about half`);
   assert.equal(counts.finite + counts.nan + counts.posInf + counts.negInf, report.survey.reached);
-  let green = 0;
-  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] === 0 && png.data[i + 1] === 255 && png.data[i + 2] === 0) green += 1;
+  const nan = COLOURS.nan.map((c) => Math.round(c * 255));
+  let shown = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (nan.every((c, k) => png.data[i + k] === c)) shown += 1;
   // The canvas is antialiased, the float target is not: the region's edge pixels blend.
-  assert.ok(Math.abs(green - counts.nan) < 0.05 * counts.nan, `${green} NaN-green pixels on screen, ${counts.nan} counted`);
+  assert.ok(Math.abs(shown - counts.nan) < 0.05 * counts.nan, `${shown} pixels of the NaN colour on screen, ${counts.nan} counted`);
 });
 
 test("phong.html: the inspector's compile errors are its own, never lab.shaderErrors, and the lesson is drawn", async () => {
@@ -137,6 +151,136 @@ test("phong.html: the inspector's compile errors are its own, never lab.shaderEr
   await page.evaluate(() => window.lab.inspect(null));
 });
 
+test("normalMapping.html: its matrices and its vertex shader's locals and outputs are listed by what the shaders declare, and shown", async () => {
+  const { page } = await warm('normalMapping.html');
+  await page.evaluate(() => window.lab.reset({ texture: 'none', camera: '1.5,2,4' }));
+  const { variables } = await page.evaluate(() => window.lab.inspect());
+  const matrices = variables.filter((v) => v.stage === 'fragment' && /^mat/.test(v.type));
+  assert.deepEqual(
+    matrices.map((v) => [v.id, v.type, v.columns, v.kind]),
+    [['main.tangentToView', 'mat3', 3, 'local']],
+  );
+  const vertex = variables.filter((v) => v.stage === 'vertex');
+  assert.deepEqual(
+    vertex.map((v) => [v.id, v.kind, v.points.length]),
+    [
+      ['vertex:tangent', 'attribute', 1],
+      ['vertex:bitangent', 'attribute', 1],
+      ['vertex:vPosition', 'output', 1],
+      ['vertex:vNormal', 'output', 1],
+      ['vertex:vTangent', 'output', 1],
+      ['vertex:vBitangent', 'output', 1],
+      ['vertex:vUv', 'output', 1],
+      ['vertex:main.viewPosition', 'local', 1],
+    ],
+  );
+  // Each column of the matrix is its own picture; column 2 and the matrix times (0, 0, 1) are N.
+  const pictures = [];
+  for (const choice of [0, 1, 2, -1].map((column) => ({ variable: 'main.tangentToView', column, vector: '0,0,1' }))) {
+    const report = await page.evaluate((c) => window.lab.inspect(c), choice);
+    assert.deepEqual([report.error, report.survey.reached], [null, report.survey.covered], JSON.stringify(choice));
+    pictures.push(await screenshot(page));
+  }
+  assert.ok(!pictures[0].equals(pictures[1]) && !pictures[1].equals(pictures[2]), 'the columns look the same');
+  assert.ok(pictures[2].equals(pictures[3]), 'the matrix times (0, 0, 1) is not its third column');
+  // The vertex shader's tangent, carried by a varying of the inspector's, is what the fragment
+  // shader receives in its own vTangent.
+  const pixels = GRID.slice(16, 33);
+  const [carried, received] = [await probeAll(page, 'vertex:vTangent', pixels), await probeAll(page, 'vTangent', pixels)];
+  let compared = 0;
+  for (let i = 0; i < pixels.length; i++) {
+    if (!carried[i].probe.covered) continue;
+    compared += 1;
+    const apart = Math.max(...carried[i].probe.value.map((c, k) => Math.abs(c - received[i].probe.value[k])));
+    assert.ok(apart <= TIGHT, `(${pixels[i]}): the carried tangent is ${apart} from the varying`);
+  }
+  assert.ok(compared > 10, `only ${compared} pixels on the mesh`);
+  await page.evaluate(() => window.lab.inspect(null));
+});
+
+test('phong.html: a capture before an early return of main is still drawn where that return ran', async () => {
+  const { page } = await warm('phong.html');
+  await page.evaluate(() => window.lab.reset({ texture: 'none' }));
+  const found = await page.evaluate(async () => {
+    const vertex = document.getElementById('vertexShader').textContent;
+    const fragment = document.getElementById('fragmentShader').textContent;
+    // The left half of the canvas ends main early, in a block and in a bare if.
+    const early = fragment.replace(
+      'vec3 v = normalize(-vPosition);',
+      'vec3 v = normalize(-vPosition);\n  if (gl_FragCoord.x < 200.0) { gl_FragColor = vec4(1.0); return; }\n  if (gl_FragCoord.x < 256.0) return;',
+    );
+    await window.lab.setShaders({ vertex, fragment: early });
+    const report = await window.lab.inspect('main.v');
+    const probes = [];
+    for (const x of [190, 230, 290]) probes.push(await window.lab.probe(x, 256));
+    return { error: report.error, survey: report.survey, probes, shaderErrors: window.lab.shaderErrors.length };
+  });
+  await page.evaluate(async () => {
+    await window.lab.inspect(null);
+    await window.lab.setShaders({
+      vertex: document.getElementById('vertexShader').textContent,
+      fragment: document.getElementById('fragmentShader').textContent,
+    });
+  });
+  assert.deepEqual([found.error, found.shaderErrors], [null, 0]);
+  assert.equal(found.survey.reached, found.survey.covered, 'pixels that returned early show as not reached');
+  for (const probe of found.probes) {
+    assert.ok(probe.reached, `(${probe.x}, ${probe.y}) not reached`);
+    const worst = worstDifference([{ probe, lights: [], roughness: null }], 'main.v', toCamera);
+    assert.ok(worst <= TIGHT, `(${probe.x}, ${probe.y}): main.v off by ${worst.toExponential(2)}`);
+  }
+});
+
+// The pictures of README "Inspector", in Spanish, with the Inspect folder open and the probe
+// under the pointer: a float of a loop at one iteration (phong's n·l of light 0), and
+// normalMapping's tangent-to-view matrix applied to (0, 0, 1), which gives the normal N, with the
+// probe listing the matrix by columns. UPDATE=1 writes them to docs/, otherwise to
+// tests/output/pages/.
+const PICTURES = [
+  {
+    file: 'inspector-es.png',
+    page: 'phong.html',
+    params: { texture: 'none', camera: '0,0,2.5' },
+    choice: { variable: 'for.nDotL', iteration: 0 },
+    pointer: [620, 470],
+    shows: /for\.nDotL = \d/,
+  },
+  {
+    file: 'inspector-matrix-es.png',
+    page: 'normalMapping.html',
+    params: { camera: '0.9,1.2,2.4' },
+    choice: { variable: 'main.tangentToView', column: -1, vector: '0,0,1' },
+    pointer: [540, 360],
+    shows: /main\.tangentToView = \n\s*\[0\] \(.*\)\n\s*\[1\] \(.*\)\n\s*\[2\] \(.*\)\n\s*dibujado: \(/,
+  },
+];
+for (const { file, page: pagePath, params, choice, pointer, shows } of PICTURES) {
+  test(`${pagePath}: the picture ${file} of ${choice.variable} inspected, probed under the pointer`, async () => {
+    const opened = await openPage(lab, pagePath, { lang: 'es', ui: 1, size: '1024x768', ...params });
+    try {
+      const { page } = opened;
+      const report = await page.evaluate((c) => window.lab.inspect(c), choice);
+      assert.equal(report.error, null);
+      await page.evaluate(() => {
+        const titles = ['Qué hacer', 'Modelo', 'Texturas', 'Vista', 'Sombreado', 'Inspeccionar', 'Herramientas'];
+        for (const element of document.querySelectorAll('*')) {
+          if (element.children.length === 0 && titles.includes(element.textContent.trim())) element.click();
+        }
+      });
+      // lil-gui animates a folder opening or closing under its class lil-transition.
+      await page.waitForFunction(() => !document.querySelector('.lil-transition'), { timeout: 5000 });
+      await page.mouse.move(...pointer);
+      await page.waitForFunction(() => document.querySelector('.lab-inspect-probe'), { timeout: 5000 });
+      assert.match(await page.evaluate(() => document.querySelector('.lab-inspect').innerText), shows);
+      const out = path.join(REPO_ROOT, process.env.UPDATE ? 'docs' : 'tests/output/pages', file);
+      fs.mkdirSync(path.dirname(out), { recursive: true });
+      await page.screenshot({ path: out });
+    } finally {
+      await opened.close();
+    }
+  });
+}
+
 const { SCENES: PHONG } = await import('./scenes/phong.js');
 const REFERENCES = {
   'simpleTexture.html': 'earth-default',
@@ -144,7 +288,13 @@ const REFERENCES = {
   'envMapping.html': 'default',
   'normalMapping.html': 'default',
 };
-const VARIABLE = { 'simpleTexture.html': 'vUv', 'phong.html': 'main.I', 'envMapping.html': 'main.r', 'normalMapping.html': 'main.n' };
+// Each inspected in turn; normalMapping's also by its matrix and its vertex shader's tangent.
+const VARIABLES = {
+  'simpleTexture.html': ['vUv'],
+  'phong.html': ['main.I'],
+  'envMapping.html': ['main.r'],
+  'normalMapping.html': ['main.n', { variable: 'main.tangentToView', column: -1, vector: '0,0,1' }, 'vertex:vTangent'],
+};
 for (const [pagePath, name] of Object.entries(REFERENCES)) {
   test(`${pagePath}: inspection off gives the reference image ${name} back, byte for byte`, async () => {
     const { page } = await warm(pagePath);
@@ -153,9 +303,15 @@ for (const [pagePath, name] of Object.entries(REFERENCES)) {
     const scene = SCENES.find((s) => s.name === name);
     await page.evaluate((p) => window.lab.reset(p), Object.fromEntries(Object.entries(scene.params).map(([k, v]) => [k, String(v)])));
     const before = await screenshot(page);
-    await page.evaluate((v) => window.lab.inspect(v), VARIABLE[pagePath]);
-    const inspected = await screenshot(page);
-    assert.ok(exactDiffs(decodePng(inspected), decodePng(before)).differing > 1000, 'inspecting did not change the picture');
+    for (const variable of VARIABLES[pagePath]) {
+      const { error } = await page.evaluate((v) => window.lab.inspect(v), variable);
+      assert.equal(error, null, JSON.stringify(variable));
+      const inspected = await screenshot(page);
+      assert.ok(
+        exactDiffs(decodePng(inspected), decodePng(before)).differing > 1000,
+        `inspecting ${JSON.stringify(variable)} did not change the picture`,
+      );
+    }
     await page.evaluate(() => window.lab.inspect(null));
     const after = await screenshot(page);
     assert.ok(after.equals(before), "the picture after inspection is not the lesson's");
@@ -310,7 +466,7 @@ test('phong.html in Spanish: the inspector speaks Spanish with HTML lines; the i
   try {
     await page.waitForFunction(() => document.querySelector('.lab-inspect-error'), { timeout: 5000 });
     const missing = await page.evaluate(() => document.querySelector('.lab-inspect-error').textContent);
-    assert.match(missing, /^El fragment shader no tiene ninguna variable 'TBN' que mostrar; elige una de: .*main\.v/);
+    assert.match(missing, /^Los shaders no tienen ninguna variable 'TBN' que mostrar; elige una de: .*main\.v.*vertex:main\.viewPosition/);
     await page.evaluate(() => window.lab.set({ inspect: 'main.v' }));
     const html = fs.readFileSync(path.join(REPO_ROOT, 'phong.html'), 'utf8');
     const tagLine = html.split('\n').findIndex((l) => l.includes('id="fragmentShader"')) + 1;

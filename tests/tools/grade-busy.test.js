@@ -14,7 +14,9 @@ import { grade } from '../../course/grade/grade.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
-import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
+import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-busy-'));

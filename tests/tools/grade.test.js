@@ -16,7 +16,9 @@ import { createRenderWorker } from '../../course/grade/render.js';
 import { progressReporter } from '../../course/grade/progress.js';
 import { CSV_COLUMNS } from '../../course/grade/score.js';
 import { readKitPages } from '../../course/kit/pages.js';
-import { CORRECT_REWRITES, applyEdits, readmeFor, zipFiles } from '../../course/grade/variants.js';
+import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
+import { applyEdits } from '../../course/mistakes/edits.js';
+import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
 import { MISTAKES, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { feedbackHtml } from '../../course/feedback/page.js';
@@ -384,7 +386,7 @@ test('a GLSL ES 1.00 habit: the hint reaches the errors as data, the report, and
   );
   assert.match(page.compileErrors.join('\n'), /^> \d+ \| mat3 transpose\(mat3 m\) \{$/m);
   const report = fs.readFileSync(path.join(dirs.out, 'report.html'), 'utf8');
-  assert.ok(report.includes(esc(hintText(hint, 'en'))), 'report.html says the hint');
+  assert.ok(report.includes(esc(hintText(hint, 'es'))), 'report.html says the hint');
   for (const lang of ['es', 'en']) {
     assert.ok(commentLines(graded, lang).join('\n').includes(hintText(hint, lang)), `${lang} feedback lines`);
     assert.ok(feedbackHtml({ graded, lang }).includes(esc(hintText(hint, lang))), `${lang} feedback page`);
@@ -455,8 +457,8 @@ test('report.html: a section per hand-in with the three images, readme authors a
   const html = fs.readFileSync(path.join(dirs.out, 'report.html'), 'utf8');
   for (const g of result.graded) assert.ok(html.includes(`id="${g.id}"`), g.file);
   assert.match(html, /Autor 1/);
-  assert.match(html, /alt="reference"[\s\S]*alt="student"[\s\S]*alt="difference"/);
-  assert.match(html, /class="diagnosis">Matches &quot;specular term without n·l&quot; on side-light\./);
+  assert.match(html, /alt="referencia"[\s\S]*alt="entrega"[\s\S]*alt="diferencia"/);
+  assert.match(html, /class="diagnosis">Parece «término especular sin n·l» en side-light\./);
   assert.doesNotMatch(html, /<script>alert/, 'hand-in text is escaped');
   for (const src of [...html.matchAll(/<img src="([^"]+)"/g)].map((m) => decodeURIComponent(m[1]))) {
     assert.ok(fs.existsSync(path.join(dirs.out, src)), `report image ${src} exists`);
