@@ -5,9 +5,6 @@
 import { SHOWS } from './glsl.js';
 import { inspectorError } from './errors.js';
 
-/** The state keys of the inspector, in row order. */
-export const INSPECT_KEYS = ['inspect', 'inspectAt', 'inspectIteration', 'inspectAs', 'inspectColumn', 'inspectVector', 'inspectRange'];
-
 /** What instrument() needs from the state. */
 export const captureOf = (state) => ({ variable: state.inspect, at: state.inspectAt, iteration: state.inspectIteration });
 
