@@ -1,10 +1,10 @@
-// Calibrating the grading metric (lesson/metric.js) on every browser engine: the solution,
-// its correct rewrites (course/mistakes/rewrites.js) and every known mistake (course/mistakes/), drawn on the public
-// scenes (lesson/scenes.json) in each engine and compared with the references a student's
-// self-check compares with, which Chromium makes (course/kit). A limit that works lies above the
+// Calibrating the grading metric on every browser engine: the solution, its correct rewrites
+// and every known mistake of the catalogue, drawn on the public scenes in each engine and
+// compared with the references a student's self-check compares with, which Chromium makes (the
+// kit builder draws them). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
 // scenes meant to catch it; the table says both, per engine, and the margin of the limit.
-// npm run calibrate (tools/calibrate.js); the figures go in course/grade/README.md.
+// npm run calibrate; the figures go in the grader's README, "Calibration across renderers".
 import fs from 'node:fs';
 import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
@@ -32,7 +32,7 @@ export function candidates(page, root = REPO_ROOT) {
       html: applyEdits(solution, v.edits, `${page}, ${v.name}`),
     })),
     // A mistake's `catches` are the scenes meant to catch it in every engine; those with none are
-    // subtle ones only the grader's own renderer is asked to show (tests/tools/mistakes.test.js).
+    // subtle ones only the grader's own renderer is asked to show (the catalogue's tests).
     ...MISTAKES.filter((m) => m.page === page && m.catches.length).map((m) => ({
       name: m.id,
       correct: false,
@@ -65,8 +65,8 @@ async function drawAll(opened, page, scenes, root) {
 }
 
 // The renderers a student's self-check may meet, each with its multisampling on and off
-// (js/keys.js `antialias`): Chromium on SwiftShader (the references' own), Firefox on Mesa
-// llvmpipe and on Mesa softpipe (infra/firefox.js FIREFOX_GL).
+// (the `antialias` key): Chromium on SwiftShader (the references' own), Firefox on Mesa
+// llvmpipe and on Mesa softpipe (the Firefox launcher's FIREFOX_GL).
 export const SETUPS = [
   { name: 'chromium', engine: 'chromium', antialias: true },
   { name: 'chromium aa=0', engine: 'chromium', antialias: false },
@@ -90,7 +90,7 @@ export function setupsFor(names) {
  * scene: { engine (the setup's name), page, scene, candidate, correct, meant (a wrong variant's
  * scene meant to catch it), offShare, meanDiff, limits, pass }. References: Chromium's render of
  * the solution with multisampling, as the kit's self-check has them; `limits` and `pass` are the
- * self-check's (metric.js limitsFor, compareFor). `imagesDir`: every render is also written there as
+ * self-check's (limitsFor, compareFor). `imagesDir`: every render is also written there as
  * <setup>/<page>/<scene>/<candidate>.png.
  */
 export async function calibrate({
@@ -189,7 +189,7 @@ export function calibrationSummary(rows) {
     );
     const limits = mine[0].limits;
     // How far each page is from its verdict: a correct one passes both limits, a wrong one fails
-    // either (lesson/metric.js), so its margin is the larger of its two ratios.
+    // either (compareFor), so its margin is the larger of its two ratios.
     const below = (r) => Math.min(limits.maxOffShare / r.offShare, limits.maxMeanDiff / r.meanDiff);
     const above = (r) => Math.max(r.offShare / limits.maxOffShare, r.meanDiff / limits.maxMeanDiff);
     return {

@@ -1,5 +1,5 @@
 // What the pages people read (the report, the feedback pages, the worksheet's comment) take from
-// a page's diagnosis (course/grade/diagnosis.js): read through here only, so a change in what a
+// a page's diagnosis (the grader's createDiagnosis): read through here only, so a change in what a
 // diagnosis holds is one edit here.
 
 /**

@@ -1,5 +1,5 @@
-// Naming the mistakes of a failing page (course/grade/README.md, "Diagnosis"): every entry of the
-// catalogue of known mistakes (course/mistakes/) is drawn once per grading run on every grading
+// Naming the mistakes of a failing page (the grader's README, "Diagnosis"): every entry of the
+// catalogue of known mistakes is drawn once per grading run on every grading
 // scene of its page, by the render workers and on the pages the hand-ins are drawn on: when a page
 // of its lesson first fails (a class that passes draws none), or all at once for the kit's
 // signatures (render()). A failing page's renders are then explained by a set of up to four
@@ -105,8 +105,8 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
      * The diagnosis of one graded page, or null when there is none to make (it passes, does not
      * compile, or a scene was not compared): { scenes: failing scene names, matches: [[{ id, name,
      * what, inspect }, ...]] (the set named, and its look-alikes in its place; [] when none), partial (the
-     * set explains part of the difference), rest (what else differs, remainder.js), residual }.
-     * `scenes` are page-grade.js's results, `images` the student's decoded renders by scene name.
+     * set explains part of the difference), rest (what else differs, describeRemainder), residual }.
+     * `scenes` are gradePage's scene results, `images` the student's decoded renders by scene name.
      */
     async diagnose({ page, scenes: results, images, worker }) {
       if (results.every((s) => s.pass) || results.some((s) => !images[s.name])) return null;

@@ -1,4 +1,4 @@
-// Which set of known mistakes explains a failing page (course/grade/README.md, "Diagnosis"):
+// Which set of known mistakes explains a failing page (the grader's README, "Diagnosis"):
 // greedy explain-away. Every entry of the page's lesson is drawn once per run; a set grows one
 // entry at a time, the entry whose change to the reference, added to the set's render, comes
 // closest to the student's (predicted, nothing drawn), among the best BEAM of which (and

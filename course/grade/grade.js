@@ -1,9 +1,9 @@
 // The grader (README "Grading"): hand-ins in, grades.csv + report.html + images out.
 // References are rendered first from the solution pages; then each hand-in's pages, several
-// hand-ins at a time, one per render worker (course/grade/render.js: a browser each, one warm
+// hand-ins at a time, one per render worker (a browser each, one warm
 // page per lesson); last the control, the solution's pages graded as one more hand-in through
 // the same path, which must score 100 on every scene or no grades are written. With `records`, each
-// hand-in finished is recorded and a run started again reuses it (course/grade/resume.js).
+// hand-in finished is recorded and a run started again reuses it (reuseFinished).
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -29,7 +29,7 @@ export const RENDER_TIMEOUT_MS = 30_000;
 const CONTROL_ID = 'control';
 
 /**
- * One opened hand-in (course/grade/handins.js), start to end, on `worker`; never throws (a crash
+ * One opened hand-in (openHandin's), start to end, on `worker`; never throws (a crash
  * becomes the row's reason). `sources`, the student's shaders, are kept for course/similarity/.
  */
 async function gradeHandin(ctx, worker, handin, id) {
@@ -53,7 +53,7 @@ async function gradeHandin(ctx, worker, handin, id) {
     fs.mkdirSync(dir, { recursive: true });
     for (const page of ctx.lessons) {
       const prepared = handin.pages[page];
-      // The composed page is loaded only where the kit page has no lab.setShaders (render.js).
+      // The composed page is loaded only where the kit page has no lab.setShaders (else the worker swaps them).
       const composedFile = path.join(dir, page);
       if (prepared.composed) fs.writeFileSync(composedFile, prepared.composed);
       graded.pages[page] = await gradePage({
@@ -107,19 +107,19 @@ export function relativeToCwd(file) {
  * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs })
  * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
- * first); else `inputs` are opened here. Writes out/grades.csv, out/report.html
- * and out/images/; uses a temporary folder inside workRoot (default: the system's) for the
+ * first); else `inputs` are opened here. Writes grades.csv, report.html
+ * and images/ into `out`; uses a temporary folder inside workRoot (default: the system's) for the
  * composed pages, and removes it. `timeoutMs` bounds a step that runs a student's shaders
- * (course/grade/render.js gives retries and pristine pages RETRY_FACTOR times as much).
+ * (the render workers give retries and pristine pages RETRY_FACTOR times as much).
  * onProgress({ done, total, reused, file, total100, elapsedMs }) after the references and each hand-in
  * (`reused`: how many of `done` were finished by an earlier run and not graded again).
- * `diagnose` (default true): name the known mistake a failing page matches (course/grade/diagnosis.js;
+ * `diagnose` (default true): name the known mistake a failing page matches (createDiagnosis;
  * `diagnosis` returns what it drew); no grade depends on it. `records` (default none): the folder
  * where each hand-in finished is recorded, and an earlier run's records are reused from; their
  * images are in out/images. `shownAs(file)`: the name grades.csv gives a hand-in's file (default:
  * relative to the working folder). `lang` ('es' or 'en'): report.html's language; `similar(graded,
  * kit)`: the pairs of hand-ins its table flags as alike ([{ a, b, score }] by id;
- * course/similarity/pairs.js), none by default.
+ * the similarity room's pairs), none by default.
  * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
  * reason or feedback depends on it).

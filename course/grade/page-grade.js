@@ -1,6 +1,6 @@
 // One lesson page of one hand-in: the student's shaders drawn by a render worker
-// (course/grade/render.js) for every scene, each image compared with the solution's
-// (lesson/metric.js), the page's score, and what the page reported, as data:
+// (drawHandin) for every scene, each image compared with the solution's
+// (compareImages), the page's score, and what the page reported, as data:
 // lab.shaderErrors' { stage, line, message } at the student's own lines, never text matched.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -30,10 +30,10 @@ const addNew = (list, items) => {
 /**
  * gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) ->
  * { problem, compileErrors (text), shaderErrors, otherErrors, lintWarnings, scenes, score, trouble,
- * diagnosis }. `prepared` is course/grade/handins.js's page; `trouble` says a step failed twice (an
+ * diagnosis }. `prepared` is the opened hand-in's page; `trouble` says a step failed twice (an
  * endless loop, a crash): that page wants a look by hand. `diagnose({ scenes, images })`, given
  * the scene results and the student's decoded renders, resolves to the page's `diagnosis`
- * (course/grade/diagnosis.js); the images are not kept.
+ * (the grader's createDiagnosis); the images are not kept.
  */
 export async function gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) {
   const result = {

@@ -1,4 +1,4 @@
-// What `npm run grade` says while it works (tools/grade.js): hand-ins done of the total and the
+// What `npm run grade` says while it works (the grade CLI): hand-ins done of the total and the
 // time left, estimated from the hand-ins graded so far (the references, drawn first, are left
 // out: they are no hand-in's cost). One line rewritten in place on a terminal, plain lines
 // otherwise (a log file, CI).

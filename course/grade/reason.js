@@ -10,7 +10,7 @@ export function matchText(diagnosis, lang = 'en') {
   return diagnosis.matches.map((pair) => pair.map((m) => `"${m.name[lang]}"`).join(' + ')).join(' or ');
 }
 
-/** What the reason says of one graded page (page-grade.js's result), or '' when nothing. */
+/** What the reason says of one graded page (gradePage's result), or '' when nothing. */
 export function pageReason(page, r) {
   if (r.problem) return r.problem;
   if (r.compileErrors.length) {

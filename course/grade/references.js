@@ -1,8 +1,8 @@
 // Reference images: each scene rendered from the solution pages at the repository root, by the
-// same render workers as the hand-ins (course/grade/render.js: one warm page per lesson, a
+// same render workers as the hand-ins (one warm page per lesson, a
 // scene per lab.reset), so a correct hand-in matches to the byte. The grader renders them at
 // the start of every run; the kit builder renders the public scenes into the kit for the
-// hand-in page's self-check, with the signatures of the known mistakes (lesson/signature.js).
+// hand-in page's self-check, with the signatures of the known mistakes (per-cell differences, cellDiffs).
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -33,16 +33,16 @@ function problemOf(rendered, scenes) {
   return '';
 }
 
-/** The record beside the references of what drew them: { renderer } (handin/app.js reads it). */
+/** The record beside the references of what drew them: { renderer } (the hand-in page reads it). */
 export const MADE_BY = 'made-by.json';
 
-/** The known mistakes' signatures beside the references (lesson/signature.js; handin/app.js reads it). */
+/** The known mistakes' signatures beside the references (the hand-in page reads them). */
 export const SIGNATURES = 'mistakes.json';
 
 const round = (x) => Number(x.toPrecision(4));
 
 /**
- * The signatures file of the catalogue's drawn entries (course/grade/diagnosis.js drawn()):
+ * The signatures file of the catalogue's drawn entries (the diagnosis's drawn()):
  * { cell, pages: { phong: [{ id, name, what, inspect, scenes: { scene: { offShare, meanDiff, cells } } }] } }.
  * Names and what to check, numbers: never an entry's edits or images.
  */
@@ -68,10 +68,10 @@ export function signatureFile(drawn, references) {
 
 /**
  * Renders every scene of `lessons` from the solution pages, mounted as /ref/ on `server`, into
- * `dir`/<page>/<scene>.png, and `dir`/made-by.json. Returns { 'phong.html': { sceneName: { file,
+ * `dir`/<page>/<scene>.png, and the MADE_BY record into `dir`. Returns { 'phong.html': { sceneName: { file,
  * image, png } } }. Throws if the solution itself fails a scene: grading against a broken
  * reference would be meaningless. `keep`: the /ref/ mount and the workers' pages stay, for the
- * hand-ins (course/grade/grade.js, where onlyShadersDiffer allows); else both go once drawn.
+ * hand-ins (the grading run's, where onlyShadersDiffer allows); else both go once drawn.
  */
 export async function renderReferences({ workers, server, root, scenes, lessons, dir, keep = false }) {
   server.mount('ref', Object.fromEntries(lessons.map((p) => [p, path.join(root, p)])));
@@ -106,7 +106,7 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
 /**
  * Renders the scenes of `sceneFiles` from the solution pages of `root` into `dir`, with
  * browsers and a server of their own (the kit builder's self-check images), and the known
- * mistakes' signatures into `dir`/mistakes.json (drawn on the same pages). Returns the scene count.
+ * mistakes' signatures into `dir`'s SIGNATURES file (drawn on the same pages). Returns the scene count.
  */
 export async function renderReferenceSet({ root, sceneFiles, dir, jobs = 2, timeoutMs = REFERENCE_TIMEOUT_MS }) {
   const scenes = loadScenes(sceneFiles);

@@ -1,8 +1,8 @@
-// A render worker: one browser (course/grade/browser-pool.js) with one warm page per lesson. A
+// A render worker: one browser (a browser slot) with one warm page per lesson. A
 // page is loaded once; each scene is drawn on it through lab.reset() (every key back to the
-// page's defaults, then the scene's; js/state.js), and the next hand-in only swaps the shader
+// page's defaults, then the scene's), and the next hand-in only swaps the shader
 // text of the pristine page (the reference page where it is the kit page but for its shaders,
-// course/grade/grade.js; else the kit page) through lab.setShaders() (js/shaders.js), so no student
+// as the grading run decides; else the kit page) through lab.setShaders(), so no student
 // JavaScript ever runs and nothing is reloaded. A page without lab.setShaders gets the composed
 // page loaded afresh once per hand-in instead.
 //
@@ -62,7 +62,7 @@ const report = (r) => ({
 /**
  * createRenderWorker({ server, size, timeoutMs, launch, id, swapShaders }) -> { renderPage(job,
  * scenes), stats, restarts, closePages(), close() }. `server` is the grade server
- * (course/grade/server.js), `id` names this worker's mount there; `swapShaders: false` loads the
+ * (startGradeServer's), `id` names this worker's mount there; `swapShaders: false` loads the
  * composed page for every hand-in even where the page has lab.setShaders (the path for pages
  * without it, which the tests take this way).
  */
@@ -73,8 +73,8 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
   const pages = new Map(); // url -> { generation, opened }
   const stats = { renders: 0, opens: 0, retries: 0 };
   // The page in front of the context's window. Only the front page gets animation frames at
-  // the display rate; the others get about one a second (measured: lab.render() took 1017 ms on
-  // a page behind, 16 ms in front), and every scene waits for a frame (js/viewer.js).
+  // the display rate; the others get about one a second (figures in the grader's README, "Render
+  // workers"), and every scene waits for a frame.
   let front = null;
   async function toFront(opened) {
     if (front === opened) return opened;
@@ -179,9 +179,8 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       if (stop(ready.value)) return result;
       // Scenes sharing a mesh and textures follow each other, and every other pass over a page
       // goes backwards, so it starts where the last one ended: fewer files to load. The order
-      // changes no pixel (lab.reset restores every key; measured: all 18 public scenes drawn
-      // warm in either order match a fresh page byte for byte; tests/tools/grade.test.js checks
-      // the control's bytes against the references).
+      // changes no pixel (lab.reset restores every key; the grader's README, "Render workers",
+      // has the check; the grading tests compare the control's bytes with the references).
       const order = drawingOrder(scenes);
       if (flipped.has(pageOf(job))) order.reverse();
       flipped.has(pageOf(job)) ? flipped.delete(pageOf(job)) : flipped.add(pageOf(job));

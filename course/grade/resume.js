@@ -1,5 +1,5 @@
 // What a cut grading run keeps, so that the same run started again grades only what it had not
-// finished (course/grade/README.md, "A run cut short"). Each hand-in finished is recorded: its
+// finished (the grader's README, "A run cut short"). Each hand-in finished is recorded: its
 // results as the grader returned them (the report, the similarity page, the feedback and the
 // worksheet are written from these alone) beside its images, under a key that holds all a grade
 // depends on:
@@ -49,7 +49,7 @@ export function runIdentity({ version, pages, scenes, references, timeoutMs, dia
   return hash.digest('hex');
 }
 
-/** The digest a hand-in is known by: its bytes (`digest`, from course/grade/handins.js) and the name it is listed under. */
+/** The digest a hand-in is known by: its bytes (`digest`, from opening the hand-in) and the name it is listed under. */
 const keyOf = (identity, handin, shown) =>
   handin.digest ? sha256().update(`${identity}\0${shown}\0${handin.digest}`).digest('hex').slice(0, 32) : null;
 

@@ -1,6 +1,6 @@
 // The grader's web server: each hand-in's composed pages under /<id>/, next to the lab's own
 // lesson/, js/, data/ and node_modules/ from the repository, so a page at /<id>/phong.html loads
-// /<id>/js/index.js exactly as the kit's page loads js/index.js. Nothing a student wrote is
+// the layer under /<id>/js/ exactly as the kit's page loads it from js/. Nothing a student wrote is
 // served except the composed pages (the kit page with the student's shader text).
 import http from 'node:http';
 import fs from 'node:fs';

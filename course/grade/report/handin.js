@@ -17,7 +17,7 @@ function thumb(src, caption) {
 
 // The scene's images: thumbnails for a failing scene, a button for a passing one (the page then
 // holds no image of the passing scenes until one is asked for); a click on either shows them
-// large, side by side, under the captions the dialog holds (course/grade/report/script.js reads
+// large, side by side, under the captions the dialog holds (the report's inline script reads
 // data-img: the reference's, the hand-in's and the difference's addresses, '-' for none).
 function images(s, ctx, title, label = ctx.t.showImages) {
   const { t } = ctx;

@@ -1,5 +1,5 @@
 // The words of report.html, the instructor's page, in the course's language (`--lang es|en`),
-// on the pattern of course/feedback/i18n.js.
+// on the pattern of the feedback pages' strings (LANGS).
 import { LANGS } from '../../feedback/i18n.js';
 
 const STRINGS = {

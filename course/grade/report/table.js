@@ -1,5 +1,5 @@
 // The one table of the class: group, total, each page's score, the mistakes named and the
-// similarity flags, one row per hand-in. The inline script (course/grade/report/script.js)
+// similarity flags, one row per hand-in. The report's inline script
 // sorts it by any column (a button in each header: mouse or keyboard) and filters it by text;
 // each cell carries its sort key, so sorting never reads the words shown.
 import { lessonKey } from '../../../lesson/pages.js';
