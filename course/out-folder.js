@@ -3,7 +3,7 @@
 // OUT.previous, and when every output is written OUT.partial is renamed OUT and OUT.previous
 // removed. So OUT is only ever a finished run: cut at any point, it is either gone (the previous
 // run waiting in OUT.previous, this one in OUT.partial) or still the previous run because this
-// one had not begun grading. OUT.partial keeps what a cut run finished (course/grade/resume.js's
+// one had not begun grading. OUT.partial keeps what a cut run finished (the grader's resume
 // records, in OUT.partial/.finished, and the images they name) for the same run started again.
 import fs from 'node:fs';
 import path from 'node:path';

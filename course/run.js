@@ -3,7 +3,7 @@
 // are Moodle's. The grader proper (course/grade/) knows no Moodle; the Moodle adapter is loaded
 // only when the inputs ask for it (a worksheet, a download of every submission, or a zip that may
 // be one cut short). Everything is written into a folder beside `out` and put in its place at the
-// end; a run cut short is taken up where it stopped by the same call (course/grade/README.md,
+// end; a run cut short is taken up where it stopped by the same call (the grader's README,
 // "A run cut short").
 import path from 'node:path';
 import { strings } from './feedback/i18n.js';

@@ -99,7 +99,7 @@ export function strings(lang) {
 }
 
 /**
- * The mistakes a diagnosis (course/grade/diagnosis.js) names, in `lang`: `«a»`, `«a» + «b»` for a
+ * The mistakes the grader's diagnosis names, in `lang`: `«a»`, `«a» + «b»` for a
  * pair, joined by "or" when several match alike.
  */
 export function mistakeNames(diagnosis, lang) {

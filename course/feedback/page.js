@@ -2,7 +2,7 @@
 // HTML file per hand-in (no external file: the images the grader wrote to grading/images/ are
 // inlined as data URLs, the style is inline), in Spanish or English. Per lesson page: the score, the
 // compile errors as the grader reported them, the known mistake the page matches and what to check
-// (course/grade/diagnosis.js), and per scene the reference, the student's render and the
+// (the grader's diagnosis, readDiagnosis), and per scene the reference, the student's render and the
 // difference side by side, a failing one saying which mistake it matches. Everything from the
 // hand-in is escaped.
 import fs from 'node:fs';
@@ -91,7 +91,7 @@ function diagnosisBlock(diagnosis, t, lang) {
   return `<div class="diagnosis"><p><b>${esc(t.looksLike(mistakeNames(diagnosis, lang)))}</b></p>${advice}</div>`;
 }
 
-// A compile error's first line (lesson/capture.js describeShaderError: "fragment shader, line 57:")
+// A compile error's first line (the capture's describeShaderError: "fragment shader, line 57:")
 // in the reader's words, as the lesson page says it; the message is the driver's own.
 const localHead = (text, t) =>
   text.replace(/^(vertex|fragment) shader, line (\d+):/, (_, stage, line) => `${t.compileAt(stage, Number(line))}:`);

@@ -1,10 +1,10 @@
 // What one graded hand-in got, in a few lines a student reads: the total, then per lesson page
 // its points, the scenes that failed and why, and the compile errors at their lines. Built from
-// the grader's results (course/grade/page-grade.js: pages[page].scenes[] with pass, offShare and
+// the grader's results (a graded page's pages[page].scenes[] with pass, offShare and
 // trouble; shaderErrors as { stage, line, message, hint }; the known mistake the page matches,
-// course/grade/diagnosis.js), never from the words of its messages. The
-// feedback page (course/feedback/page.js) shows them above the scenes; Moodle's worksheet
-// comment (course/moodle/comment.js) is the same lines.
+// the grader's diagnosis), never from the words of its messages. The
+// feedback page (feedbackHtml) shows them above the scenes; Moodle's worksheet
+// comment (the round trip's commentHtml) is the same lines.
 import { strings, formatNumber, formatPercent, mistakeNames, mistakeAdvice } from './i18n.js';
 import { readDiagnosis } from '../grade/diagnosis-read.js';
 import { errorHints } from '../../js/glsl-habits.js';
@@ -18,7 +18,7 @@ const short = (text) => (text.length > MAX_MESSAGE ? `${text.slice(0, MAX_MESSAG
 /** Why a scene failed, in the student's language, from the scene's fields. */
 function sceneWhy(scene, t, lang) {
   if (scene.offShare !== null && scene.offShare !== undefined) return t.pixelsOff(formatPercent(scene.offShare, lang));
-  // `trouble`: the grader's flag for a scene that hung or crashed twice (course/grade/page-grade.js).
+  // `trouble`: the grader's flag for a scene that hung or crashed twice (set where a page is graded).
   if (scene.trouble || scene.result === 'timed out') return t.trouble;
   return null;
 }

@@ -1,7 +1,7 @@
 // The feedback pages of a grading, one per graded hand-in, in grading/feedback/, each named by
 // its group as the hand-in is (`VID_practica03_Grupo07.html`), or as the caller names it (a
 // Moodle download's participant): what the instructor hands out when there is no Moodle
-// worksheet to match hand-ins with participants (course/moodle/feedback-files.js lays them out
+// worksheet to match hand-ins with participants (the Moodle round trip's writeFeedbackFiles lays them out
 // for Moodle's upload instead).
 import fs from 'node:fs';
 import path from 'node:path';

@@ -17,7 +17,7 @@ export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url
 export const KIT_NAME = 'practica03-kit';
 const HANDIN_PAGE = 'handin/index.html';
 // The student's tree: the lesson pages (blanked) and these folders, copied whole. Nothing in them
-// imports outside them (the dependency rules of .dependency-cruiser.cjs).
+// imports outside them (the dependency-cruiser rules).
 export const SHIPPED_FOLDERS = ['lesson', 'js', 'data', 'handin'];
 
 function walk(root, rel) {
@@ -48,12 +48,12 @@ export function reachedFiles(root, kitPages) {
     inlineModules(handinHtml).map((source) => ({ file: path.join(root, HANDIN_PAGE), source })),
     browserResolver(importMapOf(handinHtml), handinDir),
   );
-  // The hand-in CLI runs under Node, which finds fflate through its package.json.
+  // The hand-in CLI runs under Node, which finds fflate through its package manifest.
   const cli = importClosure([{ file: path.join(root, 'handin/cli.js') }], nodeResolver(root));
   const files = new Set([...lab, ...handin, ...cli].map(rel));
-  // Each package's licence and package.json travel with its files (MIT and ISC ask for the
-  // notice, which a package without a LICENSE file gives only in package.json; Node needs
-  // package.json to resolve the CLI's import of fflate). A scoped package is two folders deep.
+  // Each package's licence and manifest travel with its files (MIT and ISC ask for the
+  // notice, which a package without a LICENSE file gives only in its manifest; Node needs
+  // the manifest to resolve the CLI's import of fflate). A scoped package is two folders deep.
   const packageOf = (f) =>
     f
       .split('/')
@@ -78,7 +78,7 @@ export function kitManifest(kitPages) {
 
 /**
  * Every file of the kit: Map(relative path -> Buffer | string), without the reference images.
- * Throws if a page has bad markers or a shipped file would hold an answer (course/kit/leaks.js).
+ * Throws if a page has bad markers or a shipped file would hold an answer (refuseLeaks).
  */
 export function kitFiles(root = REPO_ROOT) {
   const { kit } = readKitPages(root);

@@ -1,19 +1,19 @@
-// The catalogue of known mistakes (course/grade/README.md, "Diagnosis"): every entry a named,
+// The catalogue of known mistakes (the grader's README, "Diagnosis"): every entry a named,
 // bilingual transform of a lesson's solution page, most generated from the lessons' structure
 // (generatedMistakes over the lessons' steps), the rest the lessons' own steps. The
 // grader renders each on every grading scene and names the set a failing page's renders are
 // explained by (explainPage); the catalogue's test shows each compiles and
 // fails at least two public scenes, or says what it cannot be told from. Never shipped
-// (course/kit/leaks.js).
+// (the kit builder's leak check refuses it).
 import { generatedMistakes } from './kinds.js';
 import { LIT_MISTAKES } from './phong.js';
 import { ENV_MAPPING_MISTAKES } from './env-mapping.js';
 import { NORMAL_MAPPING_MISTAKES } from './normal-mapping.js';
 import { applyEdits, editsCompose } from './edits.js';
 
-// `catches`: the public scenes (lesson/scenes.json) that must fail an entry in every engine
-// (tests/engines/calibration.test.js), under the limits of a renderer other than the
-// references' too (lesson/metric.js); the calibration draws the entries that have them.
+// `catches`: the public scenes that must fail an entry in every engine
+// (the engines' calibration test), under the limits of a renderer other than the
+// references' too (the metric's limitsFor); the calibration draws the entries that have them.
 const CATCHES = {
   'phong-no-inverse-square': ['default', 'side-light'],
   'phong-no-ndotl-on-specular': ['side-light', 'rough'],

@@ -1,8 +1,8 @@
 // The mistakes students make in envMapping.html (handout, section 4: the view vector reflected
 // about the normal, in view space, looked up in the cube map). No edit here touches the
-// cube-map lookup line itself: the layer decides which lookup is right (js/assets.js), and a
+// cube-map lookup line itself: the layer decides which lookup is right (the cube-map loader), and a
 // mistake stated on the reflection vector stays a mistake whichever it is. `catches`: as in
-// course/mistakes/phong.js.
+// the catalogue.
 
 export const ENV_MAPPING_MISTAKES = [
   {

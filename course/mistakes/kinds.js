@@ -263,7 +263,7 @@ function lightingEntries() {
   );
 }
 
-/** Every generated entry (without `catches`: course/mistakes/catalogue.js adds them). */
+/** Every generated entry (without `catches`: the catalogue adds them). */
 export function generatedMistakes() {
   return [...lightingEntries(), ...conversionEntries(), ...unitVectorEntries(), ...transformEntries()];
 }

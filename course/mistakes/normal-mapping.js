@@ -1,8 +1,8 @@
 // The mistakes students make in normalMapping.html (handout, section 5: the normal read from a
 // DirectX-style tangent-space map, x and y scaled by bumpiness, brought to view space by the
 // T, B, N frame, then the Blinn-Phong sum of section 3), as edits of the solution's shader text: those of its own
-// steps; the lighting's and the transforms' are generated (course/mistakes/kinds.js).
-// `catches`: as in course/mistakes/phong.js.
+// steps; the lighting's and the transforms' are generated (generatedMistakes).
+// `catches`: as in the catalogue.
 
 export const NORMAL_MAPPING_MISTAKES = [
   {

@@ -1,4 +1,4 @@
-// The mistakes of the lit pages that are not one step of course/mistakes/kinds.js: lighting done
+// The mistakes of the lit pages that are not one generated step (generatedMistakes): lighting done
 // in world space moves several lines at once. Made on phong.html and normalMapping.html alike
 // (handout, section 5: the lighting of section 3); normalMapping.html also moves its tangent frame.
 

@@ -1,5 +1,5 @@
 // Correct rewrites of the solution's shaders: the same maths written another way, which the
-// grading metric must pass on every scene (course/grade/README.md, "Metric") and no known mistake
+// grading metric must pass on every scene (the grader's README, "Metric") and no known mistake
 // may be named on. The wrong rewrites are the catalogue beside this file; both are edits of the
 // solution in the shape applyEdits() takes, never shipped.
 

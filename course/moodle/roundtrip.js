@@ -1,4 +1,4 @@
-// The instructor's Moodle round trip, at the edge of a class's grading (course/run.js). Before
+// The instructor's Moodle round trip, at the edge of a class's grading (gradeClass). Before
 // grading: the worksheet read (so a wrong one fails in a second, not after the renders) and
 // Moodle's "Download all submissions" zips turned into hand-ins with their submissions. After,
 // from the grader's results: each hand-in named by its people (for the similarity page and the
@@ -16,7 +16,7 @@ import { matchParticipants } from './match.js';
 import { commentHtml, severalHtml, unreadHtml, unreadReason } from './comment.js';
 import { writeFeedbackFiles } from './feedback-files.js';
 
-/** The grading worksheet at `worksheet`, read and checked (course/moodle/worksheet.js). */
+/** The grading worksheet at `worksheet`, read and checked (readWorksheet). */
 export function readSheet(worksheet) {
   let bytes;
   try {
@@ -75,7 +75,7 @@ function fillWorksheet({ sheet, match, peopleOf, out, lang, scenes }) {
 
 /**
  * openMoodle({ opened, sheet, out, lang }) -> { handins, notes, after(result) }. `sheet`: readSheet()'s, or null; `opened`:
- * course/grade/handins.js openInputs()'s; `handins` are its hand-ins with each bulk download
+ * the grader's openInputs()'s; `handins` are its hand-ins with each bulk download
  * unpacked into out/moodle/submissions/, for the grader; `notes` what the instructor is told
  * about the download. after(grade()'s result) -> { label(graded) (the people a hand-in is
  * for, else its submission folder or file), feedbackName(graded) (a page without the worksheet is

@@ -1,5 +1,5 @@
 // What the similarity comparison takes of a shader, for a class (compareHandins) and against pages from
-// elsewhere (outside.js) alike: its statements (glsl-tokens.js) with their lines in the file they
+// elsewhere (matchOutside) alike: its statements with their lines in the file they
 // came from, and the bag of features left once the kit skeleton's and the common statements are
 // set aside: each statement and, unless `order` is off, each pair of consecutive statements (so
 // the same order counts), weighed by its token count. Two bags score their weighted Jaccard index.

@@ -1,7 +1,7 @@
 // Hand-ins whose shader code is nearly the same, for a human to look at; it never changes a
-// grade. Each shader is cut into statements (course/similarity/glsl-tokens.js: comments, spacing,
+// grade. Each shader is cut into statements (the GLSL tokenizer: comments, spacing,
 // names and number spelling normalised away). Left out of the comparison: the kit skeleton's
-// own statements (course/kit/pages.js readKitPages(): the solution page with its solution blocks
+// own statements (the kit's readKitPages(): the solution page with its solution blocks
 // stripped, which every hand-in starts from) and statements more than `commonShare` of the
 // hand-ins contain (the unavoidable lines of a correct answer, such as vNormal = normalMatrix
 // * normal). A pair's score is the weighted Jaccard index of what is left: statements and
@@ -9,7 +9,7 @@
 // Two hand-ins whose shaders are the same text (spacing and comments aside) are always listed,
 // first, whatever the class shares: the common rule would otherwise set aside all they share
 // when everyone's answer is alike. Every listed pair carries what it shares that the class does
-// not (course/similarity/idiosyncrasy.js), rarest first, which orders the identical ones.
+// not (traitsOf, sharedRarities), rarest first, which orders the identical ones.
 import { shaderUnits, unitKey, bagsOf, scoreBags, byPlace, allShared } from './bags.js';
 import { traitsOf, sharedRarities } from './idiosyncrasy.js';
 

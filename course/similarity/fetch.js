@@ -1,7 +1,7 @@
 // An outside folder for --against, built from what the instructor names: public repositories
 // (cloned with git, at one commit) and downloads already on disk (an earlier year's Moodle
 // "Download all submissions" zip, a folder of pages collected by hand), each in a folder of its
-// own, and outside.json, which records where each came from (its address, its label, the commit)
+// own, and a manifest (MANIFEST), which records where each came from (its address, its label, the commit)
 // so a match names it and a readme that cites it is recognised (citeKeys).
 // The folder holds other people's code: it stays on the instructor's machine, never in the
 // repository (.gitignore lists the default one).

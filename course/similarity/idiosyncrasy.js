@@ -1,6 +1,6 @@
 // What marks one author's shader text rather than the lesson's answer. A short lesson has few
 // correct ways to be written, so in a class most statements are common to most hand-ins and
-// course/similarity/compare.js sets them aside; two hand-ins that are the same text (spacing
+// the class comparison sets them aside; two hand-ins that are the same text (spacing
 // and comments aside) are then listed all the same, and what they share that the class does not
 // (the comments they wrote, the names they chose, how they spelt numbers) is weighed: the fewer
 // hand-ins hold a trait, the more it weighs, by its inverse document frequency ln(N / n), as

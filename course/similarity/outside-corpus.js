@@ -1,7 +1,7 @@
 // Pages from elsewhere, read for the comparison with them (matchOutside): folders and zips the
 // instructor names with --against: earlier years' hand-ins (single hand-in zips, or Moodle's
 // "Download all submissions" zip of a whole year, whose submission folders hold the hand-in
-// zips), clones of public repositories (npm run outside writes them with outside.json, which
+// zips), clones of public repositories (npm run outside writes them with the manifest, which
 // names each folder's repository) and pages collected by hand. Every HTML file with shader
 // script tags is one page; zips are read inside zips (a download holds hand-ins) through the
 // grader's zip reader, under Moodle's download limits for the outermost and the hand-in limits

@@ -1,4 +1,4 @@
-// The part of grading/similarity.html for matches with pages from elsewhere
+// The part of the grading folder's similarity.html for matches with pages from elsewhere
 // (matchOutside): a table, those whose readme names no source first, then each
 // match with the hand-in's statements and the outside page's side by side, as each was written.
 // For the instructor, in English like the rest of the page; it changes no grade and says so.

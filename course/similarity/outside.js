@@ -9,7 +9,7 @@
 // leaves every statement (`order: true` counts them as the class comparison does). Nor is it
 // compared with all of them: the pages are indexed by their winnowed k-gram fingerprints
 // (MOSS's scheme), and a hand-in is scored only against the few pages that share the most
-// fingerprints with it (what that saves: research/bench/RESULTS.md, "Similarity against pages
+// fingerprints with it (what that saves: bench RESULTS, "Similarity against pages
 // from elsewhere"). Common here is what more than `commonShare`
 // of the class, or of the outside pages of that lesson, contain: thousands of solutions of the
 // same lesson share its unavoidable lines as a class does. A match is ordered by what the

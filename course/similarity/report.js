@@ -1,4 +1,4 @@
-// grading/similarity.html: the pairs of hand-ins course/similarity/compare.js found nearly the
+// The grading folder's similarity.html: the pairs of hand-ins compareHandins found nearly the
 // same, best first, each with its shared statements side by side, as each student wrote them,
 // at the lines of their own files.
 // For the instructor, in English like report.html; it changes no grade and says so.

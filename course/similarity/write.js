@@ -1,4 +1,4 @@
-// grading/similarity.html from a grading's results: the shaders the grader kept of each hand-in
+// The grading folder's similarity.html from a grading's results: the shaders the grader kept of each hand-in
 // it opened (grade()'s graded[].sources, at the lines of the student's own file) against the kit
 // skeleton it composed them into (grade()'s kit), so no hand-in is opened again for it; and, with
 // pages from elsewhere (--against), each hand-in against them (matchOutside).

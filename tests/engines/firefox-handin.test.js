@@ -1,9 +1,9 @@
 // The self-check where students are: the kit built with its Chromium references, its lesson pages
-// solved, and the hand-in page's full check run in Firefox (infra/firefox.js). Every public
+// solved, and the hand-in page's full check run in Firefox (from the engines list). Every public
 // scene must match: Firefox is another renderer than the references', so the page holds it to
-// the calibrated cross-renderer limits (lesson/metric.js; tests/engines/calibration.test.js
+// the calibrated cross-renderer limits (the metric's limitsFor; the calibration test
 // shows the wrong variants still fail under them), and says so in each verdict, with the renderer
-// it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (infra/firefox.js).
+// it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (the Firefox launcher).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -27,7 +27,7 @@ let firefox;
 
 before(async () => {
   if (noFirefox) return;
-  // One render worker, as tests/tools/kit.test.js builds its kit.
+  // One render worker, as the kit's own test builds its kit.
   await buildKit({
     root: REPO_ROOT,
     out: tmp,

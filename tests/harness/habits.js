@@ -1,4 +1,4 @@
-// The GLSL ES 1.00 habits (tests/fixtures/glsl-habits.js) compiled in one engine's page, in
+// The GLSL ES 1.00 habits (HABIT_CASES) compiled in one engine's page, in
 // each language: what the error panel (or, for a habit that compiles, the warnings) shows and
 // what lab.shaderErrors carries. One page per language, every case through lab.setShaders.
 import fs from 'node:fs';

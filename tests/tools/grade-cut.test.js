@@ -1,4 +1,4 @@
-// A grading run cut and started again (course/grade/README.md, "A run cut short"), on a class of
+// A grading run cut and started again (the grader's README, "A run cut short"), on a class of
 // four zipped by different writers and two scenes a page: `npm run grade` uncut; then into a
 // folder holding a previous run, cut with SIGINT once its references are drawn, again with
 // SIGKILL after two hand-ins, and started again with the first hand-in changed. After each cut

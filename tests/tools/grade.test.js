@@ -1,7 +1,7 @@
 // The grader end to end, in Chromium: the solution, the starter kit, known mistakes (alone and
 // a pair) and equivalent rewrites of the solution, and a hostile corpus, all built here and graded
 // in ONE run (--jobs 2: two render workers, a browser each) on two scenes per page, so the browser
-// work stays small; each failing page is named by the mistake it matches (course/grade/diagnosis.js).
+// work stays small; each failing page is named by the mistake it matches (the grader's diagnosis).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -35,7 +35,7 @@ const dirs = { inputs: path.join(tmp, 'inputs'), out: path.join(tmp, 'out'), wor
 Object.values(dirs).forEach((d) => fs.mkdirSync(d));
 const { solution, kit } = readKitPages(ROOT);
 
-// Two scenes per page, chosen (course/grade/README.md) so that each wrong variant fails at least one.
+// Two scenes per page, chosen (the grader's README) so that each wrong variant fails at least one.
 const SCENES = {
   size: '256x256',
   pages: {
@@ -59,7 +59,7 @@ function edit(page, edits, name) {
 }
 
 // The known mistakes this two-scene set can catch (`fails`: those of their `catches` in it; the
-// rest fail only public scenes beyond it, tests/tools/mistakes.test.js), then the correct rewrites.
+// rest fail only public scenes beyond it, as the mistakes test checks), then the correct rewrites.
 const sceneNames = (page) => SCENES.pages[lessonKey(page)].map((s) => s.name);
 const VARIANTS = [
   ...MISTAKES.map((m) => ({
@@ -186,7 +186,7 @@ const CORPUS = {
 // The bug the zip reader was rewritten for: the solution pages zipped with Python's writestr
 // (mode 0o600, no file-type bits) were "empty zip", total 0, while the same pages zipped with
 // write() (mode 0o100644) scored 100. Graded here, with the corpus, rather than in a grading of
-// their own (tests/tools/archive.test.js reads every writer's zip).
+// their own (the archive test reads every writer's zip).
 const WRITTEN = {
   writestr: ['VID_practica03_Grupo40.zip', WRITERS.find((w) => w.name.includes('writestr(name')), 40],
   write: ['VID_practica03_Grupo41.zip', WRITERS.find((w) => w.name.includes('ZipFile.write')), 41],

@@ -2,7 +2,7 @@
 // built once into a temporary folder, served by a plain static server (as python3 -m
 // http.server would), its pages load without errors and show the placeholder, and a student
 // who solved the lab fills the hand-in page, downloads the zip, and it grades 100; last, the
-// self-check names the known mistake a failing page looks like (lesson/signature.js), from the
+// self-check names the known mistake a failing page looks like (the signature match of lookalikes), from the
 // signatures the kit ships beside its references, and says nothing of a correct page.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

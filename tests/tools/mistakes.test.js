@@ -86,8 +86,8 @@ for (const c of CANDIDATES) {
   });
 }
 
-// The diagnosis (course/grade/explain.js) on the catalogue: a sample of entries alone and of
-// combinations of two to four (seeded, research/bench/diagnosis.js; npm run bench:diagnosis
+// The diagnosis (explainPage) on the catalogue: a sample of entries alone and of
+// combinations of two to four (seeded, sampleCombinations; npm run bench:diagnosis
 // measures them all), each drawn as a student's page and explained against the catalogue.
 const SAMPLE = { singles: 2, combos: 1 }; // per page
 for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {

@@ -1,5 +1,5 @@
 // The Moodle round trip (course/moodle/): Moodle's names, the worksheet, its dates and the
-// comments (course/feedback/summary.js) on their own, and downloads damaged as a whole; the
+// comments (commentLines) on their own, and downloads damaged as a whole; the
 // similarity report (course/similarity/) on twenty independent hand-ins and a renamed copy, and
 // on a class whose answers are alike with two hand-ins of the same text (no browser); then, in
 // Chromium, three "Download all submissions" zips built from Moodle's naming (individual with an

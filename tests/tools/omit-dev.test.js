@@ -1,4 +1,4 @@
-// What `npm run grade` needs at run time is in package.json "dependencies": the repository's files
+// What `npm run grade` needs at run time is in the package manifest's "dependencies": the repository's files
 // (those git would commit: tracked or new, not ignored) copied to a folder of their own,
 // `npm ci --omit=dev` there from npm's cache, and one hand-in graded on one small scene. The same
 // grading checks that without Moodle input no module of course/moodle/ is loaded (the Moodle

@@ -1,11 +1,11 @@
-// Hand-ins against pages from elsewhere (course/similarity/outside.js and around it): winnowing's
+// Hand-ins against pages from elsewhere (matchOutside and around it): winnowing's
 // guarantee and its noise threshold, what a readme's "Fuentes consultadas" names, an outside
 // folder built from repositories and folders (git clones of repositories made here), read with an
 // earlier year's Moodle download; a copy renamed, re-commented and reordered is found and named,
 // a page written independently is not listed, a readme citing the source moves its match down
 // and says so; the CLIs; last, in Chromium, a grading with --against whose grades, reasons and
 // feedback are byte for byte those of the same grading without it. No outside code: every page
-// is written by tests/fixtures/outside-pages.js.
+// is written by the outside-pages fixture (outsideVariants and its kin).
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

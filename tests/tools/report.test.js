@@ -3,7 +3,7 @@
 // nothing covered and the summary and the table in the first two screens, the images enlarged
 // on a click, the language of --lang, no absolute path; the feedback pages named by group; and
 // every scene link of the report and of the feedback opens the lesson page whose lab.state is
-// the scene's parameters, for every public scene (the self-check's links: tests/tools/kit.test.js).
+// the scene's parameters, for every public scene (the self-check's links: the kit's test).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

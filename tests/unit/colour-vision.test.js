@@ -1,8 +1,8 @@
-// The inspector's colours (js/inspector/glsl.js), as drawn, are told apart by everyone: NaN, +Inf,
+// The inspector's colours (its COLOURS), as drawn, are told apart by everyone: NaN, +Inf,
 // -Inf and the two ends of the signed scale at least 30 apart in CIEDE2000, every pair, for
 // normal vision and under the Machado et al. 2009 simulation (severity 1) of protanopia,
 // deuteranopia and tritanopia; the "not reached" checker's greys apart from all five. The
-// measure itself (tests/harness/colour-vision.js) is checked first against published values.
+// measure itself (the colour-vision harness) is checked first against published values.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { VISIONS, simulate, labOf, deltaE2000, distance, pairDistances } from '../harness/colour-vision.js';

@@ -1,6 +1,6 @@
 // The pure parts of the report, the feedback pages and the scene links: the histogram's bins,
 // a scene's note in a language, a scene's link parameters, a feedback page's name, and the
-// mistakes counted over a class (course/grade/report/, lesson/url.js, course/feedback/write.js).
+// mistakes counted over a class (histogram, mistakeCounts, sceneNote, sceneParams, feedbackBaseName).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
