@@ -1,4 +1,4 @@
-// The hand-in page (handin/index.html): checks the student's pages where they are served
+// The hand-in page's script: checks the student's pages where they are served
 // (python3 -m http.server in the kit), asks for the readme's fields and downloads the zip.
 // Everything runs in the browser; the checks and the zip are the same modules the CLI uses.
 import { LESSONS, lessonKey } from '../lesson/pages.js';
@@ -40,7 +40,7 @@ async function fetchPages() {
 }
 
 // The page as the grader opens it, in the student's language (its warnings are shown as it words
-// them); each scene is then drawn on it through lab.reset (check.js).
+// them); each scene is then drawn on it through lab.reset (openFrame's frame).
 const pageUrl = (page, size, lang) => lessonUrl(KIT_ROOT.href, page, { size, ui: '0', lang });
 
 // Whether a page started and its shaders compiled: lab.shaderErrors, as data.
@@ -53,8 +53,8 @@ export function startHandin(doc = document) {
   const t = selfCheckStrings(lang);
   const pageWords = translator(lang);
   const state = { manifest: null, scenes: null, madeBy: null, mistakes: null, compiled: {} };
-  // made-by.json says which renderer drew the references, mistakes.json the known mistakes'
-  // signatures (course/grade/references.js; lesson/signature.js).
+  // The made-by record says which renderer drew the references, the mistakes record the known
+  // mistakes' signatures (both written beside the references when they are drawn).
   const ready = Promise.all(
     ['kit-manifest.json', '../lesson/scenes.json', 'references/made-by.json', 'references/mistakes.json'].map((f) =>
       loadJson(new URL(f, HERE)),

@@ -1,5 +1,5 @@
 // Browser side of the hand-in page: runs a lesson page in an iframe, as the student sees it, and
-// reads it through lesson/capture.js's captureLab, the same function the grader and the tests
+// reads it through captureLab, the same function the grader and the tests
 // run in their pages (lab.shaderErrors at the HTML line, lab.snapshot() for a scene). The page is
 // loaded once and each scene drawn on it through lab.reset, as the grader does. The iframe stays
 // visible while it renders because browsers may not animate hidden frames, and lab.ready waits
@@ -34,7 +34,7 @@ export function openFrame(stage, url, { timeoutMs = 60_000, width = 256, height 
       first = false;
       try {
         const result = await within(captureLab(request, frame.contentWindow), timeoutMs, 'the page did not finish drawing');
-        // Whether the canvas is multisampled: the self-check's comparison depends on it (metric.js limitsFor).
+        // Whether the canvas is multisampled: the self-check's comparison depends on it (limitsFor).
         const gl = frame.contentWindow.lab?.renderer?.getContext?.();
         return { ...result, antialias: gl ? (gl.getContextAttributes()?.antialias ?? true) && gl.getParameter(gl.SAMPLES) > 0 : true };
       } catch (err) {

@@ -1,4 +1,4 @@
-// The self-check of one lesson page as a student reads it (handin/index.html): every public
+// The self-check of one lesson page as a student reads it on the hand-in page: every public
 // scene drawn on the student's page and compared with its reference, then shown failing scenes
 // first, each with the reference, the render, the difference and a link that opens the
 // student's own page with that scene (and the inspector, when the mistake it looks like names a
@@ -19,7 +19,7 @@ const el = (tag, props = {}, ...children) => {
 };
 
 /**
- * Draws and compares every scene of `page` on `frame` (check.js openFrame), appends the scenes
+ * Draws and compares every scene of `page` on `frame` (openFrame's), appends the scenes
  * to `box`; resolves to { line (the page's summary), renderer, limits }. `state` is the hand-in
  * page's (scenes, madeBy, mistakes, compiled); `kitRoot` the kit's URL; `here` the hand-in folder's.
  */
@@ -39,7 +39,7 @@ export async function selfCheck({ page, box, frame, state, lang, kitRoot, here }
       const [reference, mine] = await Promise.all([imagePixels(refUrl), imagePixels(result.png)]);
       // The references' own renderer, multisampled as they were drawn, is held to the grader's
       // rule; any other (the student's GPU, another browser, no multisampling) to the
-      // comparison across renderers (metric.js compareAcrossRenderers).
+      // comparison across renderers (compareFor picks it).
       renderer = result.renderer ?? compiled.renderer ?? renderer;
       limits = limitsFor(state.madeBy?.renderer, renderer, { antialias: result.antialias ?? compiled.antialias });
       const cmp = compareFor(reference, mine, limits);

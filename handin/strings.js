@@ -1,5 +1,5 @@
-// The self-check's words (handin/self-check.js), in the student's language: `lang=es|en` in the
-// hand-in page's address, else the browser's (js/i18n.js pickLanguage), as on the lesson pages.
+// The self-check's words, in the student's language: `lang=es|en` in the
+// hand-in page's address, else the browser's (pickLanguage), as on the lesson pages.
 import { pickLanguage } from '../js/i18n.js';
 
 const pct = (share, lang, digits = 2) => {

@@ -1,5 +1,5 @@
 // Which Chromium the tools and tests launch, and installing it when it is missing (the first
-// step of `npm test`, tools/ensure-chromium.js): puppeteer-core downloads no browser, so the
+// step of `npm test`, its ensure-chromium tool): puppeteer-core downloads no browser, so the
 // system's is used.
 //
 // Debian's chromium-headless-shell first: the same Chromium build (version, ANGLE, SwiftShader)
@@ -39,7 +39,7 @@ export function findChromium(env = process.env, executable = isExecutable) {
   return chromiumCandidates(env).find((file) => executable(file)) ?? null;
 }
 
-/** Why ensureChromium found no Chromium; `code` says which way (tools/ensure-chromium.js's exit codes). */
+/** Why ensureChromium found no Chromium; `code` says which way (the ensure-chromium tool's exit codes). */
 export class ChromiumMissing extends Error {
   constructor(code, message) {
     super(`chromium: ${message}`);

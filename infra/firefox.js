@@ -1,8 +1,8 @@
 // The second engine: Debian's Firefox ESR driven by puppeteer-core over WebDriver BiDi, headful
 // under an Xvfb of its own (Mesa's llvmpipe gives it WebGL 2 there; headless Firefox has no
 // WebGL on this machine), or headless when a test wants a page without WebGL.
-// infra/browser.js's startLab({ engine: 'firefox' }) serves the pages to it, and
-// infra/open-page.js opens them as it does in Chromium. puppeteer drives Firefox over WebDriver
+// startLab({ engine: 'firefox' }) serves the pages to it, and openPage opens them as it
+// does in Chromium. puppeteer drives Firefox over WebDriver
 // BiDi by default with `browser: 'firefox'` (pptr.dev, "WebDriver BiDi support"); puppeteer-core downloads no
 // browser and needs an `executablePath` (node_modules/puppeteer-core/lib/esm/puppeteer/node/
 // FirefoxLauncher.js). puppeteer-core is pinned at 24.43.1, the last release for Node 20 (25+
@@ -24,7 +24,7 @@ export const FIREFOX_PREFS = {
   // One CSS pixel per device pixel whatever Xvfb's DPI, as Chromium's headless shell has it (README "Test API": `size`).
   'layout.css.devPixelsPerPx': '1.0',
   // performance.now() to the microsecond instead of Firefox's default 1 ms steps, so frame times
-  // of a few milliseconds can be measured (research/bench, tests/engines/firefox.test.js).
+  // of a few milliseconds can be measured (the benchmarks, the Firefox engine tests).
   'privacy.reduceTimerPrecision': false,
   // Nimbus and Remote Settings call home at startup and log sync failures when offline.
   'app.normandy.enabled': false,

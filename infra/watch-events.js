@@ -1,4 +1,4 @@
-// Pushing file changes to the lesson pages (js/inspector/watch.js): a page served with the
+// Pushing file changes to the lesson pages (the inspector's file watcher): a page served with the
 // X-Lab-Watch header opens a server-sent event stream (HTML standard, "Server-sent events") at
 // that path for its own file, and gets one event each time the file is written. The folder is
 // watched rather than the file, since editors save by writing a new file and renaming it over

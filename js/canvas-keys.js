@@ -1,7 +1,7 @@
 // The canvas by keyboard: it takes the focus (Tab), says what it is and which keys it takes
 // (WAI-ARIA: role application, for a widget that handles its own keys), and orbits the camera
 // as a drag does: arrows turn it around the target, + and − move it closer and farther.
-// Shift+arrows are left to the inspector's probe (js/inspector/page.js).
+// Shift+arrows are left to the inspector's keyboard probe.
 
 export const ORBIT_STEP = Math.PI / 36; // 5 degrees a press
 export const ZOOM_STEP = 1.1;

@@ -3,11 +3,11 @@
 // shader never writes, a varying written and never read, a uniform declared and never used.
 // A text scan, not a parser: comments are removed first, and a name counts as used when it
 // appears anywhere outside its own declaration. It runs on every page open and every Reload, so
-// it stays a few regular expressions: the project's GLSL parser (js/glsl-parse.js) is a
+// it stays a few regular expressions: the project's GLSL parser (@shaderfrog's) is a
 // half-megabyte module that takes longer to load and to read two lesson shaders than the rest of
 // a page open spends in script, and a student who never inspects a variable never needs it. The
 // declarations read here are held equal to the parser's on the lessons' shaders
-// (tests/unit/glsl-readers.test.js).
+// (the GLSL readers' unit test).
 
 // A varying or uniform declaration (GLSL ES 1.00, section 4.3): qualifier, optional precision,
 // type, then one or more names, each with an optional array size, up to the ';'.

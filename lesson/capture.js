@@ -123,7 +123,7 @@ export async function captureLab(request = {}, win = globalThis) {
     stage: String(e.stage),
     line: e.line === null || e.line === undefined ? null : Number(e.line),
     message: String(e.message),
-    // The GLSL ES 1.00 habit behind the error, as data (js/glsl-habits.js words it): { id, name, use }.
+    // The GLSL ES 1.00 habit behind the error, as data (the layer's habit hints word it): { id, name, use }.
     hint: e.hint ? { id: String(e.hint.id), name: String(e.hint.name ?? ''), use: String(e.hint.use ?? '') } : null,
   }));
   result.warnings = Array.from(lab.warnings ?? [], String);
@@ -134,7 +134,7 @@ export async function captureLab(request = {}, win = globalThis) {
  * One shader error ({ stage, line, message }) as text for a person: "fragment shader, line 57:
  * message", then the lines around it quoted from `text` (the HTML file the line counts in). A
  * link error (stage 'link', line null) belongs to no line: "link: message". `lineWord`: the
- * reader's word for "line" (js/i18n.js's `line`).
+ * reader's word for "line" (the i18n table's `line`).
  */
 export function describeShaderError({ stage, line, message }, text = '', { lineWord = 'line' } = {}) {
   if (line === null) return `${stage}: ${message}`;

@@ -3,7 +3,7 @@
 // graded uncut, then cut with SIGINT and SIGKILL at about a third and two thirds and started again;
 // prints, per cut, the time and CPU seconds of the run started again against the uncut one's, the hand-ins reused,
 // the processes of the run left 5 s after the cut and whether the outputs match the uncut run's
-// byte for byte (research/bench/cut.js).
+// byte for byte (benchCut).
 // Exit codes: 0 measured and every check held, 1 a check failed or the grader could not run, 2 bad arguments.
 import os from 'node:os';
 import { parseArgs } from 'node:util';

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run bench:diagnosis [-- --combos N] [--no-real]: the diagnosis measured on the catalogue's
-// entries and sampled combinations (research/bench/diagnosis.js) and, when present, on
-// ../shared/real-handins (research/bench/real-handins.js); prints the tables (BENCH_CASES=FILE
+// entries and sampled combinations (benchDiagnosis) and, when present, on
+// ../shared/real-handins (benchRealHandins); prints the tables (BENCH_CASES=FILE
 // also writes the catalogue's cases there, as JSON).
 import fs from 'node:fs';
 import { benchDiagnosis, confusion } from '../research/bench/diagnosis.js';

@@ -2,7 +2,7 @@
 // npm run bench:grading [-- --handins N] [--jobs 1,2]: grades a class of N hand-ins built from
 // the solution, each known mistake and each correct rewrite with each --jobs, and prints seconds
 // per hand-in and per render, the projection for 100 hand-ins and the load average, then the
-// confusion table of the diagnosis (research/bench/grading.js).
+// confusion table of the diagnosis (benchGrading).
 // Exit codes: 0 measured, 1 the grader could not run, 2 bad arguments.
 import { parseArgs } from 'node:util';
 import { benchGrading, gradingTable, confusionTable, CLASS_KINDS } from '../research/bench/grading.js';

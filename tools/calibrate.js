@@ -2,7 +2,7 @@
 // npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE]: draws the solution, its
 // correct rewrites and its wrong variants on the scenes in each engine, compares them with the
 // Chromium references the self-check uses, and prints per engine the largest off-share of a
-// correct page, the smallest of a wrong one and the limit's margin (course/grade/calibration.js).
+// correct page, the smallest of a wrong one and the limit's margin (calibrate).
 // --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS).
 // Exit codes: 0 the limits separate them in every engine, 1 they do not (or a browser failed),
 // 2 bad arguments.

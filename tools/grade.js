@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // npm run grade -- HANDINS... [--out DIR] [--scenes FILE]... [--jobs N] [--timeout S] [--worksheet CSV] [--lang es|en]
 //   [--against [LABEL=]DIR]... [--fresh]
-// Grades a class (course/run.js) and says where the results are; --against compares the hand-ins
+// Grades a class (gradeClass) and says where the results are; --against compares the hand-ins
 // with pages from elsewhere (earlier years, repositories: npm run outside builds one). Cut (Ctrl-C, SIGTERM, a closed
 // terminal), it exits at once; run the same command again and it goes on where it stopped.
 // Exit codes: 0 graded (whatever the grades), 1 the grader could not run, 2 bad arguments,

@@ -1,6 +1,6 @@
 // The inspector's errors as data: a code and its values beside the English message (which
 // lab.inspect() returns, for tools), so the page says them in its own language, with a shader
-// line given as the HTML file's line, as compile errors are (js/shader-errors.js).
+// line given as the HTML file's line, as compile errors are (the layer's shader errors).
 
 /** An Error whose `code` and `vars` say what went wrong; `message` is the English text. */
 export const inspectorError = (code, vars, message, options) => Object.assign(new Error(message, options), { code, vars });

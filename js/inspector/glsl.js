@@ -2,7 +2,7 @@
 // and the function main ends with, which writes it as colour on screen or as the raw value into a
 // float render target. NaN and infinities are told apart by their bits (floatBitsToUint, GLSL ES
 // 3.00 section 8.4; three.js compiles ShaderMaterial as GLSL ES 3.00 on WebGL 2), not by `x != x`,
-// which a compiler may fold away. The colours are the ones js/inspector/legend.js draws.
+// which a compiler may fold away. The colours are the ones the legend draws.
 
 /** Present in every instrumented source: how the inspector tells its programs from the lesson's. */
 export const MARK = 'labInspectValue';
@@ -14,7 +14,7 @@ export const SHOWS = { encoded: 0, raw: 1, scale: 2, bool: 3 };
 /** The classes of a value, as the `shown` mode writes them in green. */
 export const CLASSES = ['finite', 'nan', 'posInf', 'negInf'];
 
-// The colours as drawn: bytes of the canvas (the renderer does not convert: js/viewer.js).
+// The colours as drawn: bytes of the canvas (the viewer's renderer does not convert).
 // NaN, +Inf, -Inf and the two ends of the signed scale are at least 30 apart in CIEDE2000, every
 // pair, for normal vision and for protanopes, deuteranopes and tritanopes (Machado et al. 2009,
 // severity 1; the colour-vision unit test measures it): -Inf a deep blue past the scale's blue

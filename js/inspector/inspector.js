@@ -20,7 +20,7 @@ let parserLoad = null;
 export const loadParser = () => (parserLoad ??= import('@shaderfrog/glsl-parser'));
 
 /**
- * viewer, scene, shaders: the page's (js/viewer.js, js/scene.js, js/shaders.js); state: the page
+ * viewer, scene, shaders: the page's own (its viewer, scene and shader sources); state: the page
  * state; onChange(): called when the variable list, the choice, the survey or an error change.
  */
 export function createInspector({ viewer, scene, shaders, state, onChange = () => {} }) {
@@ -241,7 +241,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     get error() {
       return error ?? colourError;
     },
-    /** The error shown, as { data: { code, vars } or null, text }, or null (js/inspector/errors.js). */
+    /** The error shown, as { data: { code, vars } or null, text }, or null (the inspector's error words). */
     get errorInfo() {
       if (error) return { data: errorWhy, text: error };
       return colourError ? { data: colourWhy, text: colourError } : null;

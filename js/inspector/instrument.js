@@ -1,7 +1,7 @@
 // The inspector's copy of the student's fragment shader: parse, insert a capture of the chosen
 // variable right after the chosen statement (inside a loop, guarded by the loop's index for one
 // iteration), end main by writing the captured value, generate. The student's text is never
-// changed: the copy is compiled beside it (js/inspector/passes.js). The approach is that of
+// changed: the copy is compiled beside it (the inspector's passes). The approach is that of
 // webgl-shader-editor and three.js sandbox's shader debugger (a value written as the fragment's
 // output); the value is read back from a float target, not from 8-bit colour.
 // Pure: the parser ({ parse, generate } of @shaderfrog/glsl-parser) is passed in, so Node tests
@@ -23,7 +23,7 @@ import {
 } from './glsl.js';
 import { parseOptions, syntaxError } from '../glsl-parse.js';
 
-/** How the inspector parses (js/glsl-parse.js): fragment stage built-ins known, warnings quiet, offsets kept. */
+/** How the inspector parses (parseOptions): fragment stage built-ins known, warnings quiet, offsets kept. */
 export const PARSE_OPTIONS = parseOptions('fragment');
 const OPTIONS = { fragment: PARSE_OPTIONS, vertex: parseOptions('vertex') };
 

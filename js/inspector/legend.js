@@ -108,7 +108,7 @@ export function createInspectLegend(container, { t, state, pageLine = (stage, li
     /** The element the panel puts in its Inspect folder. */
     status,
     update: draw,
-    /** Shows a probe's answer (js/inspector/inspector.js probe) under the legend. */
+    /** Shows a probe's answer (the inspector's probe()) under the legend. */
     showProbe(answer, inspector) {
       probed = answer;
       draw(inspector);

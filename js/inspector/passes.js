@@ -41,7 +41,7 @@ ${PARTS.slice(1)
   gl_FragColor = vec4(value, 1.0);
 }`;
 
-/** The passes of one page: viewer (js/viewer.js), mesh (the lesson's). */
+/** The passes of one page: viewer (the page's), mesh (the lesson's). */
 export function createPasses({ viewer, mesh }) {
   const { renderer, camera } = viewer;
   const stage = new THREE.Scene();

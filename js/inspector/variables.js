@@ -5,7 +5,7 @@
 // writes), each with the statements that set it (a declaration with a value, an assignment `=`,
 // `+=`, `.xy *=`, `++`). The handout's
 // debugging advice ("Consideraciones adicionales: Debugging") is to show such a value as colour;
-// js/inspector/instrument.js inserts the capture after one of these statements.
+// the instrumenter inserts the capture after one of these statements.
 // Pure: no DOM, so Node tests run it on the lessons' shaders.
 
 // Types the inspector can show: base type and number of components (of a column, for a matrix).
@@ -78,7 +78,7 @@ function assigned(expression) {
  * and attributes on entry to main, a parameter on entry to its function, a loop index at the top
  * of each iteration); a vertex shader's outputs only after the statements that write them.
  * `loop` is the index of the innermost loop around it, when that loop declares one. Each point
- * also holds `list` and `at`, where in this tree a capture goes (js/inspector/instrument.js).
+ * also holds `list` and `at`, where in this tree the instrumenter puts a capture.
  */
 export function listVariables(ast, source, stage = 'fragment') {
   const variables = [];

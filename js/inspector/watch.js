@@ -1,5 +1,5 @@
 // Watching the page's file: saving it in an editor reloads the shaders within a second or two,
-// exactly as the Reload shaders button does (js/shaders.js reload: camera, files and controls
+// exactly as the Reload shaders button does (the shaders' reload: camera, files and controls
 // kept). Two ways, so the server's log stays readable (a 404 the student needs must not drown):
 // - pushed: a server that says it can (the `X-Lab-Watch` header on the page: `npm start`)
 //   sends a server-sent event (HTML standard, "Server-sent events") when the file changes;

@@ -1,4 +1,4 @@
-// A grading run cut and started again (npm run bench:cut, tools/bench-cut.js; course/grade/README.md,
+// A grading run cut and started again (npm run bench:cut; the grader's README,
 // "A run cut short"): `npm run grade` on a class, uncut and timed; then, for each signal and each
 // point of the cut, the same command over a folder holding a previous run, cut there, checked (no
 // process of the run left a few seconds later, the output folder not showing the previous run),

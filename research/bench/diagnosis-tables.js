@@ -1,4 +1,4 @@
-// The diagnosis benchmark's tables, as Markdown (research/bench/diagnosis.js, real-handins.js).
+// The diagnosis benchmark's tables, as Markdown (the catalogue's cases and the real hand-ins').
 import { explains, RESIDUAL_OFF, RESIDUAL_SHARE } from '../../course/grade/explain.js';
 import { judge } from './diagnosis.js';
 

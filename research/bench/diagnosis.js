@@ -1,9 +1,9 @@
-// How well the diagnosis (course/grade/explain.js) names what it is shown: every catalogue entry
+// How well the diagnosis (explainPage) names what it is shown: every catalogue entry
 // alone and sampled combinations of two to four, each drawn as a student's page would be and
 // explained against the catalogue; per case the set named, whether it is right (the set made, up
 // to look-alikes), partly right (a part of it, "something else" said) or wrong (an entry not
 // made), and the residuals, from which the precision/recall table over the thresholds is made.
-// npm run bench:diagnosis (tools/bench-diagnosis.js); the figures go in course/grade/README.md.
+// npm run bench:diagnosis; the figures go in the grader's README.
 import { startLab } from '../../infra/browser.js';
 import { LESSONS } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';

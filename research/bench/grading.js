@@ -1,6 +1,6 @@
-// The grading benchmark (npm run bench:grading, tools/bench-grading.js): a class of hand-ins
-// built from the solution, each known mistake alone (course/mistakes/) and each correct rewrite
-// (course/mistakes/rewrites.js), graded with each --jobs, timed. It reports seconds per hand-in
+// The grading benchmark (npm run bench:grading): a class of hand-ins
+// built from the solution, each known mistake alone (the catalogue) and each correct rewrite
+// (CORRECT_REWRITES), graded with each --jobs, timed. It reports seconds per hand-in
 // and per render, the start-up (browsers, references, the catalogue) apart from the per-hand-in
 // cost, the projection for 100 hand-ins, and the load average, since a busy machine is slower;
 // and the confusion table of the diagnosis: what each hand-in's pages were named as.
@@ -55,7 +55,7 @@ export function buildClass(dir, count, root = REPO_ROOT) {
  * perRender are wall-clock seconds after the start-up (the browsers and the references);
  * workerPerRender is what one render costs its worker (perRender times jobs); renders counts
  * every scene drawn, references and the control included. The cpu figures are CPU seconds of the
- * grader and its browsers (process-cpu.js), which the machine's other work does not inflate, and
+ * grader and its browsers (sampleTreeCpu), which the machine's other work does not inflate, and
  * idleProjection100 what 100 hand-ins would take if the machine did nothing else.
  */
 export async function benchGrading({
@@ -161,7 +161,7 @@ export function confusionOf(made, graded) {
   return rows;
 }
 
-/** The confusion table as Markdown (course/grade/README.md, "Diagnosis"). */
+/** The confusion table as Markdown (the grader's README, "Diagnosis"). */
 export function confusionTable(rows) {
   return [
     '| hand-in | page | score | failing public scenes | named as | other pages named | right |',
@@ -175,7 +175,7 @@ export function confusionTable(rows) {
   ].join('\n');
 }
 
-/** The results as a Markdown table (course/grade/README.md, "Time limit and parallel renders"). */
+/** The results as a Markdown table (the grader's README, "Time limit and parallel renders"). */
 export function gradingTable(rows) {
   const f = (x, d = 1) => x.toFixed(d);
   return [

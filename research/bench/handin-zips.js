@@ -1,5 +1,5 @@
 // Hand-in zips built from the lesson pages, as the hand-in page builds them (fflate), with the
-// readme it writes (lesson/readme.js's format): the benchmarks' classes and the tests' fixtures.
+// readme it writes (formatReadme's format): the benchmarks' classes and the tests' fixtures.
 import { zipSync, strToU8 } from 'fflate';
 import { formatReadme } from '../../lesson/readme.js';
 

@@ -1,4 +1,4 @@
-// The report's benchmark (npm run bench:report, tools/bench-report.js): how heavy report.html is
+// The report's benchmark (npm run bench:report): how heavy the report page is
 // and how fast Chromium opens it, for a grading folder (or a class graded for it, the grading
 // benchmark's, buildClass), and whether the summary and the class table fit in
 // the first two screens of a 1366×768 laptop.

@@ -1,13 +1,13 @@
 // The geometry quantities of a float pass sent only where the mesh covers the canvas, to move
 // less through the driver: a sweep state reads eight RGBA32F targets, and carrying them to Node
-// cost most of the state (measured at 128x128: 0.27 of 0.37 CPU-seconds a pass). Lossless by
+// cost most of the state (bench RESULTS, "Float passes"). Lossless by
 // construction: a quantity is packed only if every pixel outside the coverage holds the clear
-// value (0, 0, 0, 0), so research/reference/float-pass.js's decodePass rebuilds the very buffer
+// value (0, 0, 0, 0), so the float64 reference's decodePass rebuilds the very buffer
 // the page read; a quantity that does not (or the colour, which covers the whole frame) is
 // sent whole.
 //
 // Coverage: w = 1 in the position target (else the first geometry target), the front faces of
-// the mesh (geometry-pass.js).
+// the mesh (as the geometry pass draws them).
 
 /** Which pixels count: 1 where `source`'s w is 1. */
 export function coverageOf(source, pixels) {

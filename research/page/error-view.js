@@ -1,4 +1,4 @@
-// "Error vs reference" (errorView=1; research/bench/README.md): instead of the picture, a heatmap of
+// "Error vs reference" (errorView=1; the bench README): instead of the picture, a heatmap of
 // how far the current variant's bytes are from the lesson's per-fragment highp shading, computed
 // on the GPU. Each frame draws the scene twice into 8-bit multisampled targets, once with the
 // lesson's material (on the bundled sphere when the tessellation is a variant) and once as the
@@ -60,7 +60,7 @@ function createLegend(t) {
 }
 
 /**
- * page: { viewer, mesh, material = the lesson's, t } (research/page/plugin.js);
+ * page: { viewer, mesh, material = the lesson's, t } (the research plugin's);
  * referenceGeometry(): the geometry the reference pass uses. Returns draw(), to call before the
  * page's render each frame, and setEnabled(on).
  */

@@ -1,4 +1,4 @@
-// mediump emulated as IEEE half precision (research/bench/README.md): SwiftShader reports mediump as
+// mediump emulated as IEEE half precision (the bench README): SwiftShader reports mediump as
 // fp16 but computes it in fp32, so declaring mediump changes nothing there. This rewrites a
 // fragment shader so that every intermediate value is rounded to fp16, as a GPU with real
 // mediump ALUs would round it: the result of each + - * / and of each built-in function, each

@@ -1,6 +1,6 @@
 // Float render of what a lesson's fragment shader receives, read back for the float64
-// reference renderer in Node (research/reference/, research/accuracy/README.md).
-// Loaded on demand by lab.geometryPass(options) (js/lab.js), never by the lessons themselves.
+// reference renderer in Node (the research room's reference and its accuracy README).
+// Loaded on demand by lab.geometryPass(options) (the test API), never by the lessons themselves.
 //
 // Each quantity is drawn in its own pass into an RGBA32F render target the size of the canvas
 // (drawing-buffer pixels, so the pixel ratio is included), without MSAA and with the lesson's
@@ -9,7 +9,7 @@
 //   (view space: modelViewMatrix * position, normalMatrix * normal, mat3(modelViewMatrix) *
 //   tangent/bitangent, as phong.html and normalMapping.html write them), xyz, w = 1 where a front
 //   face of the mesh is nearest, 0 (the clear value) elsewhere. The page draws back faces flat in
-//   a separate child mesh (js/material.js); it is hidden here, so w marks front faces only.
+//   a separate child mesh (the lesson material's); it is hidden here, so w marks front faces only.
 // - the same name + '.dx' or '.dy' (e.g. 'uv.dx'): dFdx/dFdy of that varying, the screen-space
 //   differences the GPU's texture unit takes its level of detail from (per 2x2 quad, on the
 //   triangle that covers the pixel), which the reference cannot rebuild from neighbouring
@@ -44,7 +44,7 @@ function parse(quantity) {
 }
 
 // One material per quantity, kept for the page's lifetime: a sweep calls the pass hundreds of
-// times, and compiling a program each time cost most of a call (measured: ~250 ms of ~300 ms).
+// times, and compiling a program each time cost most of a call (bench RESULTS, "Float passes").
 const materials = new Map();
 
 function passMaterial(THREE, quantity) {
@@ -91,8 +91,8 @@ function readTarget(renderer, target, width, height) {
 /**
  * lab: window.lab of a lesson page. quantities: any of QUANTITIES; by default every geometry
  * quantity the mesh has (tangent and bitangent only on pages that compute them). `covered`:
- * the geometry quantities only at the pixels the mesh covers (covered-pixels.js), which
- * research/reference/float-pass.js's decodePass expands to the same full buffers.
+ * the geometry quantities only at the pixels the mesh covers (packCovered), which
+ * the float64 reference's decodePass expands to the same full buffers.
  * @returns {Promise<{width: number, height: number, quantities: string[], data: Object<string, string>, coverage?: string, packed?: string[]}>}
  */
 export async function geometryPass(lab, { quantities, covered = false } = {}) {

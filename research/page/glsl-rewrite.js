@@ -1,6 +1,6 @@
 // A rewrite of GLSL ES 3.00 shaders that puts a rounding call around every intermediate value,
-// for research/page/fp16-emulation.js (mediump emulated as fp16). The shader is read by
-// @shaderfrog/glsl-parser (js/glsl-parse.js, as the inspector reads it), whose tree already holds
+// for the fp16 emulation (mediump emulated as fp16). The shader is read by
+// @shaderfrog/glsl-parser (parseGlsl, as the inspector reads it), whose tree already holds
 // the specification's precedences (GLSL ES 3.00, section 5.1) and statements (chapter 6); this
 // walks that tree and re-emits the text, one statement a line, comments dropped, preprocessor
 // lines kept as they are. Pure, no DOM.

@@ -1,6 +1,6 @@
-// The state keys the research plugin (research/page/plugin.js) adds to a page: the accuracy /
+// The state keys the research plugin adds to a page: the accuracy /
 // speed variants, the error view, the frame-time readout and strict math. Rows as in
-// js/keys.js; `lessons` lists the pages that offer a key (Gouraud and the sphere's tessellation
+// the layer's settings table; `lessons` lists the pages that offer a key (Gouraud and the sphere's tessellation
 // only mean something on phong; the error view compares with the per-fragment highp shading of
 // the two lit lessons). Their defaults are the lessons as written.
 import { bool, choice } from '../../js/keys.js';

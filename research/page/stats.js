@@ -1,4 +1,4 @@
-// Live frame time (stats=1, research/bench/README.md): a small readout of how long the page's frames
+// Live frame time (stats=1; the bench README): a small readout of how long the page's frames
 // take with the current variant. Frames are still drawn only on demand; the readout times the
 // ones that are drawn (orbiting gives a stream of them) and, when clicked, a burst of 30.
 //
@@ -11,7 +11,7 @@ const KEEP = 30; // frames in the running median
 const BURST = 30;
 
 /**
- * page: { viewer, t } (research/page/plugin.js); label(): the variant now shown ('lesson', 'gouraud', ...).
+ * page: { viewer, t } (the research plugin's); label(): the variant now shown ('lesson', 'gouraud', ...).
  * Returns frameStarts(), to call from the page's before-render hook, and setEnabled(on).
  */
 export function createStats(page, { label }) {

@@ -1,7 +1,7 @@
-// Shader text of the accuracy / speed variants (research/bench/README.md), derived from the lesson's own
+// Shader text of the accuracy / speed variants (the bench README), derived from the lesson's own
 // fragment shader so a variant differs from the lesson in exactly one respect. Pure string work,
 // no DOM: Node tests import it directly. The student's text itself is never changed; these
-// functions return new sources for a separate material (research/page/variants.js).
+// functions return new sources for a separate material (the variants build it).
 
 // The page's given helpers (handout §3, "Nota adicional": IEC 61966-2-1), used by the Gouraud
 // pair when a student's shader lacks them.

@@ -1,9 +1,9 @@
-// The accuracy / speed variants of a lesson (research/bench/README.md): Gouraud instead of per-fragment
+// The accuracy / speed variants of a lesson (the bench README): Gouraud instead of per-fragment
 // shading, emulated mediump, pow(2.2) instead of exact sRGB, textures without mipmaps, and the
 // sphere at other tessellations. Each is its own material next to the lesson's, built from the
 // lesson's current sources, so the student's shader (lab.material) is never touched and
-// switching a variant off shows the lesson again. Installed into a page by the research plugin
-// (research/page/plugin.js); the bench (research/bench/) builds the same materials through buildVariant().
+// switching a variant off shows the lesson again. Installed into a page by the research plugin;
+// the bench builds the same materials through buildVariant().
 
 import * as THREE from 'three';
 import { isDefault } from './keys.js';
@@ -81,7 +81,7 @@ export function buildVariant(lesson, spec, { sources, strictMath = false, render
  * A copy of an image texture sampled without mipmaps (minFilter LinearFilter), for mipmaps=0:
  * it shares the image, gets its own GPU texture, and leaves the lesson's mipmapped one as it
  * was. Data textures (the 1x1 stand-ins) have none to remove. The page's cube map is a render
- * target's texture (js/assets.js) with no image to share: `renderer` copies its level 0 again.
+ * target's texture (copyCubeMap's) with no image to share: `renderer` copies its level 0 again.
  */
 export function withoutMipmaps(texture, renderer) {
   if (texture.isDataTexture || !texture.generateMipmaps) return texture;
@@ -99,7 +99,7 @@ export function withoutMipmaps(texture, renderer) {
   return copy;
 }
 
-// OBJ numbers as tools/data/obj.js writes them (6 decimals), so sphereSegments=64 goes through
+// OBJ numbers as the data tool writes them (6 decimals), so sphereSegments=64 goes through
 // exactly the bytes of the bundled data/meshes/sphere.obj (three's SphereGeometry(1, 64, 32)).
 const formatNumber = (n) => String(Number(n.toFixed(6)) || 0);
 
@@ -127,7 +127,7 @@ export function sphereObj(segments) {
   return `${lines.join('\n')}\n`;
 }
 
-/** The sphere at `segments` x segments/2 through the page's own mesh pipeline (js/mesh.js). */
+/** The sphere at `segments` x segments/2 through the page's own mesh pipeline (meshFromObj). */
 export function sphereMesh(segments, { tangents = false } = {}) {
   const { geometry, info } = meshFromObj(sphereObj(segments), { tangents });
   const name = `sphere ${segments}×${segments / 2}`;
