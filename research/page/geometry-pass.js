@@ -1,6 +1,7 @@
 // Float render of what a lesson's fragment shader receives, read back for the float64
 // reference renderer in Node (the research room's reference and its accuracy README).
-// Loaded on demand by lab.geometryPass(options) (the research plugin adds it), never by the lessons themselves.
+// Loaded on demand by lab.geometryPass(options) (the research plugin adds it), never by the
+// lessons themselves.
 //
 // Each quantity is drawn in its own pass into an RGBA32F render target the size of the canvas
 // (drawing-buffer pixels, so the pixel ratio is included), without MSAA and with the lesson's
