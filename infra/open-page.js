@@ -1,8 +1,7 @@
 // The Node half of opening a lesson page, for the tests, the grader and the benchmarks, in either
-// engine (infra/browser.js startLab): a fresh page in the context its browser's pages share, the
-// page's own trouble collected (infra/page-errors.js), every step under a time limit
-// (infra/timeout.js); the in-page half (wait for window.lab and its ready, collect errors, shader
-// errors, warnings and a snapshot) is lesson/capture.js's
+// engine (a session of startLab): a fresh page in the context its browser's pages share, the
+// page's own trouble collected, every step under a time limit; the in-page half (wait for
+// window.lab and its ready, collect errors, shader errors, warnings and a snapshot) is
 // captureLab, the same function the hand-in page runs.
 // openPage() is the tests' call: it fails loudly on any error, so a broken shader or a missing
 // texture fails the test instead of rendering a black image.
@@ -28,7 +27,7 @@ export function pageUrl(baseUrl, pagePath, params = {}) {
 // JavaScript realm and WebGL context that finds three.js and the meshes in the context's HTTP
 // cache. The lessons keep no storage, so nothing else carries from one page to the next. Pages
 // are sized by `size=` alone (device pixel ratio 1, README "Test API"): Firefox has no viewport
-// emulation over WebDriver BiDi, and Chromium's window is large enough (infra/browser.js).
+// emulation over WebDriver BiDi, and Chromium's window is launched large enough.
 const sharedContexts = new WeakMap(); // browser -> Promise<BrowserContext>
 
 /** The context the pages of `browser` share (made on first use). */
@@ -46,13 +45,13 @@ export function labContext(browser) {
  * page of `context` (default: labContext(browser)) and resolves once window.lab.ready has
  * settled, with { page, context, url, first (captureLab's result, no snapshot), loadMs, errors(),
  * capture(request, ms), close() }. errors(): what the page reported outside window.lab
- * (infra/page-errors.js). capture(request) runs captureLab in the page and adds `pageErrors`,
+ * (collectPageErrors). capture(request) runs captureLab in the page and adds `pageErrors`,
  * the errors() since the previous capture. A step over its time limit throws PageTimeout;
  * nothing else about the page throws.
  */
 export async function openLabPage(browser, url, { timeout = READY_TIMEOUT_MS, consoleErrors = true, context = null } = {}) {
   let page = null;
-  // Bounded: closing a page whose GPU process hangs may never finish (course/grade/browser-pool.js).
+  // Bounded: closing a page whose GPU process hangs may never finish (the grader's browser pool).
   const close = () => settleWithin(page?.close(), CLOSE_LIMIT_MS);
   try {
     const started = Date.now();
@@ -87,7 +86,7 @@ export function urlValues(params) {
 }
 
 /**
- * Opens `path` from the lab's server (a session of infra/browser.js startLab, either engine)
+ * Opens `path` from the lab's server (a session of startLab, either engine)
  * and waits for `await window.lab.ready`. Throws if the page logged errors (page errors, console
  * errors, failed or >= 400 requests, window.lab.errors) unless `allowErrors` is set.
  * @returns {Promise<{ page, context, url: string, loadMs, errors(): string[], labErrors(): Promise<string[]>,

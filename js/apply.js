@@ -4,7 +4,7 @@
 // student dropped into the row's slot) and resolves to true (the change took), false (it was
 // refused: the caller restores the state) or null (a newer change of the same key superseded it
 // while it loaded). `page`: { state, rows, scene, viewer, messages, t, tangents, inspector,
-// watcher }, the parts js/lab.js makes.
+// watcher }, the parts createLab makes.
 
 import { VertexNormalsHelper } from 'three/addons/helpers/VertexNormalsHelper.js';
 import { VertexTangentsHelper } from 'three/addons/helpers/VertexTangentsHelper.js';

@@ -4,7 +4,7 @@
 // on it) and the order of the panel. URL parameters, the panel and lab.set() all read this table
 // (README, "Test API"). No DOM, so Node tests import it.
 //
-// A row's `uniform` is the one place a uniform is named: the lesson material (js/material.js)
+// A row's `uniform` is the one place a uniform is named: the lesson material
 // has it on every page whose shaders declare it. Slider values are kept in slider units (log2
 // where `log2` is set), exactly as the URL carries them; the row's apply function turns them
 // into what the shader receives.

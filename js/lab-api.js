@@ -6,8 +6,8 @@ import * as THREE from 'three';
 
 /**
  * config: the page's startLab config; viewer, scene, shaders, control, messages: the page's
- * parts (js/viewer.js, js/scene.js, js/shaders.js, js/state.js, js/messages.js); state: the
- * page state; loadFile(slot, file): js/page-tools.js's; inspector: js/inspector/inspector.js's.
+ * parts (viewer, scene, shaders, state control, messages); state: the
+ * page state; loadFile(slot, file): the page tools'; inspector: createInspector's.
  */
 export function createLabApi({ config, viewer, scene, shaders, control, messages, state, loadFile, inspector }) {
   return {

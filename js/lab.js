@@ -23,7 +23,7 @@ import { installCanvasKeys } from './canvas-keys.js';
 /**
  * config: { lesson: 'phong' | …, controls: [state keys], defaults: {state}, tangents: bool,
  *           vertexShader = 'vertexShader', fragmentShader = 'fragmentShader' (script ids) }
- * The uniforms are those of the rows (js/keys.js) that the shaders declare (js/material.js).
+ * The uniforms are those of the rows (KEYS) that the shaders declare (the lesson material's).
  */
 export const startLab = (config) => runLab(createLab(config));
 
@@ -31,7 +31,7 @@ export const startLab = (config) => runLab(createLab(config));
  * The page's parts, made and joined, nothing applied yet. Returns the page: { config, rows,
  * folders, strings (by language, looked up after the page's own), schema, search, pageDefaults,
  * state, t, messages, viewer, scene, shaders, inspector, watcher, control, panelKeys,
- * buildPanel(), lab }; the rows' apply functions are given it (js/apply.js). Without WebGL 2,
+ * buildPanel(), lab }; the rows' apply functions are given it. Without WebGL 2,
  * only { config, lab }.
  */
 export function createLab(config) {
@@ -40,7 +40,7 @@ export function createLab(config) {
   const strings = {};
   const schema = createSchema(rows);
   const search = location.search; // kept: rows added later read their values from it
-  // Watching the file is on for a student's tab, off for tools and frames (js/inspector/watch.js).
+  // Watching the file is on for a student's tab, off for tools and frames (watchByDefault).
   const pageDefaults = { watch: watchByDefault(), ...config.defaults };
   const { state } = schema.parse(search, pageDefaults);
   const lang = pickLanguage(state.lang, navigator.languages ?? []);

@@ -1,6 +1,6 @@
-// The control panel (lil-gui), derived from the rows of the state keys (js/keys.js): each page
+// The control panel (lil-gui), derived from the rows of the state keys: each page
 // shows the keys it lists, in their folders and in row order, with the row's label and tooltip.
-// Controllers are bound to a copy of the state, so a change the page refuses (js/state.js) is
+// Controllers are bound to a copy of the state, so a change the page refuses (the state's check) is
 // undone on the panel too: `set({ key: value })` asks for a change, and `refresh()` copies the
 // state back and redraws the panel (after lab.set, a drop, a refused load).
 
@@ -34,7 +34,7 @@ function addControl(folder, key, row, state, options) {
 /**
  * Builds the panel. rows: the page's schema rows; folders: folder name -> { en, es } title;
  * keys: the keys this page shows; lang, t: the language and translator; set({ key: value })
- * when a control asks for a value (js/state.js's); onLoad(key) when a loader button is pressed; actions: the tools'
+ * when a control asks for a value (the state control's); onLoad(key) when a loader button is pressed; actions: the tools'
  * functions; debugViews: the views the page offers. Every control has a tooltip.
  * inspector: { keys, choices(key) (a key's dropdown, or null), status (an element shown in the
  * folder), onOpen() } (js/inspector/): its folder is on every page, closed until opened or a

@@ -1,11 +1,11 @@
-// The page state as the URL carries it (README, "Test API"), over the table of keys in js/keys.js
+// The page state as the URL carries it (README, "Test API"), over the table of keys (KEYS)
 // (or a page's own copy of it, with rows another entry added). No DOM, so Node tests import it.
 import { KEYS } from './keys.js';
 import { toUniform } from './apply.js';
 import { checkValue } from './state.js';
 
 /**
- * A schema over `rows` (key -> row of js/keys.js). Returns the functions that read, check and
+ * A schema over `rows` (key -> row of KEYS). Returns the functions that read, check and
  * write state with exactly those keys.
  */
 export function createSchema(rows = KEYS) {

@@ -8,10 +8,10 @@ import { explainErrors, findHabits, hintText } from './glsl-habits.js';
 import { fetchShaderSources } from './shader-reload.js';
 
 /**
- * ids: { vertex, fragment } script ids; sources: their text (js/shader-reload.js's readSources);
- * scene: js/scene.js's; viewer, messages, t as elsewhere; pageName: the file name without .html
+ * ids: { vertex, fragment } script ids; sources: their text (readSources);
+ * scene: createLessonScene's; viewer, messages, t as elsewhere; pageName: the file name without .html
  * (messages say which file to edit); reapply(keys): applies the keys of uniforms that new
- * sources declare for the first time (js/state.js's applyKeys, without drawing).
+ * sources declare for the first time (the state control's applyKeys, without drawing).
  */
 export function createShaders({ ids, sources, scene, viewer, messages, t, pageName, reapply, lang = 'en' }) {
   const errors = []; // { stage, line (in the HTML file), message }: lab.shaderErrors

@@ -1,5 +1,5 @@
 // Changing the page state: lab.set(), lab.reset(), a panel control and a dropped file all come
-// through here. A value is checked against its row (js/keys.js), stored, and handed to the
+// through here. A value is checked against its row (the table of keys), stored, and handed to the
 // row's apply function, in the order of the rows; a key whose application fails (a mesh that
 // does not load, say) goes back to the value on screen, so the state, the panel and the address
 // always describe what is drawn. A row with `readAt` instead of `apply` is only stored: the
@@ -7,7 +7,7 @@
 
 /**
  * Checks one value of `rows[key]`; returns it (clamped to the slider range) or throws naming the
- * key. The one check of a value, whether it comes from the URL (js/params.js), lab.set or the panel.
+ * key. The one check of a value, whether it comes from the URL, lab.set or the panel.
  */
 export function checkValue(rows, key, value) {
   const row = rows[key];
@@ -27,8 +27,8 @@ export function checkValue(rows, key, value) {
 }
 
 /**
- * schema: js/params.js's (its rows are the page's, read live); page: what the rows' apply
- * functions are given (js/apply.js); state: the page state (mutated in place); pageDefaults:
+ * schema: createSchema's (its rows are the page's, read live); page: what the rows' apply
+ * functions are given; state: the page state (mutated in place); pageDefaults:
  * the page's; after(): redraws the panel; render(): a Promise of a frame.
  */
 export function createStateControl({ schema, page, state, pageDefaults, after, render }) {

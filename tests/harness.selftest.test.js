@@ -1,6 +1,6 @@
 // Self-test of the test harness itself (PNG helpers, the static server, the browser helpers),
 // using only temporary folders and tiny pages so it does not depend on the lesson pages. The
-// reference comparison has its own: tests/harness.references.test.js.
+// reference comparison has its own test file.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';

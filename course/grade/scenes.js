@@ -1,4 +1,4 @@
-// Grading scenes: per lesson page, a list of page states (the URL parameters of js/params.js)
+// Grading scenes: per lesson page, a list of page states (the URL parameters of the Test API)
 // with the points each is worth. The public file, lesson/scenes.json, ships in the
 // student kit (the hand-in page self-checks on it); further files, such as a hidden one kept by
 // the instructor, add scenes. Format: README "Scene files".
