@@ -22,18 +22,8 @@ import { compareHandins } from '../../course/similarity/compare.js';
 import { similarityHtml } from '../../course/similarity/report.js';
 import { outsideHtml } from '../../course/similarity/outside-html.js';
 import { kitSources } from '../../course/similarity/write.js';
+import { random } from './random.js';
 
-// Deterministic (mulberry32), so two runs time the same pages.
-function random(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const pick = (rnd, list) => list[Math.floor(rnd() * list.length)];
 const NAMES = 'N V L H kd ks m d2 ndl ndh acc tint fres spec diff amb refl rim tex n2 t b q p w'.split(' ');
 const FUNCS = [

@@ -48,7 +48,11 @@ const CLASS = {
   [FIRST]: () => zipOf(writer('fflate').make, pages(), 1),
   'VID_practica03_Grupo02.zip': () => zipOf(writer('writestr(name').make, pages(kit), 2),
   'VID_practica03_Grupo03.zip': () =>
-    zipOf(writer('zip -r (').make, pages({ 'phong.html': withMistakes(solution['phong.html'], [mistake('phong-normal-object-space')]) }), 3),
+    zipOf(
+      writer('zip -r (').make,
+      pages({ 'phong.html': withMistakes(solution['phong.html'], [mistake('phong-normal-object-space')]) }),
+      3,
+    ),
   'VID_practica03_Grupo04.zip': () => zipOf(writer('Windows').make, pages(), 4),
 };
 const BEFORE_CUT = () => zipOf(writer('fflate').make, pages(kit), 1); // what the first hand-in held when first graded
