@@ -13,11 +13,12 @@ const RECORDS = '.finished';
 const KEPT = new Set([RECORDS, 'images']);
 
 /**
- * stageOutput(out, { fresh }) -> { dir, records, final(file), retirePrevious(), publish() }.
+ * stageOutput(out, { fresh }) -> { dir, records, final(file), retirePrevious(), abandon(), publish() }.
  * `dir` is where the run writes (OUT.partial), `records` where the finished hand-ins are
  * recorded, final(file) the path a file of `dir` will have once published. `fresh` forgets
- * what a cut run finished. retirePrevious() moves the previous OUT aside; publish() puts `dir`
- * in its place, without the records.
+ * what a cut run finished. retirePrevious() moves the previous OUT aside; abandon(), for a run
+ * that stops before that, removes `dir` unless a cut run's records are in it; publish() puts
+ * `dir` in its place, without the records.
  */
 export function stageOutput(out, { fresh = false } = {}) {
   out = path.resolve(out);
@@ -37,6 +38,12 @@ export function stageOutput(out, { fresh = false } = {}) {
       if (!fs.existsSync(out)) return; // gone already: OUT.previous, if any, is the last finished run
       fs.rmSync(previous, { recursive: true, force: true });
       fs.renameSync(out, previous);
+    },
+    // A run stopped before it began grading (a damaged Moodle download): OUT is left as it was,
+    // and OUT.partial goes unless it holds what a cut run finished, for the same run started again.
+    abandon() {
+      const records = path.join(dir, RECORDS);
+      if (!fs.existsSync(records) || !fs.readdirSync(records).length) fs.rmSync(dir, { recursive: true, force: true });
     },
     publish() {
       fs.rmSync(path.join(dir, RECORDS), { recursive: true, force: true });

@@ -63,9 +63,15 @@ export async function gradeClass({
   const corpus = outsideCorpus ? await outsideCorpus.readOutside(against.map(outsideCorpus.parseAgainst)) : null;
   const opened = await openInputs(inputs, root);
   const stage = stageOutput(out, { fresh });
-  const moodle = (await needsMoodle(worksheet, opened.handins))
-    ? await (adapter ?? (await import('./moodle/roundtrip.js'))).openMoodle({ opened, sheet, out: stage.dir, lang })
-    : null;
+  let moodle;
+  try {
+    moodle = (await needsMoodle(worksheet, opened.handins))
+      ? await (adapter ?? (await import('./moodle/roundtrip.js'))).openMoodle({ opened, sheet, out: stage.dir, lang })
+      : null;
+  } catch (err) {
+    stage.abandon(); // nothing graded: --out stays the last finished run, and no empty OUT.partial is left
+    throw err;
+  }
   stage.retirePrevious();
   const result = await grade({
     ...options,

@@ -64,7 +64,7 @@ for (const signal of ['SIGINT', 'SIGTERM', 'SIGHUP']) {
 const started = Date.now();
 const reporter = progressReporter({ tty: process.stderr.isTTY, write: (text) => process.stderr.write(text) });
 try {
-  const { rows, outputs } = await gradeClass({
+  const { rows, outputs, diagnosis } = await gradeClass({
     inputs: positionals,
     out,
     sceneFiles: v.scenes,
@@ -82,6 +82,7 @@ try {
   console.log(
     `graded ${rows.length} hand-ins in ${((Date.now() - started) / 1000).toFixed(1)} s${each === null ? '' : ` (${each.toFixed(2)} s per hand-in)`}: ${[outputs.grades, outputs.report, outputs.similarity].map(shown).join(', ')}`,
   );
+  if (diagnosis?.recorded) console.log(`the catalogue of mistakes: ${diagnosis.recorded} drawings reused from the run cut before`);
   if (outputs.outside) console.log(outputs.outside);
   for (const note of outputs.notes) console.log(`note: ${note}`);
   if (outputs.worksheet)

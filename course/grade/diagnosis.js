@@ -4,7 +4,9 @@
 // of its lesson first fails (a class that passes draws none), or all at once for the kit's
 // signatures (render()). A failing page's renders are then explained by a set of up to four
 // entries (explainPage), each set drawn at most once per run (cached). A page that
-// passes every scene is never compared: a correct page is never given a mistake.
+// passes every scene is never compared: a correct page is never given a mistake. A grading run
+// that can be started again records each drawing as it is made (openDrawings), so the run started
+// again after a cut takes them instead of drawing the catalogue once more.
 import fs from 'node:fs';
 import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
@@ -32,26 +34,26 @@ const keyOf = (entries) =>
     .join('+');
 
 /**
- * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) -> { render(workers),
+ * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings }) -> { render(workers),
  * drawn(), diagnose({ page, scenes, images, worker }), stats: { entries, sets, entryRenders,
- * setRenders, renderSeconds (the catalogue's drawing, wall clock) } }. `kitUrl(page)` is the page
- * a hand-in is drawn on; `references` grade()'s ({ page: { scene: { image } } }); `work` a folder
- * for composed pages.
+ * setRenders, renderSeconds (the catalogue's drawing, wall clock), recorded (drawings taken from
+ * `drawings`) } }. `kitUrl(page)` is the page a hand-in is drawn on; `references` grade()'s
+ * ({ page: { scene: { image } } }); `work` a folder for composed pages; `drawings` (openDrawings(),
+ * or null) where each drawing is recorded as it is made and looked up before it is made.
  */
-export function createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) {
+export function createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings = null }) {
   const dir = path.join(work, 'mistakes');
   const drawn = new Map(); // keyOf(entries) -> Promise of { fails: Set, images: { scene: image } } | null
-  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, renderSeconds: 0 };
+  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, renderSeconds: 0, recorded: 0 };
 
-  // Draws `entries` made together on every scene of their page.
-  async function draw(worker, entries) {
+  // The PNGs of `entries` made together, on every scene of `list`, or null when they do not all draw.
+  async function renderPngs(worker, entries, list) {
     const page = entries[0].page;
     const html = withMistakes(solution[page], entries);
     const sources = shaderSources(html);
     const composedFile = path.join(dir, `${keyOf(entries)}.html`);
     fs.mkdirSync(dir, { recursive: true });
     fs.writeFileSync(composedFile, replaceShaders(kit[page], sources));
-    const list = scenes.pages[lessonKey(page)];
     const job = handinJob({
       page,
       kitUrl: kitUrl(page),
@@ -62,10 +64,27 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     const rendered = await drawHandin(worker, job, list);
     stats[entries.length === 1 ? 'entryRenders' : 'setRenders'] += rendered.scenes.filter(Boolean).length;
     if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
+    return rendered.scenes.map((s) => s.png);
+  }
+
+  // Draws `entries` made together on every scene of their page, or takes the drawing a cut run
+  // of the same grading recorded; records a drawing made whole.
+  async function draw(worker, entries) {
+    const page = entries[0].page;
+    const list = scenes.pages[lessonKey(page)];
+    const names = list.map((s) => s.name);
+    const key = keyOf(entries);
+    let pngs = drawings?.find(key, names) ?? null;
+    if (pngs) stats.recorded++;
+    else {
+      pngs = await renderPngs(worker, entries, list);
+      if (pngs) drawings?.save(key, names, pngs);
+    }
+    if (!pngs) return null;
     const images = {};
     const fails = new Set();
     for (const [i, scene] of list.entries()) {
-      images[scene.name] = decodePng(rendered.scenes[i].png);
+      images[scene.name] = decodePng(pngs[i]);
       if (!compareImages(references[page][scene.name].image, images[scene.name]).pass) fails.add(scene.name);
     }
     return { fails, images };

@@ -22,11 +22,14 @@ import { reasonOf } from './reason.js';
 import { createDiagnosis } from './diagnosis.js';
 import { reportHtml } from './report.js';
 import { graderVersion, reuseFinished, runIdentity } from './resume.js';
+import { openDrawings } from './drawings.js';
 import { outsideMatches } from '../similarity/write.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
 const CONTROL_ID = 'control';
+// The catalogue's drawings, recorded beside the finished hand-ins (a folder the records never name).
+const DRAWINGS = 'drawings';
 
 /**
  * One opened hand-in (openHandin's), start to end, on `worker`; never throws (a crash
@@ -182,11 +185,15 @@ export async function grade({
     await Promise.all(workers.map((w) => w.warm(lessons.map(pageUrl))));
     // The catalogue of known mistakes, drawn on the pages the hand-ins are drawn on when a page of
     // its lesson first fails.
-    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl }) : null;
+    // This run's identity: what an earlier run of the same grading finished, and the catalogue's
+    // drawings it recorded, are reused under it only.
+    let runId = null;
+    const identity = () =>
+      (runId ??= runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose }));
+    const drawings = records ? openDrawings({ dir: path.join(records, DRAWINGS), identity }) : null;
+    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl, drawings }) : null;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
-    // What an earlier run of the same grading finished, under this run's identity.
-    const identity = () => runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose });
     const finished = reuseFinished({ records, out, identity, handins, ids, shownAs });
     const { graded, restartsOf } = finished;
     let done = handins.length - finished.todo.length;

@@ -59,7 +59,8 @@ const nameOf = (pid) => readProc(pid, 'comm')?.toString().trim() ?? '?';
 /**
  * Runs `npm run grade` with `args` in `cwd`. `cut`: { done, signal } sends `signal` once the
  * progress says `done` hand-ins are finished. Resolves { code, signal, seconds, cpu (CPU seconds
- * of the grader and its browsers, which the machine's other work does not inflate), reused, stderr,
+ * of the grader and its browsers, which the machine's other work does not inflate), reused,
+ * drawingsReused (the catalogue's drawings taken from the cut run's record), stdout, stderr,
  * left (processes of the run alive `settleMs` after the cut: [{ pid, name }]), outMissing }.
  */
 export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
@@ -72,10 +73,14 @@ export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
   });
   const cpu = sampleTreeCpu({ root: child.pid });
   let stderr = '';
+  let stdout = '';
   let reused = null;
   let seen = [];
   let cutting = null;
-  child.stdout.resume();
+  child.stdout.setEncoding('utf8');
+  child.stdout.on('data', (text) => (stdout += text));
+  // Its last line may come after 'exit': read to the end (a process of the run still holding the pipe is given 2 s).
+  const read = new Promise((r) => (child.stdout.once('end', r), child.stdout.once('error', r)));
   child.stderr.setEncoding('utf8');
   child.stderr.on('data', (text) => {
     stderr += text;
@@ -92,6 +97,7 @@ export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
     child.on('exit', async (code, signal) => {
       const seconds = (Date.now() - started) / 1000;
       const cpuSeconds = cpu.stop();
+      await Promise.race([read, new Promise((r) => setTimeout(r, 2000))]);
       let left = [];
       if (cutting) {
         await new Promise((r) => setTimeout(r, Math.max(0, cutting + settleMs - Date.now())));
@@ -103,6 +109,8 @@ export function runGrade(args, { cwd, cut = null, settleMs = 5000 }) {
         seconds,
         cpu: cpuSeconds,
         reused,
+        drawingsReused: Number(/catalogue of mistakes: (\d+) drawings reused/.exec(stdout)?.[1] ?? 0),
+        stdout,
         stderr,
         left,
         cutAt: cutting ? cutting - started : null,
@@ -138,7 +146,7 @@ export const CUTS = [
  * uncut, then for each of SIGINT and SIGKILL at about a third and two thirds: cut over a folder
  * holding the uncut run (as last week's), checked, started again, compared; then one cut with a
  * finished hand-in changed before the resume, and one resumed with --fresh. Each row: { name,
- * seconds (the run started again), share (of the uncut run's time), reused, left, previousShown,
+ * seconds (the run started again), share (of the uncut run's time), reused, drawingsReused, left, previousShown,
  * identical, code }. `cases`: CUTS, or some of them.
  */
 export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CUTS, work, onLine = () => {} }) {
@@ -158,6 +166,7 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
         cpu: uncut.cpu,
         cpuShare: 1,
         reused: 0,
+        drawingsReused: 0,
         left: [],
         previousShown: false,
         identical: true,
@@ -188,6 +197,7 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
         cpu: resumed.cpu,
         cpuShare: resumed.cpu / uncut.cpu,
         reused: resumed.reused,
+        drawingsReused: resumed.drawingsReused,
         left: cut.left,
         previousShown,
         identical,
@@ -213,12 +223,12 @@ function changedRowsRight(expected, got) {
 /** The rows as a Markdown table. */
 export function cutTable(rows) {
   const lines = [
-    '| run | started again in | of the uncut time | CPU s | of the uncut CPU | reused | processes left 5 s after the cut | previous run in --out | outputs as uncut |',
-    '| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | --- |',
+    '| run | started again in | of the uncut time | CPU s | of the uncut CPU | reused | catalogue drawings reused | processes left 5 s after the cut | previous run in --out | outputs as uncut |',
+    '| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | --- |',
   ];
   for (const r of rows)
     lines.push(
-      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.cpu.toFixed(1)} | ${(100 * r.cpuShare).toFixed(0)} % | ${r.reused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
+      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.cpu.toFixed(1)} | ${(100 * r.cpuShare).toFixed(0)} % | ${r.reused} | ${r.drawingsReused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
     );
   return lines.join('\n');
 }

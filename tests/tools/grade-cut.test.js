@@ -5,8 +5,10 @@
 // no process of the run is left and the output folder does not show the previous run; the run
 // started again reuses what the cut had finished, grades the changed hand-in again, and writes
 // the uncut run's bytes.
-// The kit builder, which draws with the same browsers, cut with SIGKILL leaves none either.
-// The class-of-30 measurement is npm run bench:cut.
+// The catalogue's drawings the cut run made are reused by the run started again, under its
+// identity only. The kit builder and the calibration, which draw with the same browsers, cut with
+// SIGKILL leave none either; a damaged Moodle download stops the run leaving --out as it was and no
+// OUT.partial. The class-of-30 measurement is npm run bench:cut.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -19,9 +21,12 @@ import { readKitPages } from '../../course/kit/pages.js';
 import { stageOutput } from '../../course/out-folder.js';
 import { LESSONS } from '../../lesson/pages.js';
 import { withMistakes, mistake } from '../../course/mistakes/catalogue.js';
-import { runGrade, outputsOf, differing, descendants, alive } from '../../research/bench/cut.js';
+import { openDrawings } from '../../course/grade/drawings.js';
+import { engines } from '../../infra/engines.js';
+import { runGrade, outputsOf, differing, descendants, alive, marked } from '../../research/bench/cut.js';
 import { readmeFor } from '../fixtures/handin-zips.js';
 import { WRITERS } from '../fixtures/zip-writers.js';
+import { bulkZip, submissionFolder, DAMAGED_DOWNLOADS } from '../fixtures/moodle-bulk.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-grade-cut-'));
@@ -60,6 +65,8 @@ const BEFORE_CUT = () => zipOf(writer('fflate').make, pages(kit), 1); // what th
 const inputs = path.join(tmp, 'in');
 const args = (out, extra = []) => ['in', '--out', out, '--jobs', '1', '--scenes', path.join(tmp, 'scenes.json'), ...extra];
 const runs = {};
+// Where a cut run records the catalogue's drawings.
+const DRAWINGS = path.join(tmp, 'cut.partial', '.finished', 'drawings');
 
 before(async () => {
   fs.mkdirSync(inputs);
@@ -73,6 +80,7 @@ before(async () => {
   const folders = () => ({
     names: fs.readdirSync(tmp).sort(),
     previous: fs.readFileSync(path.join(tmp, 'cut.previous', 'grades.csv'), 'utf8'),
+    drawings: fs.existsSync(DRAWINGS) ? fs.readdirSync(DRAWINGS).length : 0,
   });
   runs.interrupted = await runGrade(args('cut'), { cwd: tmp, cut: { done: 0, signal: 'SIGINT' } });
   runs.interrupted.folders = folders();
@@ -111,6 +119,11 @@ for (const [name, signal, code] of [
 test('started again: what was finished is reused, the changed hand-in graded again, the bytes of the uncut run', () => {
   assert.match(runs.resumed.stderr, /last VID_practica03_Grupo01\.zip: 100\b/, 'the first hand-in, changed since the cut, graded again');
   assert.ok(runs.resumed.reused >= 1, `reused ${runs.resumed.reused}: ${runs.resumed.stderr}`);
+  // The first hand-in held the kit when the cut run graded it, so that run drew the whole catalogue;
+  // the third's failing phong page is diagnosed from those drawings.
+  assert.ok(runs.killed.folders.drawings > 0, 'the cut run recorded the drawings it made');
+  assert.ok(runs.resumed.drawingsReused > 0, `the catalogue's drawings reused: ${runs.resumed.stdout}`);
+  assert.equal(runs.uncut.drawingsReused, 0);
   assert.equal(runs.resumed.code, 0, runs.resumed.stderr);
   assert.deepEqual(differing(outputsOf(path.join(tmp, 'uncut')), outputsOf(path.join(tmp, 'cut'))), []);
   assert.deepEqual(
@@ -133,18 +146,64 @@ test('--fresh forgets what a cut run finished; without it the records and images
   assert.deepEqual(fs.readdirSync(`${out}.partial`), []);
 });
 
-test('the kit builder cut with SIGKILL while it draws leaves no browser behind', async () => {
-  const child = spawn(process.execPath, [path.join(ROOT, 'tools', 'kit.js'), '--out', path.join(tmp, 'kit')], { stdio: 'ignore' });
-  // Cut once its browser has forked its children (the zygote, the GPU process).
-  let seen = [];
-  for (let i = 0; i < 600 && seen.length < 4; i++) {
-    await new Promise((r) => setTimeout(r, 100));
-    seen = descendants(child.pid);
-  }
-  assert.ok(seen.length >= 4, `the kit builder started its browser: ${seen.length} processes`);
-  const exited = new Promise((r) => child.once('exit', r));
-  child.kill('SIGKILL');
-  await exited;
-  await new Promise((r) => setTimeout(r, 5000));
-  assert.deepEqual(seen.filter(alive), []);
+test("the catalogue's drawings are found under the run's identity only, with the same scenes", () => {
+  const dir = path.join(tmp, 'drawings');
+  const pngs = [Buffer.of(1, 2, 3), Buffer.of(4)];
+  openDrawings({ dir, identity: () => 'run a' }).save('phong-no-nl', ['default', 'side'], pngs);
+  const cases = [
+    { identity: 'run a', name: 'phong-no-nl', scenes: ['default', 'side'], found: pngs },
+    { identity: 'run b', name: 'phong-no-nl', scenes: ['default', 'side'], found: null },
+    { identity: 'run a', name: 'phong-no-nl+phong-no-r2', scenes: ['default', 'side'], found: null },
+    { identity: 'run a', name: 'phong-no-nl', scenes: ['default'], found: null },
+    { identity: 'run a', name: 'phong-no-nl', scenes: ['side', 'default'], found: null },
+  ];
+  for (const c of cases)
+    assert.deepEqual(openDrawings({ dir, identity: () => c.identity }).find(c.name, c.scenes), c.found, JSON.stringify(c));
+  assert.deepEqual(
+    fs.readdirSync(dir).filter((f) => !f.endsWith('.v8')),
+    [],
+    'no temporary file left',
+  );
 });
+
+test('a damaged Moodle download stops the run before grading: --out as it was, no OUT.partial, and what to do', async () => {
+  const folder = path.join(tmp, 'moodle');
+  fs.mkdirSync(path.join(folder, 'grading'), { recursive: true });
+  fs.writeFileSync(path.join(folder, 'grading', 'grades.csv'), 'last week\n');
+  const download = bulkZip({ [submissionFolder({ fullname: 'Ana García', uniqueid: 1001 })]: { [FIRST]: CLASS[FIRST]() } });
+  fs.writeFileSync(path.join(folder, 'PRACTICA03-42.zip'), DAMAGED_DOWNLOADS['cut to 55 %'](download));
+  const run = await runGrade(['PRACTICA03-42.zip', '--out', 'grading'], { cwd: folder });
+  assert.equal(run.code, 1, run.stderr);
+  assert.match(run.stderr, /PRACTICA03-42\.zip starts as Moodle's .* Download it again from Moodle/);
+  assert.deepEqual(fs.readdirSync(folder).sort(), ['PRACTICA03-42.zip', 'grading']);
+  assert.equal(fs.readFileSync(path.join(folder, 'grading', 'grades.csv'), 'utf8'), 'last week\n');
+});
+
+// What draws with the grader's browsers besides the grader, each cut with SIGKILL once its browser
+// has forked its children (Chromium's zygote and GPU process; Firefox's content processes, and
+// Xvfb). Its processes are its descendants then and every process carrying the run's mark.
+const DRAWERS = [
+  { name: 'the kit builder', args: ['kit.js', '--out', path.join(tmp, 'kit')] },
+  { name: 'the calibration in Chromium', args: ['calibrate.js', '--engines', 'chromium'] },
+  ...(engines().includes('firefox') ? [{ name: 'the calibration in Firefox', args: ['calibrate.js', '--engines', 'firefox'] }] : []),
+];
+for (const drawer of DRAWERS) {
+  test(`${drawer.name} cut with SIGKILL while it draws leaves no browser behind`, async () => {
+    const token = `grade-cut-${process.pid}-${drawer.args.join('-')}`;
+    const child = spawn(process.execPath, [path.join(ROOT, 'tools', drawer.args[0]), ...drawer.args.slice(1)], {
+      stdio: 'ignore',
+      env: { ...process.env, SHADER_LAB_RUN: token },
+    });
+    let seen = [];
+    for (let i = 0; i < 600 && seen.length < 4 && child.exitCode === null; i++) {
+      await new Promise((r) => setTimeout(r, 100));
+      seen = descendants(child.pid);
+    }
+    assert.ok(seen.length >= 4, `${drawer.name} started its browser: ${seen.length} processes`);
+    const exited = new Promise((r) => child.once('exit', r));
+    child.kill('SIGKILL');
+    await exited;
+    await new Promise((r) => setTimeout(r, 5000));
+    assert.deepEqual([...new Set([...seen.filter(alive), ...marked(token)])], []);
+  });
+}
