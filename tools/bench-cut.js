@@ -41,7 +41,10 @@ try {
     scenes: values.scenes,
     cases,
     work: os.tmpdir(),
-    onLine: (r) => console.error(`${r.name}: ${r.seconds.toFixed(1)} s, ${r.cpu.toFixed(1)} CPU s`),
+    onLine: (r) =>
+      console.error(
+        `${r.name}: ${r.seconds.toFixed(1)} s, ${r.cpu.toFixed(1)} CPU s${r.kept ? `; outputs not as uncut kept in ${r.kept}` : ''}`,
+      ),
   });
   console.log(
     `${cutTable(rows)}\n\n${count} hand-ins, --jobs ${jobs}, load average ${load.toFixed(1)} before, ${os.loadavg()[0].toFixed(1)} after`,

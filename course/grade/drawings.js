@@ -1,12 +1,13 @@
 // The catalogue's drawings a cut grading run keeps (the grader's README, "A run cut short"): each
 // entry of the catalogue of known mistakes, and each set of them, drawn on every scene of its page,
 // is recorded as its PNGs the moment it is drawn, so the same run started again draws none of them
-// again (about 120 renders for the three lessons, as many as six hand-ins). A drawing depends on
+// again (bench RESULTS, "A grading run started again"). A drawing depends on
 // what a finished hand-in's grade depends on, less the hand-in: the run's identity (the grader's
 // version, the lesson pages, the scenes, the references' bytes, the options; runIdentity) and the
 // entries drawn; a record is found only under that key, so a changed scene, reference or grader
 // draws the catalogue again. Written whole (a temporary name, then renamed), so a cut while writing
-// leaves no record, and that drawing is made again.
+// leaves no record, and that drawing is made again; a record that cannot be written (the disk
+// full) is only a drawing made again next time, never a hand-in's failure.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -38,10 +39,14 @@ export function openDrawings({ dir, identity }) {
     },
     save(name, scenes, pngs) {
       const file = fileOf(name);
-      fs.mkdirSync(dir, { recursive: true });
       const tmp = `${file}.${process.pid}.tmp`;
-      fs.writeFileSync(tmp, v8.serialize({ name, scenes, pngs: pngs.map((png) => Buffer.from(png)) }));
-      fs.renameSync(tmp, file);
+      try {
+        fs.mkdirSync(dir, { recursive: true });
+        fs.writeFileSync(tmp, v8.serialize({ name, scenes, pngs: pngs.map((png) => Buffer.from(png)) }));
+        fs.renameSync(tmp, file);
+      } catch {
+        fs.rmSync(tmp, { force: true });
+      }
     },
   };
 }

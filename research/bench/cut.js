@@ -147,6 +147,7 @@ export const CUTS = [
  * holding the uncut run (as last week's), checked, started again, compared; then one cut with a
  * finished hand-in changed before the resume, and one resumed with --fresh. Each row: { name,
  * seconds (the run started again), share (of the uncut run's time), reused, drawingsReused, left, previousShown,
+ * differ (the outputs not as uncut; both sides kept in the folder `kept`),
  * identical, code }. `cases`: CUTS, or some of them.
  */
 export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CUTS, work, onLine = () => {} }) {
@@ -189,7 +190,8 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
       const resumed = await runGrade(args('cut', c.fresh ? ['--fresh'] : []), { cwd: tmp });
       fs.writeFileSync(made[0].file, original);
       const got = outputsOf(out);
-      const identical = c.change ? changedRowsRight(expected, got) : differing(expected, got).length === 0;
+      const differ = c.change ? (changedRowsRight(expected, got) ? [] : ['grades.csv']) : differing(expected, got);
+      const identical = differ.length === 0;
       const row = {
         name: `${c.signal} at ${done}/${count}${c.change ? ', two finished hand-ins swapped' : ''}${c.fresh ? ', --fresh' : ''}`,
         seconds: resumed.seconds,
@@ -201,8 +203,10 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
         left: cut.left,
         previousShown,
         identical,
+        differ,
         code: resumed.code,
       };
+      if (!identical) row.kept = keepDiffering(work, differ, { uncut: expected, cut: got });
       rows.push(row);
       onLine(row);
     }
@@ -210,6 +214,18 @@ export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CU
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }
+}
+
+// The outputs that differ from the uncut run's, both sides, kept in a folder of `work` for a look.
+function keepDiffering(work, names, sides) {
+  const keep = fs.mkdtempSync(path.join(work, 'shader-lab-bench-cut-differ-'));
+  for (const name of names)
+    for (const [side, files] of Object.entries(sides)) {
+      if (!files[name]) continue;
+      fs.mkdirSync(path.dirname(path.join(keep, side, name)), { recursive: true });
+      fs.writeFileSync(path.join(keep, side, name), files[name]);
+    }
+  return keep;
 }
 
 // grades.csv after the first hand-in took the second's pages: its scores are the second's, every other row as uncut.
@@ -228,7 +244,7 @@ export function cutTable(rows) {
   ];
   for (const r of rows)
     lines.push(
-      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.cpu.toFixed(1)} | ${(100 * r.cpuShare).toFixed(0)} % | ${r.reused} | ${r.drawingsReused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : 'NO'} |`,
+      `| ${r.name} | ${r.seconds.toFixed(1)} s | ${(100 * r.share).toFixed(0)} % | ${r.cpu.toFixed(1)} | ${(100 * r.cpuShare).toFixed(0)} % | ${r.reused} | ${r.drawingsReused} | ${r.left.length} | ${r.previousShown ? 'yes' : 'no'} | ${r.identical ? 'yes' : `NO (${r.differ.join(', ')})`} |`,
     );
   return lines.join('\n');
 }
