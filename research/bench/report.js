@@ -9,7 +9,7 @@ const GOAL = 0.6;
 
 /** Markdown for the whole run. */
 export function markdown(results) {
-  const { meta, pages, loads } = results;
+  const { meta, pages, loads, objCheck } = results;
   const out = [];
   out.push(`Measured ${meta.date} on ${meta.cpus} CPUs (load average ${meta.loadBefore.map((x) => x.toFixed(1)).join(' ')} at the start,`);
   out.push(
@@ -76,6 +76,14 @@ export function markdown(results) {
     out.push('| page | load → lab.ready, ms (median of 5) | min – max | frames drawn in 2 s idle after ready (max of 5) |');
     out.push('|---|---:|---:|---:|');
     for (const l of loads) out.push(`| ${l.page} | ${fixed(l.median, 0)} | ${fixed(l.min, 0)} – ${fixed(l.max, 0)} | ${l.idleFrames} |`);
+  }
+  if (objCheck) {
+    out.push('');
+    out.push('### OBJ check');
+    out.push('');
+    out.push('| faces | checkObj, ms (best of 3) | OBJLoader.parse, ms (best of 3) | checkObj / parse |');
+    out.push('|---:|---:|---:|---:|');
+    out.push(`| ${objCheck.faces} | ${fixed(objCheck.checkMs, 0)} | ${fixed(objCheck.parseMs, 0)} | ${fixed(objCheck.ratio, 2)}× |`);
   }
   return `${out.join('\n')}\n`;
 }

@@ -19,6 +19,7 @@ import { analyticSphere, sphereDeviation } from './analytic-sphere.js';
 import { markdown, spliceResults } from './report.js';
 import { measureLoads } from './loads.js';
 import { errorViewScreenshots } from './screenshots.js';
+import { measureObjCheck } from './obj-check.js';
 
 const SIZES = [512, 1024];
 const ERROR_SIZE = 1024;
@@ -190,6 +191,8 @@ export async function runBench({
       log('page loads…');
       results.loads = await measureLoads(lab);
     }
+    log('OBJ check…');
+    results.objCheck = measureObjCheck();
     if (screenshots) {
       log('error view screenshots…');
       results.screenshots = await errorViewScreenshots(lab, path.join(out, 'screenshots'));

@@ -5,6 +5,7 @@ import { BufferAttribute, BufferGeometry, SphereGeometry, TorusGeometry } from '
 import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
 import { checkObj } from '../../js/obj-check.js';
 import { fitToUnitSphere, meshFromObj, sphericalUVs } from '../../js/mesh.js';
+import { largeObj } from '../../research/bench/obj-check.js';
 import { BARE_CUBE, FACETED_CUBE, QUAD_BARE, QUAD_SHARED, dataMeshes, geometryToObj } from '../fixtures/obj-fixtures.js';
 
 const sphere = new SphereGeometry(1, 16, 8);
@@ -96,27 +97,20 @@ test('checkObj rejects broken files with exact messages', () => {
   assert.throws(() => checkObj(undefined), { message: "OBJ: expected the file's text as a string, got undefined" });
 });
 
-test('checkObj costs at most about what the OBJLoader parse it guards does (200k faces)', () => {
-  const lines = [];
-  for (let i = 0; i < 100000; i++) lines.push(`v ${i} ${i * 0.5} -${i}.25`);
-  for (let i = 3; i <= 200002; i++) lines.push(`f ${(i % 99998) + 1} ${(i % 99998) + 2} -1`);
-  const text = lines.join('\n');
-  // relative to OBJLoader on the same text, best of 3, so a busy machine
-  // slows both sides alike
-  const best = (run) =>
-    Math.min(
-      ...[0, 1, 2].map(() => {
-        const start = performance.now();
-        run();
-        return performance.now() - start;
-      }),
-    );
-  assert.equal(checkObj(text).faces, 200000);
-  const check = best(() => checkObj(text)),
-    parse = best(() => new OBJLoader().parse(text));
-  // checkObj is well under OBJLoader.parse (bench RESULTS, "OBJ check"); 2x leaves room for
-  // GC under load while still catching anything super-linear
-  assert.ok(check < 2 * parse, `checkObj ${check.toFixed(0)} ms vs OBJLoader.parse ${parse.toFixed(0)} ms`);
+test('checkObj reads a large file (200k faces, relative indices) whole and counts it as OBJLoader does', () => {
+  // What it costs beside OBJLoader.parse is a row of npm run bench ("OBJ check"), not a test.
+  const text = largeObj();
+  assert.deepEqual(checkObj(text), {
+    vertices: 100000,
+    texcoords: 0,
+    normals: 0,
+    faces: 200000,
+    triangles: 200000,
+    hasUVs: false,
+    hasNormals: false,
+  });
+  const position = new OBJLoader().parse(text).children[0].geometry.getAttribute('position');
+  assert.equal(position.count, 3 * 200000);
 });
 
 // ----------------------------------------------------------meshFromObj
