@@ -494,6 +494,9 @@ describe('the round trip in Chromium', () => {
           jobs: 1,
           timeoutMs: 20_000,
           workRoot: tmp,
+          // The known mistakes are named in the English run's comments and pages; the Spanish
+          // run, whose kit hand-in would draw the whole catalogue again, is about the worksheet.
+          diagnose: name === 'en',
         });
       } finally {
         fs.readFileSync = readFileSync;

@@ -348,7 +348,12 @@ describe('grading with --against (Chromium)', () => {
     const copy = phongPage(reorderedCopy(kitSources['phong.html'], outsidePages[SOURCE]));
     fs.writeFileSync(path.join(inputs, 'VID_practica03_Grupo01.zip'), zip(solution, 'El guion.'));
     fs.writeFileSync(path.join(inputs, 'VID_practica03_Grupo02.zip'), zip({ ...solution, 'phong.html': copy }, ''));
-    fs.writeFileSync(path.join(inputs, 'VID_practica03_Grupo03.zip'), zip(kit, 'Partimos de github.com/alumno5/vid-p3'));
+    // The kit's Phong page, failing and diagnosed in both runs; its other pages solved, so the
+    // catalogue is drawn for one lesson, the one the pages from elsewhere are of.
+    fs.writeFileSync(
+      path.join(inputs, 'VID_practica03_Grupo03.zip'),
+      zip({ ...solution, 'phong.html': kit['phong.html'] }, 'Partimos de github.com/alumno5/vid-p3'),
+    );
     fs.writeFileSync(path.join(tmp, 'scenes.json'), JSON.stringify(SCENES));
     for (const [name, extra] of [
       ['plain', []],
