@@ -68,13 +68,16 @@ test('a page that does not inspect never loads the parser; the first lab.inspect
   }
 });
 
+// The grid pixels on the mesh, found once per page: every row of a page probes the same state.
+const onMesh = new Map(); // pagePath -> Promise of [x, y][]
 for (const [pagePath, { params, probes }] of Object.entries(PROBE_CASES)) {
   for (const row of probes) {
     const [variable, , formula, tolerance, , field] = row;
     test(`${pagePath}: lab.probe of ${rowName(row)} = float64 formula at ${PIXELS} pixels`, async () => {
       const { page } = await warm(pagePath);
       await page.evaluate((p) => window.lab.reset(p), params);
-      const covered = await coveredPixels(page);
+      if (!onMesh.has(pagePath)) onMesh.set(pagePath, coveredPixels(page));
+      const covered = await onMesh.get(pagePath);
       assert.equal(covered.length, PIXELS, `only ${covered.length} of the grid's pixels are on the mesh`);
       const worst = worstDifference(await probeAll(page, choiceOf(row), covered), variable, formula, field);
       assert.ok(worst <= tolerance, `${variable}: largest relative difference ${worst.toExponential(2)} > ${tolerance}`);

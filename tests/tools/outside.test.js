@@ -359,7 +359,7 @@ describe('grading with --against (Chromium)', () => {
       ['plain', []],
       ['against', ['--against', dirs.outside, '--against', bulkFile]],
     ]) {
-      runs[name] = run('tools/grade.js', [inputs, '--out', name, '--scenes', 'scenes.json', '--jobs', '2', ...extra]);
+      runs[name] = run('tools/grade.js', [inputs, '--out', name, '--scenes', 'scenes.json', '--jobs', '1', ...extra]);
       assert.equal(runs[name].status, 0, runs[name].stderr);
     }
   });
