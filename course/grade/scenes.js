@@ -8,6 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { validate } from '../../js/params.js';
 import { KEYS } from '../../js/keys.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
+import { parseSize } from '../../lesson/url.js';
 
 export const DEFAULT_SCENES = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../lesson/scenes.json');
 // Set by the grader for every render, so a scene file must not: the image size is the file's
@@ -20,7 +21,11 @@ export function validateScenes(data, file = '<scenes>') {
     throw new Error(`scenes: ${file}: ${where}: ${what}`);
   };
   if (!data || typeof data !== 'object') fail('top level', 'must be an object { "size": "256x256", "pages": { ... } }');
-  if (!/^\d+x\d+$/.test(data.size ?? '')) fail('size', 'must be WIDTHxHEIGHT, e.g. "256x256"');
+  try {
+    parseSize(data.size);
+  } catch {
+    fail('size', 'must be WIDTHxHEIGHT, e.g. "256x256"');
+  }
   const keys = LESSONS.map(lessonKey);
   const pages = {};
   for (const [page, scenes] of Object.entries(data.pages ?? {})) {

@@ -11,11 +11,9 @@ import { describeVariables } from '../../js/inspector/variables.js';
 import { showOf, scaleOf, valueOf, vectorOf } from '../../js/inspector/choice.js';
 import { KEYS } from '../../js/keys.js';
 import { SHOWS, MARK } from '../../js/inspector/glsl.js';
+import { shaderSources } from '../../lesson/shader-tags.js';
 
-const shaderOf = (page, stage) =>
-  new RegExp(`<script type="x-shader/x-${stage}" id="${stage}Shader"[^>]*>([\\s\\S]*?)</script>`).exec(
-    fs.readFileSync(new URL(`../../${page}.html`, import.meta.url), 'utf8'),
-  )[1];
+const shaderOf = (page, stage) => shaderSources(fs.readFileSync(new URL(`../../${page}.html`, import.meta.url), 'utf8'))[`${stage}Shader`];
 const fragmentOf = (page) => shaderOf(page, 'fragment');
 
 // page -> variables that must be listed, with [kind, number of statements that set them]
