@@ -9,10 +9,6 @@ import path from 'node:path';
 import { strings } from './feedback/i18n.js';
 import { stageOutput } from './out-folder.js';
 
-// What the CLI needs before any grading: the languages, and what it says while grading.
-export { LANGS } from './feedback/i18n.js';
-export { progressReporter } from './grade/progress.js';
-
 // Whether the inputs are Moodle's: a worksheet, a zip of several hand-ins, or a refused zip that
 // may be a download cut short (then the adapter stops the run and says so).
 async function needsMoodle(worksheet, handins) {

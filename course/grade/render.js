@@ -221,6 +221,18 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
 }
 
 /**
+ * An HTML text holding only the two shader tags, each tag's text beginning at the line where
+ * the student's begins (`tagLines`): lab.setShaders counts lab.shaderErrors' lines in it, so the
+ * errors come at the student's lines and the student's file itself never enters the page.
+ */
+export function lineMap({ vertex, fragment }) {
+  const lines = Array.from({ length: Math.max(vertex, fragment) }, () => '');
+  lines[vertex - 1] += '<script type="x-shader/x-vertex" id="vertexShader">';
+  lines[fragment - 1] += '<script type="x-shader/x-fragment" id="fragmentShader">';
+  return lines.join('\n');
+}
+
+/**
  * The job that draws a lesson page with shaders of its own (a hand-in's, or the solution's with
  * known mistakes made) on the kit page at `kitUrl`: `html` is what lab.shaderErrors counts lines
  * in, `composedFile` the page loaded where the kit page has no lab.setShaders, `lineDelta` what

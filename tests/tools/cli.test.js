@@ -9,7 +9,7 @@ import { spawnSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { unzipSync } from 'fflate';
 import { validateScenes, loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { gradesCsv, CSV_COLUMNS } from '../../course/grade/score.js';
+import { gradesCsv, CSV_COLUMNS } from '../../course/grade/rows.js';
 import { formatReadme } from '../../lesson/readme.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');

@@ -14,7 +14,7 @@ import { openHandin } from '../../course/grade/handins.js';
 import { startGradeServer } from '../../course/grade/server.js';
 import { createRenderWorker } from '../../course/grade/render.js';
 import { progressReporter } from '../../course/grade/progress.js';
-import { CSV_COLUMNS } from '../../course/grade/score.js';
+import { CSV_COLUMNS } from '../../course/grade/rows.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
 import { applyEdits } from '../../course/mistakes/edits.js';
