@@ -65,11 +65,27 @@ function compare(entry, got, reference, dir) {
  */
 async function gradePage(session, worker, { page, prepared, id, scenes, composedFile }) {
   const references = session.references[page];
-  const result = { problem: prepared.problem ?? '', compileErrors: [], shaderErrors: [], otherErrors: [], lintWarnings: [] };
-  Object.assign(result, { scenes: [], score: 0, trouble: '', diagnosis: null });
+  const result = {
+    problem: prepared.problem ?? '',
+    compileErrors: [],
+    shaderErrors: [],
+    otherErrors: [],
+    lintWarnings: [],
+    scenes: [],
+    score: 0,
+    trouble: '',
+    diagnosis: null,
+  };
   result.scenes = scenes.map((scene) => ({
-    ...{ name: scene.name, points: scene.points, note: scene.note, pass: false, result: '', trouble: false },
-    ...{ offShare: null, meanDiff: null, images: { reference: references[scene.name].file } },
+    name: scene.name,
+    points: scene.points,
+    note: scene.note,
+    pass: false,
+    result: '',
+    trouble: false,
+    offShare: null,
+    meanDiff: null,
+    images: { reference: references[scene.name].file },
   }));
   if (prepared.problem) {
     for (const entry of result.scenes) entry.result = `not graded: ${prepared.problem}`;
@@ -110,8 +126,17 @@ async function gradePage(session, worker, { page, prepared, id, scenes, composed
  * becomes the row's reason). `sources`, the student's shaders, are kept for course/similarity/.
  */
 async function gradeHandin(session, worker, handin, id) {
-  const graded = { id, file: session.shownAs(handin.file), group: null, rejected: '', warnings: [], readme: null };
-  Object.assign(graded, { pages: {}, total: 0, reason: '' });
+  const graded = {
+    id,
+    file: session.shownAs(handin.file),
+    group: null,
+    rejected: '',
+    warnings: [],
+    readme: null,
+    pages: {},
+    total: 0,
+    reason: '',
+  };
   try {
     if (handin.crashed) throw new Error(handin.crashed);
     Object.assign(graded, { group: handin.group, rejected: handin.rejected, warnings: handin.warnings, readme: handin.readme });
@@ -136,7 +161,7 @@ async function gradeHandin(session, worker, handin, id) {
 }
 
 /**
- * gradeHandins(session, { handins, ids, records, identity, shownAs, onProgress }) -> { rows,
+ * gradeHandins(session, { handins, ids, records, identity, onProgress }) -> { rows,
  * graded, control, restarts }: every hand-in of `handins` (openInputs()'s) graded or reused, in
  * order, the control checked, and grades.csv written into the session's `out`. `session` is
  * openSession()'s with { scenes, lessons, out, work, shownAs }; `identity()` the run's
