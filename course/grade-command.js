@@ -29,8 +29,8 @@ export const OPTIONS = {
 
 /**
  * gradeClass()'s options from parseArgs()'s { values, positionals } (without onProgress); throws
- * a UsageError when they cannot grade (no hand-ins, --jobs below 1, --timeout not above 0, an unknown --lang, a
- * --worksheet the filled one would overwrite), saying what to give.
+ * a UsageError when they cannot grade (no hand-ins, --jobs below 1, --timeout not above 0, an
+ * unknown --lang, a --worksheet the filled one would overwrite), saying what to give.
  */
 export function classOptions({ values: v, positionals }) {
   const [jobs, timeout, out] = [Number(v.jobs), Number(v.timeout), path.resolve(v.out)];
@@ -43,16 +43,15 @@ export function classOptions({ values: v, positionals }) {
   ) {
     throw new UsageError('give hand-in zips or folders, --jobs >= 1, --timeout > 0, --lang es or en, a --worksheet outside --out');
   }
-  const [worksheet, against] = [v.worksheet ?? null, v.against ?? null];
   return {
     inputs: positionals,
     out,
     sceneFiles: v.scenes,
     jobs,
     timeoutMs: timeout * 1000,
-    worksheet,
+    worksheet: v.worksheet ?? null,
     lang: v.lang,
-    against,
+    against: v.against ?? null,
     fresh: v.fresh,
   };
 }
@@ -76,14 +75,13 @@ export async function gradeCommand(args, { tty, write }) {
   const options = classOptions(args);
   const started = Date.now();
   const reporter = progressReporter({ tty, write });
+  let result;
   try {
-    const result = await gradeClass({ ...options, onProgress: (event) => reporter.update(event) });
-    if (tty) write('\n');
-    return summaryLines(result, { seconds: (Date.now() - started) / 1000, perHandin: reporter.secondsPerHandin() });
-  } catch (err) {
-    if (tty) write('\n');
-    throw err;
+    result = await gradeClass({ ...options, onProgress: (event) => reporter.update(event) });
+  } finally {
+    if (tty) write('\n'); // the progress line ends
   }
+  return summaryLines(result, { seconds: (Date.now() - started) / 1000, perHandin: reporter.secondsPerHandin() });
 }
 
 /**
