@@ -18,6 +18,17 @@ export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
 const SKIPPED = new Set(['.git', 'node_modules', 'tests', 'dist', 'grading', 'outside', '.cache']);
 const WAIT_MS = 15 * 60_000; // another process drawing the same key: a guard, not a tolerance
+const KEEP = 6; // drawings kept (the newest): one per state of the tree tested lately
+
+// Removes all but the KEEP newest drawings (a key of a tree that has changed since is never asked for again).
+function prune() {
+  const kept = fs
+    .readdirSync(KEPT_DIR, { withFileTypes: true })
+    .filter((e) => e.isDirectory() && /^[0-9a-f]{32}$/.test(e.name))
+    .map((e) => ({ dir: path.join(KEPT_DIR, e.name), at: fs.statSync(path.join(KEPT_DIR, e.name)).mtimeMs }))
+    .sort((a, b) => b.at - a.at);
+  for (const { dir } of kept.slice(KEEP)) fs.rmSync(dir, { recursive: true, force: true });
+}
 
 function hashTree(hash, root, rel = '') {
   const entries = fs.readdirSync(path.join(root, rel), { withFileTypes: true }).sort((a, b) => (a.name < b.name ? -1 : 1));
@@ -103,6 +114,7 @@ export async function drawnOnce({ key, dir, draw }) {
       const value = await draw(path.join(partial, 'files'));
       fs.writeFileSync(path.join(partial, 'value.json'), JSON.stringify(value ?? null));
       fs.renameSync(partial, kept);
+      prune();
     } finally {
       fs.rmSync(lock, { force: true });
     }
