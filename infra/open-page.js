@@ -93,6 +93,9 @@ export function urlValues(params) {
  *   capture(request, ms), snapshot(): Promise<Buffer>, reset(params): Promise, close(): Promise<void> }>}
  * reset(params) is lab.reset with the values as the URL would carry them (every key back to the
  * page's default, then these), so one page stands for a page opened at that address.
+ * goto(path, params) loads another address in the same tab (a new document, checked as a page
+ * opened there is), quicker than a new page (bench RESULTS, "Reloading a tab"), for what
+ * lab.reset cannot set (start-only keys: size, ui, lang).
  */
 export async function openPage(lab, pagePath, params = {}, { allowErrors = false, timeout = READY_TIMEOUT_MS } = {}) {
   const url = pageUrl(lab.baseUrl, pagePath, params);
@@ -127,6 +130,22 @@ export async function openPage(lab, pagePath, params = {}, { allowErrors = false
     close,
     snapshot: () => withTimeout(screenshot(page), timeout, `open-page: ${url}: lab.snapshot()`),
     reset: (next) => page.evaluate((p) => window.lab.reset(p), urlValues(next)),
+    async goto(nextPath, nextParams = {}) {
+      const next = pageUrl(lab.baseUrl, nextPath, nextParams);
+      const started = Date.now();
+      await withTimeout(page.goto(next, { waitUntil: 'load', timeout: 0 }), timeout, `open-page: load ${next}`);
+      const left = Math.max(1, timeout - (Date.now() - started));
+      const loaded = await opened.capture({ snapshot: false, waitMs: left }, left + 1000);
+      const trouble = !loaded.started
+        ? 'window.lab was never defined (did the page script fail to load or throw?)'
+        : allowErrors
+          ? null
+          : (loaded.failure ?? (loaded.errors.length || loaded.pageErrors.length ? 'the page reported errors' : null));
+      if (trouble) {
+        const errs = [...loaded.errors, ...loaded.pageErrors];
+        throw new Error(`open-page: ${next}: ${trouble}${errs.length ? `:\n${formatErrors(errs)}` : ''}`);
+      }
+    },
   };
 }
 

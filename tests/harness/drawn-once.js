@@ -18,9 +18,9 @@ export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
 const SKIPPED = new Set(['.git', 'node_modules', 'tests', 'dist', 'grading', 'outside', '.cache']);
 const WAIT_MS = 15 * 60_000; // another process drawing the same key: a guard, not a tolerance
-const KEEP = 6; // drawings kept (the newest): one per state of the tree tested lately
+const KEEP = 6; // drawings kept (those used last): one per state of the tree tested lately
 
-// Removes all but the KEEP newest drawings (a key of a tree that has changed since is never asked for again).
+// Removes all but the KEEP drawings used last (a key of a tree that has changed since is never asked for again).
 function prune() {
   const kept = fs
     .readdirSync(KEPT_DIR, { withFileTypes: true })
@@ -119,6 +119,8 @@ export async function drawnOnce({ key, dir, draw }) {
       fs.rmSync(lock, { force: true });
     }
   }
+  const now = new Date();
+  fs.utimesSync(kept, now, now); // used now: pruned last
   fs.cpSync(path.join(kept, 'files'), dir, { recursive: true });
   return JSON.parse(fs.readFileSync(path.join(kept, 'value.json'), 'utf8'));
 }

@@ -170,10 +170,13 @@ for (const lang of ['es', 'en']) {
     test(`lang=${lang}${withResearch ? ', research entry' : ''}: every label and tooltip of the panel is in that language`, async () => {
       const want = expectedText(lang);
       const other = expectedText(lang === 'es' ? 'en' : 'es');
-      for (const pagePath of PAGES) {
-        // A small canvas: what is read here is the panel, which does not depend on it.
-        const opened = await openPage(withResearch ? research : lab, pagePath, { ui: 1, lang, size: '128x128' });
-        try {
+      // A small canvas: what is read here is the panel, which does not depend on it. One tab,
+      // each page loaded in it in turn.
+      const params = { ui: 1, lang, size: '128x128' };
+      const opened = await openPage(withResearch ? research : lab, PAGES[0], params);
+      try {
+        for (const pagePath of PAGES) {
+          if (pagePath !== PAGES[0]) await opened.goto(pagePath, params);
           const controls = await opened.page.evaluate(() =>
             [...document.querySelectorAll('.lil-gui .lil-controller')].map((c) => ({
               key: c.dataset.key,
@@ -201,9 +204,9 @@ for (const lang of ['es', 'en']) {
             list.filter((t) => t.checkVisibility()).map((t) => t.querySelector('summary')?.innerText),
           );
           assert.deepEqual(tasks, [lang === 'es' ? 'Qué hacer' : 'What to do']);
-        } finally {
-          await opened.close();
         }
+      } finally {
+        await opened.close();
       }
     });
   }

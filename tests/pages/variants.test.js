@@ -21,7 +21,12 @@ let lab;
 before(async () => {
   lab = await startLab({ imports: RESEARCH_ENTRY });
 });
-after(async () => lab?.close());
+// One tab per lesson page for the snapshots below, each address loaded afresh in it.
+const tabs = new Map(); // page -> openPage's result
+after(async () => {
+  for (const tab of tabs.values()) await tab.close();
+  await lab?.close();
+});
 
 /** Per-pixel max |a - b| over r, g, b: { max, differing (pixels), pixels }. */
 function difference(a, b) {
@@ -43,8 +48,10 @@ const shots = new Map();
 async function shot(page, params = {}) {
   const key = `${page}?${new URLSearchParams(params)}`;
   if (!shots.has(key)) {
-    const opened = await openPage(lab, page, params);
+    let opened = tabs.get(page);
     try {
+      if (opened) await opened.goto(page, params);
+      else tabs.set(page, (opened = await openPage(lab, page, params)));
       const lesson = await opened.page.evaluate(() => ({
         untouched: window.lab.material.fragmentShader === document.getElementById('fragmentShader').textContent,
         shown: window.lab.mesh.material === window.lab.material,
@@ -52,8 +59,11 @@ async function shot(page, params = {}) {
       }));
       assert.ok(lesson.untouched, `${key}: the lesson's shader text was changed`);
       shots.set(key, { png: await screenshot(opened.page), ...lesson });
-    } finally {
-      await opened.close();
+    } catch (err) {
+      // A tab left in an unknown state must not load the next address.
+      tabs.delete(page);
+      await opened?.close();
+      throw err;
     }
   }
   return shots.get(key);
