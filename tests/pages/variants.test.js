@@ -21,12 +21,7 @@ let lab;
 before(async () => {
   lab = await startLab({ imports: RESEARCH_ENTRY });
 });
-// One tab per lesson page for the snapshots below, each address loaded afresh in it.
-const tabs = new Map(); // page -> openPage's result
-after(async () => {
-  for (const tab of tabs.values()) await tab.close();
-  await lab?.close();
-});
+after(async () => lab?.close());
 
 /** Per-pixel max |a - b| over r, g, b: { max, differing (pixels), pixels }. */
 function difference(a, b) {
@@ -48,10 +43,8 @@ const shots = new Map();
 async function shot(page, params = {}) {
   const key = `${page}?${new URLSearchParams(params)}`;
   if (!shots.has(key)) {
-    let opened = tabs.get(page);
+    const opened = await openPage(lab, page, params);
     try {
-      if (opened) await opened.goto(page, params);
-      else tabs.set(page, (opened = await openPage(lab, page, params)));
       const lesson = await opened.page.evaluate(() => ({
         untouched: window.lab.material.fragmentShader === document.getElementById('fragmentShader').textContent,
         shown: window.lab.mesh.material === window.lab.material,
@@ -59,11 +52,8 @@ async function shot(page, params = {}) {
       }));
       assert.ok(lesson.untouched, `${key}: the lesson's shader text was changed`);
       shots.set(key, { png: await screenshot(opened.page), ...lesson });
-    } catch (err) {
-      // A tab left in an unknown state must not load the next address.
-      tabs.delete(page);
-      await opened?.close();
-      throw err;
+    } finally {
+      await opened.close();
     }
   }
   return shots.get(key);
