@@ -32,7 +32,7 @@ export async function openSession({
   out,
   work,
   diagnose,
-  drawings = null,
+  drawings,
 }) {
   const server = await startGradeServer({ root });
   const workers = createWorkers({ jobs, server, size: scenes.size, timeoutMs, launch });
