@@ -5,7 +5,7 @@ import { LESSONS, lessonKey } from '../lesson/pages.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from '../lesson/readme.js';
 import { describeChanges } from '../lesson/line-diff.js';
-import { BLOCK } from '../lesson/metric.js';
+import { BLOCK, LESSON_BLOCKS } from '../lesson/metric.js';
 import { openFrame } from './check.js';
 import { selfCheck } from './self-check.js';
 import { selfCheckStrings, studentLanguage, percent } from './strings.js';
@@ -104,7 +104,7 @@ export function startHandin(doc = document) {
     if (!renderer) return;
     const limit = percent(limits.maxOffShare ?? 0, lang);
     $('#renderer').replaceChildren(
-      el('p', { className: 'renderer', textContent: t.renderer(renderer, Boolean(limits.across), limit, BLOCK) }),
+      el('p', { className: 'renderer', textContent: t.renderer(renderer, Boolean(limits.across), limit, BLOCK, LESSON_BLOCKS) }),
     );
   }
 

@@ -8,7 +8,7 @@ import { lessonKey } from '../lesson/pages.js';
 import { compareFor, diffImage, limitsFor } from '../lesson/metric.js';
 import { lessonUrl, sceneParams } from '../lesson/url.js';
 import { sceneNote } from '../lesson/scene-note.js';
-import { cellDiffs, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
+import { checkedScene, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
 import { imagePixels, pixelsUrl } from './check.js';
 import { selfCheckStrings } from './strings.js';
 
@@ -41,9 +41,9 @@ export async function selfCheck({ page, box, frame, state, lang, kitRoot, here }
       // rule; any other (the student's GPU, another browser, no multisampling) to the
       // comparison across renderers (compareFor picks it).
       renderer = result.renderer ?? compiled.renderer ?? renderer;
-      limits = limitsFor(state.madeBy?.renderer, renderer, { antialias: result.antialias ?? compiled.antialias });
+      limits = limitsFor(state.madeBy?.renderer, renderer, { antialias: result.antialias ?? compiled.antialias, lesson: lessonKey(page) });
       const cmp = compareFor(reference, mine, limits);
-      checked.push({ name: scene.name, pass: cmp.pass, cells: cmp.pass ? null : cellDiffs(reference, mine) });
+      checked.push(checkedScene(scene.name, cmp.pass, reference, mine));
       const diff = !cmp.pass && cmp.diffs ? pixelsUrl(diffImage(reference, cmp.diffs)) : null;
       shown.push({
         scene,
@@ -58,7 +58,7 @@ export async function selfCheck({ page, box, frame, state, lang, kitRoot, here }
       shown.push({ scene, pass: false, refUrl, png: null, diff: null, verdict: t.noImage(err.message) });
     }
   }
-  // Which known mistake a failing page looks like, under the same limits as its scenes.
+  // Which known mistakes a failing page looks like, judged as its scenes were (limits).
   const entries = decodeSignatures(state.mistakes?.pages?.[lessonKey(page)]);
   const found = entries.length ? lookalikes({ entries, results: checked, limits }) : null;
   const inspect = found?.find((m) => m.inspect)?.inspect ?? null;
@@ -90,7 +90,7 @@ export async function selfCheck({ page, box, frame, state, lang, kitRoot, here }
   }
   const lines = lookalikeLines(found).map((line) => line[lang] ?? line.en);
   if (lines.length) box.append(el('ul', { className: 'lookalike' }, ...lines.map((text) => el('li', { textContent: text }))));
-  const names = (found ?? []).map((m) => t.quote(m.name)).join(t.or);
+  const names = (found ?? []).map((m) => [m, ...m.alike].map((a) => t.quote(a.name)).join(t.or)).join(t.and);
   const line = failing.length
     ? `${t.fails(failing.length, shown.length, failing.map((s) => s.scene.name).join(', '))}${names ? ` — ${t.looksLike(names)}` : ''}`
     : t.allPass(shown.length);

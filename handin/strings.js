@@ -21,9 +21,14 @@ const STRINGS = {
     looksLike: (names) => `parece ${names}`,
     quote: (n) => `«${n.es}»`,
     or: ' o ',
-    renderer: (name, across, limit, block) =>
+    and: ' y ',
+    renderer: (name, across, limit, block, others = {}) =>
       across
-        ? `Comparado con tu navegador: ${name}, otro renderizador que el de las referencias, así que cada escena se compara entre renderizadores con el límite calibrado (${limit} de bloques ${block}×${block}).`
+        ? `Comparado con tu navegador: ${name}, otro renderizador que el de las referencias, así que cada escena se compara entre renderizadores con el límite calibrado (${limit} de bloques ${block}×${block}${Object.entries(
+            others,
+          )
+            .map(([lesson, b]) => `; ${b}×${b} en ${lesson}.html`)
+            .join('')}).`
         : `Comparado con tu navegador: ${name}, el mismo renderizador que las referencias, con el límite del corrector.`,
     matches: (share, lang) => `✓ coincide (${pct(share, lang)})`,
     differs: (share, lang) => `✗ difiere: ${pct(share, lang, 1)} de píxeles`,
@@ -49,9 +54,14 @@ const STRINGS = {
     looksLike: (names) => `looks like ${names}`,
     quote: (n) => `“${n.en}”`,
     or: ' or ',
-    renderer: (name, across, limit, block) =>
+    and: ' and ',
+    renderer: (name, across, limit, block, others = {}) =>
       across
-        ? `Compared on your browser: ${name}, a renderer other than the references', so each scene is compared across renderers with the calibrated limit (${limit} of ${block}×${block} blocks).`
+        ? `Compared on your browser: ${name}, a renderer other than the references', so each scene is compared across renderers with the calibrated limit (${limit} of ${block}×${block} blocks${Object.entries(
+            others,
+          )
+            .map(([lesson, b]) => `; ${b}×${b} on ${lesson}.html`)
+            .join('')}).`
         : `Compared on your browser: ${name}, the references' renderer, with the grader's limit.`,
     matches: (share, lang) => `✓ matches (${pct(share, lang)})`,
     differs: (share, lang) => `✗ differs: ${pct(share, lang, 1)} of pixels`,

@@ -31,7 +31,7 @@ export const MAX_MEAN_DIFF = 0.5;
 // keeps the shading a wrong formula changes. Its limits were calibrated with npm run calibrate
 // on SwiftShader, llvmpipe and softpipe, each with and without multisampling (the grader's
 // README, "Calibration across renderers").
-export const ACROSS_RENDERERS = { pixelThreshold: 16, maxOffShare: 0.0013, maxMeanDiff: 2.0, across: true };
+export const ACROSS_RENDERERS = { pixelThreshold: 16, maxOffShare: 0.0013, maxMeanDiff: 2.0, across: true, block: 4 };
 // The per-pixel rule's limits across renderers, which the page tests use for the Firefox
 // scenes at 512x512; the self-check uses ACROSS_RENDERERS.
 export const OTHER_RENDERER_LIMITS = { maxOffShare: 0.015, maxMeanDiff: 1.0 };
@@ -40,15 +40,29 @@ export const CLEAR_RGB = [0x70, 0x70, 0x80];
 /** Pixels on each side of the outline that compareAcrossRenderers skips. */
 export const OUTLINE_RADIUS = 2;
 /** Side of the box filter of compareAcrossRenderers, in pixels. */
-export const BLOCK = 4;
+export const BLOCK = ACROSS_RENDERERS.block;
+// A bump-mapped highlight sparkles at the scale of a pixel: glints whose place and brightness
+// follow the level of detail the normal map and the texture are read at, which renderers choose
+// differently (OpenGL ES 3.0, section 3.8.10, leaves it approximate; a GPU may take the nearest mip
+// level rather than blend two, as Mesa llvmpipe does with LP_PERF=no_mip_linear). A block of 4×4
+// pixels holds one or two glints, so one that moved changes its mean by more than the threshold;
+// normalMapping's scenes are compared over 8×8 blocks, where it averages out, and its mistakes,
+// which move or recolour whole regions, still fail by far (the grader's README, "Calibration
+// across renderers").
+export const LESSON_BLOCKS = { normalMapping: 8 };
+
+/** The limits of compareAcrossRenderers for a scene of `lesson` ('phong', ...). */
+export function acrossRenderers(lesson) {
+  return LESSON_BLOCKS[lesson] ? { ...ACROSS_RENDERERS, block: LESSON_BLOCKS[lesson] } : ACROSS_RENDERERS;
+}
 
 /**
- * The limits for a render by `renderer` against references made by `referenceRenderer` (WebGL
- * RENDERER strings): the grader's ({}) on the references' renderer with multisampling as they
- * were drawn, ACROSS_RENDERERS (for compareAcrossRenderers) otherwise.
+ * The limits for a render of a scene of `lesson` by `renderer` against references made by
+ * `referenceRenderer` (WebGL RENDERER strings): the grader's ({}) on the references' renderer with
+ * multisampling as they were drawn, acrossRenderers(lesson) (for compareAcrossRenderers) otherwise.
  */
-export function limitsFor(referenceRenderer, renderer, { antialias = true } = {}) {
-  return referenceRenderer && renderer === referenceRenderer && antialias ? {} : ACROSS_RENDERERS;
+export function limitsFor(referenceRenderer, renderer, { antialias = true, lesson } = {}) {
+  return referenceRenderer && renderer === referenceRenderer && antialias ? {} : acrossRenderers(lesson);
 }
 
 /** compareImages, or compareAcrossRenderers when `limits` say `across` (limitsFor). */
@@ -158,16 +172,24 @@ function outline({ width, height, data }, out) {
   }
 }
 
-// The BLOCK×BLOCK box filter of an image: RGBA floats, one pixel a block.
-function boxFilter({ width, height, data }) {
-  const w = Math.floor(width / BLOCK);
-  const h = Math.floor(height / BLOCK);
+/** 1 per pixel of the outline band of either image (what compareAcrossRenderers skips), else 0. */
+export function outlineBand(reference, actual) {
+  const skip = new Uint8Array(reference.width * reference.height);
+  outline(reference, skip);
+  outline(actual, skip);
+  return skip;
+}
+
+// The block×block box filter of an image: RGBA floats, one pixel a block.
+function boxFilter({ width, height, data }, block) {
+  const w = Math.floor(width / block);
+  const h = Math.floor(height / block);
   const out = new Float32Array(w * h * 4);
-  for (let y = 0; y < h * BLOCK; y++) {
-    for (let x = 0; x < w * BLOCK; x++) {
+  for (let y = 0; y < h * block; y++) {
+    for (let x = 0; x < w * block; x++) {
       const i = (y * width + x) * 4;
-      const o = (Math.floor(y / BLOCK) * w + Math.floor(x / BLOCK)) * 4;
-      for (let c = 0; c < 3; c++) out[o + c] += data[i + c] / (BLOCK * BLOCK);
+      const o = (Math.floor(y / block) * w + Math.floor(x / block)) * 4;
+      for (let c = 0; c < 3; c++) out[o + c] += data[i + c] / (block * block);
     }
   }
   return out;
@@ -175,7 +197,7 @@ function boxFilter({ width, height, data }) {
 
 /**
  * The self-check's comparison with another renderer's references (see ACROSS_RENDERERS): the
- * outline band skipped, both images box-filtered over BLOCK×BLOCK pixels, then the 3×3
+ * outline band skipped, both images box-filtered over blocks of `limits.block` pixels a side, then the 3×3
  * best-match difference of compareImages on the blocks. Returns compareImages' fields; offShare
  * and meanDiff are over the blocks, `diffs` per pixel (a block's difference on its pixels, 0 on
  * the outline) for diffImage.
@@ -183,18 +205,16 @@ function boxFilter({ width, height, data }) {
 export function compareAcrossRenderers(reference, actual, limits = ACROSS_RENDERERS) {
   const { width, height } = reference;
   if (actual.width !== width || actual.height !== height) return compareImages(reference, actual, limits);
-  const { pixelThreshold, maxOffShare, maxMeanDiff } = { ...ACROSS_RENDERERS, ...limits };
-  const skip = new Uint8Array(width * height);
-  outline(reference, skip);
-  outline(actual, skip);
-  const w = Math.floor(width / BLOCK);
-  const h = Math.floor(height / BLOCK);
+  const { pixelThreshold, maxOffShare, maxMeanDiff, block } = { ...ACROSS_RENDERERS, ...limits };
+  const skip = outlineBand(reference, actual);
+  const w = Math.floor(width / block);
+  const h = Math.floor(height / block);
   const skipBlock = new Uint8Array(w * h);
-  for (let y = 0; y < h * BLOCK; y++)
-    for (let x = 0; x < w * BLOCK; x++) if (skip[y * width + x]) skipBlock[Math.floor(y / BLOCK) * w + Math.floor(x / BLOCK)] = 1;
+  for (let y = 0; y < h * block; y++)
+    for (let x = 0; x < w * block; x++) if (skip[y * width + x]) skipBlock[Math.floor(y / block) * w + Math.floor(x / block)] = 1;
   const blockDiffs = new Float32Array(w * h);
-  const a = boxFilter(reference);
-  const b = boxFilter(actual);
+  const a = boxFilter(reference, block);
+  const b = boxFilter(actual, block);
   nearestDiffs(a, b, w, h, blockDiffs);
   nearestDiffs(b, a, w, h, blockDiffs);
   let off = 0;
@@ -210,7 +230,7 @@ export function compareAcrossRenderers(reference, actual, limits = ACROSS_RENDER
   const diffs = new Uint8Array(width * height);
   for (let y = 0; y < height; y++)
     for (let x = 0; x < width; x++) {
-      const q = Math.min(h - 1, Math.floor(y / BLOCK)) * w + Math.min(w - 1, Math.floor(x / BLOCK));
+      const q = Math.min(h - 1, Math.floor(y / block)) * w + Math.min(w - 1, Math.floor(x / block));
       diffs[y * width + x] = skip[y * width + x] ? 0 : Math.round(blockDiffs[q]);
     }
   const offShare = off / (w * h);
@@ -218,6 +238,6 @@ export function compareAcrossRenderers(reference, actual, limits = ACROSS_RENDER
   const pass = offShare <= maxOffShare && meanDiff <= maxMeanDiff;
   const reason = pass
     ? ''
-    : `${(100 * offShare).toFixed(2)}% of ${BLOCK}x${BLOCK} blocks off by more than ${pixelThreshold}, mean difference ${meanDiff.toFixed(2)}`;
+    : `${(100 * offShare).toFixed(2)}% of ${block}x${block} blocks off by more than ${pixelThreshold}, mean difference ${meanDiff.toFixed(2)}`;
   return { pass, sizeMismatch: false, offShare, meanDiff, maxDiff, diffs, reason };
 }

@@ -1,41 +1,77 @@
 // The signature of a known mistake (the course's catalogue, drawn on the public scenes by the kit
-// builder): which scenes it fails and how — per scene its share of pixels off and mean difference
-// against the reference (the grading metric's), and its difference from the reference averaged over a
-// coarse grid of cells. The hand-in page compares a failing page's own differences with these, so
-// the kit can say which mistake a page looks like while holding neither the mistakes' code nor
-// their images (the images would triple the kit's size).
-import { MAX_OFF_SHARE, MAX_MEAN_DIFF } from './metric.js';
+// builder): which scenes it fails and how, in both comparisons' terms — per scene its share of
+// pixels off and mean difference against the reference under the grading metric, the same under
+// the comparison across renderers (blocks, the outline band skipped), and its difference from the
+// reference averaged over a coarse grid of cells, the outline band left out as that comparison
+// leaves it out. The hand-in page compares a failing page's own differences with these, so the kit
+// can say which mistakes a page looks like while holding neither the mistakes' code nor their
+// images (the images would triple the kit's size).
+import { MAX_OFF_SHARE, MAX_MEAN_DIFF, ACROSS_RENDERERS, compareImages, compareAcrossRenderers, outlineBand } from './metric.js';
 
 /** Pixels on a side of one cell of the grid. */
 export const CELL = 16;
 
 /**
- * Largest distance (signatureDistance) at which a page is said to look like a mistake: above a
- * mistake's distance to its own signature in the references' renderer and in another, below the
- * distance of two different mistakes failing the same scenes; two subtle mirror mistakes that
- * another renderer's texture filtering drowns stay out of reach there (measured on the
- * catalogue: the grader's README, "The self-check names it too").
+ * Largest distance (squared difference between a page's cells and the set's, over the set's own
+ * squared size) at which a page is said to have a set of mistakes: above a mistake's distance to
+ * its own signature in the references' renderer and in another, below the distance of two
+ * different mistakes failing the same scenes (measured on the catalogue: the grader's README,
+ * "The self-check names it too").
  */
-export const MAX_DISTANCE = 0.25;
+export const MAX_DISTANCE = 0.4;
+/** A set grows by one more mistake only when that takes what it leaves unexplained down to this share or less. */
+export const IMPROVE = 0.9;
+/** ...and only while what it leaves is above this share of the page's own difference (another renderer's noise is below). */
+export const EXPLAINED = 0.02;
+/** At most this many mistakes named together, as the grader does. */
+export const MAX_SET = 4;
+/** Two mistakes draw the same on a page's failing scenes when their cells are this close (relative): they are named as one or the other. */
+export const SAME = 0.001;
 
 const GRADER_LIMITS = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF };
 
-/** Mean of (image - reference) per cell and channel, cells row by row: Float32Array. */
+/**
+ * Mean of (image - reference) per cell and channel over the pixels outside the outline band of
+ * either image (outlineBand), cells row by row: Float32Array (0 for a cell of outline only).
+ */
 export function cellDiffs(reference, image) {
   const { width, height } = reference;
+  const skip = outlineBand(reference, image);
   const cols = Math.ceil(width / CELL);
   const rows = Math.ceil(height / CELL);
   const sums = new Float32Array(cols * rows * 3);
   const counts = new Float32Array(cols * rows);
   for (let y = 0; y < height; y++) {
     for (let x = 0; x < width; x++) {
+      if (skip[y * width + x]) continue;
       const cell = Math.floor(y / CELL) * cols + Math.floor(x / CELL);
       const p = (y * width + x) * 4;
       for (let c = 0; c < 3; c++) sums[cell * 3 + c] += image.data[p + c] - reference.data[p + c];
       counts[cell]++;
     }
   }
-  return sums.map((sum, i) => sum / counts[Math.floor(i / 3)]);
+  return sums.map((sum, i) => (counts[Math.floor(i / 3)] ? sum / counts[Math.floor(i / 3)] : 0));
+}
+
+/**
+ * Mean of (image - reference) in alpha over the pixels outside the outline band: what tells a page
+ * that writes alpha 0 (read back black) from one that is merely black.
+ */
+export function alphaDiff(reference, image) {
+  const skip = outlineBand(reference, image);
+  let sum = 0;
+  let count = 0;
+  for (let p = 0; p < skip.length; p++) {
+    if (skip[p]) continue;
+    sum += image.data[p * 4 + 3] - reference.data[p * 4 + 3];
+    count++;
+  }
+  return count ? sum / count : 0;
+}
+
+/** One scene of a page as lookalikes() reads it: { name, pass, cells, alpha } (no cells when it passes). */
+export function checkedScene(name, pass, reference, image) {
+  return pass ? { name, pass, cells: null } : { name, pass, cells: cellDiffs(reference, image), alpha: alphaDiff(reference, image) };
 }
 
 // A cell's mean (-255 to 255) in a signed byte: 8 × its signed square root, so the small
@@ -57,6 +93,25 @@ export function decodeCells(text) {
     const q = (ch.charCodeAt(0) << 24) >> 24;
     return Math.sign(q) * (q / SCALE) ** 2;
   });
+}
+
+const round = (x) => Number(x.toPrecision(4));
+
+/**
+ * One scene of a mistake's signature, its render `image` against the `reference`: { offShare,
+ * meanDiff (the grading metric's), across: { offShare, meanDiff } (compareAcrossRenderers' under
+ * `acrossLimits`, its lesson's: acrossRenderers), alpha (alphaDiff), cells (encodeCells of cellDiffs) }.
+ */
+export function signatureOf(reference, image, acrossLimits = ACROSS_RENDERERS) {
+  const { offShare, meanDiff } = compareImages(reference, image);
+  const across = compareAcrossRenderers(reference, image, acrossLimits);
+  return {
+    offShare: round(offShare),
+    meanDiff: round(meanDiff),
+    across: { offShare: round(across.offShare), meanDiff: round(across.meanDiff) },
+    alpha: round(alphaDiff(reference, image)),
+    cells: encodeCells(cellDiffs(reference, image)),
+  };
 }
 
 /** How far a page's cells are from a mistake's, relative to the mistake's own: 0 the same. */
@@ -82,31 +137,87 @@ export function decodeSignatures(entries = []) {
   }));
 }
 
+// Alpha weighs in a scene's vector as a grid of cells of that difference would.
+const ALPHA_WEIGHT = 16;
+// The cells of `scenes` one after the other, each scene's alpha after its cells; squared
+// length; squared distance of a - b - c.
+const joined = (sceneOf, names) => {
+  const parts = names.map((n) => {
+    const s = sceneOf(n);
+    const out = new Float32Array(s.cells.length + 1);
+    out.set(s.cells);
+    out[s.cells.length] = ALPHA_WEIGHT * (s.alpha ?? 0);
+    return out;
+  });
+  const out = new Float32Array(parts.reduce((n, p) => n + p.length, 0));
+  parts.reduce((at, p) => (out.set(p, at), at + p.length), 0);
+  return out;
+};
+const norm2 = (a) => a.reduce((s, v) => s + v * v, 0);
+function rest2(target, predicted, add) {
+  let s = 0;
+  for (let i = 0; i < target.length; i++) s += (target[i] - predicted[i] - (add ? add[i] : 0)) ** 2;
+  return s;
+}
+
 /**
- * The mistakes a failing page looks like. `entries`: decodeSignatures() of the page's;
- * `results`: the page's scenes, [{ name, pass, cells }] (cells: cellDiffs of the page's render,
- * for the failing ones); `limits` those the page's scenes were judged by (limitsFor;
- * the grader's where missing). A mistake is a candidate when every scene the page fails shows it
- * at all (it fails there under the grader's limits) and every scene it fails under `limits` the
- * page fails too. Returns the candidates within MAX_DISTANCE on the failing scenes, closest first
- * (each with its `distance`), or null when the page fails nothing or a failing scene has no render.
+ * The mistakes a failing page has, judged as the comparison that failed it judges. `entries`:
+ * decodeSignatures() of the page's; `results`: the page's scenes, [{ name, pass, cells, alpha }]
+ * (cellDiffs and alphaDiff of the page's render, for the failing ones); `limits` those the page's scenes were
+ * judged by (limitsFor; the grader's where missing), whose figures of the signatures are read
+ * (`across` ones for the comparison across renderers).
+ *
+ * An entry may be one of the page's mistakes when it shows (fails under the grader's limits) on a
+ * scene the page fails and fails, under `limits`, no scene the page passes. The set grows as the
+ * grader's does, explaining away: the entry whose cells, added to the set's, come closest to the
+ * page's, while that leaves at most IMPROVE of what was left and more than EXPLAINED of the page's
+ * difference was left, up to MAX_SET. It is named when every failing scene shows one of its
+ * members and its cells lie within MAX_DISTANCE of the page's. Returns the set's members
+ * [{ ...entry, distance, alike: [entries that draw the same there] }], [] when no set explains the
+ * page, or null when the page fails nothing or a failing scene has no render.
  */
 export function lookalikes({ entries, results, limits = {} }) {
-  const strict = GRADER_LIMITS;
   limits = { ...GRADER_LIMITS, ...limits };
   const failing = results.filter((r) => !r.pass);
   if (!failing.length || failing.some((r) => !r.cells)) return null;
   const failed = new Set(failing.map((r) => r.name));
-  const found = [];
-  for (const entry of entries) {
-    const scenes = Object.entries(entry.scenes);
-    if (![...failed].every((name) => entry.scenes[name] && failsUnder(entry.scenes[name], strict))) continue;
-    if (scenes.some(([name, s]) => failsUnder(s, limits) && !failed.has(name))) continue;
-    const theirs = Object.fromEntries(failing.map((r) => [r.name, entry.scenes[r.name].cells]));
-    const distance = signatureDistance(Object.fromEntries(failing.map((r) => [r.name, r.cells])), theirs);
-    if (distance <= MAX_DISTANCE) found.push({ entry, distance });
+  const names = failing.map((r) => r.name);
+  const judged = (s) => (limits.across && s.across ? s.across : s);
+  const shows = (e, name) => e.scenes[name] && failsUnder(e.scenes[name], GRADER_LIMITS);
+  const usable = entries
+    .filter((e) => names.every((n) => e.scenes[n]) && names.some((n) => shows(e, n)))
+    .filter((e) => !Object.entries(e.scenes).some(([name, s]) => !failed.has(name) && failsUnder(judged(s), limits)))
+    .map((e) => ({ entry: e, cells: joined((n) => e.scenes[n], names) }));
+  const target = joined((n) => failing.find((r) => r.name === n), names);
+  const whole = norm2(target);
+  const set = [];
+  let predicted = new Float32Array(target.length);
+  let left = whole;
+  while (set.length < MAX_SET && left > EXPLAINED * whole) {
+    let best = null;
+    for (const u of usable) {
+      if (set.includes(u)) continue;
+      const r = rest2(target, predicted, u.cells);
+      if (!best || r < best.r) best = { u, r };
+    }
+    if (!best || best.r > IMPROVE * left) break;
+    set.push(best.u);
+    predicted = predicted.map((v, i) => v + best.u.cells[i]);
+    left = best.r;
   }
-  return found.sort((a, b) => a.distance - b.distance).map((f) => ({ ...f.entry, distance: f.distance }));
+  if (!set.length || !names.every((n) => set.some((u) => shows(u.entry, n)))) return [];
+  const distance = left / norm2(predicted);
+  if (distance > MAX_DISTANCE) return [];
+  return set.map((u) => ({
+    ...u.entry,
+    distance,
+    alike: usable.filter((o) => o !== u && !set.includes(o) && rest2(u.cells, o.cells) <= SAME * norm2(u.cells)).map((o) => o.entry),
+  }));
+}
+
+/** The ids lookalikes() named, each with its look-alikes: [[id, ...alike ids]]. */
+export function namedIds(found) {
+  return (found ?? []).map((m) => [m.id, ...m.alike.map((a) => a.id)]);
 }
 
 /** What the hand-in page says of lookalikes(): [{ es, en }] lines, or [] when it says nothing. */
@@ -114,12 +225,13 @@ export function lookalikeLines(found) {
   if (!found) return [];
   if (!found.length)
     return [{ es: 'No se parece a ningún error conocido del catálogo.', en: 'It looks like no known mistake of the catalogue.' }];
-  const names = (quote, or) => found.map((m) => quote(m.name)).join(or);
+  const names = (quote, or, and) => found.map((m) => [m, ...m.alike].map((a) => quote(a.name)).join(or)).join(and);
+  const many = found.length > 1;
   return [
     {
-      es: `Parece un error conocido: ${names((n) => `«${n.es}»`, ' o ')}.`,
-      en: `Looks like a known mistake: ${names((n) => `“${n.en}”`, ' or ')}.`,
+      es: `${many ? 'Parecen errores conocidos' : 'Parece un error conocido'}: ${names((n) => `«${n.es}»`, ' o ', ' y ')}.`,
+      en: `Looks like ${many ? 'known mistakes' : 'a known mistake'}: ${names((n) => `“${n.en}”`, ' or ', ' and ')}.`,
     },
-    ...found.map((m) => ({ es: m.what.es, en: m.what.en })),
+    ...found.flatMap((m) => [m, ...m.alike]).map((m) => ({ es: m.what.es, en: m.what.en })),
   ];
 }

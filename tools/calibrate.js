@@ -1,18 +1,22 @@
 #!/usr/bin/env node
-// npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE]: draws the solution, its
-// correct rewrites and its wrong variants on the scenes in each engine, compares them with the
-// Chromium references the self-check uses, and prints per engine the largest off-share of a
-// correct page, the smallest of a wrong one and the limit's margin (calibrate).
+// npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE] [--combos N]: draws the
+// solution, its correct rewrites, every known mistake and sampled sets of two and three on the
+// scenes in each setup, compares them with the Chromium references the self-check uses, and
+// prints per setup the largest off-share of a correct page, the smallest of a wrong one and the
+// limits' margins (calibrate), then what the self-check names each mistake and set.
 // --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS).
-// Exit codes: 0 the limits separate them in every engine, 1 they do not (or a browser failed),
-// 2 bad arguments.
+// Exit codes: 0 the limits separate them and every entry is named as itself in every setup,
+// 1 they do not (or a browser failed), 2 bad arguments.
 import { parseArgs } from 'node:util';
 import { engines as available } from '../infra/engines.js';
 import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../course/grade/calibration.js';
+import { namingSummary, namingTable } from '../course/grade/calibration-naming.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
+import { DRAWN } from '../course/mistakes/catalogue.js';
+import { sampleCombinations } from '../research/bench/diagnosis.js';
 
 const USAGE =
-  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE]';
+  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE] [--combos N (sets of 2-3 per page, default 6)]';
 let values;
 try {
   ({ values } = parseArgs({
@@ -20,9 +24,11 @@ try {
       engines: { type: 'string' },
       setups: { type: 'string' },
       scenes: { type: 'string', default: DEFAULT_SCENES },
+      combos: { type: 'string', default: '6' },
       help: { type: 'boolean', short: 'h' },
     },
   }));
+  if (!/^\d+$/.test(values.combos)) throw new Error(`--combos ${values.combos} is not a count`);
 } catch (err) {
   console.error(`calibrate: ${err.message}\n${USAGE}`);
   process.exit(2);
@@ -39,10 +45,22 @@ try {
       : values.setups
         ? setupsFor(values.setups.split(','))
         : undefined;
-  const { size, versions, rows } = await calibrate({
+  // Pairs and triples, seeded, per page (sampleCombinations draws two to four; the fours are left out).
+  const pages = [...new Set(DRAWN.map((m) => m.page))];
+  const combos = pages.flatMap((page) =>
+    sampleCombinations(
+      DRAWN.filter((m) => m.page === page),
+      3 * Number(values.combos),
+    )
+      .filter((set) => set.length <= 3)
+      .slice(0, Number(values.combos)),
+  );
+  const { size, versions, rows, naming } = await calibrate({
     engines,
     setups: wanted,
     sceneFile: values.scenes,
+    naming: 'all',
+    combos,
     onEngine: (e) => console.error(`${e}: drawn`),
   });
   console.log(
@@ -51,7 +69,10 @@ try {
       .join(', ')}\n`,
   );
   console.log(calibrationTable(rows));
-  process.exit(calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length) ? 0 : 1);
+  console.log(`\nWhat the self-check names:\n\n${namingTable(naming)}`);
+  const separated = calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length);
+  const named = namingSummary(naming).every((s) => s.singles.right + s.singles.passes === s.singleTotal && !s.sets.wrong);
+  process.exit(separated && named ? 0 : 1);
 } catch (err) {
   console.error(`calibrate: ${err.message}`);
   process.exit(1);

@@ -30,12 +30,12 @@ try {
   const started = Date.now();
   // Loaded once the arguments are good: the reference renderer brings in puppeteer-core (a third of a
   // second), which a usage message does not need.
-  const { renderReferenceSet } = await import('../course/grade/references.js');
+  const { renderSelfCheckFiles } = await import('../course/kit/self-check.js');
   // The self-check images need Chromium; --no-references builds a kit whose hand-in page then
   // says the references are missing (for machines without a browser).
   const renderReferences = values['no-references']
     ? null
-    : (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir });
+    : (dir) => renderSelfCheckFiles({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir });
   const { dir, zip, files } = await buildKit({ root: REPO_ROOT, out: path.resolve(values.out), renderReferences });
   console.log(
     `kit: ${files} files in ${path.relative(process.cwd(), dir) || dir} and ${path.relative(process.cwd(), zip) || zip} (${((Date.now() - started) / 1000).toFixed(1)} s)`,

@@ -14,14 +14,20 @@ import { compiles } from '../../lesson/capture.js';
 import { parseSize } from '../../lesson/url.js';
 import { decodePng } from '../../infra/png.js';
 import { compareFor, limitsFor, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
+import { checkedScene } from '../../lesson/signature.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { CORRECT_REWRITES } from '../mistakes/rewrites.js';
 import { applyEdits } from '../mistakes/edits.js';
-import { MISTAKES, withMistakes } from '../mistakes/catalogue.js';
+import { DRAWN, MISTAKES, withMistakes } from '../mistakes/catalogue.js';
+import { pageSignatures, nameCandidate } from './calibration-naming.js';
 
-/** The candidates of one lesson page: the solution, then its variants, each with its HTML. */
-export function candidates(page, root = REPO_ROOT) {
+/**
+ * The candidates of one lesson page: the solution, then its variants, each with its HTML. With
+ * `naming` 'all', every entry a diagnosis draws (not only those with scenes meant to catch them) and the
+ * sets of entries `combos` ([[entry, ...]]) made together, each with its `truth` (the entries made).
+ */
+export function candidates(page, root = REPO_ROOT, { naming = false, combos = [] } = {}) {
   const solution = fs.readFileSync(path.join(root, page), 'utf8');
   return [
     { name: 'solution', correct: true, fails: [], html: solution },
@@ -33,20 +39,26 @@ export function candidates(page, root = REPO_ROOT) {
     })),
     // A mistake's `catches` are the scenes meant to catch it in every engine; those with none are
     // subtle ones only the grader's own renderer is asked to show (the catalogue's tests).
-    ...MISTAKES.filter((m) => m.page === page && m.catches.length).map((m) => ({
-      name: m.id,
-      correct: false,
-      fails: m.catches,
-      html: withMistakes(solution, [m]),
-    })),
+    ...(naming === 'all' ? DRAWN : MISTAKES.filter((m) => m.catches.length))
+      .filter((m) => m.page === page)
+      .map((m) => ({ name: m.id, correct: false, fails: m.catches, truth: [m], html: withMistakes(solution, [m]) })),
+    ...combos
+      .filter((set) => set[0].page === page)
+      .map((set) => ({
+        name: set.map((m) => m.id).join('+'),
+        correct: false,
+        fails: [],
+        truth: set,
+        html: withMistakes(solution, set),
+      })),
   ];
 }
 
 /** Draws every candidate on every scene of `page` in an open page; resolves to { renderer, drawn: [{ candidate, scene, image }] }. */
-async function drawAll(opened, page, scenes, root) {
+async function drawAll(opened, page, scenes, root, options) {
   const drawn = [];
   let renderer = null;
-  for (const candidate of candidates(page, root)) {
+  for (const candidate of candidates(page, root, options)) {
     const sources = shaderSources(candidate.html);
     const shaders = { vertex: sources.vertexShader, fragment: sources.fragmentShader, html: candidate.html };
     const compiled = await opened.capture({ shaders, snapshot: false });
@@ -86,12 +98,14 @@ export function setupsFor(names) {
 
 /**
  * calibrate({ setups (SETUPS entries; default: `engines`' own), engines, sceneFile, root, onEngine,
- * imagesDir }) -> { size, versions, renderers, rows }: one row per setup, page, candidate and
- * scene: { engine (the setup's name), page, scene, candidate, correct, meant (a wrong variant's
- * scene meant to catch it), offShare, meanDiff, limits, pass }. References: Chromium's render of
- * the solution with multisampling, as the kit's self-check has them; `limits` and `pass` are the
- * self-check's (limitsFor, compareFor). `imagesDir`: every render is also written there as
- * <setup>/<page>/<scene>/<candidate>.png.
+ * imagesDir, naming, combos }) -> { size, versions, renderers, rows, naming }: one row per setup,
+ * page, candidate and scene: { engine (the setup's name), page, scene, candidate, correct, meant (a
+ * wrong variant's scene meant to catch it), offShare, meanDiff, limits, pass }. References:
+ * Chromium's render of the solution with multisampling, as the kit's self-check has them; `limits`
+ * and `pass` are the self-check's (limitsFor, compareFor). `imagesDir`: every render is also
+ * written there as <setup>/<page>/<scene>/<candidate>.png. `naming` ('all': every entry drawn, and
+ * `combos`; true: those of the table): also what the self-check names each wrong candidate, from the signatures the kit
+ * builder makes of the references' renders, one nameCandidate() row per setup and candidate.
  */
 export async function calibrate({
   engines = ['chromium'],
@@ -100,13 +114,17 @@ export async function calibrate({
   root = REPO_ROOT,
   onEngine = () => {},
   imagesDir = null,
+  naming = false,
+  combos = [],
 } = {}) {
   const scenes = loadScenes([sceneFile]);
   parseSize(scenes.size);
   const reference = SETUPS[0];
   const order = [reference, ...setups.filter((s) => s.name !== reference.name)];
   const references = {};
+  const signatures = {};
   const rows = [];
+  const named = [];
   const versions = {};
   const renderers = {};
   for (const setup of order) {
@@ -119,13 +137,17 @@ export async function calibrate({
         const page = `${key}.html`;
         const opened = await openPage(session, page, params);
         try {
-          const { renderer, drawn } = await drawAll(opened, page, list, root);
+          const { renderer, drawn } = await drawAll(opened, page, list, root, { naming, combos });
           renderers[setup.name] = renderer;
-          const limits = limitsFor(renderers[reference.name], renderer, { antialias: setup.antialias });
+          const limits = limitsFor(renderers[reference.name], renderer, { antialias: setup.antialias, lesson: key });
           const judged = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limits };
+          for (const { candidate, scene, image } of drawn) {
+            if (setup === reference && candidate.name === 'solution') references[`${key}/${scene.name}`] = image;
+          }
+          if (naming && setup === reference) signatures[key] = pageSignatures(page, drawn, references);
+          const checked = new Map(); // candidate -> [{ name, pass, cells }], what the self-check names from
           for (const { candidate, scene, image, png } of drawn) {
             const id = `${key}/${scene.name}`;
-            if (setup === reference && candidate.name === 'solution') references[id] = image;
             if (imagesDir) {
               const dir = path.join(imagesDir, setup.name, key, scene.name);
               fs.mkdirSync(dir, { recursive: true });
@@ -145,7 +167,13 @@ export async function calibrate({
               limits: judged,
               pass: c.pass,
             });
+            if (naming && !candidate.correct) {
+              if (!checked.has(candidate)) checked.set(candidate, []);
+              checked.get(candidate).push(checkedScene(scene.name, c.pass, references[id], image));
+            }
           }
+          for (const [candidate, results] of checked)
+            named.push(nameCandidate({ engine: setup.name, page: key, candidate, results, signatures: signatures[key], limits }));
         } finally {
           await opened.close();
         }
@@ -155,7 +183,7 @@ export async function calibrate({
     }
     onEngine(setup.name);
   }
-  return { size: scenes.size, versions, renderers, rows };
+  return { size: scenes.size, versions, renderers, rows, naming: named, signatures };
 }
 
 const percent = (x) => `${(100 * x).toFixed(3)}%`;

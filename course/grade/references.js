@@ -1,23 +1,13 @@
 // Reference images: each scene rendered from the solution pages at the repository root, by the
-// same render workers as the hand-ins (one warm page per lesson, a
-// scene per lab.reset), so a correct hand-in matches to the byte. The grader renders them at
-// the start of every run; the kit builder renders the public scenes into the kit for the
-// hand-in page's self-check, with the signatures of the known mistakes (per-cell differences, cellDiffs).
+// same render workers as the hand-ins (one warm page per lesson, a scene per lab.reset), so a
+// correct hand-in matches to the byte. The grader renders them at the start of every run; the
+// kit builder renders the public scenes into the kit, for the hand-in page's self-check.
 import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { LESSONS, lessonKey } from '../../lesson/pages.js';
+import { lessonKey } from '../../lesson/pages.js';
 import { decodePng } from '../../infra/png.js';
 import { describeShaderError } from '../../lesson/capture.js';
-import { compareImages } from '../../lesson/metric.js';
-import { cellDiffs, encodeCells, CELL } from '../../lesson/signature.js';
-import { readKitPages } from '../kit/pages.js';
-import { createDiagnosis } from './diagnosis.js';
-import { createWorkers, lessonUrl, runWorkers } from './render.js';
-import { startGradeServer } from './server.js';
-import { loadScenes } from './scenes.js';
-
-const REFERENCE_TIMEOUT_MS = 60_000;
+import { lessonUrl, runWorkers } from './render.js';
 
 // What is wrong with one rendered solution page, or '' when nothing is.
 function problemOf(rendered, scenes) {
@@ -35,36 +25,6 @@ function problemOf(rendered, scenes) {
 
 /** The record beside the references of what drew them: { renderer } (the hand-in page reads it). */
 export const MADE_BY = 'made-by.json';
-
-/** The known mistakes' signatures beside the references (the hand-in page reads them). */
-export const SIGNATURES = 'mistakes.json';
-
-const round = (x) => Number(x.toPrecision(4));
-
-/**
- * The signatures file of the catalogue's drawn entries (the diagnosis's drawn()):
- * { cell, pages: { phong: [{ id, name, what, inspect, scenes: { scene: { offShare, meanDiff, cells } } }] } }.
- * Names and what to check, numbers: never an entry's edits or images.
- */
-export function signatureFile(drawn, references) {
-  const pages = {};
-  for (const { mistake, images } of drawn) {
-    const scenes = {};
-    for (const [name, image] of Object.entries(images)) {
-      const reference = references[mistake.page][name].image;
-      const { offShare, meanDiff } = compareImages(reference, image);
-      scenes[name] = { offShare: round(offShare), meanDiff: round(meanDiff), cells: encodeCells(cellDiffs(reference, image)) };
-    }
-    (pages[lessonKey(mistake.page)] ??= []).push({
-      id: mistake.id,
-      name: mistake.name,
-      what: mistake.what,
-      inspect: mistake.inspect,
-      scenes,
-    });
-  }
-  return { cell: CELL, pages };
-}
 
 /**
  * Renders every scene of `lessons` from the solution pages, mounted as /ref/ on `server`, into
@@ -101,31 +61,4 @@ export async function renderReferences({ workers, server, root, scenes, lessons,
     }
   }
   return references;
-}
-
-/**
- * Renders the scenes of `sceneFiles` from the solution pages of `root` into `dir`, with
- * browsers and a server of their own (the kit builder's self-check images), and the known
- * mistakes' signatures into `dir`'s SIGNATURES file (drawn on the same pages). Returns the scene count.
- */
-export async function renderReferenceSet({ root, sceneFiles, dir, jobs = 2, timeoutMs = REFERENCE_TIMEOUT_MS }) {
-  const scenes = loadScenes(sceneFiles);
-  const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
-  const server = await startGradeServer({ root });
-  const workers = createWorkers({ jobs, server, size: scenes.size, timeoutMs });
-  const work = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-signatures-'));
-  try {
-    const refs = await renderReferences({ workers, server, root, scenes, lessons, dir, keep: true });
-    const { solution, kit } = readKitPages(root);
-    // The mistakes are transforms of the solution page, so they are drawn on it.
-    const solutionUrl = (p) => lessonUrl(`${server.url}/ref`, p, scenes.size);
-    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl: solutionUrl });
-    await diagnosis.render(workers);
-    fs.writeFileSync(path.join(dir, SIGNATURES), `${JSON.stringify(signatureFile(await diagnosis.drawn(), refs))}\n`);
-    return Object.values(refs).reduce((n, page) => n + Object.keys(page).length, 0);
-  } finally {
-    await Promise.all(workers.map((w) => w.close()));
-    await server.close();
-    fs.rmSync(work, { recursive: true, force: true });
-  }
 }

@@ -3,7 +3,8 @@
 // against the Chromium references the self-check ships, and every wrong variant fails each scene
 // meant to catch it, under the limits the self-check applies to that renderer (the metric's
 // limitsFor: the grader's own on the references' renderer, the calibrated cross-renderer ones
-// elsewhere). The table goes to calibration.md in the engines' test output.
+// elsewhere), and the self-check names each wrong variant as itself from the kit's signatures.
+// The tables go to calibration.md in the engines' test output.
 import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -11,6 +12,7 @@ import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
 import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../course/grade/calibration.js';
+import { namingTable } from '../../course/grade/calibration-naming.js';
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without
@@ -26,14 +28,16 @@ const here = setups.map((s) => s.name);
 let result;
 
 before(async () => {
-  result = await calibrate({ setups });
+  // naming: what the self-check names each wrong variant, from the signatures of its references'
+  // renders (among these variants; npm run calibrate names every entry and sets among all of them).
+  result = await calibrate({ setups, naming: true });
   const out = path.join(REPO_ROOT, 'tests/output/engines');
   fs.mkdirSync(out, { recursive: true });
   fs.writeFileSync(
     path.join(out, 'calibration.md'),
     `${Object.entries(result.versions)
       .map(([e, v]) => `${e} ${v} (${result.renderers[e]})`)
-      .join('; ')}\n\n${calibrationTable(result.rows)}\n`,
+      .join('; ')}\n\n${calibrationTable(result.rows)}\n\n${namingTable(result.naming)}\n`,
   );
 });
 
@@ -57,5 +61,12 @@ for (const engine of here) {
       result.rows.some((r) => r.engine === engine && !r.correct && r.meant),
       'no wrong variant was drawn',
     );
+  });
+
+  test(`${engine}: the self-check names every wrong variant as itself`, () => {
+    const named = result.naming.filter((r) => r.engine === engine);
+    assert.ok(named.length > 0, 'nothing was named');
+    const said = (r) => `${r.candidate} → ${r.named?.map((g) => g.join(' or ')).join(' + ') || 'nothing'}`;
+    assert.deepEqual(named.filter((r) => r.verdict !== 'right').map(said), []);
   });
 }

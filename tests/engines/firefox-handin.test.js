@@ -13,7 +13,8 @@ import { engines } from '../../infra/engines.js';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { labContext } from '../../infra/open-page.js';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
-import { renderReferenceSet, MADE_BY } from '../../course/grade/references.js';
+import { MADE_BY } from '../../course/grade/references.js';
+import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
@@ -31,7 +32,7 @@ before(async () => {
   await buildKit({
     root: REPO_ROOT,
     out: tmp,
-    renderReferences: (dir) => renderReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
+    renderReferences: (dir) => renderSelfCheckFiles({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
   });
   const { solution } = readKitPages(REPO_ROOT);
   for (const page of LESSONS) {

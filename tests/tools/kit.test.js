@@ -12,7 +12,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync, strFromU8 } from 'fflate';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
-import { renderReferenceSet, SIGNATURES } from '../../course/grade/references.js';
+import { renderSelfCheckFiles, SIGNATURES } from '../../course/kit/self-check.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
 import { readKitPages } from '../../course/kit/pages.js';
@@ -50,7 +50,7 @@ before(async () => {
   built = await buildKit({
     root: ROOT,
     out: tmp,
-    renderReferences: (dir) => renderReferenceSet({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
+    renderReferences: (dir) => renderSelfCheckFiles({ root: ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
   });
   lab = await startLab({ root: kitDir });
 });

@@ -3,14 +3,15 @@
 // among them the scenes meant to catch it (`catches`), or draws what the catalogue says it cannot
 // be told from (INDISTINCT); every correct rewrite passes them all; the diagnosis (explainPage)
 // names sampled entries and combinations as themselves; and the self-check's signatures
-// (decodeSignatures, as the kit ships them) name each entry's own renders as that entry, closest,
-// and a correct page as nothing. One page per lesson stays open (drawer).
+// (decodeSignatures, as the kit ships them) name each entry's own renders as that entry alone
+// (or the entry it draws the same as, INDISTINCT), and a correct page as nothing. One page per lesson stays open (drawer).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startLab } from '../../infra/browser.js';
 import { compareImages } from '../../lesson/metric.js';
-import { cellDiffs, decodeSignatures, lookalikes } from '../../lesson/signature.js';
-import { signatureFile } from '../../course/grade/references.js';
+import { checkedScene, decodeSignatures, lookalikes, namedIds } from '../../lesson/signature.js';
+import { judgeNaming } from '../../course/grade/calibration-naming.js';
+import { signatureFile } from '../../course/kit/self-check.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, DRAWN, INDISTINCT } from '../../course/mistakes/catalogue.js';
@@ -42,7 +43,7 @@ before(async () => {
       const entry = { compiled: drawn.compiled, images: drawn.images, scenes: {} };
       for (const [name, image] of Object.entries(drawn.images ?? {})) {
         const { pass, offShare } = compareImages(d.references[name], image);
-        entry.scenes[name] = { pass, offShare, cells: pass ? null : cellDiffs(d.references[name], image) };
+        entry.scenes[name] = { offShare, ...checkedScene(name, pass, d.references[name], image) };
       }
       if (c.wrong && drawn.images && !INDISTINCT[c.name]?.unseen) drawnMistakes.push({ mistake: c.mistake, images: drawn.images });
       results.set(c.name, entry);
@@ -139,21 +140,17 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
 }
 
 let signatures = null; // the kit's file, made once
-// Entries that draw the same images as another (bumpiness ignored, and on z too) are named together.
+// Entries that draw the same images as another (bumpiness ignored, and on z too) are named as either.
 for (const c of CANDIDATES) {
   test(`the self-check's signatures name ${c.name} ${c.wrong ? 'as itself' : 'as nothing'}`, () => {
     signatures ??= JSON.parse(JSON.stringify(signatureFile(drawnMistakes, referenceImages)));
     const file = signatures;
     assert.ok(!JSON.stringify(file).includes('edits'), 'no edits in the signatures');
     const entries = decodeSignatures(file.pages[lessonKey(c.page)]);
-    const mine = Object.entries(results.get(c.name).scenes).map(([name, s]) => ({ name, pass: s.pass, cells: s.cells }));
+    const mine = Object.values(results.get(c.name).scenes);
     const found = lookalikes({ entries, results: mine });
     if (!c.wrong || INDISTINCT[c.name]?.unseen) return assert.equal(found, null);
-    const own = found.find((m) => m.id === c.name);
-    assert.ok(own, `named: ${found.map((m) => `${m.id} ${m.distance.toFixed(3)}`).join(', ') || 'nothing'}`);
-    assert.ok(
-      found.every((m) => m.distance >= own.distance - 1e-9 || m.id === INDISTINCT[c.name]?.same),
-      `closest: ${found.map((m) => `${m.id} ${m.distance.toFixed(3)}`).join(', ')}`,
-    );
+    const named = namedIds(found);
+    assert.equal(judgeNaming(named, [c.name]), 'right', `named: ${named.map((g) => g.join(' or ')).join(' + ') || 'nothing'}`);
   });
 }
