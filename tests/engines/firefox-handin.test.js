@@ -14,7 +14,7 @@ import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { labContext } from '../../infra/open-page.js';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { MADE_BY } from '../../course/grade/references.js';
-import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
+import { keptReferenceSet } from '../harness/drawn-once.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
@@ -28,11 +28,11 @@ let firefox;
 
 before(async () => {
   if (noFirefox) return;
-  // One render worker, as the kit's own test builds its kit.
+  // One render worker, as the kit's own test builds its kit: the same drawing, made once for both.
   await buildKit({
     root: REPO_ROOT,
     out: tmp,
-    renderReferences: (dir) => renderSelfCheckFiles({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
+    renderReferences: (dir) => keptReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir, jobs: 1 }),
   });
   const { solution } = readKitPages(REPO_ROOT);
   for (const page of LESSONS) {
