@@ -85,15 +85,17 @@ export async function gradeCommand(args, { tty, write }) {
 }
 
 /**
- * The lines the CLI prints once gradeClass() has returned `result` ({ rows, outputs, diagnosis }): how many
- * hand-ins in how long (`seconds`, and `perHandin`, the progress reporter's, or null), how many of
- * the catalogue's drawings a cut run had made, and where each output is, relative to the working folder.
+ * The lines the CLI prints once gradeClass() has returned `result` ({ rows, outputs, diagnosis, restarts }): how many
+ * hand-ins in how long (`seconds`, and `perHandin`, the progress reporter's, or null), how often a
+ * browser was restarted (which depends on the machine's load, so no output file holds it), how many
+ * of the catalogue's drawings a cut run had made, and where each output is, relative to the working folder.
  */
-function summaryLines({ rows, outputs, diagnosis }, { seconds, perHandin }) {
+function summaryLines({ rows, outputs, diagnosis, restarts }, { seconds, perHandin }) {
   const shown = (file) => path.relative(process.cwd(), file) || '.';
   const each = perHandin === null ? '' : ` (${perHandin.toFixed(2)} s per hand-in)`;
   const files = [outputs.grades, outputs.report, outputs.similarity].map(shown).join(', ');
   const lines = [`graded ${rows.length} hand-ins in ${seconds.toFixed(1)} s${each}: ${files}`];
+  if (restarts) lines.push(`browsers restarted: ${restarts} (a step over --timeout, a crash or a lost WebGL context, tried once more)`);
   if (diagnosis?.recorded) lines.push(`the catalogue of mistakes: ${diagnosis.recorded} drawings reused from the run cut before`);
   if (outputs.outside) lines.push(outputs.outside);
   for (const note of outputs.notes) lines.push(`note: ${note}`);

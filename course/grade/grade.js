@@ -110,10 +110,11 @@ export async function grade({
     const progress = (event) => onProgress({ ...event, elapsedMs: Date.now() - started });
     const run = await gradeHandins(session, { handins, ids, records, identity, onProgress: progress });
     const { rows, graded, control } = run;
-    // Counted per hand-in, so a run started again reports what an uncut one would.
+    // How often a step went over the time limit (or crashed) and was retried depends on how busy
+    // the machine was, not on the hand-ins: the command's summary says it, no output file does.
     const restarts = restartsBefore + run.restarts;
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
-    const report = reportHtml({ graded, scenes, out, lessons, restarts, lang, root, similar: similar(graded, kit), outside });
+    const report = reportHtml({ graded, scenes, out, lessons, lang, root, similar: similar(graded, kit), outside });
     fs.writeFileSync(path.join(out, 'report.html'), report);
     const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
     const seconds = (Date.now() - started) / 1000;

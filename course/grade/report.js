@@ -45,7 +45,7 @@ function flagsOf(similar, graded, groupLabel) {
  * groupLabel(g), sceneUrl(page, scene, inspect) (the lesson page with the scene, relative to
  * `out`, null without `root`) }.
  */
-export function reportContext({ graded, scenes, out, lessons, lang = 'en', root = null, similar = [], restarts = 0, outside = null }) {
+export function reportContext({ graded, scenes, out, lessons, lang = 'en', root = null, similar = [], outside = null }) {
   const t = reportStrings(lang);
   const groupLabel = (g) => (g.group === null || g.group === undefined ? path.basename(g.file) : t.groupTitle(g.group));
   const base = root ? relativeUrl(out, root) || '.' : null;
@@ -53,7 +53,7 @@ export function reportContext({ graded, scenes, out, lessons, lang = 'en', root 
     const scene = scenes.pages[lessonKey(page)]?.find((s) => s.name === name);
     return base && scene ? lessonUrl(base, page, sceneParams(scene, { size: scenes.size, lang, inspect })) : null;
   };
-  return { graded, scenes, lessons, lang, t, out, restarts, outside, groupLabel, sceneUrl, flags: flagsOf(similar, graded, groupLabel) };
+  return { graded, scenes, lessons, lang, t, out, outside, groupLabel, sceneUrl, flags: flagsOf(similar, graded, groupLabel) };
 }
 
 /**
@@ -65,7 +65,7 @@ export function reportContext({ graded, scenes, out, lessons, lang = 'en', root 
  */
 export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
   const ctx = reportContext(options);
-  const { t, lang, graded, scenes, restarts } = ctx;
+  const { t, lang, graded, scenes } = ctx;
   const count = Object.values(scenes.pages).reduce((n, list) => n + list.length, 0);
   const rule = t.rule(formatPercent(MAX_OFF_SHARE, lang), PIXEL_THRESHOLD, formatNumber(MAX_MEAN_DIFF, lang));
   return `<!DOCTYPE html>
@@ -73,7 +73,7 @@ export function reportHtml({ sections = REPORT_SECTIONS, ...options }) {
 <title>${esc(t.title)}</title><style>${REPORT_CSS}${OUTSIDE_CSS}</style></head>
 <body>
 <header><h1>${esc(t.title)}</h1>
-<p class="note">${esc(t.intro(graded.length, count, scenes.size))} ${esc(rule)}${restarts ? ` ${esc(t.restarts(restarts))}` : ''} ${esc(t.links)}</p></header>
+<p class="note">${esc(t.intro(graded.length, count, scenes.size))} ${esc(rule)} ${esc(t.links)}</p></header>
 ${sections.map((section) => section(ctx)).join('\n')}
 <dialog id="zoom" data-captions="${esc(JSON.stringify([t.reference, t.student, t.difference]))}"><h2></h2><button type="button" class="close">${esc(t.close)}</button><div class="big"></div></dialog>
 <script>${REPORT_SCRIPT}</script>

@@ -1,6 +1,7 @@
 // The pure parts of the report, the feedback pages and the scene links: the histogram's bins,
 // a scene's note in a language, a scene's link parameters, a feedback page's name, and the
-// mistakes counted over a class (histogram, mistakeCounts, sceneNote, sceneParams, feedbackBaseName).
+// mistakes counted over a class (histogram, mistakeCounts, sceneNote, sceneParams, feedbackBaseName);
+// and report.html as a function of the class alone, never of how busy the machine was.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -10,6 +11,7 @@ import { histogram, mistakeCounts } from '../../course/grade/report/summary.js';
 import { sceneNote } from '../../lesson/scene-note.js';
 import { lessonUrl, sceneParams } from '../../lesson/url.js';
 import { feedbackBaseName } from '../../course/feedback/write.js';
+import { reportHtml } from '../../course/grade/report.js';
 import { readDiagnosis } from '../../course/grade/diagnosis-read.js';
 import { reportClass } from '../fixtures/report-class.js';
 
@@ -66,6 +68,20 @@ test('each named mistake is counted once per group, most groups first, and read 
       assert.deepEqual(groups, expected, mistake.id);
     }
     assert.ok(counts.every((c, i) => i === 0 || counts[i - 1].groups.length >= c.groups.length));
+  } finally {
+    fs.rmSync(out, { recursive: true, force: true });
+  }
+});
+
+// How often a browser was restarted depends on the machine's load (a step over --timeout is
+// retried and draws the same pixels): given to the report, it made two gradings of one class differ.
+test('report.html is the same bytes however often the run restarted a browser', () => {
+  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-report-parts-'));
+  try {
+    const { graded, scenes, lessons } = reportClass(out, 6);
+    const html = (restarts) => reportHtml({ graded, scenes, out, lessons, lang: 'en', restarts });
+    assert.equal(html(3), html(0));
+    assert.equal(html(3), reportHtml({ graded, scenes, out, lessons, lang: 'en' }));
   } finally {
     fs.rmSync(out, { recursive: true, force: true });
   }

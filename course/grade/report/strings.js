@@ -8,7 +8,6 @@ const STRINGS = {
     intro: (n, scenes, size) => `${n} entregas, ${scenes} escenas a ${size}.`,
     rule: (share, threshold, mean) =>
       `Una escena pasa cuando como mucho el ${share} de sus píxeles difiere de la referencia en más de ${threshold}/255 (perdonando desplazamientos de un píxel) y la diferencia media es como mucho ${mean}/255; una página puntúa la parte de sus puntos que pasa. «Revisar a mano»: la escena se colgó o falló dos veces, la segunda en un navegador nuevo con el triple de tiempo.`,
-    restarts: (n) => `Navegadores reiniciados: ${n}.`,
     links:
       'Los enlaces «abrir» llevan a la página de la práctica de este repositorio (la solución) con los parámetros de la escena; sirve el repositorio (npm start o python3 -m http.server) y abre este informe desde ese servidor.',
     summary: 'Resumen de la clase',
@@ -73,7 +72,6 @@ const STRINGS = {
     intro: (n, scenes, size) => `${n} hand-ins, ${scenes} scenes at ${size}.`,
     rule: (share, threshold, mean) =>
       `A scene passes when at most ${share} of its pixels differ from the reference by more than ${threshold}/255 (after forgiving one-pixel shifts) and the mean difference is at most ${mean}/255; a page scores the share of its points passed. "Check by hand": the scene hung or crashed twice, the second time on a fresh browser with three times the time limit.`,
-    restarts: (n) => `Browsers restarted: ${n}.`,
     links:
       "The “open” links go to this repository's lesson page (the solution) with the scene's parameters; serve the repository (npm start or python3 -m http.server) and open this report from that server.",
     summary: 'Class summary',
