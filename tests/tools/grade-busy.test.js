@@ -1,8 +1,8 @@
 // A grade must not depend on how busy the machine is. Correct hand-ins (the solution and its
 // CORRECT_REWRITES) and one with an endless loop are graded on four public scenes while a busy
 // process spins on every core, twice at once: every page of a correct hand-in must score 100
-// both times, and the two grades.csv must be the same bytes (the failure this guards against:
-// bench RESULTS, "Grading under load").
+// both times, and the two grades.csv and report.html must be the same bytes (the failures this
+// guards against: bench RESULTS, "Grading under load" and "A grading run started again").
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -125,8 +125,11 @@ test('the endless loop is flagged for a look by hand, and its other pages score 
   }
 });
 
-test('the same hand-ins graded twice give the same grades.csv, byte for byte', () => {
-  const [a, b] = runs.map(({ out }) => fs.readFileSync(path.join(out, 'grades.csv')));
-  assert.equal(a.toString(), b.toString());
-  assert.ok(a.equals(b));
-});
+// report.html too: the two gradings retry different steps (a render over the short limit on a
+// busy machine), and how often a browser was restarted is no part of any output.
+for (const file of ['grades.csv', 'report.html'])
+  test(`the same hand-ins graded twice give the same ${file}, byte for byte`, () => {
+    const [a, b] = runs.map(({ out }) => fs.readFileSync(path.join(out, file)));
+    assert.equal(a.toString(), b.toString());
+    assert.ok(a.equals(b));
+  });
