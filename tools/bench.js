@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // npm run bench [-- --frames 31] [--pages phong,normalMapping,envMapping] [--no-loads]
-// [--no-screenshots] [--out research/bench]: the accuracy / speed trade of each lesson, as one
+// [--no-engines] [--no-screenshots] [--out research/bench]: the accuracy / speed trade of each lesson, as one
 // table per page (runBench), also written to the bench's RESULTS.md.
 // Exit codes: 0 measured, 1 a page or the browser failed, 2 bad arguments.
 import path from 'node:path';
@@ -9,7 +9,8 @@ import { REPO_ROOT } from '../infra/browser.js';
 import { PAGES } from '../research/bench/rows.js';
 import { runBench } from '../research/bench/run.js';
 
-const USAGE = 'usage: npm run bench -- [--frames N] [--pages phong,normalMapping,envMapping] [--no-loads] [--no-screenshots] [--out DIR]';
+const USAGE =
+  'usage: npm run bench -- [--frames N] [--pages phong,normalMapping,envMapping] [--no-loads] [--no-engines] [--no-screenshots] [--out DIR]';
 let args;
 try {
   ({ values: args } = parseArgs({
@@ -18,6 +19,7 @@ try {
       pages: { type: 'string', default: PAGES.join(',') },
       out: { type: 'string', default: path.join(REPO_ROOT, 'research/bench') },
       'no-loads': { type: 'boolean', default: false },
+      'no-engines': { type: 'boolean', default: false },
       'no-screenshots': { type: 'boolean', default: false },
     },
   }));
@@ -41,6 +43,7 @@ try {
       pages,
       out: path.resolve(args.out),
       loads: !args['no-loads'],
+      engineFrames: !args['no-engines'],
       screenshots: !args['no-screenshots'],
       log: (...a) => console.error('bench:', ...a),
     }),

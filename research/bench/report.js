@@ -9,7 +9,7 @@ const GOAL = 0.6;
 
 /** Markdown for the whole run. */
 export function markdown(results) {
-  const { meta, pages, loads, objCheck } = results;
+  const { meta, pages, loads, objCheck, engineFrames } = results;
   const out = [];
   out.push(`Measured ${meta.date} on ${meta.cpus} CPUs (load average ${meta.loadBefore.map((x) => x.toFixed(1)).join(' ')} at the start,`);
   out.push(
@@ -84,6 +84,17 @@ export function markdown(results) {
     out.push('| faces | checkObj, ms (best of 3) | OBJLoader.parse, ms (best of 3) | checkObj / parse |');
     out.push('|---:|---:|---:|---:|');
     out.push(`| ${objCheck.faces} | ${fixed(objCheck.checkMs, 0)} | ${fixed(objCheck.parseMs, 0)} | ${fixed(objCheck.ratio, 2)}× |`);
+  }
+  if (engineFrames) {
+    const names = Object.keys(engineFrames.versions);
+    out.push('');
+    out.push('### Frame time by engine');
+    out.push('');
+    out.push(`Default scene at ${engineFrames.size}, median of ${engineFrames.frames} frames in one page, ms.`);
+    out.push('');
+    out.push(`| page | ${names.map((n) => `${n} ${engineFrames.versions[n]}`).join(' | ')} |`);
+    out.push(`|---|${names.map(() => '---:').join('|')}|`);
+    for (const r of engineFrames.rows) out.push(`| ${r.page} | ${names.map((n) => fixed(r.ms[n], 1)).join(' | ')} |`);
   }
   return `${out.join('\n')}\n`;
 }

@@ -20,6 +20,7 @@ import { markdown, spliceResults } from './report.js';
 import { measureLoads } from './loads.js';
 import { errorViewScreenshots } from './screenshots.js';
 import { measureObjCheck } from './obj-check.js';
+import { measureEngineFrames } from './engine-frames.js';
 
 const SIZES = [512, 1024];
 const ERROR_SIZE = 1024;
@@ -164,8 +165,8 @@ async function benchPage(lab, lesson, { frames, log }) {
 }
 
 /**
- * runBench({ frames, pages, out, loads, screenshots, log }) measures `pages` (default PAGES),
- * writes the results to `out` (JSON, RESULTS.md and the results section of its README), and
+ * runBench({ frames, pages, out, loads, engineFrames, screenshots, log }) measures `pages` (default
+ * PAGES), the frame time in each engine (engineFrames, when Firefox runs here), writes the results to `out` (JSON, RESULTS.md and the results section of its README), and
  * resolves to the markdown of the tables.
  */
 export async function runBench({
@@ -173,6 +174,7 @@ export async function runBench({
   pages = PAGES,
   out = path.join(REPO_ROOT, 'research/bench'),
   loads = true,
+  engineFrames = true,
   screenshots = true,
   log = () => {},
 } = {}) {
@@ -193,6 +195,10 @@ export async function runBench({
     }
     log('OBJ check…');
     results.objCheck = measureObjCheck();
+    if (engineFrames) {
+      log('frame time in each engine…');
+      results.engineFrames = await measureEngineFrames();
+    }
     if (screenshots) {
       log('error view screenshots…');
       results.screenshots = await errorViewScreenshots(lab, path.join(out, 'screenshots'));

@@ -5,7 +5,8 @@
 // The off-shares are measurement for the metric's calibration: the limits below hold with a
 // margin of about 3x over what was measured (the numbers are beside each row); ENGINE_SCENES=1
 // also measures every public scene of lesson/scenes.json. Figures go to
-// tests/output/engines/firefox-vs-chromium.json.
+// tests/output/engines/firefox-vs-chromium.json; the engines' frame times are a bench row
+// (research/bench, "Frame time by engine").
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import crypto from 'node:crypto';
@@ -81,23 +82,6 @@ after(async () => {
   }
 });
 
-// In the page: median of 15 draws of the scene straight through three.js, each finished by
-// reading one pixel back, so the time is the GPU's work. lab.render() would wait for the next
-// animation frame, and measure the display's 60 Hz instead. Reported, never asserted.
-function renderMs() {
-  const { renderer, scene, camera } = window.lab;
-  const gl = renderer.getContext();
-  const pixel = new Uint8Array(4);
-  const times = [];
-  for (let i = 0; i < 15; i++) {
-    const t0 = performance.now();
-    renderer.render(scene, camera);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
-    times.push(performance.now() - t0);
-  }
-  return times.sort((a, b) => a - b)[7];
-}
-
 function meshShare({ data }) {
   let drawn = 0;
   for (let i = 0; i < data.length; i += 4) {
@@ -106,11 +90,11 @@ function meshShare({ data }) {
   return drawn / (data.length / 4);
 }
 
-/** A fresh page of `session` (either engine): its snapshot, how long it took to load, its frame time. */
+/** A fresh page of `session` (either engine): its snapshot and how long it took to load. */
 async function render(session, page, params) {
   const opened = await openPage(session, `${page}.html`, { size: SIZE, ...params });
   try {
-    return { png: await opened.snapshot(), loadMs: opened.loadMs, renderMs: await opened.page.evaluate(renderMs) };
+    return { png: await opened.snapshot(), loadMs: opened.loadMs };
   } finally {
     await opened.close();
   }
@@ -122,14 +106,14 @@ const md5 = ({ data }) => crypto.createHash('md5').update(data).digest('hex');
 async function compareScene(t, page, scene, params) {
   const ff = await render(firefox, page, params);
   const image = PNG.sync.read(ff.png);
-  const row = { page, scene, firefox: { loadMs: ff.loadMs, renderMs: ff.renderMs, md5: md5(image) } };
+  const row = { page, scene, firefox: { loadMs: ff.loadMs, md5: md5(image) } };
   figures.scenes.push(row);
   if (noChromium) return { image, row };
   const cr = await render(chromium, page, params);
   const reference = PNG.sync.read(cr.png);
   const result = compareImages(reference, image);
   Object.assign(row, {
-    chromium: { loadMs: cr.loadMs, renderMs: cr.renderMs, md5: md5(reference) },
+    chromium: { loadMs: cr.loadMs, md5: md5(reference) },
     offShare: result.offShare,
     meanDiff: result.meanDiff,
     maxDiff: result.maxDiff,
@@ -137,7 +121,7 @@ async function compareScene(t, page, scene, params) {
   });
   t.diagnostic(
     `${page}/${scene}: off ${(100 * result.offShare).toFixed(3)}%, mean ${result.meanDiff.toFixed(3)}, max ${result.maxDiff}, ` +
-      `load Firefox ${ff.loadMs} ms / Chromium ${cr.loadMs} ms, frame ${ff.renderMs.toFixed(1)} / ${cr.renderMs.toFixed(1)} ms`,
+      `load Firefox ${ff.loadMs} ms / Chromium ${cr.loadMs} ms`,
   );
   fs.mkdirSync(OUT, { recursive: true });
   fs.writeFileSync(path.join(OUT, `${page}-${scene}-firefox.png`), ff.png);
