@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { compareImages } from '../../lesson/metric.js';
 import { startLab } from '../../infra/browser.js';
-import { openPage, pageUrl, screenshot } from '../../infra/open-page.js';
+import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePng } from '../harness/compare.js';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -95,21 +95,16 @@ async function drawn(page) {
 
 /**
  * One tab that loads the page afresh at each address: a start from the URL like a new page's,
- * without a new page, far quicker (bench RESULTS, "Reloading a tab"); the tab itself is opened at the first
- * address. load(params) resolves to { image, notices }.
+ * without a new page (the page opener's goto, with the same checks); the tab itself is opened at
+ * the first address. load(params) resolves to { image, notices }.
  */
 function reloading(session, page) {
   let opened = null;
   return {
     async load(params) {
       const query = { size: SIZE, ...params };
-      if (!opened) {
-        opened = await openPage(session, `${page}.html`, query, { allowErrors: true });
-      } else {
-        await opened.page.goto(pageUrl(session.baseUrl, `${page}.html`, query));
-        await opened.page.waitForFunction(() => window.lab !== undefined);
-        await opened.page.evaluate(() => window.lab.ready);
-      }
+      if (!opened) opened = await openPage(session, `${page}.html`, query, { allowErrors: true });
+      else await opened.goto(`${page}.html`, query);
       return drawn(opened.page);
     },
     close: () => opened?.close(),
