@@ -1,7 +1,8 @@
 // The grader end to end, in Chromium: the solution, the starter kit, known mistakes (alone and
 // a pair) and equivalent rewrites of the solution, and a hostile corpus, all built here and graded
-// in ONE run (--jobs 2: two render workers, a browser each) on two scenes per page, so the browser
-// work stays small; each failing page is named by the mistake it matches (the grader's diagnosis).
+// in ONE run with one render worker (a second browser costs more than it saves here: bench RESULTS,
+// "Test suite"; two at once are graded in the busy-machine test) on two scenes per page, so the
+// browser work stays small; each failing page is named by the mistake it matches (the grader's diagnosis).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -216,7 +217,7 @@ before(async () => {
   for (const [name, { bytes }] of Object.entries(CORPUS)) fs.writeFileSync(path.join(dirs.inputs, name), bytes());
   const scenesFile = path.join(tmp, 'scenes.json');
   fs.writeFileSync(scenesFile, JSON.stringify(SCENES));
-  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 2, timeoutMs: 3_000, workRoot: dirs.work });
+  result = await grade({ inputs: [dirs.inputs], out: dirs.out, sceneFiles: [scenesFile], jobs: 1, timeoutMs: 3_000, workRoot: dirs.work });
   const [header, ...lines] = fs.readFileSync(path.join(dirs.out, 'grades.csv'), 'utf8').trim().split('\n');
   assert.equal(header, CSV_COLUMNS.join(','));
   rows = result.rows;
