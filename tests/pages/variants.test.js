@@ -17,6 +17,10 @@ import { createSchema } from '../../js/params.js';
 import { KEYS } from '../../js/keys.js';
 import { RESEARCH_KEYS } from '../../research/page/keys.js';
 
+// 256x256, a quarter of the opener's default pixels: every check below still tells the variant
+// from the lesson there with room to spare (its margins: bench RESULTS, "Test suite").
+const SIZE = '256x256';
+
 let lab;
 before(async () => {
   lab = await startLab({ imports: RESEARCH_ENTRY });
@@ -43,7 +47,7 @@ const shots = new Map();
 async function shot(page, params = {}) {
   const key = `${page}?${new URLSearchParams(params)}`;
   if (!shots.has(key)) {
-    const opened = await openPage(lab, page, params);
+    const opened = await openPage(lab, page, { size: SIZE, ...params });
     try {
       const lesson = await opened.page.evaluate(() => ({
         untouched: window.lab.material.fragmentShader === document.getElementById('fragmentShader').textContent,
@@ -110,7 +114,7 @@ for (const [page, params, check] of CASES) {
 
 test('switching a variant off shows the lesson again, bit for bit', async () => {
   const lesson = await shot('phong.html');
-  const opened = await openPage(lab, 'phong.html', { shading: 'gouraud', srgb: 'gamma22' });
+  const opened = await openPage(lab, 'phong.html', { size: SIZE, shading: 'gouraud', srgb: 'gamma22' });
   try {
     await opened.page.evaluate(() => window.lab.set({ shading: 'fragment', srgb: 'exact' }));
     assert.equal(await opened.page.evaluate(() => window.lab.mesh.material === window.lab.material), true);
@@ -128,7 +132,7 @@ test('error view: black for the lesson, a heatmap with a legend for Gouraud', as
     return n;
   };
   assert.equal(lit(black), 0, 'the lesson against itself must be all black');
-  const opened = await openPage(lab, 'phong.html', { errorView: 1, shading: 'gouraud', lang: 'en' });
+  const opened = await openPage(lab, 'phong.html', { size: SIZE, errorView: 1, shading: 'gouraud', lang: 'en' });
   try {
     const heat = decodePng(await screenshot(opened.page));
     assert.ok(lit(heat) > 500, `Gouraud's error should show, ${lit(heat)} pixels lit`);
@@ -139,7 +143,7 @@ test('error view: black for the lesson, a heatmap with a legend for Gouraud', as
 });
 
 test('stats=1 shows the frame-time readout; variants still render on demand', async () => {
-  const opened = await openPage(lab, 'phong.html', { stats: 1, shading: 'gouraud', errorView: 1, lang: 'en' });
+  const opened = await openPage(lab, 'phong.html', { size: SIZE, stats: 1, shading: 'gouraud', errorView: 1, lang: 'en' });
   const { page } = opened;
   try {
     await page.evaluate(() => window.lab.render());
