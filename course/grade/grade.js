@@ -14,10 +14,13 @@ import { openSession } from './session.js';
 import { gradeHandins } from './grade-handins.js';
 import { reportHtml } from './report.js';
 import { graderVersion, runIdentity } from './resume.js';
+import { openDrawings } from './drawings.js';
 import { outsideMatches } from '../similarity/write.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
+// The catalogue's drawings, recorded beside the finished hand-ins (a folder the records never name).
+const DRAWINGS = 'drawings';
 
 /** A hand-in's file as grades.csv names it: relative to the working folder when inside it. */
 export function relativeToCwd(file) {
@@ -73,14 +76,37 @@ export async function grade({
   fs.mkdirSync(out, { recursive: true });
   const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-grade-'));
   let session = null;
+  // This run's identity, once its references are drawn: what an earlier run of the same grading
+  // finished, and the catalogue's drawings it recorded, are reused under it only.
+  let runId = null;
+  const identity = () =>
+    (runId ??= runIdentity({
+      version: graderVersion(root),
+      pages: { kit, solution },
+      scenes,
+      references: session.references,
+      timeoutMs,
+      diagnose,
+    }));
+  const drawings = records ? openDrawings({ dir: path.join(records, DRAWINGS), identity }) : null;
   try {
-    const options = { root, pages, scenes, lessons, jobs: Math.min(jobs, handins.length + 1), timeoutMs, launch, out, work, diagnose };
+    const options = {
+      root,
+      pages,
+      scenes,
+      lessons,
+      jobs: Math.min(jobs, handins.length + 1),
+      timeoutMs,
+      launch,
+      out,
+      work,
+      diagnose,
+      drawings,
+    };
     session = { ...(await openSession(options)), scenes, lessons, out, work, shownAs };
-    const { workers, references, diagnosis } = session;
+    const { workers, diagnosis } = session;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
-    // What an earlier run of the same grading finished is known under this run's identity.
-    const identity = () => runIdentity({ version: graderVersion(root), pages: { kit, solution }, scenes, references, timeoutMs, diagnose });
     const progress = (event) => onProgress({ ...event, elapsedMs: Date.now() - started });
     const run = await gradeHandins(session, { handins, ids, records, identity, onProgress: progress });
     const { rows, graded, control } = run;

@@ -16,11 +16,24 @@ import { createDiagnosis } from './diagnosis.js';
 
 /**
  * openSession({ root, pages: { kit, solution }, scenes, lessons, jobs, timeoutMs, launch, out,
- * work, diagnose }) -> { server, workers, references, pageUrl(page), diagnosis (null without
- * `diagnose`), control (the control hand-in, opened), close() }. `jobs` workers at most; the
+ * work, diagnose, drawings }) -> { server, workers, references, pageUrl(page), diagnosis (null without
+ * `diagnose`), control (the control hand-in, opened), close() }. `drawings`: where the catalogue's
+ * drawings are recorded and looked up (openDrawings()), or null. `jobs` workers at most; the
  * references go to out/images/reference; `work` is a folder for the kit pages and the control.
  */
-export async function openSession({ root, pages: { kit, solution }, scenes, lessons, jobs, timeoutMs, launch, out, work, diagnose }) {
+export async function openSession({
+  root,
+  pages: { kit, solution },
+  scenes,
+  lessons,
+  jobs,
+  timeoutMs,
+  launch,
+  out,
+  work,
+  diagnose,
+  drawings,
+}) {
   const server = await startGradeServer({ root });
   const workers = createWorkers({ jobs, server, size: scenes.size, timeoutMs, launch });
   const close = async () => {
@@ -55,7 +68,7 @@ export async function openSession({ root, pages: { kit, solution }, scenes, less
     await Promise.all(workers.map((w) => w.warm(lessons.map(pageUrl))));
     // The catalogue of known mistakes, drawn on the pages the hand-ins are drawn on when a page of
     // its lesson first fails.
-    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl }) : null;
+    const diagnosis = diagnose ? createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl: pageUrl, drawings }) : null;
     const control = await openHandin(writeControl(work, solution, lessons), kit);
     return { server, workers, references, pageUrl, diagnosis, control, close };
   } catch (err) {

@@ -12,7 +12,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { findChromium } from '../../infra/chromium.js';
-import { renderReferenceSet } from '../../course/grade/references.js';
+import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
 
 export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
@@ -126,14 +126,14 @@ export async function drawnOnce({ key, dir, draw }) {
 }
 
 /**
- * renderReferenceSet's drawing (the kit's self-check images and signatures) of `sceneFiles` from
+ * renderSelfCheckFiles' drawing (the kit's self-check images and signatures) of `sceneFiles` from
  * `root`, into `dir`, drawn once for all the test files that build a kit with it.
  */
 export function keptReferenceSet({ root, sceneFiles, dir, jobs }) {
   const scenes = sceneFiles.map((f) => fs.readFileSync(f, 'utf8'));
   return drawnOnce({
-    key: drawingKey(root, 'renderReferenceSet', { scenes, jobs }),
+    key: drawingKey(root, 'renderSelfCheckFiles', { scenes, jobs }),
     dir,
-    draw: (folder) => renderReferenceSet({ root, sceneFiles, dir: folder, jobs }),
+    draw: (folder) => renderSelfCheckFiles({ root, sceneFiles, dir: folder, jobs }),
   });
 }

@@ -12,7 +12,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { unzipSync, strFromU8 } from 'fflate';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
-import { SIGNATURES } from '../../course/grade/references.js';
+import { SIGNATURES } from '../../course/kit/self-check.js';
 import { keptReferenceSet } from '../harness/drawn-once.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { grade } from '../../course/grade/grade.js';
