@@ -24,7 +24,8 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     /** Every key back to the page's defaults, then `params`; settles as set() does. */
     reset: (params, options) => control.reset(params, options),
     render: () => viewer.requestRender(),
-    snapshot: async () => viewer.snapshot(),
+    /** A PNG data URL of a frame drawn now; { opaque: true }: with every alpha read as 1 (a page writing alpha 0 still shows its colour). */
+    snapshot: async (options) => viewer.snapshot(options),
     loadFile,
     reloadShaders: () => shaders.reload(),
     /**

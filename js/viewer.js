@@ -81,10 +81,13 @@ export function createViewer(container, { size = null, antialias = true } = {}) 
     get frames() {
       return frames;
     },
-    /** PNG data URL of a frame drawn now: read in the same task, so no preserveDrawingBuffer. */
-    snapshot() {
+    /**
+     * PNG data URL of a frame drawn now: read in the same task, so no preserveDrawingBuffer.
+     * `opaque`: the colour the shaders wrote with every alpha read as 1 (opaqueSnapshot).
+     */
+    snapshot({ opaque = false } = {}) {
       draw();
-      return renderer.domElement.toDataURL('image/png');
+      return opaque ? opaqueSnapshot(renderer) : renderer.domElement.toDataURL('image/png');
     },
     setCamera(position) {
       // Not through controls.update(): OrbitControls goes through spherical coordinates and
@@ -96,4 +99,25 @@ export function createViewer(container, { size = null, antialias = true } = {}) 
       requestRender();
     },
   };
+}
+
+// The drawing buffer as the shaders wrote it, every alpha set to 1. The canvas is composited with
+// premultiplied alpha (the WebGL spec's default), so a fragment written with alpha 0 shows nothing
+// and reads back as (0, 0, 0, 0) through toDataURL, whatever colour it holds; readPixels returns the
+// colour itself (the buffer is read before the task ends, as snapshot() reads it). Where the page
+// writes alpha 1 this is the ordinary snapshot, pixel for pixel: the opaque scene is drawn without
+// blending, so a shader's alpha reaches no other channel.
+function opaqueSnapshot(renderer) {
+  const gl = renderer.getContext();
+  const [width, height] = [gl.drawingBufferWidth, gl.drawingBufferHeight];
+  const pixels = new Uint8ClampedArray(width * height * 4);
+  gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+  const image = new ImageData(width, height);
+  // readPixels starts at the bottom row; an image at the top.
+  for (let y = 0; y < height; y++) image.data.set(pixels.subarray((height - 1 - y) * width * 4, (height - y) * width * 4), y * width * 4);
+  for (let i = 3; i < image.data.length; i += 4) image.data[i] = 255;
+  const canvas = document.createElement('canvas');
+  [canvas.width, canvas.height] = [width, height];
+  canvas.getContext('2d').putImageData(image, 0, 0);
+  return canvas.toDataURL('image/png');
 }

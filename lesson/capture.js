@@ -25,11 +25,13 @@ export const compiles = (capture) => capture.shaderErrors.length === 0 && captur
  *            shaders: { vertex, fragment, html } for lab.setShaders (html: the file they come
  *              from, which gives the lines of shaderErrors), params: a scene's URL-style state
  *              for lab.reset (every other key back to the page's defaults; lab.set where the
- *              page has no reset), snapshot: false to skip the PNG }.
+ *              page has no reset), snapshot: false to skip the PNG, opaque: true for the PNG with
+              every alpha read as 1 (lab.snapshot's option; the colour a shader writing alpha 0
+              computed) }.
  * Never rejects for the page's trouble: it is reported in `failure`. The caller bounds the time.
  */
 export async function captureLab(request = {}, win = globalThis) {
-  const { waitMs = 20_000, shaders = null, params = null, snapshot = true } = request ?? {};
+  const { waitMs = 20_000, shaders = null, params = null, snapshot = true, opaque = false } = request ?? {};
   const result = {
     started: false,
     failure: null,
@@ -106,7 +108,7 @@ export async function captureLab(request = {}, win = globalThis) {
   result.contextLost = lost();
   if (snapshot && !result.failure && !result.contextLost) {
     await step('lab.snapshot', async () => {
-      const png = await lab.snapshot();
+      const png = await (opaque ? lab.snapshot({ opaque: true }) : lab.snapshot());
       if (typeof png !== 'string' || !png.startsWith('data:image/png;base64,')) throw new Error('did not return a PNG data URL');
       result.png = png;
     });

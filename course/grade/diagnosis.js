@@ -41,7 +41,7 @@ const keyOf = (entries) =>
 export function createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) {
   const dir = path.join(work, 'mistakes');
   const drawn = new Map(); // keyOf(entries) -> Promise of { fails: Set, images: { scene: image } } | null
-  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, renderSeconds: 0 };
+  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, opaqueRenders: 0, renderSeconds: 0 };
 
   // Draws `entries` made together on every scene of their page.
   async function draw(worker, entries) {
@@ -88,6 +88,15 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
   }
   const entriesOf = (page) => DRAWN.filter((m) => m.page === page);
 
+  // The student's page (its render job) drawn again with every alpha read as 1, or null.
+  async function opaqueImages(worker, job, page) {
+    const list = scenes.pages[lessonKey(page)];
+    const rendered = await drawHandin(worker, { ...job, opaque: true }, list);
+    stats.opaqueRenders += rendered.scenes.filter(Boolean).length;
+    if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
+    return Object.fromEntries(list.map((scene, i) => [scene.name, decodePng(rendered.scenes[i].png)]));
+  }
+
   return {
     stats,
     /** Draws every entry of the catalogue on the lessons graded, spread over `workers`. */
@@ -106,9 +115,11 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
      * compile, or a scene was not compared): { scenes: failing scene names, matches: [[{ id, name,
      * what, inspect }, ...]] (the set named, and its look-alikes in its place; [] when none), partial (the
      * set explains part of the difference), rest (what else differs, describeRemainder), residual }.
-     * `scenes` are gradePage's scene results, `images` the student's decoded renders by scene name.
+     * `scenes` are gradePage's scene results, `images` the student's decoded renders by scene name,
+     * `job` the render job they were drawn by (handinJob): a page whose alpha masks its renders is
+     * drawn again by it with every alpha read as 1, and explained on that too.
      */
-    async diagnose({ page, scenes: results, images, worker }) {
+    async diagnose({ page, scenes: results, images, worker, job }) {
       if (results.every((s) => s.pass) || results.some((s) => !images[s.name])) return null;
       const failing = new Set(results.filter((s) => !s.pass).map((s) => s.name));
       const entries = entriesOf(page);
@@ -122,6 +133,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         failing,
         singles,
         drawSet: async (set) => (await drawing(set, worker))?.images ?? null,
+        opaque: job && (() => opaqueImages(worker, job, page)),
       });
       const named = found.verdict !== 'none';
       return {
@@ -131,7 +143,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         rest:
           found.verdict === 'explained'
             ? null
-            : restOf(describeRemainder({ page, images: named ? found.images : reference, student: images })),
+            : restOf(describeRemainder({ page, images: named ? found.images : reference, student: found.seen ?? images })),
         residual: found.residual,
         difference: found.difference,
         drawn: found.drawn,

@@ -66,7 +66,7 @@ async function gradeHandin(ctx, worker, handin, id) {
         kitUrl: ctx.pageUrl(page),
         scenes: ctx.scenes.pages[lessonKey(page)],
         references: ctx.references[page],
-        diagnose: ctx.diagnosis && (({ scenes, images }) => ctx.diagnosis.diagnose({ page, scenes, images, worker })),
+        diagnose: ctx.diagnosis && ((found) => ctx.diagnosis.diagnose({ ...found, page, worker })),
       });
     }
     graded.total = totalScore(Object.fromEntries(Object.entries(graded.pages).map(([p, r]) => [p, r.score])));

@@ -31,8 +31,8 @@ const addNew = (list, items) => {
  * gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) ->
  * { problem, compileErrors (text), shaderErrors, otherErrors, lintWarnings, scenes, score, trouble,
  * diagnosis }. `prepared` is the opened hand-in's page; `trouble` says a step failed twice (an
- * endless loop, a crash): that page wants a look by hand. `diagnose({ scenes, images })`, given
- * the scene results and the student's decoded renders, resolves to the page's `diagnosis`
+ * endless loop, a crash): that page wants a look by hand. `diagnose({ scenes, images, job })`, given
+ * the scene results, the student's decoded renders and the render job that drew them, resolves to the page's `diagnosis`
  * (the grader's createDiagnosis); the images are not kept.
  */
 export async function gradePage({ worker, page, prepared, scenes, references, out, id, kitUrl, composedFile, diagnose }) {
@@ -93,7 +93,8 @@ export async function gradePage({ worker, page, prepared, scenes, references, ou
     if (got?.pageErrors) addNew(result.otherErrors, got.pageErrors);
   }
   result.score = pageScore(result.scenes);
-  if (diagnose && compile && compiles(compile) && !result.trouble) result.diagnosis = await diagnose({ scenes: result.scenes, images });
+  if (diagnose && compile && compiles(compile) && !result.trouble)
+    result.diagnosis = await diagnose({ scenes: result.scenes, images, job });
   return result;
 }
 

@@ -46,11 +46,12 @@ function sceneRemainder(mine, theirs, page) {
   return { kind, region, offShare: c.offShare };
 }
 
-// The variable to look at, by page and what differs.
+// The variable to look at, by page and what differs. On the shaded side the normal decides
+// which way the surface faces the lights.
 function variableFor(page, { kind, region }) {
   if (page === 'envMapping.html') return 'r';
   if (region === 'highlights') return 'nDotH';
-  if (region === 'away') return 'nDotL';
+  if (region === 'away') return 'n';
   if (page === 'normalMapping.html' && kind === 'colour') return 'n';
   return 'I';
 }
@@ -74,16 +75,18 @@ export function describeRemainder({ page, images, student }) {
   return { ...found, variable: variableFor(page, found) };
 }
 
+// Where and of which kind, never in the words of a known mistake's name (a reader, or a tool
+// reading the reason, would take "mirrored" or "away from the lights" for a mistake named).
 const WORDS = {
   en: {
-    kind: { brighter: 'brighter', darker: 'darker', colour: 'another colour', mirrored: 'mirrored' },
-    region: { highlights: 'in the highlights', away: 'on the side away from the lights', all: 'all over' },
+    kind: { brighter: 'brighter', darker: 'darker', colour: 'another colour', mirrored: 'reversed left to right' },
+    region: { highlights: 'in the highlights', away: 'on the shaded side', all: 'all over' },
     where: (k, r, scenes, v) => `${k}${r ? ` ${r}` : ''} on ${scenes} (Inspect: ${v})`,
     also: 'something else differs too',
   },
   es: {
-    kind: { brighter: 'más claro', darker: 'más oscuro', colour: 'de otro color', mirrored: 'reflejado' },
-    region: { highlights: 'en los brillos', away: 'en el lado opuesto a las luces', all: 'en toda la superficie' },
+    kind: { brighter: 'más claro', darker: 'más oscuro', colour: 'de otro color', mirrored: 'con izquierda y derecha al revés' },
+    region: { highlights: 'en los brillos', away: 'en el lado en sombra', all: 'en toda la superficie' },
     where: (k, r, scenes, v) => `${k}${r ? ` ${r}` : ''} en ${scenes} (Inspeccionar: ${v})`,
     also: 'algo más difiere también',
   },

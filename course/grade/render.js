@@ -144,7 +144,7 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
     job.kind === 'reference' ? job.url : swapSupported ? job.kitUrl : lessonUrl(`${server.url}/${id}`, job.page, size);
 
   async function scene(job, params, budget) {
-    const r = await (await toFront(pages.get(pageOf(job)).opened)).capture({ params }, budget);
+    const r = await (await toFront(pages.get(pageOf(job)).opened)).capture({ params, opaque: Boolean(job.opaque) }, budget);
     stats.renders++;
     return { ...report(r), png: r.png ? pngBytes(r.png) : null };
   }
@@ -157,7 +157,7 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
     /**
      * Renders `scenes` ([{ name, params }]) of one page. job: { kind: 'reference', url } or
      * { kind: 'handin', page, kitUrl, shaders: { vertex, fragment }, html (what shaderErrors count
-     * lines in), composedFile, lineDelta }. `stop(compile)` says whether to skip the scenes (the
+     * lines in), composedFile, lineDelta, opaque (each scene's PNG with every alpha read as 1) }. `stop(compile)` says whether to skip the scenes (the
      * shaders do not compile). Resolves to { compile, scenes, trouble }: scenes[i] is scenes[i]'s
      * { png, errors, pageErrors, failure, ... }, or { trouble } for the step that failed twice
      * (the first scene when the page could not be got ready), or missing after it.

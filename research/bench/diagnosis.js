@@ -61,13 +61,13 @@ export function judge(found, truth) {
 }
 
 /**
- * benchDiagnosis({ combos per page, seed, onCase }) -> { cases: [{ page, truth, named, verdict,
+ * benchDiagnosis({ combos per page, seed, engine ('chromium' | 'firefox'), onCase }) -> { cases: [{ page, truth, named, verdict,
  * judged, visible, residual, difference }] }: each entry alone, then the sampled combinations.
  * `visible`: the truth fails a public scene (else nothing can be named).
  */
-export async function benchDiagnosis({ combos = 8, seed = 1, onCase = () => {} } = {}) {
+export async function benchDiagnosis({ combos = 8, seed = 1, engine = 'chromium', onCase = () => {} } = {}) {
   const scenes = loadScenes([DEFAULT_SCENES]);
-  const lab = await startLab();
+  const lab = await startLab({ engine });
   const cases = [];
   try {
     for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
@@ -100,7 +100,14 @@ export async function benchDiagnosis({ combos = 8, seed = 1, onCase = () => {} }
         if (!student) continue;
         const failing = fails(student);
         const found = failing.size
-          ? await explainPage({ reference: d.references, student, failing, singles, drawSet: draw })
+          ? await explainPage({
+              reference: d.references,
+              student,
+              failing,
+              singles,
+              drawSet: draw,
+              opaque: async () => (await d.draw(truth, { opaque: true })).images,
+            })
           : { verdict: 'none', set: [] };
         const c = {
           page,

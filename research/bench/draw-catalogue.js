@@ -12,24 +12,24 @@ import { lessonKey } from '../../lesson/pages.js';
 import { withMistakes } from '../../course/mistakes/catalogue.js';
 
 /**
- * drawer(lab, page, scenes) -> { references, draw(entries | html) -> { compiled, images } | null, close() }:
+ * drawer(lab, page, scenes) -> { references, draw(entries | html, { opaque }) -> { compiled, images } | null, close() }:
  * `references` the solution's images by scene name; draw() the page with `entries` made (or the
- * page text given), null when it does not compile.
+ * page text given), null when it does not compile; `opaque`: every alpha read as 1 (lab.snapshot's).
  */
 export async function drawer(lab, page, scenes, root = REPO_ROOT) {
   const list = scenes.pages[lessonKey(page)];
   const solution = fs.readFileSync(path.join(root, page), 'utf8');
   const opened = await openPage(lab, page, { size: scenes.size, ui: '0', lang: 'en' });
-  const drawScenes = async () => {
+  const drawScenes = async (opaque = false) => {
     const images = {};
-    for (const scene of list) images[scene.name] = decodePng(pngBytes((await opened.capture({ params: scene.params })).png));
+    for (const scene of list) images[scene.name] = decodePng(pngBytes((await opened.capture({ params: scene.params, opaque })).png));
     return images;
   };
   const references = await drawScenes();
   return {
     solution,
     references,
-    async draw(what) {
+    async draw(what, { opaque = false } = {}) {
       const html = typeof what === 'string' ? what : withMistakes(solution, what);
       const sources = shaderSources(html);
       const compiled = await opened.capture({
@@ -38,7 +38,7 @@ export async function drawer(lab, page, scenes, root = REPO_ROOT) {
       });
       if (compiled.failure || !compiles(compiled))
         return { compiled: compiled.failure ?? compiled.shaderErrors[0]?.message ?? 'does not compile', images: null };
-      return { compiled: true, images: await drawScenes() };
+      return { compiled: true, images: await drawScenes(opaque) };
     },
     close: () => opened.close(),
   };

@@ -16,6 +16,7 @@ import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
 import { applyEdits } from '../../course/mistakes/edits.js';
 import { MISTAKES, withMistakes } from '../../course/mistakes/catalogue.js';
 import { sampleTreeCpu } from './process-cpu.js';
+import { buildMixedClass, mixedConfusion } from './mixed-class.js';
 
 /**
  * The kinds of hand-in a class is made of: { name, page (the one it changes, or null), mistake
@@ -63,16 +64,20 @@ export async function benchGrading({
   jobsList = [1, 2],
   sceneFiles = [DEFAULT_SCENES],
   work = os.tmpdir(),
+  mixed = false,
+  baseline = false,
   onLine = () => {},
 } = {}) {
   const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-grading-'));
   try {
     const dir = path.join(tmp, 'handins');
-    const made = buildClass(dir, count);
+    const made = mixed ? buildMixedClass(dir, count, REPO_ROOT) : buildClass(dir, count);
     let confusion = null;
     const perScenes = Object.values(loadScenes(sceneFiles).pages).reduce((n, list) => n + list.length, 0);
     const rows = [];
-    for (const jobs of jobsList) {
+    // With `baseline`, each --jobs grades the class without the diagnosis first, in the same run.
+    const runs = jobsList.flatMap((jobs) => (baseline ? [false, true] : [true]).map((diagnose) => ({ jobs, diagnose })));
+    for (const { jobs, diagnose } of runs) {
       const load = [os.loadavg()[0]];
       const started = Date.now();
       const cpu = sampleTreeCpu();
@@ -84,6 +89,7 @@ export async function benchGrading({
         sceneFiles,
         jobs,
         workRoot: tmp,
+        diagnose,
         onProgress: ({ done }) => {
           if (done === 0) [startup, cpuStartup] = [(Date.now() - started) / 1000, cpu.read()];
         },
@@ -115,8 +121,10 @@ export async function benchGrading({
         load,
         setsDrawn: result.diagnosis?.sets ?? 0,
         catalogueSeconds: result.diagnosis?.renderSeconds ?? 0,
+        diagnose,
+        ...diagnosisCost(result),
       };
-      confusion ??= confusionOf(made, result.graded);
+      if (diagnose) confusion ??= mixed ? mixedConfusion(made, result.graded) : confusionOf(made, result.graded);
       rows.push(row);
       onLine(row);
     }
@@ -124,6 +132,16 @@ export async function benchGrading({
   } finally {
     fs.rmSync(tmp, { recursive: true, force: true });
   }
+}
+
+// The failing pages that compile (the ones the diagnosis explains) and what it drew for them:
+// the catalogue's entries (once per run), the sets and the pages drawn again opaque.
+function diagnosisCost({ graded, diagnosis }) {
+  const failingPages = graded
+    .flatMap((g) => Object.values(g.pages ?? {}))
+    .filter((r) => !r.compileErrors?.length && r.scenes?.some((s) => !s.pass && s.offShare !== null)).length;
+  const d = diagnosis ?? { entryRenders: 0, setRenders: 0, opaqueRenders: 0 };
+  return { failingPages, entryRenders: d.entryRenders, searchRenders: d.setRenders + (d.opaqueRenders ?? 0) };
 }
 
 const named = (page) => (page?.diagnosis?.matches ?? []).map((m) => m.map((x) => x.id).join(' + '));
@@ -185,5 +203,23 @@ export function gradingTable(rows) {
       (r) =>
         `| ${r.jobs} | ${r.handins} | ${r.renders} | ${r.setsDrawn} | ${f(r.seconds)} | ${f(r.startup)} (${f(r.catalogueSeconds)}) | ${f(r.perHandin, 2)} | ${f(r.perRender, 3)} | ${f(r.workerPerRender, 3)} | ${f(r.projection100, 0)} s | ${f(r.cpuPerHandin, 2)} | ${f(r.cpuPerRender, 3)} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`,
     ),
+  ].join('\n');
+}
+
+/**
+ * What the diagnosis costs, each run beside the one without it (`baseline`): failing pages, the
+ * catalogue's renders, the search's renders per failing page, CPU seconds and their ratio.
+ */
+export function diagnosisCostTable(rows) {
+  const f = (x, d = 1) => x.toFixed(d);
+  const base = (r) => rows.find((b) => b.jobs === r.jobs && !b.diagnose);
+  return [
+    '| --jobs | diagnosis | failing pages | catalogue renders | search renders per failing page | total s | CPU s | CPU of the run without | 100 on an idle machine | load average before → after |',
+    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---|',
+    ...rows.map((r) => {
+      const b = base(r);
+      const perPage = r.failingPages ? f(r.searchRenders / r.failingPages, 1) : '—';
+      return `| ${r.jobs} | ${r.diagnose ? 'on' : 'off'} | ${r.failingPages} | ${r.entryRenders} | ${r.diagnose ? perPage : '—'} | ${f(r.seconds)} | ${f(r.cpuSeconds)} | ${b && r.diagnose ? `${f(r.cpuSeconds / b.cpuSeconds, 2)}×` : '—'} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`;
+    }),
   ].join('\n');
 }
