@@ -140,13 +140,16 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   }
   if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
   const residual = residuals(images, student, names);
+  // A member of a part is named only where it shows: on a scene its own render fails, the set's
+  // render passes against the student's (else a look-alike, 1/r for no 1/r² where r is near 1,
+  // could stand in for the mistake made). A member drawing nothing of the surface shows nowhere.
+  const confirmed = (s) => !blank(s.images, reference) && names.some((n) => residual[n].pass && s.fails?.has(n));
   const closer = total(residual, names) < total(difference, names);
   const verdict = !closer
     ? 'none'
     : explains(residual, difference, failing)
       ? 'explained'
-      : isPart(residual, difference, failingNames, images, reference) &&
-          !set.some((m) => blank(pool.find((s) => s.entry === m).images, reference))
+      : isPart(residual, difference, failingNames, images, reference) && set.every((m) => confirmed(pool.find((s) => s.entry === m)))
         ? 'part'
         : 'none';
   return { set, alternatives: alternativesOf(set, pool), verdict, residual, difference, drawn, images };

@@ -15,6 +15,7 @@ import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, DRAWN, INDISTINCT } from '../../course/mistakes/catalogue.js';
 import { explainPage } from '../../course/grade/explain.js';
+import { pixelMap } from '../../course/grade/pixel-map.js';
 import { drawer } from '../../research/bench/draw-catalogue.js';
 import { sampleCombinations, judge } from '../../research/bench/diagnosis.js';
 import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
@@ -137,6 +138,43 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
     }
   });
 }
+
+// An output mistake's renders are a function of the solution's, pixel by pixel (pixelMap), which
+// is how the search predicts it with another entry; a mistake of the lighting is not.
+test('the output mistakes are pixel maps of the solution, the lighting mistakes are not', () => {
+  for (const [page, prefix] of [
+    ['phong.html', 'phong'],
+    ['normalMapping.html', 'normal'],
+  ]) {
+    const reference = drawers[page].references;
+    for (const id of ['output-not-encoded', 'no-exposure']) assert.ok(pixelMap(results.get(`${prefix}-${id}`).images, reference), id);
+    for (const id of ['no-ndotl-on-specular', 'texture-not-decoded', 'no-green-flip'].filter((i) => results.has(`${prefix}-${i}`)))
+      assert.equal(pixelMap(results.get(`${prefix}-${id}`).images, reference), null, id);
+  }
+});
+
+// Output alpha 0 reads back black and hides every other mistake; the page drawn again with alpha
+// read as 1 (lab.snapshot({ opaque })) shows them, and both are named.
+test('a page writing alpha 0 is named that and the mistakes its colour shows', async () => {
+  const page = 'normalMapping.html';
+  const d = drawers[page];
+  const truth = ['normal-output-alpha-zero', 'normal-no-ndotl-on-specular'].map((id) => MISTAKES.find((m) => m.id === id));
+  const singles = DRAWN.filter((m) => m.page === page).map((entry) => ({ entry, images: results.get(entry.id).images }));
+  const student = (await d.draw(truth)).images;
+  const failing = new Set(Object.keys(student).filter((n) => !compareImages(d.references[n], student[n]).pass));
+  const found = await explainPage({
+    reference: d.references,
+    student,
+    failing,
+    singles,
+    drawSet: async (set) => (await d.draw(set)).images,
+    opaque: async () => (await d.draw(truth, { opaque: true })).images,
+  });
+  assert.deepEqual(
+    { verdict: found.verdict, set: found.set.map((m) => m.id).sort() },
+    { verdict: 'explained', set: truth.map((m) => m.id).sort() },
+  );
+});
 
 let signatures = null; // the kit's file, made once
 // Entries that draw the same images as another (bumpiness ignored, and on z too) are named together.
