@@ -124,7 +124,9 @@ export async function explainPage({ reference, student, failing, singles, drawSe
           .map((s) => ({ s, add: [s.entry] }))
       : [];
     const ranked = [...byPrediction, ...byScenes];
-    let best = null;
+    // The closest of each size: two entries at once are taken only where they come closer than
+    // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
+    const best = {};
     for (const { s, add } of ranked) {
       const entries = [...set, ...add];
       const fresh = entries.length > 1;
@@ -133,10 +135,12 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       if (!got) continue;
       const per = sceneDistances(got, student, names);
       const d = sum(per);
-      if (noWorse(per, scenesNow, student, names) && (!best || d < best.d)) best = { entries, images: got, d, per };
+      if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
     }
-    if (!best || best.d > IMPROVE * current) break;
-    ({ entries: set, images, d: current, per: scenesNow } = best);
+    const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= IMPROVE * current ? b : null));
+    const chosen = one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
+    if (!chosen) break;
+    ({ entries: set, images, d: current, per: scenesNow } = chosen);
   }
   if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
   const residual = residuals(images, student, names);
