@@ -24,6 +24,7 @@ import {
   total,
   isPart,
   blank,
+  blankScene,
   masked,
 } from './likeness.js';
 
@@ -145,9 +146,11 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
   const residual = residuals(images, student, names);
   // A member of a part is named only where it shows: on a scene its own render fails, the set's
-  // render passes against the student's (else a look-alike, 1/r for no 1/r² where r is near 1,
-  // could stand in for the mistake made). A member drawing nothing of the surface shows nowhere.
-  const confirmed = (s) => !blank(s.images, reference) && names.some((n) => residual[n].pass && s.fails?.has(n));
+  // render passes against the student's and shows the surface (else a look-alike could stand in
+  // for the mistake made: no 1/r² for 1/r where both are black, the lights behind). A member
+  // drawing nothing of the surface shows nowhere.
+  const confirmed = (s) =>
+    !blank(s.images, reference) && names.some((n) => residual[n].pass && s.fails?.has(n) && !blankScene(images[n].data, reference[n].data));
   const closer = total(residual, names) < total(difference, names);
   const verdict = !closer
     ? 'none'
