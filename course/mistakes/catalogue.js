@@ -30,7 +30,8 @@ const CATCHES = {
 
 /**
  * The public scenes cannot tell these entries apart from another (`same`: named together, "… or
- * …") or show them at all (`unseen`: the solution's renders; never drawn), with why.
+ * …"), show them at all (`unseen`: the solution's renders; never drawn), or show them beside
+ * another (`hiddenBy`), with why.
  */
 export const INDISTINCT = {
   'normal-bumpiness-on-z': { same: 'normal-bumpiness-ignored', why: 'normalize() undoes a scale of all three components' },
@@ -38,6 +39,10 @@ export const INDISTINCT = {
   'env-v-not-normalised': { unseen: true, why: 'reflect(k v, n) = k reflect(v, n), and a cube-map lookup ignores the length' },
   'normal-geometric-normal-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
   'normal-tangent-not-normalised': { unseen: true, why: 'the mapped normal is normalised after the frame, which hides it' },
+  // Shown alone, hidden beside another (`hiddenBy`: made with it, the page draws what it draws alone).
+  'phong-ndotl-not-clamped': { hiddenBy: 'phong-no-ndotl', why: 'with n·l left out there is no n·l to clamp' },
+  'normal-ndotl-not-clamped': { hiddenBy: 'normal-no-ndotl', why: 'with n·l left out there is no n·l to clamp' },
+  'env-v-reversed': { hiddenBy: 'env-reflect-swapped', why: 'reflect(n, -v) = reflect(n, v): the second argument enters twice' },
 };
 
 // `inspect`: the inspector's URL keys (README "Test API") that show the quantity a mistake

@@ -50,12 +50,14 @@ const canonical = (id) => INDISTINCT[id]?.same ?? id;
 /** 'right' | 'same render' | 'part' | 'wrong' | 'none': what a diagnosis named against the set `truth` made. */
 export function judge(found, truth) {
   if (found.verdict === 'none') return 'none';
-  const made = new Set(truth.map((m) => canonical(m.id)));
+  // A mistake the catalogue says another made with it hides is not for a render to tell.
+  const ids = truth.map((m) => m.id);
+  const made = new Set(ids.filter((id) => !ids.includes(INDISTINCT[id]?.hiddenBy)).map(canonical));
   const named = found.set.map((m) => canonical(m.id));
   if (named.some((id) => !made.has(id))) return 'wrong';
   if (found.verdict === 'explained' && named.length === made.size) return 'right';
-  // Fewer entries drawing the very images of the set made (alpha 0 hides the rest, n·l left out
-  // makes its clamping moot): all the renders can tell.
+  // Fewer entries drawing the very images of the set made, which the catalogue does not say:
+  // counted apart, not as right.
   const same = found.verdict === 'explained' && found.residual && Object.values(found.residual).every((r) => r.pass);
   return same ? 'same render' : 'part';
 }

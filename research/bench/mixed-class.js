@@ -10,7 +10,7 @@ import { readmeFor, zipFiles } from './handin-zips.js';
 import { random } from './random.js';
 
 // The entries a page can be given: drawn, and not drawing what another draws.
-const MADE = DRAWN.filter((m) => !INDISTINCT[m.id]);
+const MADE = DRAWN.filter((m) => !INDISTINCT[m.id]?.same);
 
 /** Up to `size` entries of `page` that can be made together, drawn by `next`. */
 function mistakesFor(page, size, next) {
@@ -56,7 +56,8 @@ export function mixedConfusion(made, graded) {
       const r = graded[i].pages[page];
       if (!r || r.scenes.every((s) => s.pass)) continue;
       counts.failing++;
-      const truth = new Set(pages[page].map((m) => canonical(m.id)));
+      const ids = pages[page].map((m) => m.id);
+      const truth = new Set(ids.filter((id) => !ids.includes(INDISTINCT[id]?.hiddenBy)).map(canonical));
       // The set found comes first; the others put a member's look-alikes in its place.
       const named = (r.diagnosis?.matches ?? [])[0]?.map((m) => canonical(m.id));
       if (!named) counts.none++;

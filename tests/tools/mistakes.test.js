@@ -103,7 +103,7 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
       );
       return { entry, images: r.images, fails };
     });
-    const visible = singles.filter((s) => s.fails.size && !INDISTINCT[s.entry.id]);
+    const visible = singles.filter((s) => s.fails.size && !INDISTINCT[s.entry.id]?.same);
     const cache = new Map();
     const drawSet = async (set) => {
       const key = set
@@ -136,6 +136,16 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
         `${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`,
       );
     }
+  });
+}
+
+// A mistake the catalogue says another hides: made with it, the page draws what that one draws alone.
+for (const [id, { hiddenBy, why }] of Object.entries(INDISTINCT).filter(([, v]) => v.hiddenBy)) {
+  test(`${id} beside ${hiddenBy} draws what ${hiddenBy} draws alone (${why})`, async () => {
+    const m = MISTAKES.find((x) => x.id === id);
+    const both = (await drawers[m.page].draw([m, MISTAKES.find((x) => x.id === hiddenBy)])).images;
+    const alone = results.get(hiddenBy).images;
+    for (const [name, image] of Object.entries(both)) assert.ok(compareImages(alone[name], image).pass, name);
   });
 }
 
