@@ -111,7 +111,10 @@ export async function explainPage({ reference, student, failing, singles, drawSe
                   predicted: predictedDistance(images, e.images, reference, student, names, mapOf(g, reference)),
                 })),
             );
-    const byPrediction = [...alone, ...pairs].sort((a, b) => a.predicted - b.predicted).slice(0, BEAM);
+    // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as
+    // much as a step must come closer (an entry the other hides adds nothing to name).
+    const key = (c) => c.predicted / (c.add.length > 1 ? IMPROVE : 1);
+    const byPrediction = [...alone, ...pairs].sort((a, b) => key(a) - key(b)).slice(0, BEAM);
     // Changes that overlap (a mirror and a per-vertex reflection) predict badly; so the entries
     // failing just the scenes the set's render still differs on are drawn too, the fewest first.
     const left = new Set(names.filter((n) => !compareImages(images[n], student[n]).pass));
