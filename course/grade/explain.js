@@ -33,6 +33,8 @@ export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, ex
 export const MAX_SET = 4;
 export const BEAM = 3;
 export const IMPROVE = 0.7;
+/** A part's member must show on this many scenes (explainPage). */
+export const CONFIRM = 2;
 // Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
 const SAME_L1 = 0.05;
 
@@ -148,12 +150,13 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   }
   if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
   const residual = residuals(images, student, names);
-  // A member of a part is named only where it shows: on a scene its own render fails, the set's
-  // render passes against the student's and shows the surface (else a look-alike could stand in
-  // for the mistake made: no 1/r² for 1/r where both are black, the lights behind). A member
-  // drawing nothing of the surface shows nowhere.
-  const confirmed = (s) =>
-    !blank(s.images, reference) && names.some((n) => residual[n].pass && s.fails?.has(n) && !blankScene(images[n].data, reference[n].data));
+  // A member of a part is named only where it shows: on CONFIRM scenes its own render fails (all
+  // of them, if fewer), the set's render passes against the student's and shows the surface (else a
+  // look-alike could stand in for the mistake made: no 1/r² for 1/r where both are black, the
+  // lights behind; exposure left out where the page is dark for other reasons). A member drawing
+  // nothing of the surface shows nowhere.
+  const shows = (s) => names.filter((n) => residual[n].pass && s.fails?.has(n) && !blankScene(images[n].data, reference[n].data)).length;
+  const confirmed = (s) => !blank(s.images, reference) && shows(s) >= Math.max(1, Math.min(CONFIRM, s.fails?.size ?? 0));
   const closer = total(residual, names) < total(difference, names);
   const verdict = !closer
     ? 'none'
