@@ -92,7 +92,7 @@ for (const c of CANDIDATES) {
 // measures them all), each drawn as a student's page and explained against the catalogue.
 const SAMPLE = { singles: 2, combos: 1 }; // per page
 for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
-  test(`the diagnosis names sampled entries and combinations of ${page} as themselves (or a part), and nothing wrong`, async (t) => {
+  test(`the diagnosis names sampled entries and combinations of ${page} as themselves (or a part, or nothing), and nothing wrong`, async (t) => {
     const d = drawers[page];
     const singles = DRAWN.filter((m) => m.page === page).map((entry) => {
       const r = results.get(entry.id);
@@ -128,9 +128,10 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
       const verdict = judge(found, truth);
       t.diagnostic(`${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`);
       assert.notEqual(verdict, 'wrong', `${truth.map((m) => m.id).join(' + ')} named ${found.set.map((m) => m.id).join(' + ')}`);
-      // An entry alone is named as itself; a combination as itself, or in part with "something
-      // else differs too" where one member hides another (npm run bench:diagnosis counts how often).
-      const allowed = truth.length === 1 ? ['right', 'same render'] : ['right', 'same render', 'part'];
+      // An entry alone is named as itself; a combination as itself, in part with "something else
+      // differs too" where one member hides another, or not at all where a part's members do not
+      // each show on two scenes (a wrong name is worse than none; npm run bench:diagnosis counts how often).
+      const allowed = truth.length === 1 ? ['right', 'same render'] : ['right', 'same render', 'part', 'none'];
       assert.ok(
         allowed.includes(verdict),
         `${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`,
