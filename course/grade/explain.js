@@ -54,10 +54,11 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
   const rest = seenFailing.size
     ? await explainPage({ reference, student: seen, failing: seenFailing, singles: singles.filter((s) => !maskers.includes(s)), drawSet })
     : { ...alone, verdict: 'explained' };
-  const set = [masker.entry, ...rest.set];
-  // The alpha is certain (the student's renders are its renders); the rest is what the search found.
-  const verdict = rest.verdict === 'none' ? 'part' : rest.verdict;
+  // The alpha is certain (the student's renders are its renders); the rest is what the search
+  // found, when it found a set it names (else the alpha is a part, the rest said from `seen`).
   const named = rest.verdict === 'none' ? alone : rest;
+  const set = [masker.entry, ...named.set];
+  const verdict = rest.verdict === 'none' ? 'part' : rest.verdict;
   return { ...named, set, alternatives: alternativesOf(set, pool), verdict, seen };
 }
 

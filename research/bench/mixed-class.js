@@ -47,10 +47,11 @@ const canonical = (id) => INDISTINCT[id]?.same ?? id;
 
 /**
  * Over the class's failing pages, what the diagnosis named: { failing, right (every mistake made,
- * nothing else), part (some of them, "something else" said), wrong (a mistake not made), none }.
+ * nothing else), part (some of them, "something else" said), wrong (a mistake not made), none,
+ * wrongCases: [{ page, made, named }] }.
  */
 export function mixedConfusion(made, graded) {
-  const counts = { failing: 0, right: 0, part: 0, wrong: 0, none: 0 };
+  const counts = { failing: 0, right: 0, part: 0, wrong: 0, none: 0, wrongCases: [] };
   made.forEach(({ made: pages }, i) => {
     for (const page of LESSONS) {
       const r = graded[i].pages[page];
@@ -61,8 +62,10 @@ export function mixedConfusion(made, graded) {
       // The set found comes first; the others put a member's look-alikes in its place.
       const named = (r.diagnosis?.matches ?? [])[0]?.map((m) => canonical(m.id));
       if (!named) counts.none++;
-      else if (named.some((id) => !truth.has(id))) counts.wrong++;
-      else if (!r.diagnosis.partial && named.length === truth.size) counts.right++;
+      else if (named.some((id) => !truth.has(id))) {
+        counts.wrong++;
+        counts.wrongCases.push({ page, made: [...truth], named });
+      } else if (!r.diagnosis.partial && named.length === truth.size) counts.right++;
       else counts.part++;
     }
   });
