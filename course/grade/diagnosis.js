@@ -33,8 +33,8 @@ const keyOf = (entries) =>
 
 /**
  * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl }) -> { render(workers),
- * drawn(), diagnose({ page, scenes, images, worker }), stats: { entries, sets, entryRenders,
- * setRenders, renderSeconds (the catalogue's drawing, wall clock) } }. `kitUrl(page)` is the page
+ * drawn(), diagnose({ page, scenes, images, worker, job }), stats: { entries, sets, entryRenders,
+ * setRenders, opaqueRenders, renderSeconds (the catalogue's drawing, wall clock) } }. `kitUrl(page)` is the page
  * a hand-in is drawn on; `references` grade()'s ({ page: { scene: { image } } }); `work` a folder
  * for composed pages.
  */
