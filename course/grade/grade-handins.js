@@ -61,7 +61,8 @@ function compare(entry, got, reference, dir) {
  * compileErrors (text), shaderErrors (lab.shaderErrors' { stage, line, message } at the student's
  * lines, as data), otherErrors, lintWarnings, scenes, score, trouble, diagnosis }. `trouble` says
  * a step failed twice (an endless loop, a crash): that page wants a look by hand. A page that
- * compiles and fails a scene gets the session's diagnosis; the decoded images are not kept.
+ * compiles and fails a scene gets the session's diagnosis (given the render job, to draw the page
+ * again opaque where its alpha masks it); the decoded images are not kept.
  */
 async function gradePage(session, worker, { page, prepared, id, scenes, composedFile }) {
   const references = session.references[page];
@@ -117,7 +118,7 @@ async function gradePage(session, worker, { page, prepared, id, scenes, composed
   }
   result.score = pageScore(result.scenes);
   if (session.diagnosis && compile && compiles(compile) && !result.trouble)
-    result.diagnosis = await session.diagnosis.diagnose({ page, scenes: result.scenes, images, worker });
+    result.diagnosis = await session.diagnosis.diagnose({ page, scenes: result.scenes, images, worker, job });
   return result;
 }
 
