@@ -35,16 +35,16 @@ const keyOf = (entries) =>
 
 /**
  * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings }) -> { render(workers),
- * drawn(), diagnose({ page, scenes, images, worker }), stats: { entries, sets, entryRenders,
- * setRenders, renderSeconds (the catalogue's drawing, wall clock), recorded (drawings taken from
- * `drawings`) } }. `kitUrl(page)` is the page a hand-in is drawn on; `references` grade()'s
+ * drawn(), diagnose({ page, scenes, images, worker, job }), stats: { entries, sets, entryRenders,
+ * setRenders, opaqueRenders, renderSeconds (the catalogue's drawing, wall clock), recorded (drawings
+ * taken from `drawings`) } }. `kitUrl(page)` is the page a hand-in is drawn on; `references` grade()'s
  * ({ page: { scene: { image } } }); `work` a folder for composed pages; `drawings` (openDrawings(),
  * or null) where each drawing is recorded as it is made and looked up before it is made.
  */
 export function createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings = null }) {
   const dir = path.join(work, 'mistakes');
   const drawn = new Map(); // keyOf(entries) -> Promise of { fails: Set, images: { scene: image } } | null
-  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, renderSeconds: 0, recorded: 0 };
+  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, opaqueRenders: 0, renderSeconds: 0, recorded: 0 };
 
   // The PNGs of `entries` made together, on every scene of `list`, or null when they do not all draw.
   async function renderPngs(worker, entries, list) {
@@ -107,6 +107,15 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
   }
   const entriesOf = (page) => DRAWN.filter((m) => m.page === page);
 
+  // The student's page (its render job) drawn again with every alpha read as 1, or null.
+  async function opaqueImages(worker, job, page) {
+    const list = scenes.pages[lessonKey(page)];
+    const rendered = await drawHandin(worker, { ...job, opaque: true }, list);
+    stats.opaqueRenders += rendered.scenes.filter(Boolean).length;
+    if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
+    return Object.fromEntries(list.map((scene, i) => [scene.name, decodePng(rendered.scenes[i].png)]));
+  }
+
   return {
     stats,
     /** Draws every entry of the catalogue on the lessons graded, spread over `workers`. */
@@ -125,9 +134,11 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
      * compile, or a scene was not compared): { scenes: failing scene names, matches: [[{ id, name,
      * what, inspect }, ...]] (the set named, and its look-alikes in its place; [] when none), partial (the
      * set explains part of the difference), rest (what else differs, describeRemainder), residual }.
-     * `scenes` are gradePage's scene results, `images` the student's decoded renders by scene name.
+     * `scenes` are gradePage's scene results, `images` the student's decoded renders by scene name,
+     * `job` the render job they were drawn by (handinJob): a page whose alpha masks its renders is
+     * drawn again by it with every alpha read as 1, and explained on that too.
      */
-    async diagnose({ page, scenes: results, images, worker }) {
+    async diagnose({ page, scenes: results, images, worker, job }) {
       if (results.every((s) => s.pass) || results.some((s) => !images[s.name])) return null;
       const failing = new Set(results.filter((s) => !s.pass).map((s) => s.name));
       const entries = entriesOf(page);
@@ -141,6 +152,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         failing,
         singles,
         drawSet: async (set) => (await drawing(set, worker))?.images ?? null,
+        opaque: job && (() => opaqueImages(worker, job, page)),
       });
       const named = found.verdict !== 'none';
       return {
@@ -150,7 +162,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         rest:
           found.verdict === 'explained'
             ? null
-            : restOf(describeRemainder({ page, images: named ? found.images : reference, student: images })),
+            : restOf(describeRemainder({ page, images: named ? found.images : reference, student: found.seen ?? images })),
         residual: found.residual,
         difference: found.difference,
         drawn: found.drawn,
