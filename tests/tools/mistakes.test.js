@@ -16,6 +16,7 @@ import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, DRAWN, INDISTINCT } from '../../course/mistakes/catalogue.js';
 import { explainPage } from '../../course/grade/explain.js';
+import { pixelMap } from '../../course/grade/pixel-map.js';
 import { drawer } from '../../research/bench/draw-catalogue.js';
 import { sampleCombinations, judge } from '../../research/bench/diagnosis.js';
 import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
@@ -92,7 +93,7 @@ for (const c of CANDIDATES) {
 // measures them all), each drawn as a student's page and explained against the catalogue.
 const SAMPLE = { singles: 2, combos: 1 }; // per page
 for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
-  test(`the diagnosis names sampled entries and combinations of ${page} as themselves (or a part), and nothing wrong`, async (t) => {
+  test(`the diagnosis names sampled entries and combinations of ${page} as themselves (or a part, or nothing), and nothing wrong`, async (t) => {
     const d = drawers[page];
     const singles = DRAWN.filter((m) => m.page === page).map((entry) => {
       const r = results.get(entry.id);
@@ -103,7 +104,7 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
       );
       return { entry, images: r.images, fails };
     });
-    const visible = singles.filter((s) => s.fails.size && !INDISTINCT[s.entry.id]);
+    const visible = singles.filter((s) => s.fails.size && !INDISTINCT[s.entry.id]?.same);
     const cache = new Map();
     const drawSet = async (set) => {
       const key = set
@@ -128,9 +129,10 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
       const verdict = judge(found, truth);
       t.diagnostic(`${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`);
       assert.notEqual(verdict, 'wrong', `${truth.map((m) => m.id).join(' + ')} named ${found.set.map((m) => m.id).join(' + ')}`);
-      // An entry alone is named as itself; a combination as itself, or in part with "something
-      // else differs too" where one member hides another (npm run bench:diagnosis counts how often).
-      const allowed = truth.length === 1 ? ['right', 'same render'] : ['right', 'same render', 'part'];
+      // An entry alone is named as itself; a combination as itself, in part with "something else
+      // differs too" where one member hides another, or not at all where a part's members do not
+      // each show on two scenes (a wrong name is worse than none; npm run bench:diagnosis counts how often).
+      const allowed = truth.length === 1 ? ['right', 'same render'] : ['right', 'same render', 'part', 'none'];
       assert.ok(
         allowed.includes(verdict),
         `${truth.map((m) => m.id).join(' + ')}: ${found.verdict} ${found.set.map((m) => m.id).join(' + ')}`,
@@ -138,6 +140,53 @@ for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
     }
   });
 }
+
+// A mistake the catalogue says another hides: made with it, the page draws what that one draws alone.
+for (const [id, { hiddenBy, why }] of Object.entries(INDISTINCT).filter(([, v]) => v.hiddenBy)) {
+  test(`${id} beside ${hiddenBy} draws what ${hiddenBy} draws alone (${why})`, async () => {
+    const m = MISTAKES.find((x) => x.id === id);
+    const both = (await drawers[m.page].draw([m, MISTAKES.find((x) => x.id === hiddenBy)])).images;
+    const alone = results.get(hiddenBy).images;
+    for (const [name, image] of Object.entries(both)) assert.ok(compareImages(alone[name], image).pass, name);
+  });
+}
+
+// An output mistake's renders are a function of the solution's, pixel by pixel (pixelMap), which
+// is how the search predicts it with another entry; a mistake of the lighting is not.
+test('the output mistakes are pixel maps of the solution, the lighting mistakes are not', () => {
+  for (const [page, prefix] of [
+    ['phong.html', 'phong'],
+    ['normalMapping.html', 'normal'],
+  ]) {
+    const reference = drawers[page].references;
+    for (const id of ['output-not-encoded', 'no-exposure']) assert.ok(pixelMap(results.get(`${prefix}-${id}`).images, reference), id);
+    for (const id of ['no-ndotl-on-specular', 'texture-not-decoded', 'no-green-flip'].filter((i) => results.has(`${prefix}-${i}`)))
+      assert.equal(pixelMap(results.get(`${prefix}-${id}`).images, reference), null, id);
+  }
+});
+
+// Output alpha 0 reads back black and hides every other mistake; the page drawn again with alpha
+// read as 1 (lab.snapshot({ opaque })) shows them, and both are named.
+test('a page writing alpha 0 is named that and the mistakes its colour shows', async () => {
+  const page = 'normalMapping.html';
+  const d = drawers[page];
+  const truth = ['normal-output-alpha-zero', 'normal-no-ndotl-on-specular'].map((id) => MISTAKES.find((m) => m.id === id));
+  const singles = DRAWN.filter((m) => m.page === page).map((entry) => ({ entry, images: results.get(entry.id).images }));
+  const student = (await d.draw(truth)).images;
+  const failing = new Set(Object.keys(student).filter((n) => !compareImages(d.references[n], student[n]).pass));
+  const found = await explainPage({
+    reference: d.references,
+    student,
+    failing,
+    singles,
+    drawSet: async (set) => (await d.draw(set)).images,
+    opaque: async () => (await d.draw(truth, { opaque: true })).images,
+  });
+  assert.deepEqual(
+    { verdict: found.verdict, set: found.set.map((m) => m.id).sort() },
+    { verdict: 'explained', set: truth.map((m) => m.id).sort() },
+  );
+});
 
 let signatures = null; // the kit's file, made once
 // Entries that draw the same images as another (bumpiness ignored, and on z too) are named as either.
