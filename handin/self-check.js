@@ -8,7 +8,7 @@ import { lessonKey } from '../lesson/pages.js';
 import { compareFor, diffImage, limitsFor } from '../lesson/metric.js';
 import { lessonUrl, sceneParams } from '../lesson/url.js';
 import { sceneNote } from '../lesson/scene-note.js';
-import { checkedScene, decodeSignatures, lookalikes, lookalikeLines } from '../lesson/signature.js';
+import { checkedScene, decodeSignatures, lookalikes, lookalikeLines, memberText } from '../lesson/signature.js';
 import { imagePixels, pixelsUrl } from './check.js';
 import { selfCheckStrings } from './strings.js';
 
@@ -90,7 +90,7 @@ export async function selfCheck({ page, box, frame, state, lang, kitRoot, here }
   }
   const lines = lookalikeLines(found).map((line) => line[lang] ?? line.en);
   if (lines.length) box.append(el('ul', { className: 'lookalike' }, ...lines.map((text) => el('li', { textContent: text }))));
-  const names = (found ?? []).map((m) => [m, ...m.alike].map((a) => t.quote(a.name)).join(t.or)).join(t.and);
+  const names = (found ?? []).map((m) => memberText(m, t.quote, t.or)).join(t.and);
   const line = failing.length
     ? `${t.fails(failing.length, shown.length, failing.map((s) => s.scene.name).join(', '))}${names ? ` — ${t.looksLike(names)}` : ''}`
     : t.allPass(shown.length);

@@ -173,7 +173,8 @@ function rest2(target, predicted, add) {
  * page's, while that leaves at most IMPROVE of what was left and more than EXPLAINED of the page's
  * difference was left, up to MAX_SET. It is named when every failing scene shows one of its
  * members and its cells lie within MAX_DISTANCE of the page's. Returns the set's members
- * [{ ...entry, distance, alike: [entries that draw the same there] }], [] when no set explains the
+ * [{ ...entry, distance, alike: [entries that draw the same there], or: [[entries]: sets declared to
+ * draw the same (the entry's `equivalent`)] }], [] when no set explains the
  * page, or null when the page fails nothing or a failing scene has no render.
  */
 export function lookalikes({ entries, results, limits = {} }) {
@@ -208,16 +209,30 @@ export function lookalikes({ entries, results, limits = {} }) {
   if (!set.length || !names.every((n) => set.some((u) => shows(u.entry, n)))) return [];
   const distance = left / norm2(predicted);
   if (distance > MAX_DISTANCE) return [];
+  const ids = set.map((u) => u.entry.id);
+  const byId = new Map(entries.map((e) => [e.id, e]));
   return set.map((u) => ({
     ...u.entry,
     distance,
     alike: usable.filter((o) => o !== u && !set.includes(o) && rest2(u.cells, o.cells) <= SAME * norm2(u.cells)).map((o) => o.entry),
+    // The sets the catalogue declares draw what this member does beside the set's others (the
+    // kit's `equivalent`: its `with` named too, none of its `set`).
+    or: (u.entry.equivalent ?? [])
+      .filter((q) => q.with.every((w) => ids.includes(w)) && !q.set.some((id) => ids.includes(id)) && q.set.every((id) => byId.has(id)))
+      .map((q) => q.set.map((id) => byId.get(id))),
   }));
 }
 
-/** The ids lookalikes() named, each with its look-alikes: [[id, ...alike ids]]. */
+/** The ids lookalikes() named, each with its look-alikes and its equivalent sets ("a+b"): [[id, ...alike ids, ...sets]]. */
 export function namedIds(found) {
-  return (found ?? []).map((m) => [m.id, ...m.alike.map((a) => a.id)]);
+  return (found ?? []).map((m) => [m.id, ...m.alike.map((a) => a.id), ...(m.or ?? []).map((set) => set.map((a) => a.id).join('+'))]);
+}
+
+/** A named member as text: it, its look-alikes and its equivalent sets, each `quote`d, joined by `or` (sets' members by " + "). */
+export function memberText(m, quote, or) {
+  return [[m, ...m.alike].map((a) => quote(a.name)).join(or), ...(m.or ?? []).map((set) => set.map((a) => quote(a.name)).join(' + '))].join(
+    or,
+  );
 }
 
 /** What the hand-in page says of lookalikes(): [{ es, en }] lines, or [] when it says nothing. */
@@ -225,13 +240,16 @@ export function lookalikeLines(found) {
   if (!found) return [];
   if (!found.length)
     return [{ es: 'No se parece a ningún error conocido del catálogo.', en: 'It looks like no known mistake of the catalogue.' }];
-  const names = (quote, or, and) => found.map((m) => [m, ...m.alike].map((a) => quote(a.name)).join(or)).join(and);
+  const names = (quote, or, and) => found.map((m) => memberText(m, quote, or)).join(and);
   const many = found.length > 1;
   return [
     {
       es: `${many ? 'Parecen errores conocidos' : 'Parece un error conocido'}: ${names((n) => `«${n.es}»`, ' o ', ' y ')}.`,
       en: `Looks like ${many ? 'known mistakes' : 'a known mistake'}: ${names((n) => `“${n.en}”`, ' or ', ' and ')}.`,
     },
-    ...found.flatMap((m) => [m, ...m.alike]).map((m) => ({ es: m.what.es, en: m.what.en })),
+    ...[...new Map(found.flatMap((m) => [m, ...m.alike, ...(m.or ?? []).flat()]).map((m) => [m.id, m])).values()].map((m) => ({
+      es: m.what.es,
+      en: m.what.en,
+    })),
   ];
 }

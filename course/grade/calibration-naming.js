@@ -33,10 +33,19 @@ export function judgeNaming(named, truth) {
   if (named === null) return 'passes';
   if (!named.length) return 'none';
   const made = new Set(truth.map(canonical));
-  // A group ("A or B") is right when every name in it is one mistake made.
-  const groups = named.map((g) => new Set(g.map(canonical)));
-  if (groups.some((g) => g.size !== 1 || !made.has([...g][0]))) return 'wrong';
-  return new Set(groups.map((g) => [...g][0])).size === made.size ? 'right' : 'part';
+  // A group ("A or B") is right when every name in it is one mistake made, or when one of the sets
+  // the catalogue declares draws the same ("… or B + C") is mistakes made; the groups right cover
+  // the set made, or a part of it.
+  const covered = new Set();
+  for (const group of named) {
+    const singles = new Set(group.filter((o) => !o.includes('+')).map(canonical));
+    const sets = group.filter((o) => o.includes('+')).map((o) => o.split('+').map(canonical));
+    const set = sets.find((o) => o.every((id) => made.has(id)));
+    const one = singles.size === 1 && made.has([...singles][0]) ? [...singles] : null;
+    if (!set && !one) return 'wrong';
+    for (const id of set ?? one) covered.add(id);
+  }
+  return covered.size === made.size ? 'right' : 'part';
 }
 
 /** One naming row: { engine, page, candidate, truth (ids), named (namedIds), verdict (judgeNaming), distance, results (the page's scenes, as lookalikes read them) }. */

@@ -11,7 +11,7 @@
 // A page whose alpha masks its renders is named that, and searched again on its colour. Pure:
 // images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
-import { canCombine } from '../mistakes/catalogue.js';
+import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
 import {
   l1,
   predictedDistance,
@@ -67,7 +67,7 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
  * Promise<images | null>, opaque() -> Promise<images | null> }) -> { set: [entry], alternatives:
  * [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
  * `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
- * place. `opaque` (optional) draws the student's page again with every alpha read as 1; it is
+ * place, then the sets the catalogue declares draw the same (EQUIVALENT). `opaque` (optional) draws the student's page again with every alpha read as 1; it is
  * asked for when the student's renders are masked(), and then `seen` is what it drew and
  * `residual`, `difference` and `images` (the set's render) are of that.
  */
@@ -169,7 +169,8 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   return { set, alternatives: alternativesOf(set, pool), verdict, residual, difference, drawn, images };
 }
 
-// Look-alikes: entries whose own renders match a member's on every scene within the metric.
+// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
+// the sets the catalogue declares draw what a set does.
 function alternativesOf(set, pool) {
   const options = set.map((entry) => {
     const own = pool.find((s) => s.entry === entry);
@@ -181,7 +182,15 @@ function alternativesOf(set, pool) {
     const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
     return [entry, ...same.map((s) => s.entry)];
   });
-  return options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
+  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
+  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
+  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
+  const equivalents = sets
+    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
+    .filter((ids) => ids.every((id) => byId.has(id)))
+    .map((ids) => ids.map((id) => byId.get(id)))
+    .filter((a) => canCombine(a));
+  return [...sets, ...equivalents];
 }
 
 export { PIXEL_THRESHOLD };

@@ -9,6 +9,7 @@ import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { signatureOf, CELL } from '../../lesson/signature.js';
 import { acrossRenderers } from '../../lesson/metric.js';
 import { readKitPages } from './pages.js';
+import { EQUIVALENT } from '../mistakes/catalogue.js';
 import { renderReferences } from '../grade/references.js';
 import { createDiagnosis } from '../grade/diagnosis.js';
 import { createWorkers, lessonUrl } from '../grade/render.js';
@@ -22,7 +23,7 @@ export const SIGNATURES = 'mistakes.json';
 
 /**
  * The signatures file of the catalogue's drawn entries ([{ mistake, images: { scene: image } }]):
- * { cell, pages: { phong: [{ id, name, what, inspect, scenes: { scene: signatureOf() } }] } }.
+ * { cell, pages: { phong: [{ id, name, what, inspect, equivalent?: [{ set, with }], scenes: { scene: signatureOf() } }] } }.
  * Names and what to check, numbers: never an entry's edits or images. `references`:
  * { page: { scene: { image } } }.
  */
@@ -33,7 +34,9 @@ export function signatureFile(drawn, references) {
     const across = acrossRenderers(lessonKey(mistake.page));
     for (const [name, image] of Object.entries(images)) scenes[name] = signatureOf(references[mistake.page][name].image, image, across);
     const { id, name, what, inspect } = mistake;
-    (pages[lessonKey(mistake.page)] ??= []).push({ id, name, what, inspect, scenes });
+    // The sets the catalogue declares draw what this entry does (EQUIVALENT), by id.
+    const equivalent = EQUIVALENT.filter((q) => q.id === id).map((q) => ({ set: q.set, with: q.with }));
+    (pages[lessonKey(mistake.page)] ??= []).push({ id, name, what, inspect, ...(equivalent.length ? { equivalent } : {}), scenes });
   }
   return { cell: CELL, pages };
 }

@@ -45,6 +45,38 @@ export const INDISTINCT = {
   'env-v-reversed': { hiddenBy: 'env-reflect-swapped', why: 'reflect(n, -v) = reflect(n, v): the second argument enters twice' },
 };
 
+/**
+ * Sets the public scenes cannot tell apart: the entry `id` (with the entries `with`) draws what the
+ * entries `set` (with the same `with`) draw, on every scene, by algebra, so the grader and the
+ * self-check name either where they name one ("… or … + …"). A factor left out is two compensating
+ * mistakes: l not normalised makes n·l = dot(n, toLight) = r (n·l̂), exactly (r > 0, so the clamp
+ * too), and 1/r for 1/r² multiplies by r again, which is 1/r² left out; the specular sees the
+ * length of l in h = normalize(l + v) unless its exponent m = roughness (≈ 0) flattens (n·h)^m,
+ * so the two sets draw the same only with it (without it the highlight moves: earth-above,
+ * 1.9 % of pixels off). The catalogue's test draws both sides of each, with `with` and without.
+ */
+export const EQUIVALENT = ['phong', 'normal'].map((p) => ({
+  id: `${p}-no-inverse-square`,
+  set: [`${p}-l-not-normalised`, `${p}-inverse-distance`],
+  with: [`${p}-exponent-is-roughness`],
+  why: 'n·l with l not normalised is r (n·l̂), and 1/r for 1/r² is r more: r² in all, which is 1/r² left out',
+}));
+
+/**
+ * The sets drawing what `ids` draw by EQUIVALENT: each declared `id` of `ids`, its `with` among
+ * them and no member of its `set`, replaced by its `set`, and back; [[id]], `ids` not among them.
+ */
+export function equivalentSets(ids) {
+  const out = [];
+  for (const e of EQUIVALENT) {
+    if (!e.with.every((w) => ids.includes(w))) continue;
+    const rest = ids.filter((id) => id !== e.id && !e.set.includes(id));
+    if (ids.includes(e.id) && !e.set.some((id) => ids.includes(id))) out.push([...rest, ...e.set]);
+    else if (e.set.every((id) => ids.includes(id)) && !ids.includes(e.id)) out.push([...rest, e.id]);
+  }
+  return out;
+}
+
 // `inspect`: the inspector's URL keys (README "Test API") that show the quantity a mistake
 // changes, on a name every kit page declares (a varying or uniform), for the links that reopen a
 // scene; by the kind of mistake and what it is made on.

@@ -24,7 +24,12 @@ export function realTable(rows) {
 export function casesTable(cases) {
   return table(
     ['made', 'named', 'verdict', 'judged'],
-    cases.map((c) => [c.truth.join(' + '), c.named.join(' + ') || '—', c.verdict, c.judged]),
+    cases.map((c) => [
+      c.truth.join(' + '),
+      (c.alternatives?.length > 1 ? c.alternatives.map((a) => a.join(' + ')).join(' or ') : c.named.join(' + ')) || '—',
+      c.verdict,
+      c.judged,
+    ]),
   );
 }
 
@@ -62,7 +67,11 @@ export function thresholdTable(cases) {
         const failing = new Set(c.failing);
         if (!explains(c.residual, c.difference, failing, { off, share })) continue;
         const j = judge(
-          { verdict: 'explained', set: c.named.map((id) => ({ id })) },
+          {
+            verdict: 'explained',
+            set: c.named.map((id) => ({ id })),
+            alternatives: c.alternatives?.map((set) => set.map((id) => ({ id }))),
+          },
           c.truth.map((id) => ({ id })),
         );
         if (j === 'right') right++;

@@ -47,13 +47,23 @@ export function sampleCombinations(entries, count, seed = 1) {
 
 const canonical = (id) => INDISTINCT[id]?.same ?? id;
 
-/** 'right' | 'same render' | 'part' | 'wrong' | 'none': what a diagnosis named against the set `truth` made. */
+const RANK = ['right', 'same render', 'part', 'wrong'];
+
+/**
+ * 'right' | 'same render' | 'part' | 'wrong' | 'none': what a diagnosis named against the set
+ * `truth` made; of the sets it named as alternatives ("… or …"), the one the set made is.
+ */
 export function judge(found, truth) {
   if (found.verdict === 'none') return 'none';
+  const sets = found.alternatives?.length ? found.alternatives : [found.set];
+  return sets.map((set) => judgeSet(found, set, truth)).sort((a, b) => RANK.indexOf(a) - RANK.indexOf(b))[0];
+}
+
+function judgeSet(found, set, truth) {
   // A mistake the catalogue says another made with it hides is not for a render to tell.
   const ids = truth.map((m) => m.id);
   const made = new Set(ids.filter((id) => !ids.includes(INDISTINCT[id]?.hiddenBy)).map(canonical));
-  const named = found.set.map((m) => canonical(m.id));
+  const named = set.map((m) => canonical(m.id));
   if (named.some((id) => !made.has(id))) return 'wrong';
   if (found.verdict === 'explained' && named.length === made.size) return 'right';
   // Fewer entries drawing the very images of the set made, which the catalogue does not say:
@@ -115,6 +125,7 @@ export async function benchDiagnosis({ combos = 8, seed = 1, engine = 'chromium'
           page,
           truth: truth.map((m) => m.id),
           named: found.set.map((m) => m.id),
+          alternatives: (found.alternatives ?? []).map((set) => set.map((m) => m.id)),
           verdict: found.verdict,
           judged: failing.size ? judge(found, truth) : 'passes',
           residual: found.residual,

@@ -14,7 +14,7 @@ import { judgeNaming } from '../../course/grade/calibration-naming.js';
 import { signatureFile } from '../../course/kit/self-check.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
-import { MISTAKES, DRAWN, INDISTINCT } from '../../course/mistakes/catalogue.js';
+import { MISTAKES, DRAWN, INDISTINCT, EQUIVALENT, mistake } from '../../course/mistakes/catalogue.js';
 import { explainPage } from '../../course/grade/explain.js';
 import { pixelMap } from '../../course/grade/pixel-map.js';
 import { drawer } from '../../research/bench/draw-catalogue.js';
@@ -148,6 +148,22 @@ for (const [id, { hiddenBy, why }] of Object.entries(INDISTINCT).filter(([, v]) 
     const both = (await drawers[m.page].draw([m, MISTAKES.find((x) => x.id === hiddenBy)])).images;
     const alone = results.get(hiddenBy).images;
     for (const [name, image] of Object.entries(both)) assert.ok(compareImages(alone[name], image).pass, name);
+  });
+}
+
+// A set the catalogue declares draws what an entry draws: beside `with`, on every public scene;
+// without it some scene tells them apart (else `with` would be a needless condition).
+for (const { id, set, with: beside, why } of EQUIVALENT) {
+  test(`${id} draws what ${set.join(' + ')} draw beside ${beside.join(' + ')}, and not without (${why})`, async () => {
+    const d = drawers[mistake(id).page];
+    const draw = async (ids) => (await d.draw(ids.map(mistake))).images;
+    const [one, other] = [await draw([id, ...beside]), await draw([...set, ...beside])];
+    for (const [name, image] of Object.entries(one)) assert.ok(compareImages(image, other[name]).pass, name);
+    const [alone, otherAlone] = [results.get(id).images, await draw(set)];
+    assert.ok(
+      Object.keys(alone).some((name) => !compareImages(alone[name], otherAlone[name]).pass),
+      'the sets draw the same without `with` too',
+    );
   });
 }
 

@@ -5,6 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { lookalikes, lookalikeLines, namedIds, cellDiffs, encodeCells, decodeCells, CELL } from '../../lesson/signature.js';
 import { ACROSS_RENDERERS } from '../../lesson/metric.js';
+import { judgeNaming } from '../../course/grade/calibration-naming.js';
 
 const N = 12; // cells a scene
 // Cells that are `value` on the cells `at` and 0 elsewhere.
@@ -62,6 +63,56 @@ for (const [name, results, limits, expected] of CASES) {
     const found = lookalikes({ entries: ENTRIES, results, limits });
     assert.deepEqual(found && namedIds(found), expected);
   });
+}
+
+// An entry the catalogue declares draws what b and d draw beside c (its `equivalent`, as the kit ships it).
+const EQUIVALENT = [
+  ...ENTRIES,
+  {
+    ...entry('e', { one: { ...FAILS, cells: cells([8]) }, two: { ...PASSES, cells: cells([]) } }),
+    equivalent: [{ set: ['b', 'd'], with: ['c'] }],
+  },
+];
+const EQUIVALENT_CASES = [
+  [
+    'a declared equivalent set is named beside the entry, its `with` named too',
+    page(add(cells([8]), cells([9, 10], -30)), null),
+    [['c'], ['e', 'b+d']],
+  ],
+  ['...and not without it', page(cells([8]), null), [['e']]],
+];
+for (const [name, results, expected] of EQUIVALENT_CASES) {
+  test(`lookalikes: ${name}`, () => {
+    assert.deepEqual(namedIds(lookalikes({ entries: EQUIVALENT, results, limits: ACROSS_RENDERERS })), expected);
+  });
+}
+
+test('lookalikeLines: a declared equivalent set is said as another option, its members with "+", each with what to check', () => {
+  const found = lookalikes({ entries: EQUIVALENT, results: page(add(cells([8]), cells([9, 10], -30)), null), limits: ACROSS_RENDERERS });
+  const [line, ...what] = lookalikeLines(found);
+  assert.equal(line.en, 'Looks like known mistakes: “c” and “e” or “b” + “d”.');
+  assert.equal(line.es, 'Parecen errores conocidos: «c» y «e» o «b» + «d».');
+  assert.deepEqual(
+    what.map((w) => w.en),
+    ['what c', 'what e', 'what b', 'what d'],
+  );
+});
+
+// The calibration's judgement of a naming: a group is right when all its single names are one
+// mistake made, or one of its declared sets is mistakes made.
+const JUDGED = [
+  ['the set made', [['a'], ['b']], ['a', 'b'], 'right'],
+  ['a part of it', [['a']], ['a', 'b'], 'part'],
+  ['a mistake not made', [['a'], ['c']], ['a', 'b'], 'wrong'],
+  ['look-alikes of two mistakes', [['a', 'c']], ['a'], 'wrong'],
+  ['a declared set, made', [['e', 'b+d'], ['c']], ['b', 'c', 'd'], 'right'],
+  ['a declared set, the entry made', [['e', 'b+d'], ['c']], ['c', 'e'], 'right'],
+  ['a declared set, half made', [['e', 'b+d'], ['c']], ['b', 'c'], 'wrong'],
+  ['nothing named', [], ['a'], 'none'],
+  ['a page that passes', null, ['a'], 'passes'],
+];
+for (const [name, named, truth, expected] of JUDGED) {
+  test(`judgeNaming: ${name}`, () => assert.equal(judgeNaming(named, truth), expected));
 }
 
 test('lookalikeLines: a set is said with "and", look-alikes with "or", each with what to check', () => {
