@@ -59,8 +59,10 @@ export function mixedConfusion(made, graded) {
       counts.failing++;
       const ids = pages[page].map((m) => m.id);
       const truth = new Set(ids.filter((id) => !ids.includes(INDISTINCT[id]?.hiddenBy)).map(canonical));
-      // The set found comes first; the others put a member's look-alikes in its place.
-      const named = (r.diagnosis?.matches ?? [])[0]?.map((m) => canonical(m.id));
+      // The set found comes first; the others put a member's look-alikes in its place, or a set
+      // the catalogue declares draws the same (EQUIVALENT): the one of only mistakes made counts.
+      const options = (r.diagnosis?.matches ?? []).map((set) => set.map((m) => canonical(m.id)));
+      const named = options.find((set) => set.every((id) => truth.has(id))) ?? options[0];
       if (!named) counts.none++;
       else if (named.some((id) => !truth.has(id))) {
         counts.wrong++;
