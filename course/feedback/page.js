@@ -82,7 +82,8 @@ ${note ? `<div class="note">${esc(note)}</div>` : ''}
 }
 
 // The page's diagnosis: the mistake it matches and what to check, or that none matches.
-function diagnosisBlock(diagnosis, t, lang) {
+function diagnosisBlock(diagnosis, t, lang, asGiven) {
+  if (asGiven) return `<div class="diagnosis"><p>${esc(t.asGiven)}.</p></div>`;
   if (!diagnosis) return '';
   if (!diagnosis.matches.length) return `<div class="diagnosis"><p>${esc(t.noKnownMistake)}.</p></div>`;
   const advice = mistakeAdvice(diagnosis, lang)
@@ -113,7 +114,7 @@ function pageBlock(page, result, t, lang, scenes) {
       ? `<details><summary>${esc(t.passingScenes(passing.length))}</summary>${passing.join('\n')}</details>`
       : passing.join('\n')
     : '';
-  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(diagnosis, t, lang)}${failing.join('\n')}${more}`;
+  return `<h2>${esc(page)}: ${formatNumber(result.score, lang)} / 100</h2>${problem}${compile}${diagnosisBlock(diagnosis, t, lang, result.asGiven)}${failing.join('\n')}${more}`;
 }
 
 /**

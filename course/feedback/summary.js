@@ -24,7 +24,8 @@ function sceneWhy(scene, t, lang) {
 }
 
 /** The diagnosis of a failing page as a sentence or two: the mistake named and what to check. */
-function diagnosisText(diagnosis, t, lang) {
+function diagnosisText(diagnosis, t, lang, asGiven) {
+  if (asGiven) return `. ${t.asGiven}`;
   if (!diagnosis) return '';
   if (!diagnosis.matches.length) return `. ${t.noKnownMistake}`;
   return `. ${t.looksLike(mistakeNames(diagnosis, lang))}. ${mistakeAdvice(diagnosis, lang).join(' ')}`;
@@ -64,7 +65,7 @@ export function commentLines(graded, lang, { onPage = false } = {}) {
         line += `. ${t.failing}: ${named.join(', ')}`;
       }
       if (untried.length) line += `. ${t.skipped}: ${untried.map((s) => s.name).join(', ')}`;
-      line += diagnosisText(readDiagnosis(result), t, lang);
+      line += diagnosisText(readDiagnosis(result), t, lang, result.asGiven && failing.length > 0);
     }
     lines.push(`${line}.`.replace(/\.\.$/, '.'));
   }

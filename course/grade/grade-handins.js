@@ -59,7 +59,7 @@ function compare(entry, got, reference, dir) {
 /**
  * One lesson page of one hand-in (`prepared`, the opened hand-in's page) on `worker`: { problem,
  * compileErrors (text), shaderErrors (lab.shaderErrors' { stage, line, message } at the student's
- * lines, as data), otherErrors, lintWarnings, scenes, score, trouble, diagnosis }. `trouble` says
+ * lines, as data), otherErrors, lintWarnings, scenes, score, trouble, diagnosis, asGiven }. `trouble` says
  * a step failed twice (an endless loop, a crash): that page wants a look by hand. A page that
  * compiles and fails a scene gets the session's diagnosis (given the render job, to draw the page
  * again opaque where its alpha masks it); the decoded images are not kept.
@@ -76,6 +76,7 @@ async function gradePage(session, worker, { page, prepared, id, scenes, composed
     score: 0,
     trouble: '',
     diagnosis: null,
+    asGiven: Boolean(prepared.asGiven),
   };
   result.scenes = scenes.map((scene) => ({
     name: scene.name,
@@ -117,7 +118,8 @@ async function gradePage(session, worker, { page, prepared, id, scenes, composed
     if (got?.pageErrors) addNew(result.otherErrors, got.pageErrors);
   }
   result.score = pageScore(result.scenes);
-  if (session.diagnosis && compile && compiles(compile) && !result.trouble)
+  // A page handed in as the kit gave it was not done: no mistake of the catalogue is to be named on it.
+  if (session.diagnosis && compile && compiles(compile) && !result.trouble && !result.asGiven)
     result.diagnosis = await session.diagnosis.diagnose({ page, scenes: result.scenes, images, worker, job });
   return result;
 }

@@ -8,7 +8,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, SHADER_IDS } from '../../lesson/pages.js';
 import { HANDIN_PATTERN, README_PATTERN } from '../../lesson/naming.js';
-import { findShaderTags, replaceShaders, unsafeShaderText } from '../../lesson/shader-tags.js';
+import { findShaderTags, replaceShaders, shaderSources, unsafeShaderText } from '../../lesson/shader-tags.js';
 import { outsideChanges, describeChanges } from '../../lesson/line-diff.js';
 import { parseReadme } from '../../lesson/readme.js';
 import { readKitPages } from '../kit/pages.js';
@@ -53,8 +53,12 @@ function severalHandins(names) {
 /**
  * One lesson page of a hand-in: { problem } or { composed, changes, lineDelta, warning, shaders:
  * { vertex, fragment } (the student's shader text), tagLines: { vertex, fragment } (the line of
- * the student's file where each text begins), text (the student's file, to quote errors from) }.
+ * the student's file where each text begins), text (the student's file, to quote errors from),
+ * asGiven (its shaders are the kit's, but for whitespace: the page was not done) }.
  */
+// Whitespace aside: re-indenting the kit's shaders is not doing the page.
+const sameText = (a, b) => a.replace(/\s+/g, ' ').trim() === b.replace(/\s+/g, ' ').trim();
+
 function preparePage(page, text, kitPage) {
   const tags = findShaderTags(text);
   const sources = {};
@@ -78,7 +82,9 @@ function preparePage(page, text, kitPage) {
   const warning = changes.length ? `${page}: changes outside the shaders ignored (${describeChanges(changes)})` : '';
   const shaders = { vertex: sources.vertexShader.text, fragment: sources.fragmentShader.text };
   const tagLines = { vertex: sources.vertexShader.line, fragment: sources.fragmentShader.line };
-  return { composed, changes, lineDelta, warning, shaders, tagLines, text };
+  const given = shaderSources(kitPage);
+  const asGiven = SHADER_IDS.every((id) => sameText(sources[id].text, given[id] ?? ''));
+  return { composed, changes, lineDelta, warning, shaders, tagLines, text, asGiven };
 }
 
 /**

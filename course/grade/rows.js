@@ -27,7 +27,8 @@ export function pageReason(page, r) {
   if (failing.length) {
     const scenes = failing.join(', ');
     const d = r.diagnosis;
-    if (d?.matches.length && !d.partial) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
+    if (r.asGiven) parts.push(`${page}: ${r.score} — its shaders are the kit's as given (not done); fails ${scenes}`);
+    else if (d?.matches.length && !d.partial) parts.push(`${page}: ${r.score} — matches ${matchText(d)} on ${scenes}`);
     else if (d?.matches.length)
       parts.push(
         `${page}: ${r.score} — partly matches ${matchText(d)}, and ${d.rest?.text.en ?? 'something else differs too'}; fails ${scenes}`,

@@ -60,7 +60,9 @@ const CLASS = {
     ),
   'VID_practica03_Grupo04.zip': () => zipOf(writer('Windows').make, pages(), 4),
 };
-const BEFORE_CUT = () => zipOf(writer('fflate').make, pages(kit), 1); // what the first hand-in held when first graded
+// What the first hand-in held when first graded: a phong mistake, so the cut run draws phong's catalogue.
+const BEFORE_CUT = () =>
+  zipOf(writer('fflate').make, pages({ 'phong.html': withMistakes(solution['phong.html'], [mistake('phong-no-specular')]) }), 1);
 
 const inputs = path.join(tmp, 'in');
 const args = (out, extra = []) => ['in', '--out', out, '--jobs', '1', '--scenes', path.join(tmp, 'scenes.json'), ...extra];
@@ -119,7 +121,7 @@ for (const [name, signal, code] of [
 test('started again: what was finished is reused, the changed hand-in graded again, the bytes of the uncut run', () => {
   assert.match(runs.resumed.stderr, /last VID_practica03_Grupo01\.zip: 100\b/, 'the first hand-in, changed since the cut, graded again');
   assert.ok(runs.resumed.reused >= 1, `reused ${runs.resumed.reused}: ${runs.resumed.stderr}`);
-  // The first hand-in held the kit when the cut run graded it, so that run drew the whole catalogue;
+  // The first hand-in failed phong when the cut run graded it, so that run drew phong's catalogue;
   // the third's failing phong page is diagnosed from those drawings.
   assert.ok(runs.killed.folders.drawings > 0, 'the cut run recorded the drawings it made');
   assert.ok(runs.resumed.drawingsReused > 0, `the catalogue's drawings reused: ${runs.resumed.stdout}`);

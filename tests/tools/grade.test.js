@@ -88,6 +88,9 @@ const pages3 = (pages) => ({
   'envMapping.html': pages['envMapping.html'],
   'normalMapping.html': pages['normalMapping.html'],
 });
+const recoloured = Object.fromEntries(
+  Object.entries(kit).map(([page, html]) => [page, html.split('vec3(1.0, 0.0, 1.0)').join('vec3(0.0, 1.0, 1.0)')]),
+);
 const LOOP = 'float x = 1.0; while (x > 0.0) { x += 1.0; I += vec3(1e-6); }\n  gl_FragColor = vec4(to_sRGB(exposure * I), 1.0);';
 const PROOF = 'zip-slip-proof.html';
 const BROKEN = () =>
@@ -103,9 +106,16 @@ const OWN_TRANSPOSE =
 // file name -> { bytes, expect }; `expect` is checked against the hand-in's row and results.
 const CORPUS = {
   'VID_practica03_Grupo01.zip': { bytes: () => zip({ ...pages3(solution), 'README.md': readme(1) }), total: 100 },
+  // The kit's pages painted another colour: done, and like no known mistake.
   'VID_practica03_Grupo02.zip': {
-    bytes: () => zip({ ...pages3(kit), 'README.md': readme(2) }),
+    bytes: () => zip({ ...pages3(recoloured), 'README.md': readme(2) }),
     pages: { phong: 0, envMapping: 0, normalMapping: 0 },
+  },
+  'VID_practica03_Grupo43.zip': {
+    bytes: () => zip({ ...pages3(kit), 'README.md': readme(43) }),
+    pages: { phong: 0, envMapping: 0, normalMapping: 0 },
+    reason:
+      /^phong\.html: 0 — its shaders are the kit's as given \(not done\); fails default, side-light; envMapping\.html: 0 — its shaders are the kit's as given/,
   },
   'VID_practica03_Grupo30.zip': {
     bytes: () => zip({ ...pages3(solution), [`../../${PROOF}`]: '<script>alert(1)</script>' }),
