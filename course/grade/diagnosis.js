@@ -33,6 +33,14 @@ const keyOf = (entries) =>
     .sort()
     .join('+');
 
+/** A drawing of the catalogue that failed twice (timed out on a busy machine, crashed): the page's mistakes were not searched. */
+export class DiagnosisTrouble extends Error {
+  constructor(what, trouble) {
+    super(`diagnosis: drawing ${what}: ${trouble}`);
+    this.trouble = trouble;
+  }
+}
+
 /**
  * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings }) -> { render(workers),
  * drawn(), diagnose({ page, scenes, images, worker, job }), stats: { entries, sets, entryRenders,
@@ -43,15 +51,54 @@ const keyOf = (entries) =>
  */
 export function createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings = null }) {
   const dir = path.join(work, 'mistakes');
-  const drawn = new Map(); // keyOf(entries) -> Promise of { fails: Set, images: { scene: image } } | null
+  // keyOf(entries) -> { entries, images: { scene: image } so far, pngs (until recorded), fails (an
+  // entry's), done (every scene), none (cannot be drawn: does not compile), busy (a worker drawing it) }
+  const states = new Map();
   const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, opaqueRenders: 0, renderSeconds: 0, recorded: 0 };
+  const listOf = (page) => scenes.pages[lessonKey(page)];
 
-  // The PNGs of `entries` made together, on every scene of `list`, or null when they do not all draw.
-  async function renderPngs(worker, entries, list) {
-    const page = entries[0].page;
-    const html = withMistakes(solution[page], entries);
+  // The state of `entries` made together; a drawing a cut run of the same grading recorded is taken whole.
+  function stateOf(entries) {
+    const key = keyOf(entries);
+    if (states.has(key)) return states.get(key);
+    const state = { entries, key, images: {}, pngs: {}, fails: null, done: false, none: false, busy: null };
+    states.set(key, state);
+    stats[entries.length === 1 ? 'entries' : 'sets']++;
+    const list = listOf(entries[0].page);
+    const recorded = drawings?.find(
+      key,
+      list.map((s) => s.name),
+    );
+    if (recorded) {
+      stats.recorded++;
+      list.forEach((scene, i) => (state.images[scene.name] = decodePng(recorded[i])));
+      finish(state, false);
+    }
+    return state;
+  }
+
+  // Every scene drawn: an entry's failing scenes, and the record of the drawing.
+  function finish(state, record = true) {
+    const page = state.entries[0].page;
+    const list = listOf(page);
+    state.done = true;
+    if (state.entries.length === 1)
+      state.fails = new Set(list.map((s) => s.name).filter((n) => !compareImages(references[page][n].image, state.images[n]).pass));
+    if (record)
+      drawings?.save(
+        state.key,
+        list.map((s) => s.name),
+        list.map((s) => state.pngs[s.name]),
+      );
+    state.pngs = {};
+  }
+
+  // Draws the scenes of `state` in `list` on `worker`, each handed to `keep(name, image)`, until it says no.
+  async function drawScenes(state, list, worker, keep) {
+    const page = state.entries[0].page;
+    const html = withMistakes(solution[page], state.entries);
     const sources = shaderSources(html);
-    const composedFile = path.join(dir, `${keyOf(entries)}.html`);
+    const composedFile = path.join(dir, `${state.key}.html`);
     fs.mkdirSync(dir, { recursive: true });
     fs.writeFileSync(composedFile, replaceShaders(kit[page], sources));
     const job = handinJob({
@@ -61,59 +108,78 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       html,
       composedFile,
     });
-    const rendered = await drawHandin(worker, job, list);
-    stats[entries.length === 1 ? 'entryRenders' : 'setRenders'] += rendered.scenes.filter(Boolean).length;
-    if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
-    return rendered.scenes.map((s) => s.png);
+    let stopped = false;
+    const rendered = await drawHandin(worker, job, list, {
+      each: (i, r) => {
+        if (!r.png) return false;
+        const name = list[i].name;
+        state.pngs[name] = r.png;
+        state.images[name] = decodePng(r.png);
+        stopped = !keep(name, state.images[name]);
+        return !stopped;
+      },
+    });
+    stats[state.entries.length === 1 ? 'entryRenders' : 'setRenders'] += rendered.scenes.filter(Boolean).length;
+    // A step that failed twice (a timeout on a busy machine) says nothing of the mistakes: drawn again when next asked for.
+    if (rendered.trouble) throw new DiagnosisTrouble(state.key, rendered.trouble);
+    // Not compiling, or a scene without an image, is the same on every run: never drawn.
+    if (!stopped && list.some((s) => !state.images[s.name])) state.none = true;
+    return !stopped;
   }
 
-  // Draws `entries` made together on every scene of their page, or takes the drawing a cut run
-  // of the same grading recorded; records a drawing made whole.
-  async function draw(worker, entries) {
-    const page = entries[0].page;
-    const list = scenes.pages[lessonKey(page)];
-    const names = list.map((s) => s.name);
-    const key = keyOf(entries);
-    let pngs = drawings?.find(key, names) ?? null;
-    if (pngs) stats.recorded++;
-    else {
-      pngs = await renderPngs(worker, entries, list);
-      if (pngs) drawings?.save(key, names, pngs);
+  /**
+   * The images of `entries` made together on every scene of their page, or null when they cannot
+   * be drawn, or when `keep(name, image)`, told each scene (those drawn already first), says no;
+   * what is drawn is kept for the next request, which draws only the rest.
+   */
+  async function request(entries, worker, keep = () => true) {
+    const state = stateOf(entries);
+    const told = new Set();
+    for (;;) {
+      while (state.busy) await state.busy;
+      if (state.none) return null;
+      for (const [name, image] of Object.entries(state.images)) {
+        if (told.has(name)) continue;
+        told.add(name);
+        if (!keep(name, image)) return null;
+      }
+      if (state.done) return state.images;
+      const rest = listOf(entries[0].page).filter((s) => !state.images[s.name]);
+      let drawing;
+      state.busy = drawScenes(state, rest, worker, (name, image) => told.add(name) && keep(name, image))
+        .then(
+          (whole) => (drawing = { whole }),
+          (error) => (drawing = { error }),
+        )
+        .finally(() => (state.busy = null));
+      await state.busy;
+      if (drawing.error) throw drawing.error;
+      if (!drawing.whole) return null;
+      if (!state.none && !state.done && listOf(entries[0].page).every((s) => state.images[s.name])) finish(state);
     }
-    if (!pngs) return null;
-    const images = {};
-    const fails = new Set();
-    for (const [i, scene] of list.entries()) {
-      images[scene.name] = decodePng(pngs[i]);
-      if (!compareImages(references[page][scene.name].image, images[scene.name]).pass) fails.add(scene.name);
-    }
-    return { fails, images };
   }
-
-  // The drawing of `entries`, started on `worker` the first time it is asked for.
-  function drawing(entries, worker) {
-    const key = keyOf(entries);
-    if (!drawn.has(key)) {
-      stats[entries.length === 1 ? 'entries' : 'sets']++;
-      const started = Date.now();
-      drawn.set(
-        key,
-        draw(worker, entries).finally(() => {
-          if (entries.length === 1) stats.renderSeconds += (Date.now() - started) / 1000;
-        }),
-      );
-    }
-    return drawn.get(key);
-  }
-  const entriesOf = (page) => DRAWN.filter((m) => m.page === page);
 
   // The student's page (its render job) drawn again with every alpha read as 1, or null.
   async function opaqueImages(worker, job, page) {
-    const list = scenes.pages[lessonKey(page)];
+    const list = listOf(page);
     const rendered = await drawHandin(worker, { ...job, opaque: true }, list);
     stats.opaqueRenders += rendered.scenes.filter(Boolean).length;
+    if (rendered.trouble) throw new DiagnosisTrouble('the page with alpha 1', rendered.trouble);
     if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
     return Object.fromEntries(list.map((scene, i) => [scene.name, decodePng(rendered.scenes[i].png)]));
+  }
+
+  // Every entry of `page`'s catalogue drawn, those no worker has begun by this one, then those
+  // another is drawing waited for (and drawn again here if its drawing failed): two workers
+  // needing a catalogue at once share it out.
+  async function catalogue(page, worker) {
+    const started = Date.now();
+    const own = DRAWN.filter((m) => m.page === page).map((entry) => stateOf([entry]));
+    const drawnBefore = own.every((state) => state.done || state.none);
+    for (const state of own) if (!state.busy && !state.done && !state.none) await request(state.entries, worker);
+    for (const state of own) await request(state.entries, worker);
+    if (!drawnBefore) stats.renderSeconds += (Date.now() - started) / 1000;
+    return own.map((state) => ({ entry: state.entries[0], images: state.done ? state.images : null, fails: state.fails }));
   }
 
   return {
@@ -121,13 +187,13 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     /** Draws every entry of the catalogue on the lessons graded, spread over `workers`. */
     async render(workers) {
       const list = DRAWN.filter((m) => lessons.includes(m.page));
-      await runWorkers(list, workers, (m, _, worker) => drawing([m], worker));
+      await runWorkers(list, workers, (m, _, worker) => request([m], worker));
     },
     /** After render(): [{ mistake, fails: Set, images: { scene: image } }] of the entries that drew (the kit's signatures). */
     async drawn() {
-      const list = DRAWN.filter((m) => drawn.has(m.id));
-      const results = await Promise.all(list.map((m) => drawn.get(m.id)));
-      return list.map((mistake, i) => ({ mistake, ...results[i] })).filter((d) => d.images);
+      return DRAWN.map((mistake) => ({ mistake, state: states.get(mistake.id) }))
+        .filter(({ state }) => state?.done)
+        .map(({ mistake, state }) => ({ mistake, fails: state.fails, images: state.images }));
     },
     /**
      * The diagnosis of one graded page, or null when there is none to make (it passes, does not
@@ -141,17 +207,14 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     async diagnose({ page, scenes: results, images, worker, job }) {
       if (results.every((s) => s.pass) || results.some((s) => !images[s.name])) return null;
       const failing = new Set(results.filter((s) => !s.pass).map((s) => s.name));
-      const entries = entriesOf(page);
-      // One after the other: a worker draws one page at a time.
-      const singles = [];
-      for (const entry of entries) singles.push({ entry, ...(await drawing([entry], worker)) });
+      const singles = await catalogue(page, worker);
       const reference = Object.fromEntries(Object.entries(references[page]).map(([n, r]) => [n, r.image]));
       const found = await explainPage({
         reference,
         student: images,
         failing,
         singles,
-        drawSet: async (set) => (await drawing(set, worker))?.images ?? null,
+        drawSet: (set, { keep } = {}) => request(set, worker, keep),
         opaque: job && (() => opaqueImages(worker, job, page)),
       });
       const named = found.verdict !== 'none';

@@ -63,10 +63,12 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
 }
 
 /**
- * explainPage({ reference, student, failing: Set, singles: [{ entry, images, fails: Set }], drawSet(entries) ->
+ * explainPage({ reference, student, failing: Set, singles: [{ entry, images, fails: Set }], drawSet(entries, { keep }) ->
  * Promise<images | null>, opaque() -> Promise<images | null> }) -> { set: [entry], alternatives:
  * [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
- * `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
+ * `keep(scene name, image)` says whether the set can still be chosen once that scene is drawn: a
+ * drawSet may stop at the first false and resolve to null (one drawing every scene, ignoring it,
+ * decides the same). `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
  * place, then the sets the catalogue declares draw the same (EQUIVALENT). `opaque` (optional) draws the student's page again with every alpha read as 1; it is
  * asked for when the student's renders are masked(), and then `seen` is what it drew and
  * `residual`, `difference` and `images` (the set's render) are of that.
@@ -137,7 +139,17 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     for (const { s, add } of ranked) {
       const entries = [...set, ...add];
       const fresh = entries.length > 1;
-      const got = fresh ? await drawSet(entries) : s.images;
+      // Whether the set can still be kept, told each scene as it is drawn (the drawer may stop at
+      // the first that says no): a scene further from the student's, or the distance so far past
+      // what a step must reach or past the closest of its size, rules it out whatever the rest.
+      let sofar = 0;
+      const keep = (name, image) => {
+        const d = l1(image.data, student[name].data, student[name].width, student[name].height);
+        sofar += d;
+        const near = sofar <= IMPROVE * current && !(best[add.length]?.d <= sofar);
+        return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
+      };
+      const got = fresh ? await drawSet(entries, { keep }) : s.images;
       if (fresh) drawn++;
       if (!got) continue;
       const per = sceneDistances(got, student, names);

@@ -18,6 +18,7 @@ import { decodePng, encodePng } from '../../infra/png.js';
 import { studentSources } from './handins.js';
 import { drawHandin, handinJob, lineMap, runWorkers } from './render.js';
 import { checkControl } from './session.js';
+import { DiagnosisTrouble } from './diagnosis.js';
 import { reuseFinished } from './resume.js';
 import { writeGrades } from './rows.js';
 
@@ -59,8 +60,9 @@ function compare(entry, got, reference, dir) {
 /**
  * One lesson page of one hand-in (`prepared`, the opened hand-in's page) on `worker`: { problem,
  * compileErrors (text), shaderErrors (lab.shaderErrors' { stage, line, message } at the student's
- * lines, as data), otherErrors, lintWarnings, scenes, score, trouble, diagnosis, asGiven }. `trouble` says
- * a step failed twice (an endless loop, a crash): that page wants a look by hand. A page that
+ * lines, as data), otherErrors, lintWarnings, scenes, score, trouble, diagnosis, asGiven, diagnosisTrouble }.
+ * `trouble` says a step failed twice (an endless loop, a crash): that page wants a look by hand;
+ * `diagnosisTrouble` (absent otherwise) that a drawing of the catalogue did, so its mistakes were not searched. A page that
  * compiles and fails a scene gets the session's diagnosis (given the render job, to draw the page
  * again opaque where its alpha masks it); the decoded images are not kept.
  */
@@ -119,8 +121,15 @@ async function gradePage(session, worker, { page, prepared, id, scenes, composed
   }
   result.score = pageScore(result.scenes);
   // A page handed in as the kit gave it was not done: no mistake of the catalogue is to be named on it.
-  if (session.diagnosis && compile && compiles(compile) && !result.trouble && !result.asGiven)
-    result.diagnosis = await session.diagnosis.diagnose({ page, scenes: result.scenes, images, worker, job });
+  if (session.diagnosis && compile && compiles(compile) && !result.trouble && !result.asGiven) {
+    try {
+      result.diagnosis = await session.diagnosis.diagnose({ page, scenes: result.scenes, images, worker, job });
+    } catch (err) {
+      // A drawing of the catalogue failed twice: no mistake is named, and the reason says to look by hand.
+      if (!(err instanceof DiagnosisTrouble)) throw err;
+      result.diagnosisTrouble = err.trouble;
+    }
+  }
   return result;
 }
 

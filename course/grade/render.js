@@ -160,9 +160,11 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
      * lines in), composedFile, lineDelta, opaque (each scene's PNG with every alpha read as 1) }. `stop(compile)` says whether to skip the scenes (the
      * shaders do not compile). Resolves to { compile, scenes, trouble }: scenes[i] is scenes[i]'s
      * { png, errors, pageErrors, failure, ... }, or { trouble } for the step that failed twice
-     * (the first scene when the page could not be got ready), or missing after it.
+     * (the first scene when the page could not be got ready), or missing after it. `each(i, scene)`,
+     * after each scene drawn, may answer false to draw no more (the diagnosis's drawings stop once
+     * a set cannot be chosen): the scenes not drawn are missing then.
      */
-    async renderPage(job, scenes, { stop = () => false } = {}) {
+    async renderPage(job, scenes, { stop = () => false, each = () => true } = {}) {
       const prepare = preparers[job.kind];
       const result = { compile: null, scenes: [], trouble: null };
       let ready = await attempt(() => prepare(job, timeoutMs));
@@ -200,6 +202,7 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
           break;
         }
         result.scenes[i] = r.value;
+        if (each(i, r.value) === false) break;
       }
       return result;
     },
@@ -242,9 +245,12 @@ export function handinJob({ page, kitUrl, shaders, html, composedFile, lineDelta
   return { kind: 'handin', page, kitUrl, shaders, html, composedFile, lineDelta };
 }
 
-/** Draws `job` (handinJob) on `scenes` with `worker`, skipping the scenes when its shaders do not compile. */
-export function drawHandin(worker, job, scenes) {
-  return worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure) });
+/**
+ * Draws `job` (handinJob) on `scenes` with `worker`, skipping the scenes when its shaders do not
+ * compile; `each` as renderPage's.
+ */
+export function drawHandin(worker, job, scenes, { each } = {}) {
+  return worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure), each });
 }
 
 /** `jobs` render workers, each with a browser and a mount of its own (w1, w2, ...). */

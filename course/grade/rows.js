@@ -36,6 +36,8 @@ export function pageReason(page, r) {
     else if (d)
       parts.push(`${page}: ${r.score} — no known mistake matches${d.rest ? `; differs: ${d.rest.where.en}` : ''}; fails ${scenes}`);
     else parts.push(`${page}: ${r.score} — fails ${scenes}`);
+    // Load-dependent, as a scene that timed out is: said as trouble, never as a mistake (not) found.
+    if (r.diagnosisTrouble) parts.push(`${page}: known mistakes not searched, a drawing of them ${r.diagnosisTrouble}`);
   }
   return parts.join('; ');
 }
