@@ -44,7 +44,8 @@ export class DiagnosisTrouble extends Error {
 /**
  * createDiagnosis({ solution, kit, scenes, references, lessons, work, kitUrl, drawings }) -> { render(workers),
  * drawn(), diagnose({ page, scenes, images, worker, job }), stats: { entries, sets, entryRenders,
- * setRenders, opaqueRenders, renderSeconds (the catalogue's drawing, wall clock), recorded (drawings
+ * setRenders, opaqueRenders, renderSeconds (the catalogue's drawing, wall clock), waitSeconds (a worker
+ * waiting for a drawing another is making), recorded (drawings
  * taken from `drawings`) } }. `kitUrl(page)` is the page a hand-in is drawn on; `references` grade()'s
  * ({ page: { scene: { image } } }); `work` a folder for composed pages; `drawings` (openDrawings(),
  * or null) where each drawing is recorded as it is made and looked up before it is made.
@@ -54,7 +55,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
   // keyOf(entries) -> { entries, images: { scene: image } so far, pngs (until recorded), fails (an
   // entry's), done (every scene), none (cannot be drawn: does not compile), busy (a worker drawing it) }
   const states = new Map();
-  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, opaqueRenders: 0, renderSeconds: 0, recorded: 0 };
+  const stats = { entries: 0, sets: 0, entryRenders: 0, setRenders: 0, opaqueRenders: 0, renderSeconds: 0, waitSeconds: 0, recorded: 0 };
   const listOf = (page) => scenes.pages[lessonKey(page)];
 
   // The state of `entries` made together; a drawing a cut run of the same grading recorded is taken whole.
@@ -136,7 +137,11 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
     const state = stateOf(entries);
     const told = new Set();
     for (;;) {
-      while (state.busy) await state.busy;
+      if (state.busy) {
+        const waited = Date.now();
+        while (state.busy) await state.busy;
+        stats.waitSeconds += (Date.now() - waited) / 1000;
+      }
       if (state.none) return null;
       for (const [name, image] of Object.entries(state.images)) {
         if (told.has(name)) continue;

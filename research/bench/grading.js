@@ -121,6 +121,7 @@ export async function benchGrading({
         load,
         setsDrawn: result.diagnosis?.sets ?? 0,
         catalogueSeconds: result.diagnosis?.renderSeconds ?? 0,
+        waitSeconds: result.diagnosis?.waitSeconds ?? 0,
         diagnose,
         ...diagnosisCost(result),
       };
@@ -214,12 +215,12 @@ export function diagnosisCostTable(rows) {
   const f = (x, d = 1) => x.toFixed(d);
   const base = (r) => rows.find((b) => b.jobs === r.jobs && !b.diagnose);
   return [
-    '| --jobs | diagnosis | failing pages | catalogue renders | search renders per failing page | total s | CPU s | CPU of the run without | 100 on an idle machine | load average before → after |',
-    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---|',
+    '| --jobs | diagnosis | failing pages | catalogue renders | search renders per failing page | a worker waiting for the other s | total s | CPU s | CPU of the run without | 100 on an idle machine | load average before → after |',
+    '|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|',
     ...rows.map((r) => {
       const b = base(r);
       const perPage = r.failingPages ? f(r.searchRenders / r.failingPages, 1) : '—';
-      return `| ${r.jobs} | ${r.diagnose ? 'on' : 'off'} | ${r.failingPages} | ${r.entryRenders} | ${r.diagnose ? perPage : '—'} | ${f(r.seconds)} | ${f(r.cpuSeconds)} | ${b && r.diagnose ? `${f(r.cpuSeconds / b.cpuSeconds, 2)}×` : '—'} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`;
+      return `| ${r.jobs} | ${r.diagnose ? 'on' : 'off'} | ${r.failingPages} | ${r.entryRenders} | ${r.diagnose ? perPage : '—'} | ${r.diagnose ? f(r.waitSeconds) : '—'} | ${f(r.seconds)} | ${f(r.cpuSeconds)} | ${b && r.diagnose ? `${f(r.cpuSeconds / b.cpuSeconds, 2)}×` : '—'} | ${f(r.idleProjection100, 0)} s | ${f(r.load[0])} → ${f(r.load[1])} |`;
     }),
   ].join('\n');
 }
