@@ -95,11 +95,24 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
     // Each entry added alone; an output mistake (pixelMap) also with any other entry at once, its
     // render mapped: members that alone each move away from the student's can together come close.
+    // Only the BEAM closest predicted are drawn, so a candidate's sum stops once it is past the
+    // BEAM-th closest summed before it: it cannot be among them (those that can are summed whole).
+    const beam = [];
+    const rank = (predict, per) => {
+      const above = beam.length < BEAM ? Infinity : beam[BEAM - 1];
+      const predicted = predict({ above, per });
+      if (predicted / per <= above) beam.splice(0, BEAM, ...[...beam, predicted / per].sort((a, b) => a - b).slice(0, BEAM));
+      return predicted;
+    };
     const alone = open.map((s) => {
       const table = mapOf(s, reference);
-      const predicted = table
-        ? predictedDistance(images, null, reference, student, names, table)
-        : predictedDistance(images, s.images, reference, student, names);
+      const predicted = rank(
+        (limit) =>
+          table
+            ? predictedDistance(images, null, reference, student, names, table, limit)
+            : predictedDistance(images, s.images, reference, student, names, null, limit),
+        1,
+      );
       return { s, add: [s.entry], predicted };
     });
     const pairs =
@@ -113,7 +126,10 @@ export async function explainPage({ reference, student, failing, singles, drawSe
                 .map((e) => ({
                   s: e,
                   add: [e.entry, g.entry],
-                  predicted: predictedDistance(images, e.images, reference, student, names, mapOf(g, reference)),
+                  predicted: rank(
+                    (limit) => predictedDistance(images, e.images, reference, student, names, mapOf(g, reference), limit),
+                    IMPROVE,
+                  ),
                 })),
             );
     // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as

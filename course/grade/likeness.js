@@ -29,14 +29,15 @@ export function l1(a, b, width, height) {
 
 // The sampled distance from the student's renders of `set` (images) plus `entry`'s change to the
 // reference, clamped per channel (exact for changes that do not overlap; no entry: the set's
-// render), then, with `table` (pixelMap's), mapped as an output mistake maps it (exact).
-export function predictedDistance(setImages, entryImages, reference, student, names, table = null) {
+// render), then, with `table` (pixelMap's), mapped as an output mistake maps it (exact). With
+// `above`, it stops at the first row after which sum / `per` is past it (the candidate cannot rank).
+export function predictedDistance(setImages, entryImages, reference, student, names, table = null, { above = Infinity, per = 1 } = {}) {
   let sum = 0;
   for (const name of names) {
     const { width, height } = reference[name];
     const [s, r, x] = [setImages[name].data, reference[name].data, student[name].data];
     const e = entryImages ? entryImages[name].data : r;
-    for (let y = 0; y < height; y += STRIDE)
+    for (let y = 0; y < height; y += STRIDE) {
       for (let xx = 0; xx < width; xx += STRIDE) {
         const i = (y * width + xx) * 4;
         const keep = table && r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2];
@@ -46,6 +47,8 @@ export function predictedDistance(setImages, entryImages, reference, student, na
           sum += Math.abs(v - x[i + c]);
         }
       }
+      if (sum / per > above) return sum;
+    }
   }
   return sum;
 }
