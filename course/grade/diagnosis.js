@@ -3,10 +3,13 @@
 // scene of its page, by the render workers and on the pages the hand-ins are drawn on: when a page
 // of its lesson first fails (a class that passes draws none), or all at once for the kit's
 // signatures (render()). A failing page's renders are then explained by a set of up to four
-// entries (explainPage), each set drawn at most once per run (cached). A page that
-// passes every scene is never compared: a correct page is never given a mistake. A grading run
-// that can be started again records each drawing as it is made (openDrawings), so the run started
-// again after a cut takes them instead of drawing the catalogue once more.
+// entries (explainPage), each set drawn at most once per run (cached), scene by scene: its drawing
+// stops at the first scene that rules it out of the search, and goes on from there if a later page
+// asks for it. A page that passes every scene is never compared: a correct page is never given a
+// mistake. A grading run that can be started again records each drawing as it is made whole
+// (openDrawings), so the run started again after a cut takes them instead of drawing the catalogue
+// once more. A drawing that fails twice is never cached as one that cannot be made: the page is
+// told its search could not be made (DiagnosisTrouble), and the next page asking draws it again.
 import fs from 'node:fs';
 import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
