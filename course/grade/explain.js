@@ -12,6 +12,7 @@
 // images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
+import { refine } from './refine.js';
 import {
   l1,
   predictedDistance,
@@ -50,7 +51,15 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
   const masker = maskers.find((s) => explains(residuals(s.images, student, names), difference, failing));
   if (!masker) return null;
   const seenFailing = new Set(names.filter((n) => !compareImages(reference[n], seen[n]).pass));
-  const alone = { set: [], verdict: 'none', residual: residuals(reference, seen, names), difference, drawn: 0, images: reference };
+  const alone = {
+    set: [],
+    options: [[]],
+    verdict: 'none',
+    residual: residuals(reference, seen, names),
+    difference,
+    drawn: 0,
+    images: reference,
+  };
   const rest = seenFailing.size
     ? await explainPage({ reference, student: seen, failing: seenFailing, singles: singles.filter((s) => !maskers.includes(s)), drawSet })
     : { ...alone, verdict: 'explained' };
@@ -59,7 +68,8 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
   const named = rest.verdict === 'none' ? alone : rest;
   const set = [masker.entry, ...named.set];
   const verdict = rest.verdict === 'none' ? 'part' : rest.verdict;
-  return { ...named, set, alternatives: alternativesOf(set, pool), verdict, seen };
+  const options = rest.verdict === 'none' ? [set] : rest.options.map((o) => [masker.entry, ...o]);
+  return { ...named, set, alternatives: alternativesOf(options, pool), options, verdict, seen };
 }
 
 /**
@@ -149,29 +159,55 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     if (!chosen) break;
     ({ entries: set, images, d: current, per: scenesNow } = chosen);
   }
-  if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
-  const residual = residuals(images, student, names);
+  if (!set.length) return { set, alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images };
+  const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
+  const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge });
+  drawn += refined.drawn;
+  const [chosen] = refined.options;
+  const options = refined.options.map((o) => o.set);
+  return {
+    set: chosen.set,
+    alternatives: alternativesOf(options, pool),
+    options,
+    verdict: chosen.verdict,
+    residual: residuals(chosen.images, student, names),
+    difference,
+    drawn,
+    images: chosen.images,
+  };
+}
+
+// What a set's renders `imgs` say of the student's page: 'explained', 'part' or 'none'.
+function verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool }) {
+  const names = Object.keys(student);
+  const residual = residuals(imgs, student, names);
   // A member of a part is named only where it shows: on CONFIRM scenes its own render fails (all
   // of them, if fewer), the set's render passes against the student's and shows the surface (else a
   // look-alike could stand in for the mistake made: no 1/r² for 1/r where both are black, the
   // lights behind; exposure left out where the page is dark for other reasons). A member drawing
   // nothing of the surface shows nowhere.
-  const shows = (s) => names.filter((n) => residual[n].pass && s.fails?.has(n) && !blankScene(images[n].data, reference[n].data)).length;
+  const shows = (s) => names.filter((n) => residual[n].pass && s.fails?.has(n) && !blankScene(imgs[n].data, reference[n].data)).length;
   const confirmed = (s) => !blank(s.images, reference) && shows(s) >= Math.max(1, Math.min(CONFIRM, s.fails?.size ?? 0));
-  const closer = total(residual, names) < total(difference, names);
-  const verdict = !closer
-    ? 'none'
-    : explains(residual, difference, failing)
-      ? 'explained'
-      : isPart(residual, difference, failingNames, images, reference) && set.every((m) => confirmed(pool.find((s) => s.entry === m)))
-        ? 'part'
-        : 'none';
-  return { set, alternatives: alternativesOf(set, pool), verdict, residual, difference, drawn, images };
+  if (total(residual, names) >= total(difference, names)) return 'none';
+  if (explains(residual, difference, failing)) return 'explained';
+  const part =
+    isPart(residual, difference, failingNames, imgs, reference) && members.every((m) => confirmed(pool.find((s) => s.entry === m)));
+  return part ? 'part' : 'none';
 }
 
 // Look-alikes: entries whose own renders match a member's on every scene within the metric, and
 // the sets the catalogue declares draw what a set does.
-function alternativesOf(set, pool) {
+function alternativesOf(found, pool) {
+  const keyOf = (a) =>
+    a
+      .map((m) => m.id)
+      .sort()
+      .join('+');
+  const seen = new Set();
+  return found.flatMap((set) => alternativesOfOne(set, pool)).filter((a) => !seen.has(keyOf(a)) && seen.add(keyOf(a)));
+}
+
+function alternativesOfOne(set, pool) {
   const options = set.map((entry) => {
     const own = pool.find((s) => s.entry === entry);
     const names = Object.keys(own.images);

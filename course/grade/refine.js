@@ -1,0 +1,67 @@
+// After the search has found a set (the grader's README, "Diagnosis": "Each member needed, and
+// what can stand in for it"): a member whose removal leaves every scene as close to the student's
+// renders is not named (a page made dark by one mistake hides others, and the search may have
+// added one that changes nothing there); then each set the catalogue says may stand in for a part
+// of it (SWAPS, by algebra) is drawn in its place and judged as the set was, and every set with
+// the best verdict is named ("… or …"): the page cannot tell them apart, and naming one of them
+// alone would be a guess. Pure: drawing is the caller's `draw`.
+import { compareImages } from '../../lesson/metric.js';
+import { canCombine } from '../mistakes/catalogue.js';
+import { swapsOf } from '../mistakes/lookalikes.js';
+import { noWorse, sceneDistances } from './likeness.js';
+
+/** Drawings a failing page may cost here: members removed, then sets swapped in. */
+export const MAX_NEEDED = 4;
+export const MAX_SWAPS = 4;
+const RANK = ['explained', 'part', 'none'];
+
+/**
+ * refine({ set, images, student, reference, pool, draw(entries) -> Promise<images | null>, judge(set, images) -> verdict })
+ * -> { options: [{ set, images, verdict }] (the best verdict's, the search's own set first when among them), drawn }.
+ */
+export async function refine({ set, images, student, reference, pool, draw, judge }) {
+  const names = Object.keys(student);
+  let drawn = 0;
+  // Singles are the catalogue's own drawings; the empty set is the solution's.
+  const drawingOf = async (entries, budget) => {
+    if (!entries.length) return reference;
+    if (entries.length === 1) return pool.find((s) => s.entry === entries[0])?.images ?? null;
+    if (drawn >= budget) return null;
+    drawn++;
+    return draw(entries);
+  };
+  // Removing a member is harmless when every scene the set passes against the student's still
+  // passes, and no other scene moves further from the student's (noWorse, on those scenes only:
+  // on a passing one, differences under the grading limit are not evidence).
+  const unneeded = (without, withIt) => {
+    const passing = names.map((n) => compareImages(withIt[n], student[n]).pass);
+    if (names.some((n, i) => passing[i] && !compareImages(without[n], student[n]).pass)) return false;
+    const rest = names.filter((_, i) => !passing[i]);
+    return noWorse(sceneDistances(without, student, rest), sceneDistances(withIt, student, rest), student, rest);
+  };
+  let current = { set, images };
+  for (let changed = true; changed && current.set.length > 1;) {
+    changed = false;
+    for (const m of current.set) {
+      const rest = current.set.filter((x) => x !== m);
+      const got = await drawingOf(rest, MAX_NEEDED);
+      if (got && unneeded(got, current.images)) {
+        current = { set: rest, images: got };
+        changed = true;
+        break;
+      }
+    }
+  }
+  const found = { ...current, verdict: judge(current.set, current.images) };
+  const options = [found];
+  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
+  const budget = drawn + MAX_SWAPS;
+  for (const ids of swapsOf(current.set.map((m) => m.id))) {
+    const entries = ids.map((id) => byId.get(id));
+    if (entries.some((e) => !e) || !canCombine(entries)) continue;
+    const got = await drawingOf(entries, budget);
+    if (got) options.push({ set: entries, images: got, verdict: judge(entries, got) });
+  }
+  const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));
+  return { options: options.filter((o) => RANK.indexOf(o.verdict) === best), drawn };
+}
