@@ -8,7 +8,7 @@
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 import { swapsOf } from '../mistakes/lookalikes.js';
-import { noWorse, sceneDistances } from './likeness.js';
+import { l1, noWorse, sceneDistances } from './likeness.js';
 
 /** Drawings a failing page may cost here: members removed, then sets swapped in. */
 export const MAX_NEEDED = 4;
@@ -31,21 +31,23 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     return draw(entries);
   };
   // Removing a member is harmless when every scene the set passes against the student's still
-  // passes, and no other scene moves further from the student's (noWorse, on those scenes only:
-  // on a passing one, differences under the grading limit are not evidence).
-  const unneeded = (without, withIt) => {
+  // passes, and (unless the set is only a part, which claims nothing of the other scenes) no other
+  // scene moves further from the student's (noWorse, on those scenes only: on a passing one,
+  // differences under the grading limit are not evidence).
+  const unneeded = (without, withIt, part) => {
     const passing = names.map((n) => compareImages(withIt[n], student[n]).pass);
     if (names.some((n, i) => passing[i] && !compareImages(without[n], student[n]).pass)) return false;
     const rest = names.filter((_, i) => !passing[i]);
-    return noWorse(sceneDistances(without, student, rest), sceneDistances(withIt, student, rest), student, rest);
+    return part || noWorse(sceneDistances(without, student, rest), sceneDistances(withIt, student, rest), student, rest);
   };
   let current = { set, images };
   for (let changed = true; changed && current.set.length > 1;) {
     changed = false;
+    const part = judge(current.set, current.images) === 'part';
     for (const m of current.set) {
       const rest = current.set.filter((x) => x !== m);
       const got = await drawingOf(rest, MAX_NEEDED);
-      if (got && unneeded(got, current.images)) {
+      if (got && unneeded(got, current.images, part)) {
         current = { set: rest, images: got };
         changed = true;
         break;
@@ -56,7 +58,8 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   const options = [found];
   const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
   const budget = drawn + MAX_SWAPS;
-  for (const ids of swapsOf(current.set.map((m) => m.id))) {
+  for (const ids of [...swapsOf(current.set.map((m) => m.id)), ...neighboursOf(current.set, pool)]) {
+    if (options.some((o) => o.set.length === ids.length && o.set.every((m) => ids.includes(m.id)))) continue;
     const entries = ids.map((id) => byId.get(id));
     if (entries.some((e) => !e) || !canCombine(entries)) continue;
     const got = await drawingOf(entries, budget);
@@ -64,4 +67,23 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   }
   const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));
   return { options: options.filter((o) => RANK.indexOf(o.verdict) === best), drawn };
+}
+
+// Each member's nearest entry in render space (its own renders' sampled distance to the member's
+// on every scene), in the member's place: [ids].
+const nearest = new WeakMap();
+function neighboursOf(set, pool) {
+  const dist = (a, b) =>
+    Object.keys(a.images).reduce((d, n) => d + l1(a.images[n].data, b.images[n].data, a.images[n].width, a.images[n].height), 0);
+  return set.flatMap((m) => {
+    const own = pool.find((s) => s.entry === m);
+    if (!own?.images) return [];
+    if (!nearest.has(own)) {
+      const others = pool.filter((s) => s !== own && s.images).map((s) => [s, dist(own, s)]);
+      nearest.set(own, others.sort((a, b) => a[1] - b[1])[0]?.[0] ?? null);
+    }
+    const near = nearest.get(own);
+    if (!near || set.includes(near.entry)) return [];
+    return [[...set.filter((x) => x !== m), near.entry].map((x) => x.id)];
+  });
 }
