@@ -6,15 +6,16 @@
 // BEAM more failing just the scenes still unexplained, are drawn with the set and the closest
 // kept. A step must take the distance from the student's renders down by IMPROVE at least, and
 // leave no scene further from them, or the search stops; it stops too once the set's renders
-// pass against the student's, at most MAX_SET entries. Then the set is named when it explains
-// the student's renders (explains()), or named as a part with what else differs, or not at all.
+// pass against the student's, at most MAX_SET entries. Then each member must be needed, and the
+// sets that may stand in for a part of it are drawn and judged too (refine); the best are named
+// when they explain the student's renders (explains()), or as a part with what else differs, or
+// not at all.
 // A page whose alpha masks its renders is named that, and searched again on its colour. Pure:
 // images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
-import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
-import { refine } from './refine.js';
+import { canCombine } from '../mistakes/catalogue.js';
+import { refine, alternativesOf } from './refine.js';
 import {
-  l1,
   predictedDistance,
   mapOf,
   sceneDistances,
@@ -36,8 +37,6 @@ export const BEAM = 3;
 export const IMPROVE = 0.7;
 /** A part's member must show on this many scenes (explainPage). */
 export const CONFIRM = 2;
-// Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
-const SAME_L1 = 0.05;
 
 // A page whose renders are masked by its alpha: the entry that writes that alpha (its renders are
 // the student's, all the renders show), then the search again on the student's colour as computed
@@ -75,7 +74,8 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
 /**
  * explainPage({ reference, student, failing: Set, singles: [{ entry, images, fails: Set }], drawSet(entries) ->
  * Promise<images | null>, opaque() -> Promise<images | null> }) -> { set: [entry], alternatives:
- * [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
+ * [[entry]], options: [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
+ * `options`: the sets judged best (refine), the one named first.
  * `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
  * place, then the sets the catalogue declares draw the same (EQUIVALENT). `opaque` (optional) draws the student's page again with every alpha read as 1; it is
  * asked for when the student's renders are masked(), and then `seen` is what it drew and
@@ -193,40 +193,6 @@ function verdictOf({ members, imgs, student, reference, difference, failing, fai
   const part =
     isPart(residual, difference, failingNames, imgs, reference) && members.every((m) => confirmed(pool.find((s) => s.entry === m)));
   return part ? 'part' : 'none';
-}
-
-// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
-// the sets the catalogue declares draw what a set does.
-function alternativesOf(found, pool) {
-  const keyOf = (a) =>
-    a
-      .map((m) => m.id)
-      .sort()
-      .join('+');
-  const seen = new Set();
-  return found.flatMap((set) => alternativesOfOne(set, pool)).filter((a) => !seen.has(keyOf(a)) && seen.add(keyOf(a)));
-}
-
-function alternativesOfOne(set, pool) {
-  const options = set.map((entry) => {
-    const own = pool.find((s) => s.entry === entry);
-    const names = Object.keys(own.images);
-    const near = (s) =>
-      names.every(
-        (n) => l1(own.images[n].data, s.images[n].data, own.images[n].width, own.images[n].height) < SAME_L1 * own.images[n].data.length,
-      );
-    const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
-    return [entry, ...same.map((s) => s.entry)];
-  });
-  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
-  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
-  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
-  const equivalents = sets
-    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
-    .filter((ids) => ids.every((id) => byId.has(id)))
-    .map((ids) => ids.map((id) => byId.get(id)))
-    .filter((a) => canCombine(a));
-  return [...sets, ...equivalents];
 }
 
 export { PIXEL_THRESHOLD };

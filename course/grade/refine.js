@@ -1,12 +1,14 @@
 // After the search has found a set (the grader's README, "Diagnosis": "Each member needed, and
 // what can stand in for it"): a member whose removal leaves every scene as close to the student's
 // renders is not named (a page made dark by one mistake hides others, and the search may have
-// added one that changes nothing there); then each set the catalogue says may stand in for a part
-// of it (SWAPS, by algebra) is drawn in its place and judged as the set was, and every set with
-// the best verdict is named ("… or …"): the page cannot tell them apart, and naming one of them
-// alone would be a guess. Pure: drawing is the caller's `draw`.
+// added one that changes nothing there; of a part, one the scenes it explains do not need). Then
+// each set that may stand in for a part of it (the catalogue's SWAPS, by algebra, and each
+// member's nearest entry in render space) is drawn in its place and judged as the set was, and
+// every set with the best verdict is named ("… or …", with each member's look-alikes and the
+// catalogue's EQUIVALENT sets): the page cannot tell them apart, and naming one of them alone
+// would be a guess. Pure: drawing is the caller's `draw`.
 import { compareImages } from '../../lesson/metric.js';
-import { canCombine } from '../mistakes/catalogue.js';
+import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
 import { swapsOf } from '../mistakes/lookalikes.js';
 import { l1, noWorse, sceneDistances } from './likeness.js';
 
@@ -14,6 +16,8 @@ import { l1, noWorse, sceneDistances } from './likeness.js';
 export const MAX_NEEDED = 4;
 export const MAX_SWAPS = 4;
 const RANK = ['explained', 'part', 'none'];
+// Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
+const SAME_L1 = 0.05;
 
 /**
  * refine({ set, images, student, reference, pool, draw(entries) -> Promise<images | null>, judge(set, images) -> verdict })
@@ -86,4 +90,38 @@ function neighboursOf(set, pool) {
     if (!near || set.includes(near.entry)) return [];
     return [[...set.filter((x) => x !== m), near.entry].map((x) => x.id)];
   });
+}
+
+// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
+// the sets the catalogue declares draw what a set does.
+export function alternativesOf(found, pool) {
+  const keyOf = (a) =>
+    a
+      .map((m) => m.id)
+      .sort()
+      .join('+');
+  const seen = new Set();
+  return found.flatMap((set) => alternativesOfOne(set, pool)).filter((a) => !seen.has(keyOf(a)) && seen.add(keyOf(a)));
+}
+
+function alternativesOfOne(set, pool) {
+  const options = set.map((entry) => {
+    const own = pool.find((s) => s.entry === entry);
+    const names = Object.keys(own.images);
+    const near = (s) =>
+      names.every(
+        (n) => l1(own.images[n].data, s.images[n].data, own.images[n].width, own.images[n].height) < SAME_L1 * own.images[n].data.length,
+      );
+    const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
+    return [entry, ...same.map((s) => s.entry)];
+  });
+  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
+  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
+  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
+  const equivalents = sets
+    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
+    .filter((ids) => ids.every((id) => byId.has(id)))
+    .map((ids) => ids.map((id) => byId.get(id)))
+    .filter((a) => canCombine(a));
+  return [...sets, ...equivalents];
 }

@@ -1,0 +1,135 @@
+// The diagnosis's last steps on made-up renders (course/grade/refine.js): a member that changes
+// nothing the student's page shows is not named, and a set the catalogue says may stand in for a
+// part of the one found (SWAPS) is drawn and named beside it when it explains the page as well.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { compareImages } from '../../lesson/metric.js';
+import { mistake, canCombine } from '../../course/mistakes/catalogue.js';
+import { SWAPS, swapsOf } from '../../course/mistakes/lookalikes.js';
+import { refine, MAX_NEEDED, MAX_SWAPS } from '../../course/grade/refine.js';
+
+const SIZE = 32;
+const SCENES = ['one', 'two'];
+
+// A render: grey, with each change (a square of its own brightness and place, per scene) added.
+function render(changes) {
+  return Object.fromEntries(
+    SCENES.map((scene, k) => {
+      const data = new Uint8ClampedArray(SIZE * SIZE * 4).fill(100);
+      for (let i = 3; i < data.length; i += 4) data[i] = 255;
+      for (const c of changes) {
+        const [x0, y0, add] = c[k];
+        for (let y = y0; y < y0 + 8; y++)
+          for (let x = x0; x < x0 + 8; x++) for (let ch = 0; ch < 3; ch++) data[(y * SIZE + x) * 4 + ch] += add;
+      }
+      return [scene, { width: SIZE, height: SIZE, data }];
+    }),
+  );
+}
+
+// Each entry's change on the two scenes; `same` draws what `as` draws.
+const CHANGES = {
+  'phong-no-exposure': [
+    [0, 0, 60],
+    [0, 0, 60],
+  ],
+  'phong-inverse-distance': [
+    [16, 16, 50],
+    [16, 0, 50],
+  ],
+  'phong-l-not-normalised': [
+    [16, 16, 50],
+    [16, 0, 50],
+  ],
+  'phong-h-not-normalised': [
+    [0, 16, 0],
+    [0, 16, 0],
+  ],
+  'phong-no-specular': [
+    [8, 8, 40],
+    [8, 8, 40],
+  ],
+};
+
+function world(changes = CHANGES) {
+  const reference = render([]);
+  const imagesOf = (ids) => render(ids.map((id) => changes[id]));
+  const pool = Object.keys(changes).map((id) => ({ entry: mistake(id), images: imagesOf([id]) }));
+  const drawn = [];
+  const draw = async (entries) => {
+    drawn.push(entries.map((m) => m.id));
+    return imagesOf(entries.map((m) => m.id));
+  };
+  return { reference, imagesOf, pool, draw, drawn };
+}
+
+// Explained when every scene passes against the student's, else nothing.
+const judgeFor = (student) => (_, images) => (SCENES.every((n) => compareImages(images[n], student[n]).pass) ? 'explained' : 'none');
+const ids = (options) => options.map((o) => o.set.map((m) => m.id).sort());
+
+test('a member that changes nothing the page shows is not named', async () => {
+  const w = world();
+  const student = w.imagesOf(['phong-no-exposure']);
+  const set = ['phong-no-exposure', 'phong-h-not-normalised'].map(mistake);
+  const { options } = await refine({ set, images: w.imagesOf(set.map((m) => m.id)), student, ...w, judge: judgeFor(student) });
+  assert.deepEqual(ids(options), [['phong-no-exposure']]);
+});
+
+test('a member the page shows is kept', async () => {
+  const w = world();
+  const student = w.imagesOf(['phong-no-exposure', 'phong-no-specular']);
+  const set = ['phong-no-exposure', 'phong-no-specular'].map(mistake);
+  const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
+  assert.deepEqual(ids(options), [['phong-no-exposure', 'phong-no-specular']]);
+});
+
+test('a set that stands in for a part of the one found, and explains the page as well, is named beside it', async () => {
+  const w = world();
+  const student = w.imagesOf(['phong-l-not-normalised', 'phong-no-exposure']);
+  const set = ['phong-inverse-distance', 'phong-no-exposure'].map(mistake);
+  const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
+  assert.deepEqual(ids(options), [
+    ['phong-inverse-distance', 'phong-no-exposure'],
+    ['phong-l-not-normalised', 'phong-no-exposure'],
+  ]);
+});
+
+test('a stand-in the page tells apart is not named', async () => {
+  const w = world({ ...CHANGES, 'phong-l-not-normalised': CHANGES['phong-no-specular'] });
+  const student = w.imagesOf(['phong-inverse-distance', 'phong-no-exposure']);
+  const set = ['phong-inverse-distance', 'phong-no-exposure'].map(mistake);
+  const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
+  assert.deepEqual(ids(options), [['phong-inverse-distance', 'phong-no-exposure']]);
+});
+
+test('a stand-in with a better verdict is named first, the set found not at all', async () => {
+  const w = world();
+  const student = w.imagesOf(['phong-l-not-normalised']);
+  const set = [mistake('phong-inverse-distance')];
+  // The judge prefers the stand-in (as when it explains and the set found is only a part).
+  const judge = (members) => (members[0].id === 'phong-l-not-normalised' ? 'explained' : 'part');
+  const { options } = await refine({ set, images: student, student, ...w, judge });
+  assert.deepEqual(ids(options), [['phong-l-not-normalised']]);
+});
+
+test('refine draws at most MAX_NEEDED + MAX_SWAPS sets, none of one entry', async () => {
+  const w = world();
+  const set = ['phong-l-not-normalised', 'phong-inverse-distance', 'phong-no-exposure', 'phong-h-not-normalised'].map(mistake);
+  const student = w.imagesOf(['phong-no-specular']);
+  const { drawn } = await refine({ set, images: w.imagesOf(set.map((m) => m.id)), student, ...w, judge: judgeFor(student) });
+  assert.ok(drawn <= MAX_NEEDED + MAX_SWAPS, `${drawn}`);
+  assert.ok(w.drawn.every((d) => d.length > 1));
+});
+
+test('every SWAPS side is of catalogue entries of one page that can be made together, and swapsOf swaps one side', () => {
+  for (const { sets, why } of SWAPS) {
+    assert.ok(why.length > 20);
+    const pages = new Set(sets.flat().map((id) => mistake(id).page));
+    assert.equal(pages.size, 1, sets.join(' / '));
+    for (const side of sets) assert.ok(canCombine(side.map(mistake)), side.join(' + '));
+  }
+  assert.deepEqual(swapsOf(['phong-l-not-normalised', 'phong-no-exposure']), [['phong-no-exposure', 'phong-inverse-distance']]);
+  assert.deepEqual(swapsOf(['phong-no-specular']), [['phong-phong-lobe', 'phong-v-reversed']]);
+  // A side is not swapped in where the set already holds one of its members.
+  assert.ok(!swapsOf(['phong-l-not-normalised', 'phong-inverse-distance']).some((s) => s.length !== new Set(s).size));
+});
