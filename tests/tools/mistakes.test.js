@@ -2,16 +2,21 @@
 // size: every entry compiles and fails at least two public scenes under the grading metric,
 // among them the scenes meant to catch it (`catches`), or draws what the catalogue says it cannot
 // be told from (INDISTINCT); every correct rewrite passes them all; the diagnosis (explainPage)
-// names sampled entries and combinations as themselves; and the self-check's signatures
-// (decodeSignatures, as the kit ships them) name each entry's own renders as that entry alone
-// (or the entry it draws the same as, INDISTINCT), and a correct page as nothing. One page per lesson stays open (drawer).
+// names sampled entries and combinations as themselves; and the self-check's signatures, the file
+// the kit ships (the kit builder's, drawn once for the test files that build a kit), name each
+// entry's own renders as that entry alone (or the entry it draws the same as, INDISTINCT), and a
+// correct page as nothing. One page per lesson stays open (drawer).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startLab } from '../../infra/browser.js';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { REPO_ROOT, startLab } from '../../infra/browser.js';
 import { compareImages } from '../../lesson/metric.js';
 import { checkedScene, decodeSignatures, lookalikes, namedIds } from '../../lesson/signature.js';
 import { judgeNaming } from '../../course/grade/calibration-naming.js';
-import { signatureFile } from '../../course/kit/self-check.js';
+import { SIGNATURES } from '../../course/kit/self-check.js';
+import { keptReferenceSet } from '../harness/drawn-once.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, DRAWN, INDISTINCT, EQUIVALENT, mistake } from '../../course/mistakes/catalogue.js';
@@ -28,17 +33,19 @@ const CANDIDATES = [
   ...CORRECT_REWRITES.map((c) => ({ name: c.name, page: c.page, wrong: false, catches: [], edits: c.edits })),
 ];
 const results = new Map(); // name -> { compiled, images, scenes: { name: { pass, offShare, cells } } }
-const drawnMistakes = []; // { mistake, images }, for signatureFile
-const referenceImages = {}; // page -> scene -> { image }
 const drawers = {}; // page -> research/bench/draw-catalogue.js drawer, for the combinations
+const selfCheck = fs.mkdtempSync(path.join(os.tmpdir(), 'shader-lab-mistakes-test-'));
+let signatures = null; // the kit's signatures file
 let lab;
 
 before(async () => {
+  // Started first: drawn meanwhile by its own browsers, or copied (or waited for) when another file drew it.
+  const kept = keptReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir: selfCheck, jobs: 1 });
+  kept.catch(() => {}); // awaited below, after the drawing
   lab = await startLab();
   for (const page of LESSONS) {
     const d = await drawer(lab, page, scenes);
     drawers[page] = d;
-    referenceImages[page] = Object.fromEntries(Object.entries(d.references).map(([name, image]) => [name, { image }]));
     for (const c of CANDIDATES.filter((x) => x.page === page)) {
       const drawn = await d.draw(c.wrong ? [c.mistake] : applyEdits(d.solution, c.edits, c.name));
       const entry = { compiled: drawn.compiled, images: drawn.images, scenes: {} };
@@ -46,14 +53,16 @@ before(async () => {
         const { pass, offShare } = compareImages(d.references[name], image);
         entry.scenes[name] = { offShare, ...checkedScene(name, pass, d.references[name], image) };
       }
-      if (c.wrong && drawn.images && !INDISTINCT[c.name]?.unseen) drawnMistakes.push({ mistake: c.mistake, images: drawn.images });
       results.set(c.name, entry);
     }
   }
+  await kept;
+  signatures = JSON.parse(fs.readFileSync(path.join(selfCheck, SIGNATURES), 'utf8'));
 });
 after(async () => {
   for (const d of Object.values(drawers)) await d.close();
   await lab?.close();
+  fs.rmSync(selfCheck, { recursive: true, force: true });
 });
 
 const failing = (r) =>
@@ -204,11 +213,9 @@ test('a page writing alpha 0 is named that and the mistakes its colour shows', a
   );
 });
 
-let signatures = null; // the kit's file, made once
 // Entries that draw the same images as another (bumpiness ignored, and on z too) are named as either.
 for (const c of CANDIDATES) {
   test(`the self-check's signatures name ${c.name} ${c.wrong ? 'as itself' : 'as nothing'}`, () => {
-    signatures ??= JSON.parse(JSON.stringify(signatureFile(drawnMistakes, referenceImages)));
     const file = signatures;
     assert.ok(!JSON.stringify(file).includes('edits'), 'no edits in the signatures');
     const entries = decodeSignatures(file.pages[lessonKey(c.page)]);
