@@ -11,9 +11,10 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { REPO_ROOT } from '../../infra/browser.js';
 import { engines } from '../../infra/engines.js';
 import { openPage } from '../../infra/open-page.js';
+import { sharedLab } from '../harness/shared-labs.js';
 import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue } from '../../js/params.js';
@@ -64,13 +65,12 @@ const sessions = {};
 const pages = {};
 before(async () => {
   for (const engine of ENGINES) {
-    sessions[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
+    sessions[engine] = await sharedLab({ engine, imports: RESEARCH_ENTRY });
     fs.mkdirSync(outputOf(engine), { recursive: true });
   }
 });
 after(async () => {
   for (const opened of Object.values(pages)) await opened.close();
-  for (const session of Object.values(sessions)) await session.close();
 });
 
 async function showScene(engine, params) {

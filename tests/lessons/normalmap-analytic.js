@@ -12,10 +12,11 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import pngjs from 'pngjs';
-import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_ENTRY } from '../../research/entry.js';
+import { REPO_ROOT } from '../../infra/browser.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
+import { sharedLab } from '../harness/shared-labs.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { engines } from '../../infra/engines.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { uniformValue } from '../../js/params.js';
@@ -71,8 +72,8 @@ before(async () => {
     for (let i = 0; i < 64; i++) png.data.set([...rgb, 255], 4 * i);
     fs.writeFileSync(path.join(REPO_ROOT, mapPath(name)), pngjs.PNG.sync.write(png));
   }
-  lab = await startLab({ imports: RESEARCH_ENTRY });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
+  lab = await sharedLab({ imports: RESEARCH_ENTRY });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await sharedLab({ engine, imports: RESEARCH_ENTRY });
 });
 // One page per engine at BASE for the checks below: each one sets the map and the bumpiness it
 // draws (render()), the only keys they change.
@@ -80,8 +81,6 @@ const pages = {};
 const pageOf = async (engine) => (pages[engine] ??= await openPage(sessionOf(engine), PAGE, BASE));
 after(async () => {
   for (const opened of Object.values(pages)) await opened.close();
-  await lab?.close();
-  for (const session of Object.values(others)) await session.close();
 });
 
 const triples = (flat) => Array.from({ length: flat.length / 3 }, (_, i) => flat.slice(3 * i, 3 * i + 3));

@@ -11,15 +11,16 @@
 // image CubeTexture (WebGLMaterials.js), so the handout's plain textureCube(environmentMap, r)
 // is the picture to match. Both are rendered in the same page, so only the shaders differ: in
 // every engine here (engines()).
-import { test, before, after } from 'node:test';
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../../infra/browser.js';
-import { RESEARCH_ENTRY } from '../../research/entry.js';
+import { REPO_ROOT } from '../../infra/browser.js';
 import { engines } from '../../infra/engines.js';
 import { openPage, pngBytes } from '../../infra/open-page.js';
 import { openMutatedPage } from '../harness/mutate.js';
+import { sharedLab } from '../harness/shared-labs.js';
+import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { decodePng, encodePng } from '../harness/compare.js';
 import { compareOnMask, describeDiff, rgbValues, erode, diffImage } from '../../research/reference/image-diff.js';
 
@@ -38,13 +39,9 @@ const ENGINES = engines();
 let lab;
 const others = {}; // engine -> session, for the engines after Chromium
 before(async () => {
-  lab = await startLab({ imports: RESEARCH_ENTRY });
-  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await startLab({ engine, imports: RESEARCH_ENTRY });
+  lab = await sharedLab({ imports: RESEARCH_ENTRY });
+  for (const engine of ENGINES.filter((e) => e !== 'chromium')) others[engine] = await sharedLab({ engine, imports: RESEARCH_ENTRY });
   fs.mkdirSync(OUTPUT, { recursive: true });
-});
-after(async () => {
-  await lab?.close();
-  for (const session of Object.values(others)) await session.close();
 });
 
 /**
