@@ -6,7 +6,9 @@
 // margin of about 3x over what was measured (the numbers are beside each row); ENGINE_SCENES=1
 // also measures every public scene of lesson/scenes.json. Figures go to
 // tests/output/engines/firefox-vs-chromium.json; the engines' frame times are a bench row
-// (research/bench, "Frame time by engine").
+// (research/bench, "Frame time by engine"). The self-check in Firefox (firefox-handin.js) and the
+// page tests' scenes in Firefox (firefox-scenes.js) run first, on the same Firefox (shared-labs):
+// the last test here closes it.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import crypto from 'node:crypto';
@@ -39,6 +41,9 @@ import { expectHabitHints } from '../harness/habits.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
 import { LESSONS } from '../../lesson/pages.js';
+import { sharedLab, closeSharedLabs } from '../harness/shared-labs.js';
+import './firefox-handin.js';
+import './firefox-scenes.js';
 
 const { PNG } = pngjs;
 const SIZE = '256x256';
@@ -66,7 +71,7 @@ const figures = { engines: here, firefox: {}, chromium: {}, scenes: [] };
 
 before(async () => {
   if (noFirefox) return;
-  firefox = await startLab({ engine: 'firefox' });
+  firefox = await sharedLab({ engine: 'firefox' });
   figures.firefox = { version: firefox.version, launchMs: firefox.launchMs };
   if (!noChromium) {
     chromium = await startLab();
@@ -74,7 +79,7 @@ before(async () => {
   }
 });
 after(async () => {
-  await firefox?.close();
+  await closeSharedLabs();
   await chromium?.close();
   if (firefox) {
     fs.mkdirSync(OUT, { recursive: true });

@@ -3,18 +3,20 @@
 // scene must match: Firefox is another renderer than the references', so the page holds it to
 // the calibrated cross-renderer limits (the metric's limitsFor; the calibration test
 // shows the wrong variants still fail under them), and says so in each verdict, with the renderer
-// it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (the Firefox launcher).
+// it measured. FIREFOX_GL=softpipe runs it on Mesa softpipe (the Firefox launcher). Run by
+// firefox.test.js, on its Firefox (shared-labs).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
-import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { REPO_ROOT } from '../../infra/browser.js';
 import { labContext } from '../../infra/open-page.js';
 import { buildKit, KIT_NAME } from '../../course/kit/build.js';
 import { MADE_BY } from '../../course/grade/references.js';
 import { keptReferenceSet } from '../harness/drawn-once.js';
+import { sharedLab } from '../harness/shared-labs.js';
 import { DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { LESSONS } from '../../lesson/pages.js';
@@ -39,7 +41,7 @@ before(async () => {
     const file = path.join(kitDir, page);
     fs.writeFileSync(file, replaceShaders(fs.readFileSync(file, 'utf8'), shaderSources(solution[page])));
   }
-  firefox = await startLab({ engine: 'firefox', root: kitDir });
+  firefox = await sharedLab({ engine: 'firefox', root: kitDir });
 });
 after(async () => {
   await firefox?.close();

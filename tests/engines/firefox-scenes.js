@@ -3,17 +3,19 @@
 // committed reference, which Chromium made. Another renderer than the reference's is held to
 // the limits calibrated across renderers (OTHER_RENDERER_LIMITS, which the engines' calibration
 // test checks), never to the exact rule. The Firefox
-// renders and their difference images go to tests/output/engines/scenes/.
+// renders and their difference images go to tests/output/engines/scenes/. Run by firefox.test.js,
+// on its Firefox (shared-labs).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
-import { REPO_ROOT, startLab } from '../../infra/browser.js';
+import { REPO_ROOT } from '../../infra/browser.js';
 import { openPage, urlValues } from '../../infra/open-page.js';
 import { decodePng, encodePng } from '../../infra/png.js';
 import { compareImages, diffImage, OTHER_RENDERER_LIMITS } from '../../lesson/metric.js';
 import { findSpeckles } from '../harness/speckles.js';
+import { sharedLab } from '../harness/shared-labs.js';
 import { SCENES as simpleTexture } from '../pages/scenes/simpleTexture.js';
 import { SCENES as phong } from '../pages/scenes/phong.js';
 import { SCENES as envMapping } from '../pages/scenes/envMapping.js';
@@ -26,11 +28,10 @@ let firefox;
 const warm = {};
 
 before(async () => {
-  if (!noFirefox) firefox = await startLab({ engine: 'firefox' });
+  if (!noFirefox) firefox = await sharedLab({ engine: 'firefox' });
 });
 after(async () => {
   for (const opened of Object.values(warm)) await opened.close();
-  await firefox?.close();
 });
 
 // One page per lesson at a time: Firefox stops animation frames in a tab behind another.
