@@ -1,7 +1,7 @@
 // Work several test files would draw the same (the kit's reference set: the public scenes from the
 // solution pages and the known mistakes' signatures), drawn once and kept in the system's
 // temporary folder under a key of everything the drawing depends on: every file of the
-// repository outside tests/ (the pages, the layer, data/, the grader, the catalogue, the lockfile
+// repository outside tests/ but its Markdown (the pages, the layer, data/, the grader, the catalogue, the lockfile
 // that pins three.js and puppeteer), the Chromium that draws (its files' sizes and times) and Node.
 // Any change to one of them is another key, so a kept drawing is never stale; what a test checks
 // of it is still checked, on the same bytes a fresh drawing gives (SwiftShader draws the same
@@ -17,6 +17,8 @@ import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
 export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
 const SKIPPED = new Set(['.git', 'node_modules', 'tests', 'dist', 'grading', 'outside', '.cache']);
+// Nor does prose: a README or RESULTS edited draws nothing else.
+const PROSE = /\.md$/;
 const WAIT_MS = 15 * 60_000; // another process drawing the same key: a guard, not a tolerance
 const KEEP = 6; // drawings kept (those used last): one per state of the tree tested lately
 
@@ -36,7 +38,7 @@ function hashTree(hash, root, rel = '') {
     const name = path.posix.join(rel, e.name);
     if (!rel && SKIPPED.has(e.name)) continue;
     if (e.isDirectory()) hashTree(hash, root, name);
-    else if (e.isFile())
+    else if (e.isFile() && !PROSE.test(e.name))
       hash
         .update(`${name}\0`)
         .update(fs.readFileSync(path.join(root, name)))

@@ -42,7 +42,7 @@ const LIGHTS = [
 const NO_TEXTURE_BYTE = 204; // texture=none: #cccccc (§2)
 const EXPOSURE = 14; // slider defaults (js/params.js)
 const ROUGHNESS = -8;
-const MIN_COMPARED = 10_000; // 100 x 100 at the default camera, see phong-analytic.test.js
+const MIN_COMPARED = 10_000; // 100 x 100 at the default camera, see phong-analytic.js
 const MAX_LSB = 1;
 
 // The plane's tangent frame in world space (§5: T along increasing u, B perpendicular to T and
