@@ -1,6 +1,6 @@
 // One browser per engine for the test modules an entry file runs in one process (tests/lessons/,
 // the Firefox files of tests/engines/), so that each engine is launched once for all of them
-// rather than once a file: a Firefox launch costs about 9 CPU-seconds, a Chromium one about 1
+// rather than once a file: a launch, Firefox's above all, costs more than most of their tests
 // (bench RESULTS, "Test suite"). The engine's own session (the repository served as it is)
 // owns the browser; a session with another root or import map is a server on that browser
 // (startLab's `browser`). Each module opens and closes its own pages; the entry file closes the
