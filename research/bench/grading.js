@@ -57,7 +57,8 @@ export function buildClass(dir, count, root = REPO_ROOT) {
  * workerPerRender is what one render costs its worker (perRender times jobs); renders counts
  * every scene drawn, references and the control included. The cpu figures are CPU seconds of the
  * grader and its browsers (sampleTreeCpu), which the machine's other work does not inflate, and
- * idleProjection100 what 100 hand-ins would take if the machine did nothing else.
+ * idleProjection100 what 100 hand-ins would take if the machine did nothing else. `only` (with
+ * `mixed`): the numbers of the class's hand-ins to grade, the others left out (buildMixedClass).
  */
 export async function benchGrading({
   count = CLASS_KINDS.length,
@@ -65,13 +66,14 @@ export async function benchGrading({
   sceneFiles = [DEFAULT_SCENES],
   work = os.tmpdir(),
   mixed = false,
+  only = null,
   baseline = false,
   onLine = () => {},
 } = {}) {
   const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-grading-'));
   try {
     const dir = path.join(tmp, 'handins');
-    const made = mixed ? buildMixedClass(dir, count, REPO_ROOT) : buildClass(dir, count);
+    const made = mixed ? buildMixedClass(dir, count, REPO_ROOT, undefined, only) : buildClass(dir, count);
     let confusion = null;
     const perScenes = Object.values(loadScenes(sceneFiles).pages).reduce((n, list) => n + list.length, 0);
     const rows = [];
@@ -96,16 +98,16 @@ export async function benchGrading({
       });
       const seconds = (Date.now() - started) / 1000;
       const cpuSeconds = cpu.stop();
-      const cpuPerHandin = (cpuSeconds - cpuStartup) / count;
+      const cpuPerHandin = (cpuSeconds - cpuStartup) / made.length;
       load.push(os.loadavg()[0]);
-      const perHandin = (seconds - startup) / count;
+      const perHandin = (seconds - startup) / made.length;
       // Renders after the start-up: the hand-ins' and the control's (the references are start-up).
       // The catalogue's entries and sets are drawn with the hand-ins, when a page first fails.
       const afterStartup = result.renders - perScenes - (result.diagnosis?.entryRenders ?? 0);
       const perRender = (seconds - startup) / afterStartup;
       const row = {
         jobs,
-        handins: count,
+        handins: made.length,
         renders: result.renders,
         seconds,
         startup,

@@ -25,9 +25,11 @@ function mistakesFor(page, size, next) {
 
 /**
  * Writes `count` hand-ins into `dir`, each page with 0 to 4 mistakes (each count as likely),
- * seeded; returns [{ file, made: { page: [entry] } }].
+ * seeded; returns [{ file, handin (its number in the class, from 0), made: { page: [entry] } }].
+ * `only` (a Set of numbers): just those hand-ins of the same class are written (to grade the
+ * pages a run named wrong again, alone).
  */
-export function buildMixedClass(dir, count, root, seed = 25) {
+export function buildMixedClass(dir, count, root, seed = 25, only = null) {
   const { solution } = readKitPages(root);
   const next = random(seed);
   fs.mkdirSync(dir, { recursive: true });
@@ -36,9 +38,10 @@ export function buildMixedClass(dir, count, root, seed = 25) {
     const group = 100 + i;
     const made = Object.fromEntries(LESSONS.map((p) => [p, mistakesFor(p, Math.floor(next() * 5), next)]));
     const pages = Object.fromEntries(LESSONS.map((p) => [p, withMistakes(solution[p], made[p])]));
+    if (only && !only.has(i)) continue;
     const file = path.join(dir, `VID_practica03_Grupo${group}.zip`);
     fs.writeFileSync(file, zipFiles({ ...pages, 'README.md': readmeFor(group) }));
-    out.push({ file, made });
+    out.push({ file, handin: i, made });
   }
   return out;
 }
@@ -48,11 +51,11 @@ const canonical = (id) => INDISTINCT[id]?.same ?? id;
 /**
  * Over the class's failing pages, what the diagnosis named: { failing, right (every mistake made,
  * nothing else), part (some of them, "something else" said), wrong (a mistake not made), none,
- * wrongCases: [{ page, made, named }] }.
+ * wrongCases: [{ handin, page, made, named }] }.
  */
 export function mixedConfusion(made, graded) {
   const counts = { failing: 0, right: 0, part: 0, wrong: 0, none: 0, wrongCases: [] };
-  made.forEach(({ made: pages }, i) => {
+  made.forEach(({ made: pages, handin }, i) => {
     for (const page of LESSONS) {
       const r = graded[i].pages[page];
       if (!r || r.scenes.every((s) => s.pass)) continue;
@@ -66,7 +69,7 @@ export function mixedConfusion(made, graded) {
       if (!named) counts.none++;
       else if (named.some((id) => !truth.has(id))) {
         counts.wrong++;
-        counts.wrongCases.push({ page, made: [...truth], named });
+        counts.wrongCases.push({ handin, page, made: [...truth], named });
       } else if (!r.diagnosis.partial && named.length === truth.size) counts.right++;
       else counts.part++;
     }
