@@ -6,12 +6,15 @@
 // BEAM more failing just the scenes still unexplained, are drawn with the set and the closest
 // kept. A step must take the distance from the student's renders down by IMPROVE at least, and
 // leave no scene further from them, or the search stops; it stops too once the set's renders
-// pass against the student's, at most MAX_SET entries. Then the set is named when it explains
-// the student's renders (explains()), or named as a part with what else differs, or not at all.
+// pass against the student's, at most MAX_SET entries. Then each member must be needed, and the
+// sets that may stand in for a part of it are drawn and judged too (refine); the best are named
+// when they explain the student's renders (explains()), or as a part with what else differs, or
+// not at all.
 // A page whose alpha masks its renders is named that, and searched again on its colour. Pure:
 // images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
-import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
+import { canCombine } from '../mistakes/catalogue.js';
+import { refine, alternativesOf } from './refine.js';
 import {
   l1,
   predictedDistance,
@@ -35,8 +38,6 @@ export const BEAM = 3;
 export const IMPROVE = 0.7;
 /** A part's member must show on this many scenes (explainPage). */
 export const CONFIRM = 2;
-// Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
-const SAME_L1 = 0.05;
 
 // A page whose renders are masked by its alpha: the entry that writes that alpha (its renders are
 // the student's, all the renders show), then the search again on the student's colour as computed
@@ -50,7 +51,15 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
   const masker = maskers.find((s) => explains(residuals(s.images, student, names), difference, failing));
   if (!masker) return null;
   const seenFailing = new Set(names.filter((n) => !compareImages(reference[n], seen[n]).pass));
-  const alone = { set: [], verdict: 'none', residual: residuals(reference, seen, names), difference, drawn: 0, images: reference };
+  const alone = {
+    set: [],
+    options: [[]],
+    verdict: 'none',
+    residual: residuals(reference, seen, names),
+    difference,
+    drawn: 0,
+    images: reference,
+  };
   const rest = seenFailing.size
     ? await explainPage({ reference, student: seen, failing: seenFailing, singles: singles.filter((s) => !maskers.includes(s)), drawSet })
     : { ...alone, verdict: 'explained' };
@@ -59,16 +68,18 @@ async function explainMasked({ reference, student, failing, singles, drawSet, se
   const named = rest.verdict === 'none' ? alone : rest;
   const set = [masker.entry, ...named.set];
   const verdict = rest.verdict === 'none' ? 'part' : rest.verdict;
-  return { ...named, set, alternatives: alternativesOf(set, pool), verdict, seen };
+  const options = rest.verdict === 'none' ? [set] : rest.options.map((o) => [masker.entry, ...o]);
+  return { ...named, set, alternatives: alternativesOf(options, pool), options, verdict, seen };
 }
 
 /**
  * explainPage({ reference, student, failing: Set, singles: [{ entry, images, fails: Set }], drawSet(entries, { keep }) ->
  * Promise<images | null>, opaque() -> Promise<images | null> }) -> { set: [entry], alternatives:
- * [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
+ * [[entry]], options: [[entry]], verdict: 'explained' | 'part' | 'none', residual, difference, drawn, images, seen }.
  * `keep(scene name, image)` says whether the set can still be chosen once that scene is drawn: a
  * drawSet may stop at the first false and resolve to null (one drawing every scene, ignoring it,
- * decides the same). `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
+ * decides the same). `options`: the sets judged best (refine), the one named first.
+ * `alternatives`: the set with each member's look-alikes (entries drawing the same images) in its
  * place, then the sets the catalogue declares draw the same (EQUIVALENT). `opaque` (optional) draws the student's page again with every alpha read as 1; it is
  * asked for when the student's renders are masked(), and then `seen` is what it drew and
  * `residual`, `difference` and `images` (the set's render) are of that.
@@ -177,48 +188,40 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     if (!chosen) break;
     ({ entries: set, images, d: current, per: scenesNow } = chosen);
   }
-  if (!set.length) return { set, alternatives: [], verdict: 'none', residual: difference, difference, drawn, images };
-  const residual = residuals(images, student, names);
+  if (!set.length) return { set, alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images };
+  const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
+  const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge });
+  drawn += refined.drawn;
+  const [chosen] = refined.options;
+  const options = refined.options.map((o) => o.set);
+  return {
+    set: chosen.set,
+    alternatives: alternativesOf(options, pool),
+    options,
+    verdict: chosen.verdict,
+    residual: residuals(chosen.images, student, names),
+    difference,
+    drawn,
+    images: chosen.images,
+  };
+}
+
+// What a set's renders `imgs` say of the student's page: 'explained', 'part' or 'none'.
+function verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool }) {
+  const names = Object.keys(student);
+  const residual = residuals(imgs, student, names);
   // A member of a part is named only where it shows: on CONFIRM scenes its own render fails (all
   // of them, if fewer), the set's render passes against the student's and shows the surface (else a
   // look-alike could stand in for the mistake made: no 1/r² for 1/r where both are black, the
   // lights behind; exposure left out where the page is dark for other reasons). A member drawing
   // nothing of the surface shows nowhere.
-  const shows = (s) => names.filter((n) => residual[n].pass && s.fails?.has(n) && !blankScene(images[n].data, reference[n].data)).length;
+  const shows = (s) => names.filter((n) => residual[n].pass && s.fails?.has(n) && !blankScene(imgs[n].data, reference[n].data)).length;
   const confirmed = (s) => !blank(s.images, reference) && shows(s) >= Math.max(1, Math.min(CONFIRM, s.fails?.size ?? 0));
-  const closer = total(residual, names) < total(difference, names);
-  const verdict = !closer
-    ? 'none'
-    : explains(residual, difference, failing)
-      ? 'explained'
-      : isPart(residual, difference, failingNames, images, reference) && set.every((m) => confirmed(pool.find((s) => s.entry === m)))
-        ? 'part'
-        : 'none';
-  return { set, alternatives: alternativesOf(set, pool), verdict, residual, difference, drawn, images };
-}
-
-// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
-// the sets the catalogue declares draw what a set does.
-function alternativesOf(set, pool) {
-  const options = set.map((entry) => {
-    const own = pool.find((s) => s.entry === entry);
-    const names = Object.keys(own.images);
-    const near = (s) =>
-      names.every(
-        (n) => l1(own.images[n].data, s.images[n].data, own.images[n].width, own.images[n].height) < SAME_L1 * own.images[n].data.length,
-      );
-    const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
-    return [entry, ...same.map((s) => s.entry)];
-  });
-  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
-  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
-  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
-  const equivalents = sets
-    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
-    .filter((ids) => ids.every((id) => byId.has(id)))
-    .map((ids) => ids.map((id) => byId.get(id)))
-    .filter((a) => canCombine(a));
-  return [...sets, ...equivalents];
+  if (total(residual, names) >= total(difference, names)) return 'none';
+  if (explains(residual, difference, failing)) return 'explained';
+  const part =
+    isPart(residual, difference, failingNames, imgs, reference) && members.every((m) => confirmed(pool.find((s) => s.entry === m)));
+  return part ? 'part' : 'none';
 }
 
 export { PIXEL_THRESHOLD };
