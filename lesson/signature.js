@@ -140,7 +140,7 @@ export function decodeSignatures(entries = []) {
 // Alpha weighs in a scene's vector as a grid of cells of that difference would.
 const ALPHA_WEIGHT = 16;
 // The cells of `scenes` one after the other, each scene's alpha after its cells; squared
-// length; squared distance of a - b - c.
+// length; squared distance of a - b - c, over the whole and per scene (`spans`: [start, end) of each).
 const joined = (sceneOf, names) => {
   const parts = names.map((n) => {
     const s = sceneOf(n);
@@ -153,12 +153,20 @@ const joined = (sceneOf, names) => {
   parts.reduce((at, p) => (out.set(p, at), at + p.length), 0);
   return out;
 };
+const spansOf = (sceneOf, names) => {
+  let at = 0;
+  return names.map((n) => [at, (at += sceneOf(n).cells.length + 1)]);
+};
 const norm2 = (a) => a.reduce((s, v) => s + v * v, 0);
-function rest2(target, predicted, add) {
-  let s = 0;
-  for (let i = 0; i < target.length; i++) s += (target[i] - predicted[i] - (add ? add[i] : 0)) ** 2;
-  return s;
+function rests2(target, predicted, add, spans) {
+  return spans.map(([from, to]) => {
+    let s = 0;
+    for (let i = from; i < to; i++) s += (target[i] - predicted[i] - (add ? add[i] : 0)) ** 2;
+    return s;
+  });
 }
+const sum = (xs) => xs.reduce((a, b) => a + b, 0);
+const rest2 = (target, predicted, add) => sum(rests2(target, predicted, add, [[0, target.length]]));
 
 /**
  * The mistakes a failing page has, judged as the comparison that failed it judges. `entries`:
@@ -172,7 +180,8 @@ function rest2(target, predicted, add) {
  * grader's does, explaining away: the entry whose cells, added to the set's, come closest to the
  * page's, while that leaves at most IMPROVE of what was left and more than EXPLAINED of the page's
  * difference was left, up to MAX_SET. It is named when every failing scene shows one of its
- * members and its cells lie within MAX_DISTANCE of the page's. Returns the set's members
+ * members, its cells lie within MAX_DISTANCE of the page's, and on every failing scene they are
+ * closer to the page's than the solution's (zero) are. Returns the set's members
  * [{ ...entry, distance, alike: [entries that draw the same there], or: [[entries]: sets declared to
  * draw the same (the entry's `equivalent`)] }], [] when no set explains the
  * page, or null when the page fails nothing or a failing scene has no render.
@@ -189,26 +198,35 @@ export function lookalikes({ entries, results, limits = {} }) {
     .filter((e) => names.every((n) => e.scenes[n]) && names.some((n) => shows(e, n)))
     .filter((e) => !Object.entries(e.scenes).some(([name, s]) => !failed.has(name) && failsUnder(judged(s), limits)))
     .map((e) => ({ entry: e, cells: joined((n) => e.scenes[n], names) }));
-  const target = joined((n) => failing.find((r) => r.name === n), names);
+  const sceneOf = (n) => failing.find((r) => r.name === n);
+  const target = joined(sceneOf, names);
+  const spans = spansOf(sceneOf, names);
   const whole = norm2(target);
+  const own = rests2(target, new Float32Array(target.length), null, spans);
   const set = [];
   let predicted = new Float32Array(target.length);
   let left = whole;
+  let perScene = own;
   while (set.length < MAX_SET && left > EXPLAINED * whole) {
     let best = null;
     for (const u of usable) {
       if (set.includes(u)) continue;
-      const r = rest2(target, predicted, u.cells);
-      if (!best || r < best.r) best = { u, r };
+      const per = rests2(target, predicted, u.cells, spans);
+      const r = sum(per);
+      if (!best || r < best.r) best = { u, r, per };
     }
     if (!best || best.r > IMPROVE * left) break;
     set.push(best.u);
     predicted = predicted.map((v, i) => v + best.u.cells[i]);
     left = best.r;
+    perScene = best.per;
   }
   if (!set.length || !names.every((n) => set.some((u) => shows(u.entry, n)))) return [];
   const distance = left / norm2(predicted);
-  if (distance > MAX_DISTANCE) return [];
+  // Named only when closer to the page than the solution is on every failing scene, not only in
+  // sum: mistakes that compound (a factor beside another) add up badly, and a set that explains
+  // the larger scenes can leave a smaller one further off than the solution does.
+  if (distance > MAX_DISTANCE || perScene.some((r, i) => r >= own[i])) return [];
   const ids = set.map((u) => u.entry.id);
   const byId = new Map(entries.map((e) => [e.id, e]));
   return set.map((u) => ({

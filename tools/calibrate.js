@@ -1,10 +1,11 @@
 #!/usr/bin/env node
-// npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE] [--combos N]: draws the
+// npm run calibrate [-- --engines chromium,firefox] [--setups all|NAME,...] [--scenes FILE] [--combos N] [--images DIR]: draws the
 // solution, its correct rewrites, every known mistake and sampled sets of two and three on the
 // scenes in each setup, compares them with the Chromium references the self-check uses, and
 // prints per setup the largest off-share of a correct page, the smallest of a wrong one and the
 // limits' margins (calibrate), then what the self-check names each mistake and set.
-// --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS).
+// --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS); --images
+// writes every render as DIR/<setup>/<page>/<scene>/<candidate>.png.
 // Exit codes: 0 the limits separate them and every entry is named as itself in every setup,
 // 1 they do not (or a browser failed), 2 bad arguments.
 import { parseArgs } from 'node:util';
@@ -16,7 +17,7 @@ import { DRAWN } from '../course/mistakes/catalogue.js';
 import { sampleCombinations } from '../research/bench/diagnosis.js';
 
 const USAGE =
-  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE] [--combos N (sets of 2-3 per page, default 6)]';
+  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE] [--combos N (sets of 2-3 per page, default 6)] [--images DIR (every render, as PNG)]';
 let values;
 try {
   ({ values } = parseArgs({
@@ -25,6 +26,7 @@ try {
       setups: { type: 'string' },
       scenes: { type: 'string', default: DEFAULT_SCENES },
       combos: { type: 'string', default: '6' },
+      images: { type: 'string' },
       help: { type: 'boolean', short: 'h' },
     },
   }));
@@ -61,6 +63,7 @@ try {
     sceneFile: values.scenes,
     naming: 'all',
     combos,
+    imagesDir: values.images ?? null,
     onEngine: (e) => console.error(`${e}: drawn`),
   });
   console.log(
@@ -71,7 +74,7 @@ try {
   console.log(calibrationTable(rows));
   console.log(`\nWhat the self-check names:\n\n${namingTable(naming)}`);
   const separated = calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length);
-  const named = namingSummary(naming).every((s) => s.singles.right + s.singles.passes === s.singleTotal && !s.sets.wrong);
+  const named = namingSummary(naming).every((s) => s.singles.right === s.singleTotal && !s.sets.wrong);
   process.exit(separated && named ? 0 : 1);
 } catch (err) {
   console.error(`calibrate: ${err.message}`);
