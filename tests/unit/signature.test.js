@@ -87,6 +87,24 @@ for (const [name, results, expected] of EQUIVALENT_CASES) {
   });
 }
 
+// An entry that explains a page's larger scene and leaves its smaller one further off than the
+// solution does: close in sum, yet no explanation of the scene it misses.
+const LARGER = [
+  ...ENTRIES,
+  entry('big', { one: { ...FAILS, cells: cells([0, 1, 2, 3, 4, 5], 40) }, two: { ...FAILS, cells: cells([0], 10) } }),
+];
+const LARGER_CASES = [
+  [
+    'a set closer in sum but further off than the solution on one failing scene is not named',
+    page(cells([0, 1, 2, 3, 4, 5], 40), cells([6], 10)),
+    [],
+  ],
+  ['...and is where it comes closer on every one', page(cells([0, 1, 2, 3, 4, 5], 40), add(cells([0], 10), cells([6], 2))), [['big']]],
+];
+for (const [name, results, expected] of LARGER_CASES) {
+  test(`lookalikes: ${name}`, () => assert.deepEqual(namedIds(lookalikes({ entries: LARGER, results })), expected));
+}
+
 test('lookalikeLines: a declared equivalent set is said as another option, its members with "+", each with what to check', () => {
   const found = lookalikes({ entries: EQUIVALENT, results: page(add(cells([8]), cells([9, 10], -30)), null), limits: ACROSS_RENDERERS });
   const [line, ...what] = lookalikeLines(found);
