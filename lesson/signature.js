@@ -23,6 +23,8 @@ export const MAX_DISTANCE = 0.4;
 export const IMPROVE = 0.9;
 /** ...and only while what it leaves is above this share of the page's own difference (another renderer's noise is below). */
 export const EXPLAINED = 0.02;
+/** ...and only by one that takes the page that much closer (IMPROVE) on this many of the failing scenes it shows on, as the grader confirms a part's member. */
+export const CONFIRM = 2;
 /** At most this many mistakes named together, as the grader does. */
 export const MAX_SET = 4;
 /** Two mistakes draw the same on a page's failing scenes when their cells are this close (relative): they are named as one or the other. */
@@ -178,8 +180,8 @@ const rest2 = (target, predicted, add) => sum(rests2(target, predicted, add, [[0
  * An entry may be one of the page's mistakes when it shows (fails under the grader's limits) on a
  * scene the page fails and fails, under `limits`, no scene the page passes. The set grows as the
  * grader's does, explaining away: the entry whose cells, added to the set's, come closest to the
- * page's, while that leaves at most IMPROVE of what was left and more than EXPLAINED of the page's
- * difference was left, up to MAX_SET. It is named when every failing scene shows one of its
+ * page's, while that leaves at most IMPROVE of what was left, in sum and on CONFIRM of the failing
+ * scenes the entry shows on, and more than EXPLAINED of the page's difference was left, up to MAX_SET. It is named when every failing scene shows one of its
  * members, its cells lie within MAX_DISTANCE of the page's, and on every failing scene they are
  * closer to the page's than the solution's (zero) are. Returns the set's members
  * [{ ...entry, distance, alike: [entries that draw the same there], or: [[entries]: sets declared to
@@ -201,8 +203,8 @@ export function lookalikes({ entries, results, limits = {} }) {
   const sceneOf = (n) => failing.find((r) => r.name === n);
   const target = joined(sceneOf, names);
   const spans = spansOf(sceneOf, names);
-  const whole = norm2(target);
   const own = rests2(target, new Float32Array(target.length), null, spans);
+  const whole = norm2(target);
   const set = [];
   let predicted = new Float32Array(target.length);
   let left = whole;
@@ -212,6 +214,11 @@ export function lookalikes({ entries, results, limits = {} }) {
     for (const u of usable) {
       if (set.includes(u)) continue;
       const per = rests2(target, predicted, u.cells, spans);
+      // A mistake made shows where it is: it takes the page closer on CONFIRM of the failing
+      // scenes it shows on (all, if fewer), not only in sum (where what the cells' sum cannot
+      // predict of mistakes that compound, on one scene, could be chased by any entry).
+      const closer = per.filter((r, i) => r <= IMPROVE * perScene[i]).length;
+      if (closer < Math.min(CONFIRM, names.filter((n) => shows(u.entry, n)).length)) continue;
       const r = sum(per);
       if (!best || r < best.r) best = { u, r, per };
     }

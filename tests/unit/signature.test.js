@@ -38,12 +38,13 @@ const CASES = [
     {},
     [['a'], ['d']],
   ],
-  // In the order the explaining-away takes them, the largest part first.
+  // In the order the explaining-away takes them, the largest part first that takes the page closer
+  // on both scenes it shows on: c's small part of scene two stands out once d's is explained.
   [
     'three together',
     page(add(cells([0, 1, 2]), cells([3, 4, 5], 15), cells([9, 10], -30)), add(cells([0, 1]), cells([3]), cells([11], 2))),
     ACROSS_RENDERERS,
-    [['a'], ['c'], ['d']],
+    [['a'], ['d'], ['c']],
   ],
   ['two that draw the same are named as one or the other', page(cells([6, 7]), null), {}, [['b', 'b-same']]],
   // c fails scene two under the grader's rule only: across renderers the page passing it is no contradiction.
@@ -101,6 +102,21 @@ const LARGER_CASES = [
   ],
   ['...and is where it comes closer on every one', page(cells([0, 1, 2, 3, 4, 5], 40), add(cells([0], 10), cells([6], 2))), [['big']]],
 ];
+// A second entry that explains what the first leaves of one scene only (the rest the cells' sum
+// cannot predict of mistakes that compound) and is further off on the other is not a member.
+const ONE_SCENE = [...ENTRIES, entry('spot', { one: { ...FAILS, cells: cells([8], 15) }, two: { ...FAILS, cells: cells([4], -5) } })];
+const ONE_SCENE_CASES = [
+  [
+    'an entry closer in sum but on one of the two failing scenes it shows on is not added',
+    page(add(cells([0, 1, 2]), cells([8], 15)), cells([0, 1])),
+    [['a']],
+  ],
+  ['...and is when closer on both', page(add(cells([0, 1, 2]), cells([8], 15)), add(cells([0, 1]), cells([4], -5))), [['a'], ['spot']]],
+];
+for (const [name, results, expected] of ONE_SCENE_CASES) {
+  test(`lookalikes: ${name}`, () => assert.deepEqual(namedIds(lookalikes({ entries: ONE_SCENE, results })), expected));
+}
+
 for (const [name, results, expected] of LARGER_CASES) {
   test(`lookalikes: ${name}`, () => assert.deepEqual(namedIds(lookalikes({ entries: LARGER, results })), expected));
 }
