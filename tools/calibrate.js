@@ -5,19 +5,21 @@
 // prints per setup the largest off-share of a correct page, the smallest of a wrong one and the
 // limits' margins (calibrate), then what the self-check names each mistake and set.
 // --setups all adds each engine without multisampling and Firefox on Mesa softpipe (SETUPS); --images
-// writes every render as DIR/<setup>/<page>/<scene>/<candidate>.png.
+// writes every render as DIR/<setup>/<page>/<scene>/<candidate>.png, and --from DIR judges and names
+// those renders again without drawing (replayCalibration).
 // Exit codes: 0 the limits separate them and every entry is named as itself in every setup,
 // 1 they do not (or a browser failed), 2 bad arguments.
 import { parseArgs } from 'node:util';
 import { engines as available } from '../infra/engines.js';
 import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../course/grade/calibration.js';
 import { namingSummary, namingTable } from '../course/grade/calibration-naming.js';
+import { replayCalibration } from '../course/grade/calibration-replay.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';
 import { DRAWN } from '../course/mistakes/catalogue.js';
 import { sampleCombinations } from '../research/bench/diagnosis.js';
 
 const USAGE =
-  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE] [--combos N (sets of 2-3 per page, default 6)] [--images DIR (every render, as PNG)]';
+  'usage: npm run calibrate -- [--engines chromium,firefox (default: every engine here)] [--setups all|NAME,... (default: each engine with multisampling)] [--scenes FILE] [--combos N (sets of 2-3 per page, default 6)] [--images DIR (every render, as PNG)] [--from DIR (judge the renders --images wrote, drawing none)]';
 let values;
 try {
   ({ values } = parseArgs({
@@ -27,6 +29,7 @@ try {
       scenes: { type: 'string', default: DEFAULT_SCENES },
       combos: { type: 'string', default: '6' },
       images: { type: 'string' },
+      from: { type: 'string' },
       help: { type: 'boolean', short: 'h' },
     },
   }));
@@ -39,7 +42,13 @@ if (values.help) {
   console.log(USAGE);
   process.exit(0);
 }
-try {
+// Drawn in the browsers, or read back from a run's renders.
+async function run() {
+  if (values.from) {
+    const { size, setups, versions, rows, naming } = replayCalibration({ dir: values.from, sceneFile: values.scenes });
+    const drawn = setups.map((e) => `${e} ${versions[e] ?? ''}`.trim());
+    return { rows, naming, heading: `${rows.length} renders at ${size} read from ${values.from}: ${drawn.join(', ')}` };
+  }
   const engines = available(values.engines ? { env: { ENGINES: values.engines } } : {});
   const wanted =
     values.setups === 'all'
@@ -66,11 +75,12 @@ try {
     imagesDir: values.images ?? null,
     onEngine: (e) => console.error(`${e}: drawn`),
   });
-  console.log(
-    `${rows.length} renders at ${size}; ${Object.entries(versions)
-      .map(([e, v]) => `${e} ${v}`)
-      .join(', ')}\n`,
-  );
+  const drawn = Object.entries(versions).map(([e, v]) => `${e} ${v}`);
+  return { rows, naming, heading: `${rows.length} renders at ${size}; ${drawn.join(', ')}` };
+}
+try {
+  const { rows, naming, heading } = await run();
+  console.log(`${heading}\n`);
   console.log(calibrationTable(rows));
   console.log(`\nWhat the self-check names:\n\n${namingTable(naming)}`);
   const separated = calibrationSummary(rows).every((s) => !s.correctFailing.length && !s.wrongPassing.length);

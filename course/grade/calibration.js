@@ -76,6 +76,9 @@ async function drawAll(opened, page, scenes, root, options) {
   return { renderer, drawn };
 }
 
+/** What drew the renders calibrate wrote to its `imagesDir`: { versions, renderers } by setup. */
+export const MADE_BY = 'made-by.json';
+
 // The renderers a student's self-check may meet, each with its multisampling on and off
 // (the `antialias` key): Chromium on SwiftShader (the references' own), Firefox on Mesa
 // llvmpipe and on Mesa softpipe (the Firefox launcher's FIREFOX_GL).
@@ -94,6 +97,41 @@ export function setupsFor(names) {
   const unknown = names.filter((n) => !SETUPS.some((s) => s.name === n || s.engine === n));
   if (unknown.length) throw new Error(`calibration: unknown setup "${unknown[0]}" (known: ${SETUPS.map((s) => s.name).join(', ')})`);
   return found;
+}
+
+/**
+ * The rows of one setup's drawings of one lesson (`drawn`: [{ candidate, scene, image }]) against
+ * the `references` (by "key/scene") under `limits` (limitsFor), and, with the page's kit
+ * `signatures`, what the self-check names each wrong candidate: { rows, named } (calibrate's).
+ */
+export function judgeDrawn({ setup, key, drawn, references, limits, signatures = null }) {
+  const judged = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limits };
+  const rows = [];
+  const checked = new Map(); // candidate -> [{ name, pass, cells }], what the self-check names from
+  for (const { candidate, scene, image } of drawn) {
+    const reference = references[`${key}/${scene.name}`];
+    const c = compareFor(reference, image, limits);
+    rows.push({
+      engine: setup,
+      page: key,
+      scene: scene.name,
+      candidate: candidate.name,
+      correct: candidate.correct,
+      meant: candidate.fails.includes(scene.name),
+      offShare: c.offShare,
+      meanDiff: c.meanDiff,
+      limits: judged,
+      pass: c.pass,
+    });
+    if (signatures && !candidate.correct) {
+      if (!checked.has(candidate)) checked.set(candidate, []);
+      checked.get(candidate).push(checkedScene(scene.name, c.pass, reference, image));
+    }
+  }
+  const named = [...checked].map(([candidate, results]) =>
+    nameCandidate({ engine: setup, page: key, candidate, results, signatures, limits }),
+  );
+  return { rows, named };
 }
 
 /**
@@ -140,40 +178,21 @@ export async function calibrate({
           const { renderer, drawn } = await drawAll(opened, page, list, root, { naming, combos });
           renderers[setup.name] = renderer;
           const limits = limitsFor(renderers[reference.name], renderer, { antialias: setup.antialias, lesson: key });
-          const judged = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limits };
           for (const { candidate, scene, image } of drawn) {
             if (setup === reference && candidate.name === 'solution') references[`${key}/${scene.name}`] = image;
           }
           if (naming && setup === reference) signatures[key] = pageSignatures(page, drawn, references);
-          const checked = new Map(); // candidate -> [{ name, pass, cells }], what the self-check names from
-          for (const { candidate, scene, image, png } of drawn) {
-            const id = `${key}/${scene.name}`;
-            if (imagesDir) {
+          if (imagesDir) {
+            for (const { candidate, scene, png } of drawn) {
               const dir = path.join(imagesDir, setup.name, key, scene.name);
               fs.mkdirSync(dir, { recursive: true });
               fs.writeFileSync(path.join(dir, `${candidate.name}.png`), png);
             }
-            if (!setups.includes(setup)) continue;
-            const c = compareFor(references[id], image, limits);
-            rows.push({
-              engine: setup.name,
-              page: key,
-              scene: scene.name,
-              candidate: candidate.name,
-              correct: candidate.correct,
-              meant: candidate.fails.includes(scene.name),
-              offShare: c.offShare,
-              meanDiff: c.meanDiff,
-              limits: judged,
-              pass: c.pass,
-            });
-            if (naming && !candidate.correct) {
-              if (!checked.has(candidate)) checked.set(candidate, []);
-              checked.get(candidate).push(checkedScene(scene.name, c.pass, references[id], image));
-            }
           }
-          for (const [candidate, results] of checked)
-            named.push(nameCandidate({ engine: setup.name, page: key, candidate, results, signatures: signatures[key], limits }));
+          if (!setups.includes(setup)) continue;
+          const judged = judgeDrawn({ setup: setup.name, key, drawn, references, limits, signatures: naming && signatures[key] });
+          rows.push(...judged.rows);
+          named.push(...judged.named);
         } finally {
           await opened.close();
         }
@@ -183,6 +202,7 @@ export async function calibrate({
     }
     onEngine(setup.name);
   }
+  if (imagesDir) fs.writeFileSync(path.join(imagesDir, MADE_BY), `${JSON.stringify({ versions, renderers }, null, 2)}\n`);
   return { size: scenes.size, versions, renderers, rows, naming: named, signatures };
 }
 
