@@ -13,12 +13,13 @@ export const CELL = 16;
 
 /**
  * Largest distance (squared difference between a page's cells and the set's, over the set's own
- * squared size) at which a page is said to have a set of mistakes: above a mistake's distance to
- * its own signature in the references' renderer and in another, below the distance of two
- * different mistakes failing the same scenes (measured on the catalogue: the grader's README,
- * "The self-check names it too").
+ * squared size) at which a page is said to have a set of mistakes: between a mistake's largest
+ * distance to its own signature in another renderer (a subtle one, where the renderer's own
+ * differences weigh most) and the smallest distance of a set that would be named wrong, with as
+ * much to spare either way (measured on the catalogue in every calibration setup: the grader's
+ * README, "The self-check names it too").
  */
-export const MAX_DISTANCE = 0.4;
+export const MAX_DISTANCE = 0.8;
 /** A set grows by one more mistake only when that takes what it leaves unexplained down to this share or less. */
 export const IMPROVE = 0.9;
 /** ...and only while what it leaves is above this share of the page's own difference (another renderer's noise is below). */

@@ -14,7 +14,8 @@ import { candidates, judgeDrawn, MADE_BY, SETUPS } from './calibration.js';
 import { pageSignatures } from './calibration-naming.js';
 
 /**
- * replayCalibration({ dir, sceneFile, root }) -> { size, setups (names), versions (the run's MADE_BY, {} without), rows, naming }, as
+ * replayCalibration({ dir, sceneFile, root }) -> { size, setups (names), versions (the run's MADE_BY, {} without), rows, naming,
+ * signatures (the kit's, decoded, by lesson) }, as
  * calibrate's with `naming`, from `dir`/<setup>/<page>/<scene>/<candidate>.png: every setup of
  * SETUPS found there, every candidate the references' setup has (the sets among them by their
  * "a+b" names). Throws naming what is missing.
@@ -27,6 +28,7 @@ export function replayCalibration({ dir, sceneFile = DEFAULT_SCENES, root = REPO
   const references = {};
   const rows = [];
   const naming = [];
+  const signatures = {};
   for (const [key, list] of Object.entries(scenes.pages)) {
     const page = `${key}.html`;
     const file = (setup, scene, name) => path.join(dir, setup.name, key, scene, `${name}.png`);
@@ -42,7 +44,7 @@ export function replayCalibration({ dir, sceneFile = DEFAULT_SCENES, root = REPO
         );
     const own = drawnIn(reference);
     for (const { candidate, scene, image } of own) if (candidate.name === 'solution') references[`${key}/${scene.name}`] = image;
-    const signatures = pageSignatures(page, own, references);
+    signatures[key] = pageSignatures(page, own, references);
     for (const setup of setups) {
       const limits = limitsFor(reference.name, setup.name, { antialias: setup.antialias, lesson: key });
       const judged = judgeDrawn({
@@ -51,7 +53,7 @@ export function replayCalibration({ dir, sceneFile = DEFAULT_SCENES, root = REPO
         drawn: setup === reference ? own : drawnIn(setup),
         references,
         limits,
-        signatures,
+        signatures: signatures[key],
       });
       rows.push(...judged.rows);
       naming.push(...judged.named);
@@ -59,5 +61,5 @@ export function replayCalibration({ dir, sceneFile = DEFAULT_SCENES, root = REPO
   }
   const madeBy = path.join(dir, MADE_BY);
   const { versions = {} } = fs.existsSync(madeBy) ? JSON.parse(fs.readFileSync(madeBy, 'utf8')) : {};
-  return { size: scenes.size, setups: setups.map((s) => s.name), versions, rows, naming };
+  return { size: scenes.size, setups: setups.map((s) => s.name), versions, rows, naming, signatures };
 }
