@@ -11,7 +11,8 @@
 // 1 they do not (or a browser failed), 2 bad arguments.
 import { parseArgs } from 'node:util';
 import { engines as available } from '../infra/engines.js';
-import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../course/grade/calibration.js';
+import { calibrate, SETUPS, setupsFor } from '../course/grade/calibration.js';
+import { calibrationSummary, calibrationTable } from '../course/grade/calibration-table.js';
 import { namingSummary, namingTable } from '../course/grade/calibration-naming.js';
 import { replayCalibration } from '../course/grade/calibration-replay.js';
 import { DEFAULT_SCENES } from '../course/grade/scenes.js';

@@ -11,7 +11,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { engines } from '../../infra/engines.js';
 import { REPO_ROOT } from '../../infra/browser.js';
-import { calibrate, calibrationSummary, calibrationTable, SETUPS, setupsFor } from '../../course/grade/calibration.js';
+import { calibrate, SETUPS, setupsFor } from '../../course/grade/calibration.js';
+import { calibrationSummary, calibrationTable } from '../../course/grade/calibration-table.js';
 import { namingTable } from '../../course/grade/calibration-naming.js';
 import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
 
