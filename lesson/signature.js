@@ -13,16 +13,19 @@ export const CELL = 16;
 
 /**
  * Largest distance (squared difference between a page's cells and the set's, over the set's own
- * squared size) at which a page is said to have a set of mistakes: above a mistake's distance to
- * its own signature in the references' renderer and in another, below the distance of two
- * different mistakes failing the same scenes (measured on the catalogue: the grader's README,
- * "The self-check names it too").
+ * squared size) at which a page is said to have a set of mistakes: between a mistake's largest
+ * distance to its own signature in another renderer (a subtle one, where the renderer's own
+ * differences weigh most) and the smallest distance of a set that would be named wrong, with as
+ * much to spare either way (measured on the catalogue in every calibration setup: the grader's
+ * README, "The self-check names it too").
  */
-export const MAX_DISTANCE = 0.4;
+export const MAX_DISTANCE = 0.8;
 /** A set grows by one more mistake only when that takes what it leaves unexplained down to this share or less. */
 export const IMPROVE = 0.9;
 /** ...and only while what it leaves is above this share of the page's own difference (another renderer's noise is below). */
 export const EXPLAINED = 0.02;
+/** ...and only by one that takes the page that much closer (IMPROVE) on this many of the failing scenes it shows on, as the grader confirms a part's member. */
+export const CONFIRM = 2;
 /** At most this many mistakes named together, as the grader does. */
 export const MAX_SET = 4;
 /** Two mistakes draw the same on a page's failing scenes when their cells are this close (relative): they are named as one or the other. */
@@ -140,7 +143,7 @@ export function decodeSignatures(entries = []) {
 // Alpha weighs in a scene's vector as a grid of cells of that difference would.
 const ALPHA_WEIGHT = 16;
 // The cells of `scenes` one after the other, each scene's alpha after its cells; squared
-// length; squared distance of a - b - c.
+// length; squared distance of a - b - c, over the whole and per scene (`spans`: [start, end) of each).
 const joined = (sceneOf, names) => {
   const parts = names.map((n) => {
     const s = sceneOf(n);
@@ -153,12 +156,20 @@ const joined = (sceneOf, names) => {
   parts.reduce((at, p) => (out.set(p, at), at + p.length), 0);
   return out;
 };
+const spansOf = (sceneOf, names) => {
+  let at = 0;
+  return names.map((n) => [at, (at += sceneOf(n).cells.length + 1)]);
+};
 const norm2 = (a) => a.reduce((s, v) => s + v * v, 0);
-function rest2(target, predicted, add) {
-  let s = 0;
-  for (let i = 0; i < target.length; i++) s += (target[i] - predicted[i] - (add ? add[i] : 0)) ** 2;
-  return s;
+function rests2(target, predicted, add, spans) {
+  return spans.map(([from, to]) => {
+    let s = 0;
+    for (let i = from; i < to; i++) s += (target[i] - predicted[i] - (add ? add[i] : 0)) ** 2;
+    return s;
+  });
 }
+const sum = (xs) => xs.reduce((a, b) => a + b, 0);
+const rest2 = (target, predicted, add) => sum(rests2(target, predicted, add, [[0, target.length]]));
 
 /**
  * The mistakes a failing page has, judged as the comparison that failed it judges. `entries`:
@@ -170,9 +181,10 @@ function rest2(target, predicted, add) {
  * An entry may be one of the page's mistakes when it shows (fails under the grader's limits) on a
  * scene the page fails and fails, under `limits`, no scene the page passes. The set grows as the
  * grader's does, explaining away: the entry whose cells, added to the set's, come closest to the
- * page's, while that leaves at most IMPROVE of what was left and more than EXPLAINED of the page's
- * difference was left, up to MAX_SET. It is named when every failing scene shows one of its
- * members and its cells lie within MAX_DISTANCE of the page's. Returns the set's members
+ * page's, while that leaves at most IMPROVE of what was left, in sum and on CONFIRM of the failing
+ * scenes the entry shows on, and more than EXPLAINED of the page's difference was left, up to MAX_SET. It is named when every failing scene shows one of its
+ * members, its cells lie within MAX_DISTANCE of the page's, and on every failing scene they are
+ * closer to the page's than the solution's (zero) are. Returns the set's members
  * [{ ...entry, distance, alike: [entries that draw the same there], or: [[entries]: sets declared to
  * draw the same (the entry's `equivalent`)] }], [] when no set explains the
  * page, or null when the page fails nothing or a failing scene has no render.
@@ -189,26 +201,40 @@ export function lookalikes({ entries, results, limits = {} }) {
     .filter((e) => names.every((n) => e.scenes[n]) && names.some((n) => shows(e, n)))
     .filter((e) => !Object.entries(e.scenes).some(([name, s]) => !failed.has(name) && failsUnder(judged(s), limits)))
     .map((e) => ({ entry: e, cells: joined((n) => e.scenes[n], names) }));
-  const target = joined((n) => failing.find((r) => r.name === n), names);
+  const sceneOf = (n) => failing.find((r) => r.name === n);
+  const target = joined(sceneOf, names);
+  const spans = spansOf(sceneOf, names);
+  const own = rests2(target, new Float32Array(target.length), null, spans);
   const whole = norm2(target);
   const set = [];
   let predicted = new Float32Array(target.length);
   let left = whole;
+  let perScene = own;
   while (set.length < MAX_SET && left > EXPLAINED * whole) {
     let best = null;
     for (const u of usable) {
       if (set.includes(u)) continue;
-      const r = rest2(target, predicted, u.cells);
-      if (!best || r < best.r) best = { u, r };
+      const per = rests2(target, predicted, u.cells, spans);
+      // A mistake made shows where it is: it takes the page closer on CONFIRM of the failing
+      // scenes it shows on (all, if fewer), not only in sum (where what the cells' sum cannot
+      // predict of mistakes that compound, on one scene, could be chased by any entry).
+      const closer = per.filter((r, i) => r <= IMPROVE * perScene[i]).length;
+      if (closer < Math.min(CONFIRM, names.filter((n) => shows(u.entry, n)).length)) continue;
+      const r = sum(per);
+      if (!best || r < best.r) best = { u, r, per };
     }
     if (!best || best.r > IMPROVE * left) break;
     set.push(best.u);
     predicted = predicted.map((v, i) => v + best.u.cells[i]);
     left = best.r;
+    perScene = best.per;
   }
   if (!set.length || !names.every((n) => set.some((u) => shows(u.entry, n)))) return [];
   const distance = left / norm2(predicted);
-  if (distance > MAX_DISTANCE) return [];
+  // Named only when closer to the page than the solution is on every failing scene, not only in
+  // sum: mistakes that compound (a factor beside another) add up badly, and a set that explains
+  // the larger scenes can leave a smaller one further off than the solution does.
+  if (distance > MAX_DISTANCE || perScene.some((r, i) => r >= own[i])) return [];
   const ids = set.map((u) => u.entry.id);
   const byId = new Map(entries.map((e) => [e.id, e]));
   return set.map((u) => ({
