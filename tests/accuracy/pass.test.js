@@ -4,10 +4,13 @@
 // the reference computed from the pass matches the reference from exact ray-plane hits; the
 // page's state is left as it was; the texels and mip levels the reference builds in Node are the
 // GPU's, bit for bit (except a JPEG decoded by another decoder: measured and bounded).
+// The accuracy goals (goals.js) run first, on the same Chromium (shared-labs).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startLab, REPO_ROOT } from '../../infra/browser.js';
+import { REPO_ROOT } from '../../infra/browser.js';
+import { sharedLab, closeSharedLabs } from '../harness/shared-labs.js';
+import './goals.js';
 import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage, screenshot } from '../../infra/open-page.js';
 import { decodePass, coverageMask, vec3At } from '../../research/reference/float-pass.js';
@@ -32,9 +35,9 @@ const PIXEL = (2 * 5 * Math.tan((35 * Math.PI) / 180)) / W;
 
 let lab;
 before(async () => {
-  lab = await startLab({ imports: RESEARCH_ENTRY });
+  lab = await sharedLab({ imports: RESEARCH_ENTRY });
 });
-after(async () => lab?.close());
+after(closeSharedLabs);
 
 async function pass(page, quantities) {
   return decodePass(await page.evaluate((q) => window.lab.geometryPass({ quantities: q }), quantities));

@@ -1,5 +1,5 @@
 // One browser per engine for the test modules an entry file runs in one process (tests/lessons/,
-// the Firefox files of tests/engines/), so that each engine is launched once for all of them
+// the Firefox files of tests/engines/, the accuracy goals with the geometry pass), so that each engine is launched once for all of them
 // rather than once a file: a launch, Firefox's above all, costs more than most of their tests
 // (bench RESULTS, "Test suite"). The engine's own session (the repository served as it is)
 // owns the browser; a session with another root or import map is a server on that browser

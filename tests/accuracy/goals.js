@@ -8,9 +8,10 @@
 // The canvas (4x MSAA) is reported, not bounded: where an edge between two triangles crosses a
 // pixel it resolves two fragments with different mip levels (the accuracy README); what the
 // canvas adds is bounded by comparing it with the page's own float target, which needs no model.
-import { test, before, after } from 'node:test';
+// Run by pass.test.js, on its Chromium (shared-labs): a launch saved.
+import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
-import { startLab } from '../../infra/browser.js';
+import { sharedLab } from '../harness/shared-labs.js';
 import { RESEARCH_ENTRY } from '../../research/entry.js';
 import { openPage } from '../../infra/open-page.js';
 import { measureScene } from '../../research/accuracy/run.js';
@@ -31,9 +32,8 @@ const CASES = [
 
 let lab;
 before(async () => {
-  lab = await startLab({ imports: RESEARCH_ENTRY });
+  lab = await sharedLab({ imports: RESEARCH_ENTRY });
 });
-after(async () => lab?.close());
 
 for (const { page, name, size, minPixels, goal, three, canvasMax } of CASES) {
   const { params, about } = scene(page, name);
