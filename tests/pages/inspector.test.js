@@ -49,23 +49,21 @@ async function warm(pagePath) {
   return pages.get(pagePath);
 }
 
+// The file's first test, on the phong page the later tests keep: nothing has inspected on it yet.
 test('a page that does not inspect never loads the parser; the first lab.inspect() does', async () => {
-  const opened = await openPage(lab, 'phong.html', {});
-  try {
-    const parserFiles = () =>
-      opened.page.evaluate(() =>
-        performance
-          .getEntriesByType('resource')
-          .map((e) => e.name)
-          .filter((n) => n.includes('glsl-parser')),
-      );
-    assert.deepEqual(await parserFiles(), []);
-    const { variables } = await opened.page.evaluate(() => window.lab.inspect());
-    assert.ok(variables.some((v) => v.id === 'main.I'));
-    assert.ok((await parserFiles()).some((n) => n.endsWith('/parser/parser.js')));
-  } finally {
-    await opened.close();
-  }
+  assert.ok(!pages.has('phong.html'), 'the phong page was opened before this test');
+  const { page } = await warm('phong.html');
+  const parserFiles = () =>
+    page.evaluate(() =>
+      performance
+        .getEntriesByType('resource')
+        .map((e) => e.name)
+        .filter((n) => n.includes('glsl-parser')),
+    );
+  assert.deepEqual(await parserFiles(), []);
+  const { variables } = await page.evaluate(() => window.lab.inspect());
+  assert.ok(variables.some((v) => v.id === 'main.I'));
+  assert.ok((await parserFiles()).some((n) => n.endsWith('/parser/parser.js')));
 });
 
 // The grid pixels on the mesh, found once per page: every row of a page probes the same state.
