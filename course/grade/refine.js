@@ -1,0 +1,127 @@
+// After the search has found a set (the grader's README, "Diagnosis": "Each member needed, and
+// what can stand in for it"): a member whose removal leaves every scene as close to the student's
+// renders is not named (a page made dark by one mistake hides others, and the search may have
+// added one that changes nothing there; of a part, one the scenes it explains do not need). Then
+// each set that may stand in for a part of it (the catalogue's SWAPS, by algebra, and each
+// member's nearest entry in render space) is drawn in its place and judged as the set was, and
+// every set with the best verdict is named ("… or …", with each member's look-alikes and the
+// catalogue's EQUIVALENT sets): the page cannot tell them apart, and naming one of them alone
+// would be a guess. Pure: drawing is the caller's `draw`.
+import { compareImages } from '../../lesson/metric.js';
+import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
+import { swapsOf } from '../mistakes/lookalikes.js';
+import { l1, noWorse, sceneDistances } from './likeness.js';
+
+/** Drawings a failing page may cost here: members removed, then sets swapped in. */
+export const MAX_NEEDED = 4;
+export const MAX_SWAPS = 4;
+const RANK = ['explained', 'part', 'none'];
+// Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
+const SAME_L1 = 0.05;
+
+/**
+ * refine({ set, images, student, reference, pool, draw(entries) -> Promise<images | null>, judge(set, images) -> verdict })
+ * -> { options: [{ set, images, verdict }] (the best verdict's, the search's own set first when among them), drawn }.
+ */
+export async function refine({ set, images, student, reference, pool, draw, judge }) {
+  const names = Object.keys(student);
+  let drawn = 0;
+  // Singles are the catalogue's own drawings; the empty set is the solution's.
+  const drawingOf = async (entries, budget) => {
+    if (!entries.length) return reference;
+    if (entries.length === 1) return pool.find((s) => s.entry === entries[0])?.images ?? null;
+    if (drawn >= budget) return null;
+    drawn++;
+    return draw(entries);
+  };
+  // Removing a member is harmless when every scene the set passes against the student's still
+  // passes, and (unless the set is only a part, which claims nothing of the other scenes) no other
+  // scene moves further from the student's (noWorse, on those scenes only: on a passing one,
+  // differences under the grading limit are not evidence).
+  const unneeded = (without, withIt, part) => {
+    const passing = names.map((n) => compareImages(withIt[n], student[n]).pass);
+    if (names.some((n, i) => passing[i] && !compareImages(without[n], student[n]).pass)) return false;
+    const rest = names.filter((_, i) => !passing[i]);
+    return part || noWorse(sceneDistances(without, student, rest), sceneDistances(withIt, student, rest), student, rest);
+  };
+  let current = { set, images };
+  for (let changed = true; changed && current.set.length > 1;) {
+    changed = false;
+    const part = judge(current.set, current.images) === 'part';
+    for (const m of current.set) {
+      const rest = current.set.filter((x) => x !== m);
+      const got = await drawingOf(rest, MAX_NEEDED);
+      if (got && unneeded(got, current.images, part)) {
+        current = { set: rest, images: got };
+        changed = true;
+        break;
+      }
+    }
+  }
+  const found = { ...current, verdict: judge(current.set, current.images) };
+  const options = [found];
+  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
+  const budget = drawn + MAX_SWAPS;
+  for (const ids of [...swapsOf(current.set.map((m) => m.id)), ...neighboursOf(current.set, pool)]) {
+    if (options.some((o) => o.set.length === ids.length && o.set.every((m) => ids.includes(m.id)))) continue;
+    const entries = ids.map((id) => byId.get(id));
+    if (entries.some((e) => !e) || !canCombine(entries)) continue;
+    const got = await drawingOf(entries, budget);
+    if (got) options.push({ set: entries, images: got, verdict: judge(entries, got) });
+  }
+  const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));
+  return { options: options.filter((o) => RANK.indexOf(o.verdict) === best), drawn };
+}
+
+// Each member's nearest entry in render space (its own renders' sampled distance to the member's
+// on every scene), in the member's place: [ids].
+const nearest = new WeakMap();
+function neighboursOf(set, pool) {
+  const dist = (a, b) =>
+    Object.keys(a.images).reduce((d, n) => d + l1(a.images[n].data, b.images[n].data, a.images[n].width, a.images[n].height), 0);
+  return set.flatMap((m) => {
+    const own = pool.find((s) => s.entry === m);
+    if (!own?.images) return [];
+    if (!nearest.has(own)) {
+      const others = pool.filter((s) => s !== own && s.images).map((s) => [s, dist(own, s)]);
+      nearest.set(own, others.sort((a, b) => a[1] - b[1])[0]?.[0] ?? null);
+    }
+    const near = nearest.get(own);
+    if (!near || set.includes(near.entry)) return [];
+    return [[...set.filter((x) => x !== m), near.entry].map((x) => x.id)];
+  });
+}
+
+// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
+// the sets the catalogue declares draw what a set does.
+export function alternativesOf(found, pool) {
+  const keyOf = (a) =>
+    a
+      .map((m) => m.id)
+      .sort()
+      .join('+');
+  const seen = new Set();
+  return found.flatMap((set) => alternativesOfOne(set, pool)).filter((a) => !seen.has(keyOf(a)) && seen.add(keyOf(a)));
+}
+
+function alternativesOfOne(set, pool) {
+  const options = set.map((entry) => {
+    const own = pool.find((s) => s.entry === entry);
+    const names = Object.keys(own.images);
+    const near = (s) =>
+      names.every(
+        (n) => l1(own.images[n].data, s.images[n].data, own.images[n].width, own.images[n].height) < SAME_L1 * own.images[n].data.length,
+      );
+    const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
+    return [entry, ...same.map((s) => s.entry)];
+  });
+  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
+  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
+  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
+  const equivalents = sets
+    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
+    .filter((ids) => ids.every((id) => byId.has(id)))
+    .map((ids) => ids.map((id) => byId.get(id)))
+    .filter((a) => canCombine(a));
+  return [...sets, ...equivalents];
+}
