@@ -21,6 +21,7 @@ import { CORRECT_REWRITES } from '../../course/mistakes/rewrites.js';
 import { applyEdits } from '../../course/mistakes/edits.js';
 import { readmeFor, zipFiles } from '../fixtures/handin-zips.js';
 import { MISTAKES, DRAWN, mistake, withMistakes } from '../../course/mistakes/catalogue.js';
+import { swapsOf } from '../../course/mistakes/lookalikes.js';
 import { commentLines } from '../../course/feedback/summary.js';
 import { feedbackHtml } from '../../course/feedback/page.js';
 import { strings } from '../../course/feedback/i18n.js';
@@ -266,16 +267,19 @@ for (const v of VARIANTS) {
       return;
     }
     assert.ok(graded.score < 100, detail);
-    // Named as itself, alone or beside an entry that draws the same images (bumpiness ignored,
-    // and bumpiness on z too, which normalize() undoes), never as a pair.
+    // Named as itself, alone or beside an entry that draws the same images (bumpiness
+    // ignored, and bumpiness on z too, which normalize() undoes); never as a pair but one the
+    // catalogue says may stand in for it (SWAPS), which the grader drew on the page.
     const matches = graded.diagnosis.matches;
+    const ids = matches.map((m) => m.map((x) => x.id));
     assert.ok(
-      matches.some((m) => m.length === 1 && m[0].id === v.name),
-      `${v.name} is named: ${JSON.stringify(matches.map((m) => m.map((x) => x.id)))}`,
+      ids.some((m) => m.length === 1 && m[0] === v.name),
+      `${v.name} is named: ${JSON.stringify(ids)}`,
     );
+    const standIns = swapsOf([v.name]).map((set) => [...set].sort().join('+'));
     assert.ok(
-      matches.every((m) => m.length === 1),
-      'a single mistake is not named as a pair',
+      ids.every((m) => m.length === 1 || standIns.includes([...m].sort().join('+'))),
+      `a single mistake is not named as a pair but a declared stand-in: ${JSON.stringify(ids)}`,
     );
     assert.deepEqual(graded.diagnosis.scenes, failed);
     const reason = pageReason(handin, v.page);
