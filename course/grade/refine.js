@@ -115,7 +115,12 @@ function alternativesOfOne(set, pool) {
     const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
     return [entry, ...same.map((s) => s.entry)];
   });
-  const sets = options.reduce((acc, opts) => acc.flatMap((a) => opts.map((o) => [...a, o])), [[]]).slice(0, 4);
+  // Two members may share a look-alike (l not normalised and 1/r draw alike where the highlight
+  // hides h): a set naming one entry twice is no set.
+  const sets = options
+    .reduce((acc, opts) => acc.flatMap((a) => opts.filter((o) => !a.includes(o)).map((o) => [...a, o])), [[]])
+    .filter((a, i) => i === 0 || (a.length === set.length && canCombine(a)))
+    .slice(0, 4);
   // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
   const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
   const equivalents = sets

@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { compareImages } from '../../lesson/metric.js';
 import { mistake, canCombine } from '../../course/mistakes/catalogue.js';
 import { SWAPS, swapsOf } from '../../course/mistakes/lookalikes.js';
-import { refine, MAX_NEEDED, MAX_SWAPS } from '../../course/grade/refine.js';
+import { refine, alternativesOf, MAX_NEEDED, MAX_SWAPS } from '../../course/grade/refine.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
@@ -132,4 +132,13 @@ test('every SWAPS side is of catalogue entries of one page that can be made toge
   assert.deepEqual(swapsOf(['phong-no-specular']), [['phong-phong-lobe', 'phong-v-reversed']]);
   // A side is not swapped in where the set already holds one of its members.
   assert.ok(!swapsOf(['phong-l-not-normalised', 'phong-inverse-distance']).some((s) => s.length !== new Set(s).size));
+});
+
+test('members that look alike are no set naming one entry twice: the set found first, then each look-alike once', () => {
+  const { pool } = world();
+  const set = ['phong-inverse-distance', 'phong-l-not-normalised'].map(mistake);
+  const got = alternativesOf([set], pool).map((a) => a.map((m) => m.id));
+  assert.deepEqual(got[0], ['phong-inverse-distance', 'phong-l-not-normalised']);
+  for (const a of got) assert.equal(new Set(a).size, a.length, JSON.stringify(got));
+  assert.equal(got.filter((a) => a.length === 2).length, 1, JSON.stringify(got));
 });
