@@ -172,11 +172,21 @@ function outline({ width, height, data }, out) {
   }
 }
 
-/** 1 per pixel of the outline band of either image (what compareAcrossRenderers skips), else 0. */
+// A signature reads the band of one pair of images three times (the comparison across renderers,
+// the cells, the alpha): it is found once a pair. Images are never changed once drawn or decoded.
+const bands = new WeakMap();
+
+/** 1 per pixel of the outline band of either image (what compareAcrossRenderers skips), else 0; not to be changed. */
 export function outlineBand(reference, actual) {
-  const skip = new Uint8Array(reference.width * reference.height);
-  outline(reference, skip);
-  outline(actual, skip);
+  let byActual = bands.get(reference);
+  if (!byActual) bands.set(reference, (byActual = new WeakMap()));
+  let skip = byActual.get(actual);
+  if (!skip) {
+    skip = new Uint8Array(reference.width * reference.height);
+    outline(reference, skip);
+    outline(actual, skip);
+    byActual.set(actual, skip);
+  }
   return skip;
 }
 
