@@ -14,7 +14,7 @@
 // images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
-import { refine, alternativesOf } from './refine.js';
+import { refine, alternativesOf, CONFIRM } from './refine.js';
 import {
   l1,
   predictedDistance,
@@ -36,8 +36,7 @@ export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, ex
 export const MAX_SET = 4;
 export const BEAM = 3;
 export const IMPROVE = 0.7;
-/** A part's member must show on this many scenes (explainPage). */
-export const CONFIRM = 2;
+export { CONFIRM };
 
 // A page whose renders are masked by its alpha: the entry that writes that alpha (its renders are
 // the student's, all the renders show), then the search again on the student's colour as computed
@@ -102,7 +101,16 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   // A set that explains the page but still fails a scene against the student's goes on: a small
   // mistake (n·l on a bumpy surface's specular) can hide in what "explained" allows for.
   const same = (imgs) => names.every((n) => compareImages(imgs[n], student[n]).pass);
+  // A step that comes closer by less than IMPROVE is taken on trial when the greedy step stalls:
+  // changes that overlap (a light from the other side with 1/r, three changes to the reflection
+  // vector) can leave each entry alone short of the step while two together go far. The next
+  // step must then reach IMPROVE² of the distance before the trial, what two steps would, or the
+  // trial is undone and the search stops: at most one step more than without it.
+  let trial = null;
   while (set.length < MAX_SET && !(set.length && same(images))) {
+    const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
+    // Candidates are drawn on while they come closer at all where a stall could take one on trial.
+    const bound = trial || set.length + 2 > MAX_SET ? goal : current;
     const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
     // Each entry added alone; an output mistake (pixelMap) also with any other entry at once, its
     // render mapped: members that alone each move away from the student's can together come close.
@@ -173,7 +181,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       const keep = (name, image) => {
         const d = l1(image.data, student[name].data, student[name].width, student[name].height);
         sofar += d;
-        const near = sofar <= IMPROVE * current && !(best[add.length]?.d <= sofar);
+        const near = sofar <= bound && !(best[add.length]?.d <= sofar);
         return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
       };
       const got = fresh ? await drawSet(entries, { keep }) : s.images;
@@ -183,11 +191,25 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       const d = sum(per);
       if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
     }
-    const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= IMPROVE * current ? b : null));
-    const chosen = one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
-    if (!chosen) break;
+    const pick = (limit) => {
+      const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= limit ? b : null));
+      return one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
+    };
+    let chosen = pick(goal);
+    if (chosen) trial = null;
+    else if (trial) {
+      ({ set, images } = trial);
+      break;
+    } else {
+      // A stall: the closest that comes closer at all, on trial, where the next step fits.
+      chosen = pick(current * (1 - Number.EPSILON));
+      if (!chosen || chosen.entries.length + 1 > MAX_SET) break;
+      trial = { set, images, current, scenesNow };
+    }
     ({ entries: set, images, d: current, per: scenesNow } = chosen);
   }
+  // A trial the loop ended on unconfirmed (no room left) is undone, unless its set passes.
+  if (trial && !same(images)) ({ set, images } = trial);
   if (!set.length) return { set, alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images };
   const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
   const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge });

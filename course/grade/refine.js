@@ -15,6 +15,8 @@ import { l1, noWorse, sceneDistances } from './likeness.js';
 /** Drawings a failing page may cost here: members removed, then sets swapped in. */
 export const MAX_NEEDED = 4;
 export const MAX_SWAPS = 4;
+/** A member must show on this many scenes (all its own render fails, if fewer). */
+export const CONFIRM = 2;
 const RANK = ['explained', 'part', 'none'];
 // Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
 const SAME_L1 = 0.05;
@@ -45,20 +47,32 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     return part || noWorse(sceneDistances(without, student, rest), sceneDistances(withIt, student, rest), student, rest);
   };
   let current = { set, images };
+  let without = new Map();
   for (let changed = true; changed && current.set.length > 1;) {
     changed = false;
+    without = new Map();
     const part = judge(current.set, current.images) === 'part';
     for (const m of current.set) {
       const rest = current.set.filter((x) => x !== m);
       const got = await drawingOf(rest, MAX_NEEDED);
+      if (got) without.set(m, got);
       if (got && unneeded(got, current.images, part)) {
         current = { set: rest, images: got };
+        without = new Map();
         changed = true;
         break;
       }
     }
   }
   const found = { ...current, verdict: judge(current.set, current.images) };
+  // A member needed on fewer scenes than CONFIRM (of those its own render fails) is fitting a
+  // corner of one image, as a part's member that shows on one scene only (explain.js): the set
+  // is not named, and nor is a stand-in for it (one of its members would be the same guess). Two
+  // sets of other mistakes can draw the same pixels on every public scene (exposure left out
+  // darkens a page until Phong's r·v with v reversed draws what n·l off the specular draws), and
+  // that one scene is then all the evidence the member has.
+  if (found.verdict === 'explained' && thinMember(current, without, student, pool))
+    return { options: [{ ...found, verdict: 'none' }], drawn };
   const options = [found];
   const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
   const budget = drawn + MAX_SWAPS;
@@ -71,6 +85,23 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   }
   const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));
   return { options: options.filter((o) => RANK.indexOf(o.verdict) === best), drawn };
+}
+
+/**
+ * Whether a member of `found` ({ set, images }) shows on fewer than CONFIRM scenes (or all its own
+ * render fails, if fewer): scenes where the set passes against the student's renders and the set
+ * without it (`without`, a Map member -> images; members not drawn without are not judged) fails.
+ */
+export function thinMember(found, without, student, pool) {
+  const names = Object.keys(student);
+  const passing = names.filter((n) => compareImages(found.images[n], student[n]).pass);
+  return found.set.some((m) => {
+    const w = without.get(m);
+    if (!w) return false;
+    const own = pool.find((s) => s.entry === m);
+    const need = Math.max(1, Math.min(CONFIRM, own?.fails?.size ?? 0));
+    return passing.filter((n) => !compareImages(w[n], student[n]).pass).length < need;
+  });
 }
 
 // Each member's nearest entry in render space (its own renders' sampled distance to the member's

@@ -131,6 +131,7 @@ export async function benchDiagnosis({ combos = 8, seed = 1, engine = 'chromium'
           residual: found.residual,
           difference: found.difference,
           failing: [...failing],
+          drawn: found.drawn ?? 0,
         };
         cases.push(c);
         onCase(c);

@@ -1,0 +1,78 @@
+// The search's own steps on made-up renders (course/grade/explain.js): a step that comes closer
+// by less than IMPROVE is taken on trial, and kept only when the next step reaches what two steps
+// would.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { compareImages } from '../../lesson/metric.js';
+import { mistake } from '../../course/mistakes/catalogue.js';
+import { explainPage, IMPROVE } from '../../course/grade/explain.js';
+
+const SIZE = 32;
+const SCENES = ['one', 'two'];
+
+// A render: grey 100, each region [x0, x1) of rows 0-7 set to `value`.
+function render(regions, value = 180) {
+  return Object.fromEntries(
+    SCENES.map((scene) => {
+      const data = new Uint8ClampedArray(SIZE * SIZE * 4).fill(100);
+      for (let i = 3; i < data.length; i += 4) data[i] = 255;
+      for (const [x0, x1] of regions)
+        for (let y = 0; y < 8; y++) for (let x = x0; x < x1; x++) for (let c = 0; c < 3; c++) data[(y * SIZE + x) * 4 + c] = value;
+      return [scene, { width: SIZE, height: SIZE, data }];
+    }),
+  );
+}
+
+// Two entries whose changes overlap: each alone draws its own region, together they draw a third
+// as well (as a light from the other side with 1/r does), so neither alone comes IMPROVE closer.
+const A = mistake('phong-no-exposure');
+const B = mistake('phong-h-not-normalised');
+const C = mistake('phong-world-space');
+const DRAWS = {
+  [A.id]: [[0, 8]],
+  [B.id]: [[8, 16]],
+  [C.id]: [[24, 32]],
+  [[A.id, B.id].sort().join('+')]: [
+    [0, 8],
+    [8, 16],
+    [16, 32],
+  ],
+};
+
+function world(entries) {
+  const reference = render([]);
+  const imagesOf = (set) => {
+    const key = set
+      .map((m) => m.id)
+      .sort()
+      .join('+');
+    return DRAWS[key] ? render(DRAWS[key]) : render(set.flatMap((m) => DRAWS[m.id]));
+  };
+  const fails = (images) => new Set(SCENES.filter((n) => !compareImages(reference[n], images[n]).pass));
+  const singles = entries.map((entry) => ({ entry, images: imagesOf([entry]), fails: fails(imagesOf([entry])) }));
+  const drawn = [];
+  const drawSet = async (set) => {
+    drawn.push(set.map((m) => m.id));
+    return imagesOf(set);
+  };
+  const student = imagesOf([A, B]);
+  return { reference, student, failing: fails(student), singles, drawSet, drawn };
+}
+
+test('explainPage: a stalled step taken on trial is kept when the next step confirms it', async () => {
+  const w = world([A, B]);
+  // Each alone leaves 3/4 of the difference: short of IMPROVE, so only the trial finds the pair.
+  assert.ok(0.75 > IMPROVE);
+  const found = await explainPage(w);
+  assert.equal(found.verdict, 'explained');
+  assert.deepEqual(found.set.map((m) => m.id).sort(), [A.id, B.id].sort());
+});
+
+test('explainPage: a trial the next step does not confirm is undone, and nothing is named', async () => {
+  const w = world([A, C]);
+  const found = await explainPage(w);
+  assert.equal(found.verdict, 'none');
+  assert.deepEqual(found.set, []);
+  // The trial's step drew at most what a step may (BEAM predicted and BEAM by scenes).
+  assert.ok(w.drawn.length <= 6, `${w.drawn.length} drawings`);
+});
