@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import { compareImages } from '../../lesson/metric.js';
 import { mistake, canCombine } from '../../course/mistakes/catalogue.js';
 import { SWAPS, swapsOf } from '../../course/mistakes/lookalikes.js';
-import { refine, alternativesOf, MAX_NEEDED, MAX_SWAPS } from '../../course/grade/refine.js';
+import { refine, alternativesOf, thinMember, MAX_NEEDED, MAX_SWAPS, CONFIRM } from '../../course/grade/refine.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
@@ -141,4 +141,37 @@ test('members that look alike are no set naming one entry twice: the set found f
   assert.deepEqual(got[0], ['phong-inverse-distance', 'phong-l-not-normalised']);
   for (const a of got) assert.equal(new Set(a).size, a.length, JSON.stringify(got));
   assert.equal(got.filter((a) => a.length === 2).length, 1, JSON.stringify(got));
+});
+
+// no specular shows on scene `one` only: the set without it fails there and passes on `two`.
+const ONE_SCENE = { ...CHANGES, 'phong-no-specular': [CHANGES['phong-no-specular'][0], [8, 8, 0]] };
+
+test('thinMember: a member needed on fewer scenes than CONFIRM of those its own render fails', () => {
+  assert.equal(CONFIRM, 2);
+  const w = world(ONE_SCENE);
+  const set = ['phong-no-exposure', 'phong-no-specular'].map(mistake);
+  const student = w.imagesOf(set.map((m) => m.id));
+  const found = { set, images: student };
+  const without = new Map(set.map((m) => [m, w.imagesOf(set.filter((x) => x !== m).map((x) => x.id))]));
+  const withFails = (fails) => w.pool.map((p) => ({ ...p, fails: new Set(p.entry.id === 'phong-no-specular' ? fails : SCENES) }));
+  for (const [fails, thin] of [
+    [['one', 'two'], true],
+    [['one'], false],
+  ])
+    assert.equal(thinMember(found, without, student, withFails(fails)), thin, fails.join(','));
+  // A member not drawn without is not judged.
+  assert.equal(thinMember(found, new Map(), student, withFails(['one', 'two'])), false);
+});
+
+test('a set explained with a member that shows on one scene is not named, nor a stand-in drawn', async () => {
+  const w = world(ONE_SCENE);
+  w.pool = w.pool.map((p) => ({ ...p, fails: new Set(SCENES) }));
+  const set = ['phong-no-exposure', 'phong-no-specular'].map(mistake);
+  const student = w.imagesOf(set.map((m) => m.id));
+  const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
+  assert.deepEqual(
+    options.map((o) => o.verdict),
+    ['none'],
+  );
+  assert.deepEqual(w.drawn, []);
 });
