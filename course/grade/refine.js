@@ -65,13 +65,15 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     }
   }
   const found = { ...current, verdict: judge(current.set, current.images) };
-  // A member needed on fewer scenes than CONFIRM (of those its own render fails) is fitting a
-  // corner of one image, as a part's member that shows on one scene only (explain.js): the set
-  // is not named, and nor is a stand-in for it (one of its members would be the same guess). Two
-  // sets of other mistakes can draw the same pixels on every public scene (exposure left out
-  // darkens a page until Phong's r·v with v reversed draws what n·l off the specular draws), and
-  // that one scene is then all the evidence the member has.
-  if (found.verdict === 'explained' && thinMember(current, without, student, pool))
+  // In a set of three or more, a member needed on fewer scenes than CONFIRM (of those its own
+  // render fails) is fitting a corner of one image, as a part's member that shows on one scene
+  // only (explain.js): the set is not named, nor a stand-in for it (one of its members would be
+  // the same guess). The stand-ins below swap one member, so a pair's member fitted to one scene
+  // is drawn against its nearest entry in its place; in a larger set two members can together
+  // stand in for two other mistakes, which no single swap draws (exposure left out darkens a page
+  // until Phong's r·v with v reversed, beside 1/r, draws what n·l off the specular beside l not
+  // normalised draws), and that one scene is then all the evidence the member has.
+  if (found.verdict === 'explained' && current.set.length >= 3 && thinMember(current, without, student, pool))
     return { options: [{ ...found, verdict: 'none' }], drawn };
   const options = [found];
   const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));

@@ -163,15 +163,23 @@ test('thinMember: a member needed on fewer scenes than CONFIRM of those its own 
   assert.equal(thinMember(found, new Map(), student, withFails(['one', 'two'])), false);
 });
 
-test('a set explained with a member that shows on one scene is not named, nor a stand-in drawn', async () => {
-  const w = world(ONE_SCENE);
-  w.pool = w.pool.map((p) => ({ ...p, fails: new Set(SCENES) }));
-  const set = ['phong-no-exposure', 'phong-no-specular'].map(mistake);
-  const student = w.imagesOf(set.map((m) => m.id));
-  const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
-  assert.deepEqual(
-    options.map((o) => o.verdict),
-    ['none'],
-  );
-  assert.deepEqual(w.drawn, []);
+test('a set of three explained with a member that shows on one scene is not named, nor a stand-in drawn; a pair is', async () => {
+  for (const [members, verdict] of [
+    [['phong-no-exposure', 'phong-no-specular', 'phong-l-not-normalised'], 'none'],
+    [['phong-no-exposure', 'phong-no-specular'], 'explained'],
+  ]) {
+    const w = world(ONE_SCENE);
+    w.pool = w.pool.map((p) => ({ ...p, fails: new Set(SCENES) }));
+    const set = members.map(mistake);
+    const student = w.imagesOf(members);
+    const { options } = await refine({ set, images: student, student, ...w, judge: judgeFor(student) });
+    assert.equal(options[0].verdict, verdict, members.join(' + '));
+    assert.deepEqual(options[0].set, set);
+    // The three: only the sets without a member are drawn (the test), no stand-in.
+    if (verdict === 'none')
+      assert.ok(
+        w.drawn.every((d) => d.length === 2),
+        JSON.stringify(w.drawn),
+      );
+  }
 });
