@@ -109,8 +109,6 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   let trial = null;
   while (set.length < MAX_SET && !(set.length && same(images))) {
     const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
-    // Candidates are drawn on while they come closer at all where a stall could take one on trial.
-    const bound = trial || set.length + 2 > MAX_SET ? goal : current;
     const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
     // Each entry added alone; an output mistake (pixelMap) also with any other entry at once, its
     // render mapped: members that alone each move away from the student's can together come close.
@@ -181,7 +179,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       const keep = (name, image) => {
         const d = l1(image.data, student[name].data, student[name].width, student[name].height);
         sofar += d;
-        const near = sofar <= bound && !(best[add.length]?.d <= sofar);
+        const near = sofar <= goal && !(best[add.length]?.d <= sofar);
         return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
       };
       const got = fresh ? await drawSet(entries, { keep }) : s.images;
@@ -201,9 +199,11 @@ export async function explainPage({ reference, student, failing, singles, drawSe
       ({ set, images } = trial);
       break;
     } else {
-      // A stall: the closest that comes closer at all, on trial, where the next step fits.
-      chosen = pick(current * (1 - Number.EPSILON));
-      if (!chosen || chosen.entries.length + 1 > MAX_SET) break;
+      // A stall at the first step: the catalogue's entry that comes closest, if closer at all.
+      // Only there, where each entry's distance is known without drawing: a later candidate's
+      // drawing stops once it cannot reach the step, and drawing it on would cost every page.
+      chosen = !set.length && best[1]?.d < current ? best[1] : null;
+      if (!chosen) break;
       trial = { set, images, current, scenesNow };
     }
     ({ entries: set, images, d: current, per: scenesNow } = chosen);
