@@ -101,11 +101,11 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   // A set that explains the page but still fails a scene against the student's goes on: a small
   // mistake (n·l on a bumpy surface's specular) can hide in what "explained" allows for.
   const same = (imgs) => names.every((n) => compareImages(imgs[n], student[n]).pass);
-  // A step that comes closer by less than IMPROVE is taken on trial when the greedy step stalls:
-  // changes that overlap (a light from the other side with 1/r, three changes to the reflection
-  // vector) can leave each entry alone short of the step while two together go far. The next
-  // step must then reach IMPROVE² of the distance before the trial, what two steps would, or the
-  // trial is undone and the search stops: at most one step more than without it.
+  // A step that comes closer by less than IMPROVE is taken on trial when the first step stalls:
+  // changes that overlap (three changes to the reflection vector) can leave each entry alone
+  // short of the step while two together go far. The next step must then reach IMPROVE² of the
+  // distance before the trial, what two steps would, or the trial is undone and nothing is found;
+  // every step but the last still adds an entry, so the bound on steps holds.
   let trial = null;
   while (set.length < MAX_SET && !(set.length && same(images))) {
     const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
