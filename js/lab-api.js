@@ -30,8 +30,9 @@ export function createLabApi({ config, viewer, scene, shaders, control, messages
     reloadShaders: () => shaders.reload(),
     /**
      * Replaces the shaders with another file's ({ vertex, fragment } text), recompiles and
-     * draws; `html`, that file's text, gives the lines of shaderErrors. Resolves to whether
-     * they compiled.
+     * draws; `html`, that file's text, gives the lines of shaderErrors; `draw: false` draws only
+     * the frame that compiles them (a snapshot comes next), `lint: false` leaves `warnings`
+     * empty. Resolves to whether they compiled.
      */
     setShaders: (sources, options) => shaders.set(sources, options),
     /**

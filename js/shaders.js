@@ -87,15 +87,21 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     }
   }
 
-  /** Compiles and draws; settles once the frame is drawn and every error and warning is known. */
-  async function settle() {
+  /**
+   * Compiles (three.js compiles a program on the frame that first draws it) and draws again once
+   * every error and warning is known, for the page as shown. `draw: false` leaves out that second
+   * frame, and `lint: false` the warnings: a tool that draws a snapshot next and reads no
+   * warnings (the grader's drawings of known mistakes) pays for neither.
+   */
+  async function settle({ draw = true, lint: warn = true } = {}) {
     await viewer.requestRender();
-    await Promise.all([capture.settled(), lint()]);
-    await viewer.requestRender();
+    if (!warn) warnings.length = habitWarnings.length = 0;
+    await Promise.all([capture.settled(), warn ? lint() : null]);
+    if (draw) await viewer.requestRender();
   }
 
-  /** Replaces the sources, recompiles, draws; resolves to whether they compiled. */
-  async function replace(fresh, fromHtml = ownHtml) {
+  /** Replaces the sources, recompiles, draws (settle's options); resolves to whether they compiled. */
+  async function replace(fresh, fromHtml = ownHtml, options = {}) {
     messages.clear('shader');
     errors.length = 0;
     Object.assign(sources, fresh);
@@ -105,7 +111,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     compile();
     scene.setFailed(false);
     if (newKeys.length > 0) await reapply(newKeys);
-    await settle();
+    await settle(options);
     return !scene.failed;
   }
 
@@ -130,10 +136,11 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     },
     /**
      * Another file's shaders (the grader, the hand-in page): `html`, the text of that file, gives
-     * the line numbers of lab.shaderErrors and the warnings. Resolves to whether they compiled.
+     * the line numbers of lab.shaderErrors and the warnings; `draw` and `lint` as settle's.
+     * Resolves to whether they compiled.
      */
-    set({ vertex, fragment }, { html: text } = {}) {
-      return replace({ vertex, fragment }, text === undefined ? ownHtml : () => Promise.resolve(text));
+    set({ vertex, fragment }, { html: text, draw, lint: warn } = {}) {
+      return replace({ vertex, fragment }, text === undefined ? ownHtml : () => Promise.resolve(text), { draw, lint: warn });
     },
   };
 }

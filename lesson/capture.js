@@ -22,8 +22,8 @@ export const compiles = (capture) => capture.shaderErrors.length === 0 && captur
  *   renderer (the WebGL context's unmasked RENDERER string, or null),
  *   api: { reset, setShaders } }.
  * request: { waitMs: how long window.lab may take to appear (default 20000),
- *            shaders: { vertex, fragment, html } for lab.setShaders (html: the file they come
- *              from, which gives the lines of shaderErrors), params: a scene's URL-style state
+ *            shaders: { vertex, fragment, html, draw, lint } for lab.setShaders (html: the file they come
+ *              from, which gives the lines of shaderErrors; draw, lint: its options), params: a scene's URL-style state
  *              for lab.reset (every other key back to the page's defaults; lab.set where the
  *              page has no reset), snapshot: false to skip the PNG, opaque: true for the PNG with
               every alpha read as 1 (lab.snapshot's option; the colour a shader writing alpha 0
@@ -85,10 +85,9 @@ export async function captureLab(request = {}, win = globalThis) {
   if (shaders) {
     await step('lab.setShaders', async () => {
       if (!result.api.setShaders) throw new Error('this page has no lab.setShaders; load the page with the shaders instead');
-      const compiled = await lab.setShaders(
-        { vertex: shaders.vertex, fragment: shaders.fragment },
-        shaders.html === undefined ? undefined : { html: shaders.html },
-      );
+      // Older pages take only `html` and ignore the rest.
+      const { html, draw, lint } = shaders;
+      const compiled = await lab.setShaders({ vertex: shaders.vertex, fragment: shaders.fragment }, { html, draw, lint });
       if (typeof compiled === 'boolean') result.compiled = compiled;
     });
   }

@@ -70,28 +70,37 @@ export function compareFor(reference, actual, limits = {}) {
   return limits.across ? compareAcrossRenderers(reference, actual, limits) : compareImages(reference, actual, limits);
 }
 
-/** Channel-wise max difference between pixel i of a and pixel j of b (RGB only). */
-function pixelDiff(a, i, b, j) {
-  return Math.max(Math.abs(a[i] - b[j]), Math.abs(a[i + 1] - b[j + 1]), Math.abs(a[i + 2] - b[j + 2]));
-}
-
-// For every pixel of `from`, the smallest difference to a pixel of `to` in its 3×3 neighbourhood.
+// For every pixel of `from`, the smallest difference to a pixel of `to` in its 3×3 neighbourhood
+// (the channel-wise max difference, RGB only), kept in `out` where larger than what is there.
+// The grader compares every render it draws, so this is its hottest loop: a neighbour is left as
+// soon as one channel differs by as much as the best so far (its max can only be larger), and the
+// search ends at an exact match.
 function nearestDiffs(from, to, width, height, out) {
   for (let y = 0; y < height; y++) {
+    const top = y > 0 ? y - 1 : 0;
+    const bottom = y < height - 1 ? y + 1 : height - 1;
     for (let x = 0; x < width; x++) {
-      const i = (y * width + x) * 4;
-      let best = pixelDiff(from, i, to, i);
-      for (let dy = -1; dy <= 1 && best > 0; dy++) {
-        const yy = y + dy;
-        if (yy < 0 || yy >= height) continue;
-        for (let dx = -1; dx <= 1 && best > 0; dx++) {
-          const xx = x + dx;
-          if (xx < 0 || xx >= width || (dx === 0 && dy === 0)) continue;
-          const d = pixelDiff(from, i, to, (yy * width + xx) * 4);
-          if (d < best) best = d;
+      const p = y * width + x;
+      const i = p * 4;
+      const r = from[i];
+      const g = from[i + 1];
+      const b = from[i + 2];
+      let best = Math.max(Math.abs(r - to[i]), Math.abs(g - to[i + 1]), Math.abs(b - to[i + 2]));
+      const left = x > 0 ? x - 1 : 0;
+      const right = x < width - 1 ? x + 1 : width - 1;
+      for (let yy = top; yy <= bottom && best > 0; yy++) {
+        for (let xx = left; xx <= right; xx++) {
+          const j = (yy * width + xx) * 4;
+          const dr = Math.abs(r - to[j]);
+          if (dr >= best) continue;
+          const dg = Math.abs(g - to[j + 1]);
+          if (dg >= best) continue;
+          const db = Math.abs(b - to[j + 2]);
+          if (db >= best) continue;
+          best = Math.max(dr, dg, db);
+          if (best === 0) break;
         }
       }
-      const p = y * width + x;
       if (best > out[p]) out[p] = best;
     }
   }
@@ -103,6 +112,20 @@ function nearestDiffs(from, to, width, height, out) {
  * Different sizes are an explicit failure (pass false, reason says both sizes), never a throw.
  */
 export function compareImages(reference, actual, limits = {}) {
+  // The grader compares one pair of images more than once (a page's grade, then its diagnosis's
+  // difference and residuals): with the grading limits, a pair's comparison is made once. Images
+  // are never changed once drawn or decoded, nor a comparison once returned.
+  if (Object.keys(limits).length > 0) return compare(reference, actual, limits);
+  let byActual = comparisons.get(reference);
+  if (!byActual) comparisons.set(reference, (byActual = new WeakMap()));
+  let result = byActual.get(actual);
+  if (!result) byActual.set(actual, (result = compare(reference, actual, limits)));
+  return result;
+}
+
+const comparisons = new WeakMap();
+
+function compare(reference, actual, limits) {
   const { pixelThreshold = PIXEL_THRESHOLD, maxOffShare = MAX_OFF_SHARE, maxMeanDiff = MAX_MEAN_DIFF } = limits;
   const { width, height } = reference;
   if (actual.width !== width || actual.height !== height) {

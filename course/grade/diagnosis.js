@@ -111,6 +111,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
       shaders: { vertex: sources.vertexShader, fragment: sources.fragmentShader },
       html,
       composedFile,
+      lint: false,
     });
     let stopped = false;
     const rendered = await drawHandin(worker, job, list, {

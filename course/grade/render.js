@@ -126,7 +126,10 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       if (swapSupported !== false) {
         const kit = await open(job.kitUrl, pristine);
         swapSupported = kit.first.api.setShaders;
-        if (swapSupported) return report(await kit.capture({ shaders: { ...job.shaders, html: job.html }, snapshot: false }, budget));
+        // The scenes' snapshots draw next, so the frame after the compile is left out; the
+        // warnings are looked for where the job reads them (a hand-in's, not a known mistake's).
+        const shaders = { ...job.shaders, html: job.html, draw: false, lint: job.lint !== false };
+        if (swapSupported) return report(await kit.capture({ shaders, snapshot: false }, budget));
         await drop(job.kitUrl);
       }
       // Fallback: the composed page at this worker's own address, reloaded for every hand-in.
@@ -239,10 +242,10 @@ export function lineMap({ vertex, fragment }) {
  * The job that draws a lesson page with shaders of its own (a hand-in's, or the solution's with
  * known mistakes made) on the kit page at `kitUrl`: `html` is what lab.shaderErrors counts lines
  * in, `composedFile` the page loaded where the kit page has no lab.setShaders, `lineDelta` what
- * its lines are off from the student's file.
+ * its lines are off from the student's file; `lint: false` when no one reads its warnings.
  */
-export function handinJob({ page, kitUrl, shaders, html, composedFile, lineDelta = { vertex: 0, fragment: 0 } }) {
-  return { kind: 'handin', page, kitUrl, shaders, html, composedFile, lineDelta };
+export function handinJob({ page, kitUrl, shaders, html, composedFile, lineDelta = { vertex: 0, fragment: 0 }, lint = true }) {
+  return { kind: 'handin', page, kitUrl, shaders, html, composedFile, lineDelta, lint };
 }
 
 /**

@@ -132,6 +132,39 @@ test('a link error (both stages compile, the program does not link) reaches lab.
   }
 });
 
+test('lab.setShaders with draw: false and lint: false: the same compile result and the same next snapshot, no warnings looked for', async () => {
+  const opened = await openPage(lab, 'phong.html', { lang: 'en' });
+  try {
+    const result = await opened.page.evaluate(async () => {
+      const read = (type) => document.querySelector(`script[type="x-shader/${type}"]`).textContent;
+      const vertex = read('x-vertex');
+      // A uniform declared and never read: a lint warning, and the same pixels.
+      const warned = read('x-fragment').replace(/void\s+main\s*\(\s*\)\s*\{/, 'uniform float neverRead;\nvoid main() {');
+      const broken = warned.replace(/void\s+main\s*\(\s*\)\s*\{/, 'void main() {\n  undeclaredName = 1.0;');
+      const run = async (fragment, options) => {
+        const compiled = await window.lab.setShaders({ vertex, fragment }, options);
+        const snapshot = await window.lab.snapshot();
+        return { compiled, warnings: [...window.lab.warnings], errors: window.lab.shaderErrors.length, snapshot };
+      };
+      const quick = { draw: false, lint: false };
+      return { full: await run(warned), quick: await run(warned, quick), broken: await run(broken, quick) };
+    });
+    assert.equal(result.full.compiled, true);
+    assert.match(result.full.warnings.join('\n'), /neverRead/);
+    assert.equal(result.quick.compiled, true);
+    assert.deepEqual(result.quick.warnings, []);
+    assert.equal(
+      result.quick.snapshot,
+      result.full.snapshot,
+      'the snapshot after draw: false differs from the one after a full setShaders',
+    );
+    assert.equal(result.broken.compiled, false, 'a shader that does not compile said it compiled with draw: false');
+    assert.ok(result.broken.errors > 0);
+  } finally {
+    await opened.close();
+  }
+});
+
 test('each debug view matches its reference, without touching the lesson shader', async () => {
   const opened = await openPage(lab, 'normalMapping.html', { camera: '2,1.5,4' });
   const { page } = opened;
