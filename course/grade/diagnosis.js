@@ -5,7 +5,7 @@
 // to four entries (explainPage). A page that passes every scene is never compared: a correct page
 // is never given a mistake.
 import { DRAWN, MISTAKES } from '../mistakes/catalogue.js';
-import { runWorkers } from './render.js';
+import { runWorkers } from './render-jobs.js';
 import { explainPage } from './explain.js';
 import { describeRemainder, remainderText, remainderWhere } from './remainder.js';
 import { createSetDrawings } from './set-drawings.js';

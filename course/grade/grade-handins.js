@@ -16,7 +16,7 @@ import { compareImages, diffImage } from '../../lesson/metric.js';
 import { compiles, describeShaderError } from '../../lesson/capture.js';
 import { decodePng, encodePng } from '../../infra/png.js';
 import { studentSources } from './handins.js';
-import { drawHandin, handinJob, lineMap, runWorkers } from './render.js';
+import { drawHandin, handinJob, lineMap, runWorkers } from './render-jobs.js';
 import { checkControl } from './session.js';
 import { DiagnosisTrouble } from './diagnosis.js';
 import { reuseFinished } from './resume.js';

@@ -7,7 +7,7 @@ import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
 import { decodePng } from '../../infra/png.js';
 import { describeShaderError } from '../../lesson/capture.js';
-import { lessonUrl, runWorkers } from './render.js';
+import { lessonUrl, runWorkers } from './render-jobs.js';
 
 // What is wrong with one rendered solution page, or '' when nothing is.
 function problemOf(rendered, scenes) {

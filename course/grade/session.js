@@ -10,7 +10,8 @@ import { zipSync, strToU8 } from 'fflate';
 import { onlyShadersDiffer } from '../kit/pages.js';
 import { openHandin } from './handins.js';
 import { startGradeServer } from './server.js';
-import { createWorkers, lessonUrl } from './render.js';
+import { createWorkers } from './render.js';
+import { lessonUrl } from './render-jobs.js';
 import { renderReferences } from './references.js';
 import { createDiagnosis } from './diagnosis.js';
 

@@ -14,7 +14,7 @@ import { compareImages } from '../../lesson/metric.js';
 import { replaceShaders, shaderSources } from '../../lesson/shader-tags.js';
 import { decodePng } from '../../infra/png.js';
 import { DRAWN, withMistakes } from '../mistakes/catalogue.js';
-import { drawHandin, handinJob } from './render.js';
+import { drawHandin, handinJob } from './render-jobs.js';
 
 const keyOf = (entries) =>
   entries

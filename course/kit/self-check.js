@@ -12,7 +12,8 @@ import { readKitPages } from './pages.js';
 import { EQUIVALENT } from '../mistakes/catalogue.js';
 import { renderReferences } from '../grade/references.js';
 import { createDiagnosis } from '../grade/diagnosis.js';
-import { createWorkers, lessonUrl } from '../grade/render.js';
+import { createWorkers } from '../grade/render.js';
+import { lessonUrl } from '../grade/render-jobs.js';
 import { startGradeServer } from '../grade/server.js';
 import { loadScenes } from '../grade/scenes.js';
 

@@ -22,7 +22,7 @@ import {
   LIMITS,
 } from '../../course/grade/archive.js';
 import { openHandin, listHandins, studentSources } from '../../course/grade/handins.js';
-import { lineMap } from '../../course/grade/render.js';
+import { lineMap } from '../../course/grade/render-jobs.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { formatReadme } from '../../lesson/readme.js';
 import { WRITERS, pythonZip, bulkDownload, zipWithSymlink, zipEncrypted, unzipFiles } from '../fixtures/zip-writers.js';

@@ -8,7 +8,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { createDiagnosis, DiagnosisTrouble } from '../../course/grade/diagnosis.js';
-import { troubleText } from '../../course/grade/render.js';
+import { troubleText } from '../../course/grade/render-jobs.js';
 import { pageReason } from '../../course/grade/rows.js';
 import { readKitPages } from '../../course/kit/pages.js';
 import { DRAWN } from '../../course/mistakes/catalogue.js';
