@@ -45,8 +45,11 @@ export function signatureFile(drawn, references) {
  * Renders the scenes of `sceneFiles` from the solution pages of `root` into `dir` (with the
  * grader's made-by record), with browsers and a server of their own, and the known mistakes'
  * signatures into `dir`'s SIGNATURES file, drawn on the same pages. Returns the scene count.
+ * `drawings` (openDrawings()'s, or null): where each entry's renders are recorded as drawn, and
+ * looked up first, by entry id; never inside `dir`, which ships. Whoever checks the catalogue
+ * against these signatures then checks the very renders they were made from.
  */
-export async function renderSelfCheckFiles({ root, sceneFiles, dir, jobs = 2, timeoutMs = REFERENCE_TIMEOUT_MS }) {
+export async function renderSelfCheckFiles({ root, sceneFiles, dir, jobs = 2, timeoutMs = REFERENCE_TIMEOUT_MS, drawings = null }) {
   const scenes = loadScenes(sceneFiles);
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   const server = await startGradeServer({ root });
@@ -57,7 +60,7 @@ export async function renderSelfCheckFiles({ root, sceneFiles, dir, jobs = 2, ti
     const { solution, kit } = readKitPages(root);
     // The mistakes are transforms of the solution page, so they are drawn on it.
     const solutionUrl = (p) => lessonUrl(`${server.url}/ref`, p, scenes.size);
-    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl: solutionUrl });
+    const diagnosis = createDiagnosis({ solution, kit, scenes, references: refs, lessons, work, kitUrl: solutionUrl, drawings });
     await diagnosis.render(workers);
     fs.writeFileSync(path.join(dir, SIGNATURES), `${JSON.stringify(signatureFile(await diagnosis.drawn(), refs))}\n`);
     return Object.values(refs).reduce((n, page) => n + Object.keys(page).length, 0);

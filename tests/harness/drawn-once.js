@@ -13,6 +13,7 @@ import path from 'node:path';
 import { setTimeout as sleep } from 'node:timers/promises';
 import { findChromium } from '../../infra/chromium.js';
 import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
+import { openDrawings } from '../../course/grade/drawings.js';
 
 export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
@@ -86,10 +87,11 @@ const alive = (pid) => {
 };
 
 /**
- * drawnOnce({ key, dir, draw }): `dir` filled with what `draw(folder)` writes into an empty
+ * drawnOnce({ key, dir, draw }): `dir` filled with what `draw(folder, beside)` writes into an empty
  * folder, drawn at most once per key: a kept drawing is copied, else it is drawn, kept (written
  * whole, then renamed) and copied. While another process draws the same key, waits for it.
- * Resolves to draw()'s value, kept beside the drawing as JSON.
+ * `beside(name)` is a folder kept with the drawing but never copied (keptBeside(key, name) once
+ * drawn). Resolves to draw()'s value, kept beside the drawing as JSON.
  */
 export async function drawnOnce({ key, dir, draw }) {
   const kept = path.join(KEPT_DIR, key);
@@ -113,7 +115,7 @@ export async function drawnOnce({ key, dir, draw }) {
       const partial = `${kept}.${process.pid}.partial`;
       fs.rmSync(partial, { recursive: true, force: true });
       fs.mkdirSync(path.join(partial, 'files'), { recursive: true });
-      const value = await draw(path.join(partial, 'files'));
+      const value = await draw(path.join(partial, 'files'), (name) => path.join(partial, 'beside', name));
       fs.writeFileSync(path.join(partial, 'value.json'), JSON.stringify(value ?? null));
       fs.renameSync(partial, kept);
       prune();
@@ -127,15 +129,30 @@ export async function drawnOnce({ key, dir, draw }) {
   return JSON.parse(fs.readFileSync(path.join(kept, 'value.json'), 'utf8'));
 }
 
+/** The folder `name` kept beside the drawing of `key` (drawnOnce's `beside`), once drawn. */
+export const keptBeside = (key, name) => path.join(KEPT_DIR, key, 'beside', name);
+
 /**
  * renderSelfCheckFiles' drawing (the kit's self-check images and signatures) of `sceneFiles` from
- * `root`, into `dir`, drawn once for all the test files that build a kit with it.
+ * `root`, into `dir`, drawn once for all the test files that build a kit with it. Resolves to the
+ * scene count, as renderSelfCheckFiles does.
  */
-export function keptReferenceSet({ root, sceneFiles, dir, jobs }) {
+export async function keptReferenceSet(options) {
+  return (await keptSelfCheck(options)).scenes;
+}
+
+/**
+ * keptReferenceSet's drawing, and beside it the catalogue's renders the signatures were made from:
+ * { scenes (the count), drawings } with drawings.find(id, sceneNames) -> [png] | null (openDrawings()).
+ */
+export async function keptSelfCheck({ root, sceneFiles, dir, jobs }) {
   const scenes = sceneFiles.map((f) => fs.readFileSync(f, 'utf8'));
-  return drawnOnce({
-    key: drawingKey(root, 'renderSelfCheckFiles', { scenes, jobs }),
+  const key = drawingKey(root, 'renderSelfCheckFiles with its catalogue', { scenes, jobs });
+  const store = (folder) => openDrawings({ dir: folder, identity: () => key });
+  const count = await drawnOnce({
+    key,
     dir,
-    draw: (folder) => renderSelfCheckFiles({ root, sceneFiles, dir: folder, jobs }),
+    draw: (folder, beside) => renderSelfCheckFiles({ root, sceneFiles, dir: folder, jobs, drawings: store(beside('catalogue')) }),
   });
+  return { scenes: count, drawings: store(keptBeside(key, 'catalogue')) };
 }

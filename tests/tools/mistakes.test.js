@@ -5,7 +5,8 @@
 // names sampled entries and combinations as themselves; and the self-check's signatures, the file
 // the kit ships (the kit builder's, drawn once for the test files that build a kit), name each
 // entry's own renders as that entry alone (or the entry it draws the same as, INDISTINCT), and a
-// correct page as nothing. One page per lesson stays open (drawer).
+// correct page as nothing. The entries the kit builder drew are checked on its renders, which a
+// lab page draws to the same bytes; the rest on one page per lesson that stays open (drawer).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -16,7 +17,8 @@ import { compareImages } from '../../lesson/metric.js';
 import { checkedScene, decodeSignatures, lookalikes, namedIds } from '../../lesson/signature.js';
 import { judgeNaming } from '../../course/grade/calibration-naming.js';
 import { SIGNATURES } from '../../course/kit/self-check.js';
-import { keptReferenceSet } from '../harness/drawn-once.js';
+import { keptSelfCheck } from '../harness/drawn-once.js';
+import { decodePng } from '../../infra/png.js';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from '../../course/grade/scenes.js';
 import { MISTAKES, DRAWN, INDISTINCT, EQUIVALENT, mistake } from '../../course/mistakes/catalogue.js';
@@ -40,15 +42,23 @@ let lab;
 
 before(async () => {
   // Started first: drawn meanwhile by its own browsers, or copied (or waited for) when another file drew it.
-  const kept = keptReferenceSet({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir: selfCheck, jobs: 1 });
-  kept.catch(() => {}); // awaited below, after the drawing
+  const kept = keptSelfCheck({ root: REPO_ROOT, sceneFiles: [DEFAULT_SCENES], dir: selfCheck, jobs: 1 });
+  kept.catch(() => {}); // awaited below, once the pages are open
   lab = await startLab();
+  for (const page of LESSONS) drawers[page] = await drawer(lab, page, scenes);
+  const { drawings } = await kept;
+  signatures = JSON.parse(fs.readFileSync(path.join(selfCheck, SIGNATURES), 'utf8'));
   for (const page of LESSONS) {
-    const d = await drawer(lab, page, scenes);
-    drawers[page] = d;
+    const d = drawers[page];
+    const names = scenes.pages[lessonKey(page)].map((s) => s.name);
     for (const c of CANDIDATES.filter((x) => x.page === page)) {
-      const drawn = await d.draw(c.wrong ? [c.mistake] : applyEdits(d.solution, c.edits, c.name));
-      const entry = { compiled: drawn.compiled, images: drawn.images, scenes: {} };
+      // An entry the kit builder drew is checked on its renders there, the ones its signatures come
+      // from (a lab page draws the same bytes: tested below); the others are drawn on the lab page.
+      const pngs = c.wrong ? drawings.find(c.name, names) : null;
+      const drawn = pngs
+        ? { compiled: true, images: Object.fromEntries(names.map((n, i) => [n, decodePng(pngs[i])])) }
+        : await d.draw(c.wrong ? [c.mistake] : applyEdits(d.solution, c.edits, c.name));
+      const entry = { compiled: drawn.compiled, images: drawn.images, kept: Boolean(pngs), scenes: {} };
       for (const [name, image] of Object.entries(drawn.images ?? {})) {
         const { pass, offShare } = compareImages(d.references[name], image);
         entry.scenes[name] = { offShare, ...checkedScene(name, pass, d.references[name], image) };
@@ -56,8 +66,6 @@ before(async () => {
       results.set(c.name, entry);
     }
   }
-  await kept;
-  signatures = JSON.parse(fs.readFileSync(path.join(selfCheck, SIGNATURES), 'utf8'));
 });
 after(async () => {
   for (const d of Object.values(drawers)) await d.close();
@@ -94,6 +102,24 @@ for (const c of CANDIDATES) {
     }
     assert.ok(fails.length >= 2, `fails ${fails.length} public scene(s): ${fails.join(', ')}`);
     for (const scene of c.catches) assert.equal(r.scenes[scene]?.pass, false, `${scene} is meant to catch it`);
+  });
+}
+
+// What the entries above were checked on, the kit builder's renders (its render workers, the
+// solution page with the entry's shaders swapped in), is what a lab page draws, byte for byte: the
+// references, and an entry of each lesson drawn here again.
+for (const page of LESSONS.filter((p) => DRAWN.some((m) => m.page === p))) {
+  test(`a lab page draws the kit builder's references and renders of ${page} to the byte`, async () => {
+    const d = drawers[page];
+    for (const [name, image] of Object.entries(d.references)) {
+      const built = decodePng(fs.readFileSync(path.join(selfCheck, lessonKey(page), `${name}.png`)));
+      assert.ok(built.data.equals(image.data), `reference ${name}`);
+    }
+    const entry = DRAWN.find((m) => m.page === page && results.get(m.id)?.kept);
+    assert.ok(entry, `the kit builder recorded the renders of ${page}'s entries`);
+    const { images } = await d.draw([entry]);
+    for (const [name, image] of Object.entries(images))
+      assert.ok(results.get(entry.id).images[name].data.equals(image.data), `${entry.id} ${name}`);
   });
 }
 
