@@ -10,7 +10,8 @@ import { fileURLToPath } from 'node:url';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { openInputs } from './handins.js';
-import { openSession } from './session.js';
+import { openSession, openRenderer as openSessionRenderer } from './session.js';
+import { readKitPages } from '../kit/pages.js';
 import { gradeHandins } from './grade-handins.js';
 import { reportHtml } from './report.js';
 import { graderVersion, runIdentity } from './resume.js';
@@ -29,7 +30,7 @@ export function relativeToCwd(file) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs })
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs, renderer })
  * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes grades.csv, report.html
@@ -47,7 +48,8 @@ export function relativeToCwd(file) {
  * the similarity room's pairs), none by default.
  * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
- * reason or feedback depends on it).
+ * reason or feedback depends on it). `renderer`: an openRenderer() of the same root, scenes and
+ * time limit to draw with (then `jobs` and `launch` are its), kept open for the caller's next grading.
  */
 export async function grade({
   inputs,
@@ -66,6 +68,7 @@ export async function grade({
   against = null,
   records = null,
   shownAs = relativeToCwd,
+  renderer = null,
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -102,11 +105,14 @@ export async function grade({
       work,
       diagnose,
       drawings,
+      renderer,
     };
     session = { ...(await openSession(options)), scenes, lessons, out, work, shownAs };
     const { workers, diagnosis } = session;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
+    // A shared renderer's workers count the gradings before this one too.
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
+    const rendersBefore = workers.reduce((n, w) => n + w.stats.renders, 0);
     const progress = (event) => onProgress({ ...event, elapsedMs: Date.now() - started });
     const run = await gradeHandins(session, { handins, ids, records, identity, onProgress: progress });
     const { rows, graded, control } = run;
@@ -116,11 +122,39 @@ export async function grade({
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
     const report = reportHtml({ graded, scenes, out, lessons, lang, root, similar: similar(graded, kit), outside });
     fs.writeFileSync(path.join(out, 'report.html'), report);
-    const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
+    const renders = workers.reduce((n, w) => n + w.stats.renders, 0) - rendersBefore;
     const seconds = (Date.now() - started) / 1000;
     return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await session?.close();
     fs.rmSync(work, { recursive: true, force: true });
+  }
+}
+
+/**
+ * openRenderer({ root, sceneFiles, jobs, timeoutMs, launch, workRoot }) -> what grade({ renderer })
+ * draws with (the session's openRenderer: browsers, warm pages, references) for the solution and
+ * kit pages of `root` and the scenes of `sceneFiles`, so that several classes graded one after
+ * another in one process open their browsers and draw their references once. close() takes it
+ * down and removes its folder (in workRoot).
+ */
+export async function openRenderer({
+  root = REPO_ROOT,
+  sceneFiles = [DEFAULT_SCENES],
+  jobs = 1,
+  timeoutMs = RENDER_TIMEOUT_MS,
+  launch,
+  workRoot = os.tmpdir(),
+} = {}) {
+  const scenes = loadScenes(sceneFiles);
+  const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
+  const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-renderer-'));
+  const remove = () => fs.rmSync(work, { recursive: true, force: true });
+  try {
+    const renderer = await openSessionRenderer({ root, pages: readKitPages(root), scenes, lessons, jobs, timeoutMs, launch, work });
+    return { ...renderer, close: () => renderer.close().finally(remove) };
+  } catch (err) {
+    remove();
+    throw err;
   }
 }

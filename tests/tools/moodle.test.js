@@ -25,6 +25,7 @@ import { commentLines } from '../../course/feedback/summary.js';
 import { compareHandins } from '../../course/similarity/compare.js';
 import { similarityHtml } from '../../course/similarity/report.js';
 import { gradeClass } from '../../course/run.js';
+import { openRenderer } from '../../course/grade/grade.js';
 import { importableModified } from '../../course/moodle/dates.js';
 import { damagedDownload, DamagedDownloadError } from '../../course/moodle/damaged.js';
 import { unreadHtml } from '../../course/moodle/comment.js';
@@ -434,6 +435,8 @@ describe('a download damaged as a whole (no browser)', () => {
 
 describe('the round trip in Chromium', () => {
   const runs = {};
+  let renderer = null;
+  after(() => renderer?.close());
   before(async () => {
     const scenesFile = path.join(tmp, 'scenes.json');
     fs.writeFileSync(scenesFile, JSON.stringify(SCENES));
@@ -467,6 +470,10 @@ describe('the round trip in Chromium', () => {
       },
       damaged: { lang: 'es', bulk: damagedBulk, sheet: worksheetCsv({ lang: 'es', people: DAMAGED_PEOPLE, maxGrade: '10,00' }) },
     };
+    // The three classes graded one after another in one process, as a course tool grading its
+    // classes would: one renderer (browsers, warm pages, references) for the three gradings. A
+    // grading opening its own is the grade tests' path.
+    renderer = await openRenderer({ sceneFiles: [scenesFile], jobs: 1, timeoutMs: 20_000, workRoot: tmp });
     for (const [name, spec] of Object.entries(specs)) {
       const lang = spec.lang ?? name;
       const dir = path.join(tmp, name);
@@ -494,6 +501,7 @@ describe('the round trip in Chromium', () => {
           jobs: 1,
           timeoutMs: 20_000,
           workRoot: tmp,
+          renderer,
           // The known mistakes are named in the English run's comments and pages; the Spanish
           // run, whose kit hand-in would draw the whole catalogue again, is about the worksheet.
           diagnose: name === 'en',
