@@ -348,8 +348,8 @@ describe('grading with --against (Chromium)', () => {
     const copy = phongPage(reorderedCopy(kitSources['phong.html'], outsidePages[SOURCE]));
     fs.writeFileSync(path.join(inputs, 'VID_practica03_Grupo01.zip'), zip(solution, 'El guion.'));
     fs.writeFileSync(path.join(inputs, 'VID_practica03_Grupo02.zip'), zip({ ...solution, 'phong.html': copy }, ''));
-    // The kit's Phong page, failing and diagnosed in both runs; its other pages solved, so the
-    // catalogue is drawn for one lesson, the one the pages from elsewhere are of.
+    // The kit's Phong page, failing in both runs (handed in as the kit gave it, so no mistake is
+    // named on it and the catalogue is not drawn); its other pages solved.
     fs.writeFileSync(
       path.join(inputs, 'VID_practica03_Grupo03.zip'),
       zip({ ...solution, 'phong.html': kit['phong.html'] }, 'Partimos de github.com/alumno5/vid-p3'),
