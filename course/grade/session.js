@@ -1,9 +1,10 @@
-// What a grading run draws with, set up before the first hand-in and taken down after the last:
-// the grade server, the render workers (a browser each, one warm page per lesson), the
-// references drawn from the solution pages, the pages the hand-ins' shaders are swapped into,
-// the catalogue of known mistakes, and the control: the solution's own pages zipped as a
-// student's hand-in, graded last through the same path, which must pass every scene or no
-// grade is written. None of it reads a hand-in.
+// What a grading run draws with, set up before the first hand-in and taken down after the last
+// (or, the part no run owns, opened once for several runs: openRenderer): the grade server, the
+// render workers (a browser each, one warm page per lesson), the references drawn from the
+// solution pages, the pages the hand-ins' shaders are swapped into, the catalogue of known
+// mistakes, and the control: the solution's own pages zipped as a student's hand-in, graded last
+// through the same path, which must pass every scene or no grade is written. None of it reads a
+// hand-in.
 import fs from 'node:fs';
 import path from 'node:path';
 import { zipSync, strToU8 } from 'fflate';
