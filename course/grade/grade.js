@@ -17,11 +17,26 @@ import { reportHtml } from './report.js';
 import { graderVersion, runIdentity } from './resume.js';
 import { openDrawings } from './drawings.js';
 import { outsideMatches } from '../similarity/write.js';
+import { removeWithProcess } from '../../infra/reaper.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
 // The catalogue's drawings, recorded beside the finished hand-ins (a folder the records never name).
 const DRAWINGS = 'drawings';
+
+// A folder for the run's composed pages (the students' shaders among them), removed when the run
+// ends, and by the reaper when the process is killed before it can (infra/reaper.js).
+function workFolder(root, prefix) {
+  const work = fs.mkdtempSync(path.join(root, prefix));
+  const forget = removeWithProcess(work);
+  return {
+    work,
+    remove() {
+      fs.rmSync(work, { recursive: true, force: true });
+      forget();
+    },
+  };
+}
 
 /** A hand-in's file as grades.csv names it: relative to the working folder when inside it. */
 export function relativeToCwd(file) {
@@ -77,7 +92,7 @@ export async function grade({
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
-  const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-grade-'));
+  const { work, remove } = workFolder(workRoot, 'shader-lab-grade-');
   let session = null;
   // This run's identity, once its references are drawn: what an earlier run of the same grading
   // finished, and the catalogue's drawings it recorded, are reused under it only.
@@ -127,7 +142,7 @@ export async function grade({
     return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await session?.close();
-    fs.rmSync(work, { recursive: true, force: true });
+    remove();
   }
 }
 
@@ -148,8 +163,7 @@ export async function openRenderer({
 } = {}) {
   const scenes = loadScenes(sceneFiles);
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
-  const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-renderer-'));
-  const remove = () => fs.rmSync(work, { recursive: true, force: true });
+  const { work, remove } = workFolder(workRoot, 'shader-lab-renderer-');
   try {
     const renderer = await openSessionRenderer({ root, pages: readKitPages(root), scenes, lessons, jobs, timeoutMs, launch, work });
     return { ...renderer, close: () => renderer.close().finally(remove) };
