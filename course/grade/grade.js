@@ -10,17 +10,33 @@ import { fileURLToPath } from 'node:url';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { openInputs } from './handins.js';
-import { openSession } from './session.js';
+import { openSession, openRenderer as openSessionRenderer } from './session.js';
+import { readKitPages } from '../kit/pages.js';
 import { gradeHandins } from './grade-handins.js';
 import { reportHtml } from './report.js';
 import { graderVersion, runIdentity } from './resume.js';
 import { openDrawings } from './drawings.js';
 import { outsideMatches } from '../similarity/write.js';
+import { removeWithProcess } from '../../infra/reaper.js';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const RENDER_TIMEOUT_MS = 30_000;
 // The catalogue's drawings, recorded beside the finished hand-ins (a folder the records never name).
 const DRAWINGS = 'drawings';
+
+// A folder for the run's composed pages (the students' shaders among them), removed when the run
+// ends, and by the reaper when the process is killed before it can (infra/reaper.js).
+function workFolder(root, prefix) {
+  const work = fs.mkdtempSync(path.join(root, prefix));
+  const forget = removeWithProcess(work);
+  return {
+    work,
+    remove() {
+      fs.rmSync(work, { recursive: true, force: true });
+      forget();
+    },
+  };
+}
 
 /** A hand-in's file as grades.csv names it: relative to the working folder when inside it. */
 export function relativeToCwd(file) {
@@ -29,7 +45,7 @@ export function relativeToCwd(file) {
 }
 
 /**
- * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs })
+ * grade({ inputs | opened, out, sceneFiles, jobs, timeoutMs, root, onProgress, launch, workRoot, diagnose, lang, similar, against, records, shownAs, renderer })
  * -> { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis, outside }. `opened` is openInputs()'s
  * { pages, handins } when the caller opened them (course/moodle/ does, to unpack bulk downloads
  * first); else `inputs` are opened here. Writes grades.csv, report.html
@@ -47,7 +63,8 @@ export function relativeToCwd(file) {
  * the similarity room's pairs), none by default.
  * `against`: pages from elsewhere (the similarity room's readOutside()'s), or null;
  * the hand-ins are compared with them once graded, for report.html and `outside` (no grade,
- * reason or feedback depends on it).
+ * reason or feedback depends on it). `renderer`: an openRenderer() of the same root, scenes and
+ * time limit to draw with (then `jobs` and `launch` are its), kept open for the caller's next grading.
  */
 export async function grade({
   inputs,
@@ -66,6 +83,7 @@ export async function grade({
   against = null,
   records = null,
   shownAs = relativeToCwd,
+  renderer = null,
 }) {
   const started = Date.now();
   const scenes = loadScenes(sceneFiles);
@@ -74,7 +92,7 @@ export async function grade({
   const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
   out = path.resolve(out);
   fs.mkdirSync(out, { recursive: true });
-  const work = fs.mkdtempSync(path.join(workRoot, 'shader-lab-grade-'));
+  const { work, remove } = workFolder(workRoot, 'shader-lab-grade-');
   let session = null;
   // This run's identity, once its references are drawn: what an earlier run of the same grading
   // finished, and the catalogue's drawings it recorded, are reused under it only.
@@ -102,11 +120,14 @@ export async function grade({
       work,
       diagnose,
       drawings,
+      renderer,
     };
     session = { ...(await openSession(options)), scenes, lessons, out, work, shownAs };
     const { workers, diagnosis } = session;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
+    // A shared renderer's workers count the gradings before this one too.
     const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
+    const rendersBefore = workers.reduce((n, w) => n + w.stats.renders, 0);
     const progress = (event) => onProgress({ ...event, elapsedMs: Date.now() - started });
     const run = await gradeHandins(session, { handins, ids, records, identity, onProgress: progress });
     const { rows, graded, control } = run;
@@ -116,11 +137,38 @@ export async function grade({
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
     const report = reportHtml({ graded, scenes, out, lessons, lang, root, similar: similar(graded, kit), outside });
     fs.writeFileSync(path.join(out, 'report.html'), report);
-    const renders = workers.reduce((n, w) => n + w.stats.renders, 0);
+    const renders = workers.reduce((n, w) => n + w.stats.renders, 0) - rendersBefore;
     const seconds = (Date.now() - started) / 1000;
     return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
     await session?.close();
-    fs.rmSync(work, { recursive: true, force: true });
+    remove();
+  }
+}
+
+/**
+ * openRenderer({ root, sceneFiles, jobs, timeoutMs, launch, workRoot }) -> what grade({ renderer })
+ * draws with (the session's openRenderer: browsers, warm pages, references) for the solution and
+ * kit pages of `root` and the scenes of `sceneFiles`, so that several classes graded one after
+ * another in one process open their browsers and draw their references once. close() takes it
+ * down and removes its folder (in workRoot).
+ */
+export async function openRenderer({
+  root = REPO_ROOT,
+  sceneFiles = [DEFAULT_SCENES],
+  jobs = 1,
+  timeoutMs = RENDER_TIMEOUT_MS,
+  launch,
+  workRoot = os.tmpdir(),
+} = {}) {
+  const scenes = loadScenes(sceneFiles);
+  const lessons = LESSONS.filter((p) => scenes.pages[lessonKey(p)]?.length);
+  const { work, remove } = workFolder(workRoot, 'shader-lab-renderer-');
+  try {
+    const renderer = await openSessionRenderer({ root, pages: readKitPages(root), scenes, lessons, jobs, timeoutMs, launch, work });
+    return { ...renderer, close: () => renderer.close().finally(remove) };
+  } catch (err) {
+    remove();
+    throw err;
   }
 }
