@@ -5,7 +5,8 @@
 // members' changes added, an output mistake's pixelMap applied; nothing drawn). The best BEAM, and
 // BEAM more failing just the scenes still unexplained, are drawn with the set and the closest
 // kept. A step must take the distance from the student's renders down by IMPROVE at least, and
-// leave no scene further from them, or the search stops; it stops too once the set's renders
+// leave no scene further from them, or the search stops (a first step short of it is taken on
+// trial, kept if the next reaches IMPROVE²); it stops too once the set's renders
 // pass against the student's, at most MAX_SET entries. Then each member must be needed, and the
 // sets that may stand in for a part of it are drawn and judged too (refine); the best are named
 // when they explain the student's renders (explains()), or as a part with what else differs, or
