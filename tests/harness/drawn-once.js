@@ -14,6 +14,7 @@ import { setTimeout as sleep } from 'node:timers/promises';
 import { findChromium } from '../../infra/chromium.js';
 import { renderSelfCheckFiles } from '../../course/kit/self-check.js';
 import { openDrawings } from '../../course/grade/drawings.js';
+import { alive } from './alive.js';
 
 export const KEPT_DIR = path.join(os.tmpdir(), 'shader-lab-drawn-once');
 // Folders that hold no input of a drawing: the tests themselves, outputs, dependencies (pinned by the lockfile).
@@ -76,15 +77,6 @@ export function drawingKey(root, what, options) {
   hashBrowser(hash);
   return hash.digest('hex').slice(0, 32);
 }
-
-const alive = (pid) => {
-  try {
-    process.kill(pid, 0);
-    return true;
-  } catch {
-    return false;
-  }
-};
 
 /**
  * drawnOnce({ key, dir, draw }): `dir` filled with what `draw(folder, beside)` writes into an empty

@@ -9,6 +9,7 @@ import path from 'node:path';
 import { spawn } from 'node:child_process';
 import { throwAwayProfile } from '../../infra/reaper.js';
 import { REPO_ROOT } from '../../infra/browser.js';
+import { alive } from '../harness/alive.js';
 
 const tmp = os.tmpdir();
 const cases = [
@@ -41,15 +42,6 @@ const child = browser.process();
 console.log(JSON.stringify({ pid: child.pid, args: child.spawnargs, folder }));
 setInterval(() => {}, 1000);
 `;
-
-const alive = (pid) => {
-  try {
-    process.kill(pid, 0);
-    return true;
-  } catch {
-    return false;
-  }
-};
 
 test('a Node killed with SIGKILL leaves no browser, no throw-away profile and no registered folder', async () => {
   const child = spawn(process.execPath, ['--input-type=module', '-e', CHILD, path.join(tmp, 'shader-lab-reaper-test-')], {
