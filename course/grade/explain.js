@@ -1,42 +1,24 @@
 // Which set of known mistakes explains a failing page (the grader's README, "Diagnosis"):
 // greedy explain-away. Every entry of the page's lesson is drawn once per run; a set grows one
 // entry at a time (or two: an output mistake, whose render is a function of the solution's, with
-// any other), ranked by how close the set's predicted render comes to the student's (the
-// members' changes added, an output mistake's pixelMap applied; nothing drawn). The best BEAM, and
-// BEAM more failing just the scenes still unexplained, are drawn with the set and the closest
-// kept. A step must take the distance from the student's renders down by IMPROVE at least, and
-// leave no scene further from them, or the search stops (a first step short of it is taken on
-// trial, kept if the next reaches IMPROVE²); it stops too once the set's renders
-// pass against the student's, at most MAX_SET entries. Then each member must be needed, and the
-// sets that may stand in for a part of it are drawn and judged too (refine); the best are named
-// when they explain the student's renders (explains()), or as a part with what else differs, or
-// not at all.
-// A page whose alpha masks its renders is named that, and searched again on its colour. Pure:
-// images in, decisions out; drawing a set is the caller's `drawSet`.
+// any other), its candidates ranked without drawing (candidates.js), drawn with the set, the
+// closest kept. A step must take the distance from the student's renders down by IMPROVE at
+// least, and leave no scene further from them, or the search stops (a first step short of it is
+// taken on trial, kept if the next reaches IMPROVE²); it stops too once the set's renders pass
+// against the student's, at most MAX_SET entries. Then each member must be needed, and the sets
+// that may stand in for a part of it are drawn and judged too (refine); the best are named when
+// they explain the student's renders (explains()), or as a part with what else differs, or not at
+// all. A page whose alpha masks its renders is named that, and searched again on its colour.
+// Pure: images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 import { refine, alternativesOf, CONFIRM } from './refine.js';
-import {
-  l1,
-  predictedDistance,
-  mapOf,
-  sceneDistances,
-  sum,
-  noWorse,
-  residuals,
-  explains,
-  total,
-  isPart,
-  blank,
-  blankScene,
-  masked,
-} from './likeness.js';
+import { candidates, MAX_SET, IMPROVE } from './candidates.js';
+import { l1, sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked } from './likeness.js';
 
 export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, explains, masked } from './likeness.js';
 
-export const MAX_SET = 4;
-export const BEAM = 3;
-export const IMPROVE = 0.7;
+export { MAX_SET, BEAM, IMPROVE } from './candidates.js';
 export { CONFIRM };
 
 // A page whose renders are masked by its alpha: the entry that writes that alpha (its renders are
@@ -111,62 +93,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   while (set.length < MAX_SET && !(set.length && same(images))) {
     const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
     const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
-    // Each entry added alone; an output mistake (pixelMap) also with any other entry at once, its
-    // render mapped: members that alone each move away from the student's can together come close.
-    // Only the BEAM closest predicted are drawn, so a candidate's sum stops once it is past the
-    // BEAM-th closest summed before it: it cannot be among them (those that can are summed whole).
-    const beam = [];
-    const rank = (predict, per) => {
-      const above = beam.length < BEAM ? Infinity : beam[BEAM - 1];
-      const predicted = predict({ above, per });
-      if (predicted / per <= above) beam.splice(0, BEAM, ...[...beam, predicted / per].sort((a, b) => a - b).slice(0, BEAM));
-      return predicted;
-    };
-    const alone = open.map((s) => {
-      const table = mapOf(s, reference);
-      const predicted = rank(
-        (limit) =>
-          table
-            ? predictedDistance(images, null, reference, student, names, table, limit)
-            : predictedDistance(images, s.images, reference, student, names, null, limit),
-        1,
-      );
-      return { s, add: [s.entry], predicted };
-    });
-    const pairs =
-      set.length + 2 > MAX_SET
-        ? []
-        : open
-            .filter((g) => mapOf(g, reference))
-            .flatMap((g) =>
-              open
-                .filter((e) => !mapOf(e, reference) && canCombine([...set, e.entry, g.entry]))
-                .map((e) => ({
-                  s: e,
-                  add: [e.entry, g.entry],
-                  predicted: rank(
-                    (limit) => predictedDistance(images, e.images, reference, student, names, mapOf(g, reference), limit),
-                    IMPROVE,
-                  ),
-                })),
-            );
-    // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as
-    // much as a step must come closer (an entry the other hides adds nothing to name).
-    const key = (c) => c.predicted / (c.add.length > 1 ? IMPROVE : 1);
-    const byPrediction = [...alone, ...pairs].sort((a, b) => key(a) - key(b)).slice(0, BEAM);
-    // Changes that overlap (a mirror and a per-vertex reflection) predict badly; so the entries
-    // failing just the scenes the set's render still differs on are drawn too, the fewest first.
-    const left = new Set(names.filter((n) => !compareImages(images[n], student[n]).pass));
-    const byScenes = set.length
-      ? open
-          .filter(
-            (s) => s.fails?.size && [...s.fails].every((n) => left.has(n)) && !byPrediction.some((c) => c.add.length === 1 && c.s === s),
-          )
-          .sort((a, b) => Math.abs(a.fails.size - left.size) - Math.abs(b.fails.size - left.size))
-          .slice(0, BEAM)
-          .map((s) => ({ s, add: [s.entry] }))
-      : [];
-    const ranked = [...byPrediction, ...byScenes];
+    const ranked = candidates({ set, images, open, reference, student, names });
     // The closest of each size: two entries at once are taken only where they come closer than
     // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
     const best = {};

@@ -1,0 +1,76 @@
+// The candidates of one step of the explain-away search (explain.js): which sets, one entry more
+// than the set so far (or two: an output mistake with another), are drawn. Ranked by how close
+// each set's predicted render comes to the student's (the members' changes added, an output
+// mistake's pixel map applied; nothing drawn), the BEAM closest; and, because changes that overlap
+// predict badly, BEAM more: the entries failing just the scenes the set's render still differs on.
+import { compareImages } from '../../lesson/metric.js';
+import { canCombine } from '../mistakes/catalogue.js';
+import { predictedDistance, mapOf } from './likeness.js';
+
+export const MAX_SET = 4;
+export const BEAM = 3;
+export const IMPROVE = 0.7;
+
+/**
+ * candidates({ set: [entry], images (the set's renders), open: [{ entry, images, fails }] (the
+ * entries that may join), reference, student, names }) -> [{ s, add: [entry], predicted }], the
+ * ones to draw, the predicted first.
+ */
+export function candidates({ set, images, open, reference, student, names }) {
+  // Each entry added alone; an output mistake (pixelMap) also with any other entry at once, its
+  // render mapped: members that alone each move away from the student's can together come close.
+  // Only the BEAM closest predicted are drawn, so a candidate's sum stops once it is past the
+  // BEAM-th closest summed before it: it cannot be among them (those that can are summed whole).
+  const beam = [];
+  const rank = (predict, per) => {
+    const above = beam.length < BEAM ? Infinity : beam[BEAM - 1];
+    const predicted = predict({ above, per });
+    if (predicted / per <= above) beam.splice(0, BEAM, ...[...beam, predicted / per].sort((a, b) => a - b).slice(0, BEAM));
+    return predicted;
+  };
+  const alone = open.map((s) => {
+    const table = mapOf(s, reference);
+    const predicted = rank(
+      (limit) =>
+        table
+          ? predictedDistance(images, null, reference, student, names, table, limit)
+          : predictedDistance(images, s.images, reference, student, names, null, limit),
+      1,
+    );
+    return { s, add: [s.entry], predicted };
+  });
+  const pairs =
+    set.length + 2 > MAX_SET
+      ? []
+      : open
+          .filter((g) => mapOf(g, reference))
+          .flatMap((g) =>
+            open
+              .filter((e) => !mapOf(e, reference) && canCombine([...set, e.entry, g.entry]))
+              .map((e) => ({
+                s: e,
+                add: [e.entry, g.entry],
+                predicted: rank(
+                  (limit) => predictedDistance(images, e.images, reference, student, names, mapOf(g, reference), limit),
+                  IMPROVE,
+                ),
+              })),
+          );
+  // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as
+  // much as a step must come closer (an entry the other hides adds nothing to name).
+  const key = (c) => c.predicted / (c.add.length > 1 ? IMPROVE : 1);
+  const byPrediction = [...alone, ...pairs].sort((a, b) => key(a) - key(b)).slice(0, BEAM);
+  // Changes that overlap (a mirror and a per-vertex reflection) predict badly; so the entries
+  // failing just the scenes the set's render still differs on are drawn too, the fewest first.
+  const left = new Set(names.filter((n) => !compareImages(images[n], student[n]).pass));
+  const byScenes = set.length
+    ? open
+        .filter(
+          (s) => s.fails?.size && [...s.fails].every((n) => left.has(n)) && !byPrediction.some((c) => c.add.length === 1 && c.s === s),
+        )
+        .sort((a, b) => Math.abs(a.fails.size - left.size) - Math.abs(b.fails.size - left.size))
+        .slice(0, BEAM)
+        .map((s) => ({ s, add: [s.entry] }))
+    : [];
+  return [...byPrediction, ...byScenes];
+}
