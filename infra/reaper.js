@@ -10,7 +10,6 @@
 // still registered and removes the folders. A browser closed normally is struck off first, so a
 // recycled process id is never killed.
 import { spawn } from 'node:child_process';
-import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
@@ -81,9 +80,9 @@ export function throwAwayProfile(args = []) {
 
 /**
  * Kills `child` (a ChildProcess) and its process group when this process ends, whichever way,
- * and removes its throw-away profile; strikes it off when it exits on its own, after killing what
- * is left of its group (a GPU process hung on a shader outlives its browser) and removing the
- * profile (puppeteer removes it only when it closed the browser itself).
+ * and removes its throw-away profile; strikes both off when it exits on its own, after killing
+ * what is left of its group (a GPU process hung on a shader outlives its browser): puppeteer
+ * removes the profile itself when the browser exits while Node runs.
  */
 export function reapWithProcess(child) {
   const pid = child?.pid;
@@ -96,7 +95,6 @@ export function reapWithProcess(child) {
     } catch {
       // ESRCH: the group has gone, or the child led none
     }
-    if (profile) fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5 });
     watcher?.stdin.write(`-${pid}\n${profile ? `-@${profile}\n` : ''}`);
   };
   if (child.exitCode !== null || child.signalCode !== null) forget();

@@ -54,6 +54,13 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
     scene.material.needsUpdate = true;
   }
 
+  // Where each tag's text starts in the HTML the sources came from (pageLine's lines); that text.
+  async function readTagLines() {
+    const text = await html();
+    for (const stage of ['vertex', 'fragment']) tagLines[stage] = scriptTagLine(text, ids[stage]);
+    return text;
+  }
+
   /**
    * Shows the lint warnings of the current sources, at their HTML lines, in a quieter style:
    * what the compiler does not say, and the GLSL ES 1.00 habits no compile error explains
@@ -61,8 +68,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
    * Names the page's tag gives (`data-given`: what the kit declares) are not the student's to use yet.
    */
   async function lint() {
-    const text = await html();
-    for (const stage of ['vertex', 'fragment']) tagLines[stage] = scriptTagLine(text, ids[stage]);
+    const text = await readTagLines();
     await capture.settled(); // the errors known so far; one reported later takes its habit's warning away
     warnings.length = 0;
     const lineOf = (stage, line) => {
@@ -96,7 +102,7 @@ export function createShaders({ ids, sources, scene, viewer, messages, t, pageNa
   async function settle({ draw = true, lint: warn = true } = {}) {
     await viewer.requestRender();
     if (!warn) warnings.length = habitWarnings.length = 0;
-    await Promise.all([capture.settled(), warn ? lint() : null]);
+    await Promise.all([capture.settled(), warn ? lint() : readTagLines()]);
     if (draw) await viewer.requestRender();
   }
 

@@ -38,6 +38,12 @@ function workFolder(root, prefix) {
   };
 }
 
+// The renders and the browser restarts the render workers have counted so far.
+const counts = (workers) => ({
+  renders: workers.reduce((n, w) => n + w.stats.renders, 0),
+  restarts: workers.reduce((n, w) => n + w.restarts, 0),
+});
+
 /** A hand-in's file as grades.csv names it: relative to the working folder when inside it. */
 export function relativeToCwd(file) {
   const relative = path.relative(process.cwd(), file);
@@ -122,22 +128,23 @@ export async function grade({
       drawings,
       renderer,
     };
+    // A shared renderer's workers count the gradings before this one too: this run's renders and
+    // restarts are what they count from here (the references included when the run opens its own).
+    const before = counts(renderer?.workers ?? []);
     session = { ...(await openSession(options)), scenes, lessons, out, work, shownAs };
     const { workers, diagnosis } = session;
     const ids = handins.map((_, i) => `h${String(i + 1).padStart(3, '0')}`);
-    // A shared renderer's workers count the gradings before this one too.
-    const restartsBefore = workers.reduce((n, w) => n + w.restarts, 0);
-    const rendersBefore = workers.reduce((n, w) => n + w.stats.renders, 0);
+    const opening = counts(workers);
     const progress = (event) => onProgress({ ...event, elapsedMs: Date.now() - started });
     const run = await gradeHandins(session, { handins, ids, records, identity, onProgress: progress });
     const { rows, graded, control } = run;
     // How often a step went over the time limit (or crashed) and was retried depends on how busy
     // the machine was, not on the hand-ins: the command's summary says it, no output file does.
-    const restarts = restartsBefore + run.restarts;
+    const restarts = opening.restarts - before.restarts + run.restarts;
     const outside = against ? outsideMatches({ graded, kit, against }) : null;
     const report = reportHtml({ graded, scenes, out, lessons, lang, root, similar: similar(graded, kit), outside });
     fs.writeFileSync(path.join(out, 'report.html'), report);
-    const renders = workers.reduce((n, w) => n + w.stats.renders, 0) - rendersBefore;
+    const renders = counts(workers).renders - before.renders;
     const seconds = (Date.now() - started) / 1000;
     return { rows, graded, control, restarts, renders, seconds, kit, scenes, diagnosis: diagnosis?.stats ?? null, outside };
   } finally {
@@ -156,7 +163,7 @@ export async function grade({
 export async function openRenderer({
   root = REPO_ROOT,
   sceneFiles = [DEFAULT_SCENES],
-  jobs = 1,
+  jobs = os.availableParallelism(),
   timeoutMs = RENDER_TIMEOUT_MS,
   launch,
   workRoot = os.tmpdir(),

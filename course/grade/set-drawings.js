@@ -153,7 +153,7 @@ export function createSetDrawings({ solution, kit, scenes, references, work, kit
   // The student's page (its render job) drawn again with every alpha read as 1, or null.
   async function opaqueImages(worker, job, page) {
     const list = listOf(page);
-    const rendered = await drawHandin(worker, { ...job, opaque: true }, list);
+    const rendered = await drawHandin(worker, { ...job, opaque: true, lint: false }, list);
     stats.opaqueRenders += rendered.scenes.filter(Boolean).length;
     if (rendered.trouble) throw new DiagnosisTrouble('the page with alpha 1', rendered.trouble);
     if (!rendered.compile || rendered.scenes.length < list.length || rendered.scenes.some((s) => !s?.png)) return null;
