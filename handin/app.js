@@ -5,7 +5,7 @@ import { LESSONS, lessonKey } from '../lesson/pages.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from '../lesson/readme.js';
 import { describeChanges } from '../lesson/line-diff.js';
-import { BLOCK, LESSON_BLOCKS } from '../lesson/metric.js';
+import { BLOCK, LESSON_BLOCKS } from '../lesson/metric-across.js';
 import { openFrame } from './check.js';
 import { selfCheck } from './self-check.js';
 import { selfCheckStrings, studentLanguage, percent } from './strings.js';

@@ -5,7 +5,8 @@
 // quantity); the passing ones after, folded, without a difference image; the known mistake the
 // page looks like; and one line for the page's summary. The renderer is said once, by the caller.
 import { lessonKey } from '../lesson/pages.js';
-import { compareFor, diffImage, limitsFor } from '../lesson/metric.js';
+import { diffImage } from '../lesson/metric.js';
+import { compareFor, limitsFor } from '../lesson/metric-across.js';
 import { lessonUrl, sceneParams } from '../lesson/url.js';
 import { sceneNote } from '../lesson/scene-note.js';
 import { checkedScene, decodeSignatures, lookalikes, lookalikeLines, memberText } from '../lesson/signature.js';

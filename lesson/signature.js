@@ -6,7 +6,8 @@
 // leaves it out. The hand-in page compares a failing page's own differences with these, so the kit
 // can say which mistakes a page looks like while holding neither the mistakes' code nor their
 // images (the images would triple the kit's size).
-import { MAX_OFF_SHARE, MAX_MEAN_DIFF, ACROSS_RENDERERS, compareImages, compareAcrossRenderers, outlineBand } from './metric.js';
+import { MAX_OFF_SHARE, MAX_MEAN_DIFF, compareImages } from './metric.js';
+import { ACROSS_RENDERERS, compareAcrossRenderers, outlineBand } from './metric-across.js';
 
 /** Pixels on a side of one cell of the grid. */
 export const CELL = 16;

@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { REPO_ROOT } from '../../infra/browser.js';
 import { decodePng } from '../../infra/png.js';
-import { limitsFor } from '../../lesson/metric.js';
+import { limitsFor } from '../../lesson/metric-across.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { mistake } from '../mistakes/catalogue.js';
 import { candidates, judgeDrawn, MADE_BY, SETUPS } from './calibration.js';

@@ -7,7 +7,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { LESSONS, lessonKey } from '../../lesson/pages.js';
 import { signatureOf, CELL } from '../../lesson/signature.js';
-import { acrossRenderers } from '../../lesson/metric.js';
+import { acrossRenderers } from '../../lesson/metric-across.js';
 import { readKitPages } from './pages.js';
 import { EQUIVALENT } from '../mistakes/catalogue.js';
 import { renderReferences } from '../grade/references.js';

@@ -14,7 +14,8 @@ import { REPO_ROOT } from '../../infra/browser.js';
 import { calibrate, SETUPS, setupsFor } from '../../course/grade/calibration.js';
 import { calibrationSummary, calibrationTable } from '../../course/grade/calibration-table.js';
 import { namingTable } from '../../course/grade/calibration-naming.js';
-import { MAX_OFF_SHARE, ACROSS_RENDERERS } from '../../lesson/metric.js';
+import { MAX_OFF_SHARE } from '../../lesson/metric.js';
+import { ACROSS_RENDERERS } from '../../lesson/metric-across.js';
 
 // The setups of SETUPS on the engines here that the suite can afford: Chromium with and without
 // multisampling and Firefox on llvmpipe. Firefox without multisampling and on softpipe cost too

@@ -1,17 +1,8 @@
 // The grading metric (README "Grading metric") on synthetic images.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import {
-  compareImages,
-  compareAcrossRenderers,
-  compareFor,
-  limitsFor,
-  diffImage,
-  ACROSS_RENDERERS,
-  PIXEL_THRESHOLD,
-  MAX_OFF_SHARE,
-  MAX_MEAN_DIFF,
-} from '../../lesson/metric.js';
+import { compareImages, diffImage, PIXEL_THRESHOLD, MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
+import { compareAcrossRenderers, compareFor, limitsFor, ACROSS_RENDERERS } from '../../lesson/metric-across.js';
 
 const BG = [112, 112, 128];
 

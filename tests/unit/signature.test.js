@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { lookalikes, lookalikeLines, namedIds, cellDiffs, encodeCells, decodeCells, CELL } from '../../lesson/signature.js';
-import { ACROSS_RENDERERS } from '../../lesson/metric.js';
+import { ACROSS_RENDERERS } from '../../lesson/metric-across.js';
 import { judgeNaming } from '../../course/grade/calibration-naming.js';
 
 const N = 12; // cells a scene
