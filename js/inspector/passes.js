@@ -88,6 +88,30 @@ export function createPasses({ viewer, mesh }) {
     return eye;
   }
 
+  // What the inputs pass draws at a pixel follows from the stand-in's geometry and transform, the
+  // camera, the drawing buffer and the wireframe, none of which a variable's choice changes: the
+  // inspector's rows read many variables at the same pixels, so the inputs read in one such state
+  // are kept until it changes.
+  let kept = { state: null, pixels: new Map() };
+  function inputsState() {
+    mesh.updateMatrixWorld();
+    const { geometry } = mesh;
+    const versions = Object.entries(geometry.attributes).map(([name, a]) => `${name}:${a.version}`);
+    const { x: width, y: height } = size();
+    return JSON.stringify([
+      geometry.id,
+      versions,
+      geometry.index?.version ?? null,
+      [geometry.drawRange.start, geometry.drawRange.count],
+      mesh.matrixWorld.elements,
+      camera.position.toArray(),
+      camera.quaternion.toArray(),
+      [camera.fov, camera.aspect, camera.near, camera.far, camera.zoom, camera.view],
+      [width, height],
+      inputs.wireframe,
+    ]);
+  }
+
   /** `material`'s output at one pixel, with the uniform `mode` set to each of `modes` in turn. */
   function readPixel(material, eye, set, modes) {
     return modes.map((mode) => {
@@ -154,8 +178,12 @@ export function createPasses({ viewer, mesh }) {
       inputs.wireframe = mesh.material.wireframe;
       const tangents = Boolean(mesh.geometry.attributes.tangent && mesh.geometry.attributes.bitangent);
       const parts = PARTS.map((name, k) => k).filter((k) => tangents || !/tangent/i.test(PARTS[k]));
-      const read = readPixel(inputs, eye, part, parts);
-      const at = Object.fromEntries(parts.map((k, i) => [PARTS[k], read[i].slice(0, PARTS[k] === 'uv' ? 2 : 3)]));
+      const state = inputsState();
+      if (kept.state !== state) kept = { state, pixels: new Map() };
+      const at = `${Math.floor(x * ratio)},${Math.floor(y * ratio)},${parts.length}`;
+      if (!kept.pixels.has(at)) kept.pixels.set(at, readPixel(inputs, eye, part, parts));
+      const read = kept.pixels.get(at);
+      const values = Object.fromEntries(parts.map((k, i) => [PARTS[k], read[i].slice(0, PARTS[k] === 'uv' ? 2 : 3)]));
       const covered = read[0][3] === 1;
       const modelView = new THREE.Matrix4().multiplyMatrices(camera.matrixWorldInverse, mesh.matrixWorld);
       const found = {
@@ -164,12 +192,12 @@ export function createPasses({ viewer, mesh }) {
         value: null,
         inputs: covered
           ? {
-              position: at.position,
-              normal: at.normal,
-              uv: at.uv,
-              ...(tangents ? { tangent: at.tangent, bitangent: at.bitangent } : {}),
+              position: values.position,
+              normal: values.normal,
+              uv: values.uv,
+              ...(tangents ? { tangent: values.tangent, bitangent: values.bitangent } : {}),
               object: Object.fromEntries(
-                Object.entries(at)
+                Object.entries(values)
                   .filter(([name]) => name.startsWith('object'))
                   .map(([name, v]) => [name[6].toLowerCase() + name.slice(7), v]),
               ),
