@@ -31,7 +31,9 @@ export function l1(a, b, width, height) {
 // reference, clamped per channel (exact for changes that do not overlap; no entry: the set's
 // render), then, with `table` (pixelMap's), mapped as an output mistake maps it (exact). With
 // `above`, it stops at the first row after which sum / `per` is past it (the candidate cannot rank).
+// The search ranks every open entry with it at every step: the two cases have a loop each.
 export function predictedDistance(setImages, entryImages, reference, student, names, table = null, { above = Infinity, per = 1 } = {}) {
+  const mapped = table && rounded(table);
   let sum = 0;
   for (const name of names) {
     const { width, height } = reference[name];
@@ -40,17 +42,32 @@ export function predictedDistance(setImages, entryImages, reference, student, na
     for (let y = 0; y < height; y += STRIDE) {
       for (let xx = 0; xx < width; xx += STRIDE) {
         const i = (y * width + xx) * 4;
-        const keep = table && r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2];
+        if (!mapped) {
+          for (let c = 0; c < 4; c++) sum += Math.abs(Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c])) - x[i + c]);
+          continue;
+        }
+        // The clear colour is where no shader ran: an output mistake leaves it as it is.
+        const keep = r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2];
         for (let c = 0; c < 4; c++) {
-          let v = Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c]));
-          if (table && c < 3 && !keep) v = Math.round(table[c][v]);
-          sum += Math.abs(v - x[i + c]);
+          const v = Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c]));
+          sum += Math.abs((c < 3 && !keep ? mapped[c][v] : v) - x[i + c]);
         }
       }
       if (sum / per > above) return sum;
     }
   }
   return sum;
+}
+
+// A pixel map's values rounded to the byte they stand for, once a map.
+const roundings = new WeakMap();
+function rounded(table) {
+  if (!roundings.has(table))
+    roundings.set(
+      table,
+      table.map((t) => t.map((v) => Math.round(v))),
+    );
+  return roundings.get(table);
 }
 
 // An entry's pixelMap, computed once for its images.
