@@ -9,7 +9,8 @@ import { diffImage } from '../lesson/metric.js';
 import { compareFor, limitsFor } from '../lesson/metric-across.js';
 import { lessonUrl, sceneParams } from '../lesson/url.js';
 import { sceneNote } from '../lesson/scene-note.js';
-import { checkedScene, decodeSignatures, lookalikes, lookalikeLines, memberText } from '../lesson/signature.js';
+import { checkedScene, decodeSignatures } from '../lesson/signature.js';
+import { lookalikes, lookalikeLines, memberText } from '../lesson/lookalike-search.js';
 import { imagePixels, pixelsUrl } from './check.js';
 import { selfCheckStrings } from './strings.js';
 

@@ -3,7 +3,8 @@
 // kit builder makes of the references' renders, as the hand-in page names them (lookalikes, under
 // the limits it judged the scenes by). An entry the catalogue cannot tell from another
 // (INDISTINCT's `same`) counts as named when either is.
-import { decodeSignatures, lookalikes, namedIds } from '../../lesson/signature.js';
+import { decodeSignatures } from '../../lesson/signature.js';
+import { lookalikes, namedIds } from '../../lesson/lookalike-search.js';
 import { INDISTINCT } from '../mistakes/catalogue.js';
 import { signatureFile } from '../kit/self-check.js';
 

@@ -3,7 +3,8 @@
 // (the grader's figures, or the comparison across renderers'), and nothing else.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { lookalikes, lookalikeLines, namedIds, cellDiffs, encodeCells, decodeCells, CELL } from '../../lesson/signature.js';
+import { cellDiffs, encodeCells, decodeCells, CELL } from '../../lesson/signature.js';
+import { lookalikes, lookalikeLines, namedIds } from '../../lesson/lookalike-search.js';
 import { ACROSS_RENDERERS } from '../../lesson/metric-across.js';
 import { judgeNaming } from '../../course/grade/calibration-naming.js';
 
