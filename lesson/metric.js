@@ -27,7 +27,8 @@ export const CLEAR_RGB = [0x70, 0x70, 0x80];
 // (the channel-wise max difference, RGB only), kept in `out` where larger than what is there.
 // The grader compares every render it draws, so this is its hottest loop: a neighbour is left as
 // soon as one channel differs by as much as the best so far (its max is at least as large), and the
-// search ends at an exact match.
+// search ends once the best is no larger than what `out` holds (the other direction's, on the
+// second pass; 0, an exact match, on the first): the best only falls, so it could change nothing.
 export function nearestDiffs(from, to, width, height, out) {
   for (let y = 0; y < height; y++) {
     const top = y > 0 ? y - 1 : 0;
@@ -38,10 +39,12 @@ export function nearestDiffs(from, to, width, height, out) {
       const r = from[i];
       const g = from[i + 1];
       const b = from[i + 2];
+      const floor = out[p];
       let best = Math.max(Math.abs(r - to[i]), Math.abs(g - to[i + 1]), Math.abs(b - to[i + 2]));
+      if (best <= floor) continue;
       const left = x > 0 ? x - 1 : 0;
       const right = x < width - 1 ? x + 1 : width - 1;
-      for (let yy = top; yy <= bottom && best > 0; yy++) {
+      for (let yy = top; yy <= bottom && best > floor; yy++) {
         for (let xx = left; xx <= right; xx++) {
           const j = (yy * width + xx) * 4;
           const dr = Math.abs(r - to[j]);
@@ -51,10 +54,10 @@ export function nearestDiffs(from, to, width, height, out) {
           const db = Math.abs(b - to[j + 2]);
           if (db >= best) continue;
           best = Math.max(dr, dg, db);
-          if (best === 0) break;
+          if (best <= floor) break;
         }
       }
-      if (best > out[p]) out[p] = best;
+      if (best > floor) out[p] = best;
     }
   }
 }

@@ -4,6 +4,9 @@
 // student's renders) must meet to explain a page, or a part of it.
 import { compareImages, CLEAR_RGB } from '../../lesson/metric.js';
 import { pixelMap } from './pixel-map.js';
+import { STRIDE } from './prediction.js';
+
+export { predictedDistance } from './prediction.js';
 
 /** Every failing scene: the residual at most RESIDUAL_OFF of the pixels off... */
 export const RESIDUAL_OFF = 0.01;
@@ -13,8 +16,7 @@ export const RESIDUAL_SHARE = 0.25;
 export const PASSING_FACTOR = 3;
 /** A part: the residual at most PART_SHARE of the difference, summed over the failing scenes and on each. */
 export const PART_SHARE = 0.5;
-// Pixels the ranking reads: every STRIDE-th row and column (the decisions read every pixel).
-const STRIDE = 2;
+// The ranking reads every STRIDE-th row and column (prediction.js); the decisions read every pixel.
 
 /** Sum of |a - b| over the sampled channels: alpha too (a page writing alpha 0 reads back black). */
 export function l1(a, b, width, height) {
@@ -25,49 +27,6 @@ export function l1(a, b, width, height) {
       sum += Math.abs(a[i] - b[i]) + Math.abs(a[i + 1] - b[i + 1]) + Math.abs(a[i + 2] - b[i + 2]) + Math.abs(a[i + 3] - b[i + 3]);
     }
   return sum;
-}
-
-// The sampled distance from the student's renders of `set` (images) plus `entry`'s change to the
-// reference, clamped per channel (exact for changes that do not overlap; no entry: the set's
-// render), then, with `table` (pixelMap's), mapped as an output mistake maps it (exact). With
-// `above`, it stops at the first row after which sum / `per` is past it (the candidate cannot rank).
-// The search ranks every open entry with it at every step: the two cases have a loop each.
-export function predictedDistance(setImages, entryImages, reference, student, names, table = null, { above = Infinity, per = 1 } = {}) {
-  const mapped = table && rounded(table);
-  let sum = 0;
-  for (const name of names) {
-    const { width, height } = reference[name];
-    const [s, r, x] = [setImages[name].data, reference[name].data, student[name].data];
-    const e = entryImages ? entryImages[name].data : r;
-    for (let y = 0; y < height; y += STRIDE) {
-      for (let xx = 0; xx < width; xx += STRIDE) {
-        const i = (y * width + xx) * 4;
-        if (!mapped) {
-          for (let c = 0; c < 4; c++) sum += Math.abs(Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c])) - x[i + c]);
-          continue;
-        }
-        // The clear colour is where no shader ran: an output mistake leaves it as it is.
-        const keep = r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2];
-        for (let c = 0; c < 4; c++) {
-          const v = Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c]));
-          sum += Math.abs((c < 3 && !keep ? mapped[c][v] : v) - x[i + c]);
-        }
-      }
-      if (sum / per > above) return sum;
-    }
-  }
-  return sum;
-}
-
-// A pixel map's values rounded to the byte they stand for, once a map.
-const roundings = new WeakMap();
-function rounded(table) {
-  if (!roundings.has(table))
-    roundings.set(
-      table,
-      table.map((t) => t.map((v) => Math.round(v))),
-    );
-  return roundings.get(table);
 }
 
 // An entry's pixelMap, computed once for its images.

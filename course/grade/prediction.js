@@ -1,0 +1,97 @@
+// The diagnosis's prediction of a set's render from its members' changes (the grader's README,
+// "Diagnosis"): the sampled distance from the student's renders of the set's render plus one
+// entry's change to the reference, and of an output mistake's pixel map applied to it. The search
+// ranks every open entry, and every pair with an output mistake, with it at every step, so it is
+// summed only where it can differ from a distance known already: an entry's render differs from
+// the reference on part of the surface only (never on the clear colour around it), and elsewhere
+// the term is the set's own distance, read once a step. The same integers in another order: the
+// sum is exactly the pixel-by-pixel one.
+import { CLEAR_RGB } from '../../lesson/metric.js';
+
+// Pixels the ranking reads: every STRIDE-th row and column (likeness.js's l1 reads the same).
+export const STRIDE = 2;
+
+const isClear = (r, i) => r[i] === CLEAR_RGB[0] && r[i + 1] === CLEAR_RGB[1] && r[i + 2] === CLEAR_RGB[2];
+
+// A cache keyed by two or three objects (images' pixel arrays, a pixel map), held weakly.
+function memo2() {
+  const outer = new WeakMap();
+  return (a, b, make) => {
+    let inner = outer.get(a);
+    if (!inner) outer.set(a, (inner = new WeakMap()));
+    if (!inner.has(b)) inner.set(b, make());
+    return inner.get(b);
+  };
+}
+const NO_MAP = {};
+const changes = memo2();
+const baseBy = new WeakMap(); // map (or NO_MAP) -> memo2 over (set's pixels, student's pixels)
+
+// The sampled pixels (offsets of their red byte) where `e` differs from the reference `r`.
+function changedPixels(e, r, width, height) {
+  return changes(e, r, () => {
+    const at = [];
+    for (let y = 0; y < height; y += STRIDE)
+      for (let x = 0; x < width; x += STRIDE) {
+        const i = (y * width + x) * 4;
+        if (e[i] !== r[i] || e[i + 1] !== r[i + 1] || e[i + 2] !== r[i + 2] || e[i + 3] !== r[i + 3]) at.push(i);
+      }
+    return Int32Array.from(at);
+  });
+}
+
+// One pixel's term: the set's value plus the entry's change, clamped, mapped (but the clear colour).
+function term(s, e, r, x, i, mapped) {
+  const keep = !mapped || isClear(r, i);
+  let t = 0;
+  for (let c = 0; c < 4; c++) {
+    const v = Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c]));
+    t += Math.abs((c < 3 && !keep ? mapped[c][v] : v) - x[i + c]);
+  }
+  return t;
+}
+
+// The sampled distance of the set's render, mapped by `mapped` (or not), from the student's.
+function baseDistance(s, r, x, width, height, mapped) {
+  const key = mapped ?? NO_MAP;
+  if (!baseBy.has(key)) baseBy.set(key, memo2());
+  return baseBy.get(key)(s, x, () => {
+    let sum = 0;
+    for (let y = 0; y < height; y += STRIDE)
+      for (let xx = 0; xx < width; xx += STRIDE) sum += term(s, r, r, x, (y * width + xx) * 4, mapped);
+    return sum;
+  });
+}
+
+// A pixel map's values rounded to the byte they stand for, once a map.
+const roundings = new WeakMap();
+function rounded(table) {
+  if (!roundings.has(table))
+    roundings.set(
+      table,
+      table.map((t) => t.map((v) => Math.round(v))),
+    );
+  return roundings.get(table);
+}
+
+/**
+ * The sampled distance from the student's renders of `setImages` plus `entryImages`' change to
+ * the reference, clamped per channel (exact for changes that do not overlap; no entry: the set's
+ * render), then, with `table` (pixelMap's), mapped as an output mistake maps it (exact). With
+ * `above`, it stops after the first scene past which sum / `per` is past it (the candidate cannot rank).
+ */
+export function predictedDistance(setImages, entryImages, reference, student, names, table = null, { above = Infinity, per = 1 } = {}) {
+  const mapped = table && rounded(table);
+  let sum = 0;
+  for (const name of names) {
+    const { width, height } = reference[name];
+    const [s, r, x] = [setImages[name].data, reference[name].data, student[name].data];
+    sum += baseDistance(s, r, x, width, height, mapped);
+    if (entryImages) {
+      const e = entryImages[name].data;
+      for (const i of changedPixels(e, r, width, height)) sum += term(s, e, r, x, i, mapped) - term(s, r, r, x, i, mapped);
+    }
+    if (sum / per > above) return sum;
+  }
+  return sum;
+}
