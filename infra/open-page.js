@@ -40,19 +40,6 @@ export function labContext(browser) {
   return sharedContexts.get(browser);
 }
 
-// puppeteer sends a function's whole text with every evaluate, and captureLab is some 4 kB that
-// the grader sends a few thousand times a class: it goes to each document once, kept on its
-// global, and a one-line function runs it after (null: a new document, where it is not yet).
-const CAPTURE = '__shaderLabCapture';
-const INSTALL = `globalThis.${CAPTURE} = ${captureLab.toString()};`;
-const runInstalled = (request, name) => (typeof globalThis[name] === 'function' ? globalThis[name](request) : null);
-async function runCapture(page, request) {
-  const result = await page.evaluate(runInstalled, request, CAPTURE);
-  if (result !== null) return result;
-  await page.evaluate(INSTALL);
-  return page.evaluate(runInstalled, request, CAPTURE);
-}
-
 /**
  * openLabPage(browser, url, { timeout, consoleErrors, context }) opens `url` in a new
  * page of `context` (default: labContext(browser)) and resolves once window.lab.ready has
@@ -72,7 +59,7 @@ export async function openLabPage(browser, url, { timeout = READY_TIMEOUT_MS, co
     const collected = collectPageErrors(page, { consoleErrors });
     let seen = 0;
     const capture = async (request = {}, ms = timeout) => {
-      const result = await withTimeout(runCapture(page, request), ms, `open-page: ${url}: ${describe(request)}`);
+      const result = await withTimeout(page.evaluate(captureLab, request), ms, `open-page: ${url}: ${describe(request)}`);
       const pageErrors = collected.slice(seen);
       seen = collected.length;
       return { ...result, pageErrors };
