@@ -8,7 +8,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { zipSync } from 'fflate';
 import { HANDIN_PATTERN } from '../../lesson/naming.js';
-import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
+import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from '../grade/archive.js';
+import { isFinderMetadata } from '../grade/zip-entry.js';
 import { parseSubmissionSegment, inSubmissionFolder, cleanFilename } from './names.js';
 import { damagedDownload } from './damaged.js';
 

@@ -11,7 +11,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { LESSONS, SHADER_IDS } from '../../lesson/pages.js';
 import { findShaderTags } from '../../lesson/shader-tags.js';
-import { listZip, readEntry, looksLikeZip, isFinderMetadata, ArchiveError, LIMITS } from '../grade/archive.js';
+import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from '../grade/archive.js';
+import { isFinderMetadata } from '../grade/zip-entry.js';
 import { BULK_LIMITS } from '../moodle/bulk.js';
 
 export const MANIFEST = 'outside.json';

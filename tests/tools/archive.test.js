@@ -9,18 +9,8 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync, strToU8 } from 'fflate';
-import {
-  listZip,
-  readEntry,
-  unsafeName,
-  looksLikeZip,
-  crc32,
-  entryKind,
-  entryName,
-  isFinderMetadata,
-  ArchiveError,
-  LIMITS,
-} from '../../course/grade/archive.js';
+import { listZip, readEntry, looksLikeZip, crc32, ArchiveError, LIMITS } from '../../course/grade/archive.js';
+import { unsafeName, entryKind, entryName, isFinderMetadata } from '../../course/grade/zip-entry.js';
 import { openHandin, listHandins, studentSources } from '../../course/grade/handins.js';
 import { lineMap } from '../../course/grade/render-jobs.js';
 import { readKitPages } from '../../course/kit/pages.js';
