@@ -1,8 +1,8 @@
-// From the files given to the grader to hand-ins ready to render: which files, what each zip
-// holds, which entry is which lesson page, and the composed pages (the pristine kit page with
-// ONLY the text of the student's shader tags), so no student JavaScript ever runs. Each file is
-// listed, read and opened here once per grading; what the rest of a grading needs of it (the
-// composed pages, the student's shaders at their lines) is kept on the hand-in.
+// From the hand-in files given to the grader to hand-ins ready to render: what each zip holds,
+// which entry is which lesson page, and the composed pages (the pristine kit page with ONLY the
+// text of the student's shader tags), so no student JavaScript ever runs. Each file is listed,
+// read and opened here once per grading; what the rest of a grading needs of it (the composed
+// pages, the student's shaders at their lines) is kept on the hand-in.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -13,29 +13,7 @@ import { outsideChanges, describeChanges } from '../../lesson/line-diff.js';
 import { parseReadme } from '../../lesson/readme.js';
 import { readKitPages } from '../kit/pages.js';
 import { listZip, readEntry, looksLikeZip, ArchiveError, LIMITS } from './archive.js';
-
-const MAX_DEPTH = 3; // Moodle's download nests each submission in a folder of its own
-
-/** The hand-in files named by `inputs` (files, or folders searched MAX_DEPTH deep), sorted. */
-export function listHandins(inputs) {
-  const found = [];
-  const walk = (dir, depth) => {
-    for (const entry of fs.readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name))) {
-      if (entry.name.startsWith('.')) continue;
-      const full = path.join(dir, entry.name);
-      if (entry.isFile()) found.push(full);
-      else if (entry.isDirectory() && depth < MAX_DEPTH) walk(full, depth + 1);
-    }
-  };
-  for (const input of inputs) {
-    const stat = fs.lstatSync(input, { throwIfNoEntry: false });
-    if (!stat) throw new Error(`handins: ${input} does not exist; pass hand-in zips or folders of them`);
-    if (stat.isDirectory()) walk(input, 1);
-    else if (stat.isFile()) found.push(input);
-    else throw new Error(`handins: ${input} is neither a file nor a folder`);
-  }
-  return [...new Set(found.map((f) => path.resolve(f)))];
-}
+import { listHandins } from './handin-files.js';
 
 const basename = (name) => name.split(/[\\/]/).pop();
 
