@@ -1,14 +1,9 @@
 // The hand-ins of a grading run, top to bottom, each on the next free render worker: what an
 // earlier run of the same grading finished is reused (reuseFinished); every other hand-in is
 // graded page by page: its shaders drawn on every scene (drawHandin), each picture compared with
-// the solution's (compareImages), the page scored, a failing page's mistakes named (the session's
-// diagnosis); the control last, which must pass every scene; then the rows of grades.csv
-// (writeGrades).
-//
-// Scores (README "Grading metric"): a scene is worth its points when its render passes the image
-// comparison, nothing otherwise; a page scores the share of its points passed (so partial credit
-// is proportional to the scenes a solution gets right), and the total is the mean of the lesson
-// pages, each page weighing the same.
+// the solution's (compareImages), the page scored (pageScore), a failing page's mistakes named
+// (the session's diagnosis); the control last, which must pass every scene; then the rows of
+// grades.csv (writeGrades).
 import fs from 'node:fs';
 import path from 'node:path';
 import { lessonKey } from '../../lesson/pages.js';
@@ -21,21 +16,7 @@ import { checkControl } from './session.js';
 import { DiagnosisTrouble } from './diagnosis.js';
 import { reuseFinished } from './resume.js';
 import { writeGrades } from './rows.js';
-
-const round1 = (x) => Math.round(x * 10) / 10;
-
-/** 0-100 for one page: [{ points, pass }]. A page with no scenes scores 0. */
-export function pageScore(scenes) {
-  const total = scenes.reduce((sum, s) => sum + s.points, 0);
-  if (total === 0) return 0;
-  return round1((100 * scenes.reduce((sum, s) => sum + (s.pass ? s.points : 0), 0)) / total);
-}
-
-/** 0-100 over the lesson pages that have scenes: { phong: 80, ... }. */
-export function totalScore(pageScores) {
-  const values = Object.values(pageScores);
-  return values.length ? round1(values.reduce((a, b) => a + b, 0) / values.length) : 0;
-}
+import { pageScore, totalScore } from './scores.js';
 
 const addNew = (list, items) => {
   for (const item of items) if (!list.includes(item)) list.push(item);
