@@ -10,7 +10,9 @@ import { decodePng } from '../../infra/png.js';
 import { limitsFor } from '../../lesson/metric-across.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
 import { mistake } from '../mistakes/catalogue.js';
-import { candidates, judgeDrawn, MADE_BY, SETUPS } from './calibration.js';
+import { MADE_BY, SETUPS } from './calibration.js';
+import { candidates } from './calibration-candidates.js';
+import { judgeDrawn } from './calibration-judge.js';
 import { pageSignatures } from './calibration-naming.js';
 
 /**

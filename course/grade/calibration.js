@@ -4,7 +4,9 @@
 // kit builder draws them). A limit that works lies above the
 // largest off-share of a correct page and below the smallest off-share of a wrong variant in the
 // scenes meant to catch it; the table says both, per engine, and the margin of the limit.
-// npm run calibrate; the figures go in the grader's README, "Calibration across renderers".
+// What is drawn (candidates) and how a render is judged (judgeDrawn) are the replay's too; this
+// module is the drawing, in the browsers. npm run calibrate; the figures go in the grader's
+// README, "Calibration across renderers".
 import fs from 'node:fs';
 import path from 'node:path';
 import { REPO_ROOT, startLab } from '../../infra/browser.js';
@@ -13,47 +15,12 @@ import { ENGINES } from '../../infra/engines.js';
 import { compiles } from '../../lesson/capture.js';
 import { parseSize } from '../../lesson/url.js';
 import { decodePng } from '../../infra/png.js';
-import { MAX_OFF_SHARE, MAX_MEAN_DIFF } from '../../lesson/metric.js';
-import { compareFor, limitsFor } from '../../lesson/metric-across.js';
-import { checkedScene } from '../../lesson/signature.js';
+import { limitsFor } from '../../lesson/metric-across.js';
 import { shaderSources } from '../../lesson/shader-tags.js';
 import { loadScenes, DEFAULT_SCENES } from './scenes.js';
-import { CORRECT_REWRITES } from '../mistakes/rewrites.js';
-import { applyEdits } from '../mistakes/edits.js';
-import { DRAWN, MISTAKES, withMistakes } from '../mistakes/catalogue.js';
-import { pageSignatures, nameCandidate } from './calibration-naming.js';
-
-/**
- * The candidates of one lesson page: the solution, then its variants, each with its HTML. With
- * `naming` 'all', every entry a diagnosis draws (not only those with scenes meant to catch them) and the
- * sets of entries `combos` ([[entry, ...]]) made together, each with its `truth` (the entries made).
- */
-export function candidates(page, root = REPO_ROOT, { naming = false, combos = [] } = {}) {
-  const solution = fs.readFileSync(path.join(root, page), 'utf8');
-  return [
-    { name: 'solution', correct: true, fails: [], html: solution },
-    ...CORRECT_REWRITES.filter((v) => v.page === page).map((v) => ({
-      name: v.name,
-      correct: true,
-      fails: [],
-      html: applyEdits(solution, v.edits, `${page}, ${v.name}`),
-    })),
-    // A mistake's `catches` are the scenes meant to catch it in every engine; those with none are
-    // subtle ones only the grader's own renderer is asked to show (the catalogue's tests).
-    ...(naming === 'all' ? DRAWN : MISTAKES.filter((m) => m.catches.length))
-      .filter((m) => m.page === page)
-      .map((m) => ({ name: m.id, correct: false, fails: m.catches, truth: [m], html: withMistakes(solution, [m]) })),
-    ...combos
-      .filter((set) => set[0].page === page)
-      .map((set) => ({
-        name: set.map((m) => m.id).join('+'),
-        correct: false,
-        fails: [],
-        truth: set,
-        html: withMistakes(solution, set),
-      })),
-  ];
-}
+import { candidates } from './calibration-candidates.js';
+import { judgeDrawn } from './calibration-judge.js';
+import { pageSignatures } from './calibration-naming.js';
 
 /** Draws every candidate on every scene of `page` in an open page; resolves to { renderer, drawn: [{ candidate, scene, image }] }. */
 async function drawAll(opened, page, scenes, root, options) {
@@ -98,41 +65,6 @@ export function setupsFor(names) {
   const unknown = names.filter((n) => !SETUPS.some((s) => s.name === n || s.engine === n));
   if (unknown.length) throw new Error(`calibration: unknown setup "${unknown[0]}" (known: ${SETUPS.map((s) => s.name).join(', ')})`);
   return found;
-}
-
-/**
- * The rows of one setup's drawings of one lesson (`drawn`: [{ candidate, scene, image }]) against
- * the `references` (by "key/scene") under `limits` (limitsFor), and, with the page's kit
- * `signatures`, what the self-check names each wrong candidate: { rows, named } (calibrate's).
- */
-export function judgeDrawn({ setup, key, drawn, references, limits, signatures = null }) {
-  const judged = { maxOffShare: MAX_OFF_SHARE, maxMeanDiff: MAX_MEAN_DIFF, ...limits };
-  const rows = [];
-  const checked = new Map(); // candidate -> [{ name, pass, cells }], what the self-check names from
-  for (const { candidate, scene, image } of drawn) {
-    const reference = references[`${key}/${scene.name}`];
-    const c = compareFor(reference, image, limits);
-    rows.push({
-      engine: setup,
-      page: key,
-      scene: scene.name,
-      candidate: candidate.name,
-      correct: candidate.correct,
-      meant: candidate.fails.includes(scene.name),
-      offShare: c.offShare,
-      meanDiff: c.meanDiff,
-      limits: judged,
-      pass: c.pass,
-    });
-    if (signatures && !candidate.correct) {
-      if (!checked.has(candidate)) checked.set(candidate, []);
-      checked.get(candidate).push(checkedScene(scene.name, c.pass, reference, image));
-    }
-  }
-  const named = [...checked].map(([candidate, results]) =>
-    nameCandidate({ engine: setup, page: key, candidate, results, signatures, limits }),
-  );
-  return { rows, named };
 }
 
 /**
