@@ -8,12 +8,14 @@
 // so the lesson's picture is the same bytes as without the inspector.
 
 import * as THREE from 'three';
-import { MARK, MODES } from './glsl.js';
 import { analyse, instrument } from './instrument.js';
 import { describeVariables } from './variables.js';
-import { captureOf, showOf, scaleOf, valueOf, vectorOf } from './choice.js';
+import { captureOf, scaleOf } from './choice.js';
 import { createPasses } from './passes.js';
 import { errorData } from './errors.js';
+import { routeCopyErrors } from './copy-errors.js';
+import { chosenOf, probeAnswer } from './answers.js';
+import { inspectUniforms, setColouring } from './uniforms.js';
 
 let parserLoad = null;
 /** The parser, imported on first use (it is most of a megabyte: not on every page load). */
@@ -26,15 +28,7 @@ export const loadParser = () => (parserLoad ??= import('@shaderfrog/glsl-parser'
 export function createInspector({ viewer, scene, shaders, state, onChange = () => {} }) {
   const { renderer } = viewer;
   const passes = createPasses({ viewer, mesh: scene.mesh });
-  const own = {
-    labInspectMode: { value: MODES.colour },
-    labInspectShow: { value: 0 },
-    labInspectPick: { value: 0 },
-    labInspectSize: { value: 1 },
-    labInspectRange: { value: 1 },
-    labInspectColumn: { value: 0 },
-    labInspectVector: { value: new THREE.Vector4(0, 0, 1, 0) },
-  };
+  const own = inspectUniforms();
   const material = new THREE.ShaderMaterial({ side: THREE.FrontSide });
   let parser = null;
   let built = null; // { variable, point } of the copy the material holds
@@ -47,18 +41,11 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
   let colourWhy = null;
   let survey = null;
 
-  // Route compile errors: a program holding the capture is the inspector's, any other the lesson's.
-  const lessonHandler = renderer.debug.onShaderError;
-  renderer.debug.onShaderError = (gl, program, vertexShader, fragmentShader) => {
-    if (!gl.getShaderSource(fragmentShader)?.includes(MARK)) return lessonHandler?.(gl, program, vertexShader, fragmentShader);
-    const logs = [vertexShader, fragmentShader]
-      .filter((s) => !gl.getShaderParameter(s, gl.COMPILE_STATUS))
-      .map((s) => gl.getShaderInfoLog(s));
-    const log = (logs.join('\n') || gl.getProgramInfoLog(program)).trim();
+  // A program holding the capture is the inspector's: its errors are shown here, not the lesson's.
+  routeCopyErrors(renderer, (log) => {
     error = `inspector: the copy of your shader with the capture did not compile: ${log}`;
     errorWhy = { code: 'copyFailed', vars: { log } };
-    return undefined;
-  };
+  });
   scene.setOverride(() => (active ? material : null));
 
   /** The variables of the shaders on the page now, the fragment shader's first (parsed once per text). */
@@ -122,16 +109,6 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     return built !== null;
   }
 
-  /** Sets the colouring uniforms from the state; an impossible component is an error shown. */
-  function colouring() {
-    const { show, pick } = showOf(built.variable, state.inspectAs);
-    own.labInspectShow.value = show;
-    own.labInspectPick.value = pick;
-    own.labInspectSize.value = built.variable.size;
-    own.labInspectColumn.value = state.inspectColumn;
-    own.labInspectVector.value.fromArray(vectorOf(state.inspectVector));
-  }
-
   // Each frame while a variable is shown: follow new sources (Reload, lab.setShaders, a new
   // number of lights), survey the view, and set the scale from it before the frame is drawn.
   viewer.onBeforeRender(() => {
@@ -141,7 +118,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     if (stale) rebuild();
     if (!built || error) return setActive(false);
     try {
-      colouring();
+      setColouring(own, built.variable, state);
       colourError = null;
     } catch (e) {
       colourError = e.message;
@@ -194,19 +171,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     /** What is shown: { variables, chosen, error, scale, survey } (lab.inspect()'s answer). */
     async report() {
       const list = await this.variables();
-      const chosen =
-        active && built
-          ? {
-              id: built.variable.id,
-              type: built.variable.type,
-              point: describeVariables([built.variable])[0].points[built.variable.points.indexOf(built.point)],
-              stage: built.variable.stage,
-              iteration: state.inspectIteration,
-              as: state.inspectAs,
-              ...(built.variable.columns ? { column: state.inspectColumn, vector: vectorOf(state.inspectVector) } : {}),
-              range: state.inspectRange,
-            }
-          : null;
+      const chosen = active && built ? chosenOf(built, state) : null;
       return {
         variables: list,
         chosen,
@@ -222,18 +187,7 @@ export function createInspector({ viewer, scene, shaders, state, onChange = () =
     probe(x, y) {
       const variable = active ? built.variable : null;
       const found = passes.probe(active ? material : null, x, y, variable?.columns ?? 0);
-      const reached = variable && found.reached;
-      return {
-        x,
-        y,
-        covered: found.covered,
-        reached: found.reached,
-        variable: variable?.id ?? null,
-        type: variable?.type ?? null,
-        value: reached ? (variable.columns ? found.columns.map((c) => c.slice(0, variable.size)) : valueOf(variable, found.value)) : null,
-        ...(variable?.columns ? { shown: reached ? valueOf(variable, found.value) : null } : {}),
-        inputs: found.inputs,
-      };
+      return probeAnswer(variable, found, x, y);
     },
     get active() {
       return active;

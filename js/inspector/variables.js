@@ -8,65 +8,11 @@
 // the instrumenter inserts the capture after one of these statements.
 // Pure: no DOM, so Node tests run it on the lessons' shaders.
 
-// Types the inspector can show: base type and number of components (of a column, for a matrix).
-// A matrix is shown one column at a time or applied to a vector (matrixFunction()); samplers
-// and structs have no colour of their own and are left out of the list.
-const TYPES = {
-  float: ['float', 1],
-  vec2: ['float', 2],
-  vec3: ['float', 3],
-  vec4: ['float', 4],
-  int: ['int', 1],
-  ivec2: ['int', 2],
-  ivec3: ['int', 3],
-  ivec4: ['int', 4],
-  bool: ['bool', 1],
-  bvec2: ['bool', 2],
-  bvec3: ['bool', 3],
-  bvec4: ['bool', 4],
-};
-// matCxR has C columns of R rows (GLSL ES 3.00 section 4.1.6); matN is matNxN.
-const MATRICES = {};
-for (const c of [2, 3, 4]) {
-  for (const r of [2, 3, 4]) MATRICES[`mat${c}x${r}`] = { columns: c, rows: r };
-  MATRICES[`mat${c}`] = { columns: c, rows: c };
-}
-for (const [type, { rows }] of Object.entries(MATRICES)) TYPES[type] = ['float', rows];
+import { TYPES, MATRICES } from './types.js';
+import { typeName, qualifiersOf, textOf, assigned } from './syntax.js';
 
 /** The prefix of a vertex shader variable's id: a colon is in no GLSL name, so no id clashes. */
 export const VERTEX_PREFIX = 'vertex:';
-
-const typeName = (specified) => specified?.specifier?.specifier?.token ?? specified?.specifier?.token ?? null;
-const qualifiersOf = (specified) => (specified?.qualifiers ?? []).map((q) => q.token ?? q.qualifier?.token).filter(Boolean);
-// A node's range ends after the whitespace and comments that follow it (the parser keeps them
-// with the last token): those are not the statement's text.
-const textOf = (source, node) =>
-  source
-    .slice(node.location.start.offset, node.location.end.offset)
-    .replace(/\/\*[\s\S]*?\*\//g, ' ')
-    .replace(/\/\/[^\n]*/g, ' ')
-    .trim()
-    .replace(/\s+/g, ' ');
-
-/** The variable an assignment or ++/-- writes: the identifier under swizzles and indices. */
-function target(expression) {
-  let node = expression;
-  while (node && node.type !== 'identifier') {
-    if (node.type === 'field_selection' || node.type === 'postfix' || node.type === 'unary' || node.type === 'group')
-      node = node.expression ?? node.left;
-    else return null;
-  }
-  return node?.identifier ?? null;
-}
-
-/** The name an expression statement sets, if it is an assignment or an increment. */
-function assigned(expression) {
-  if (!expression) return null;
-  if (expression.type === 'assignment') return target(expression.left);
-  if (expression.type === 'postfix' && /^(\+\+|--)$/.test(expression.postfix?.literal ?? '')) return target(expression.expression);
-  if (expression.type === 'unary' && /^(\+\+|--)$/.test(expression.operator?.literal ?? '')) return target(expression.expression);
-  return null;
-}
 
 /**
  * The variables of `ast` (parsed from `source`, a `stage` shader), in the order they are
