@@ -4,7 +4,8 @@ import assert from 'node:assert/strict';
 import { BufferAttribute, BufferGeometry, SphereGeometry, TorusGeometry } from 'three';
 import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
 import { checkObj } from '../../js/obj-check.js';
-import { fitToUnitSphere, meshFromObj, sphericalUVs } from '../../js/mesh.js';
+import { fitToUnitSphere, meshFromObj } from '../../js/mesh.js';
+import { sphericalUVs } from '../../js/spherical-uvs.js';
 import { largeObj } from '../../research/bench/obj-check.js';
 import { BARE_CUBE, FACETED_CUBE, QUAD_BARE, QUAD_SHARED, dataMeshes, geometryToObj } from '../fixtures/obj-fixtures.js';
 
