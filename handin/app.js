@@ -4,25 +4,19 @@
 import { LESSONS, lessonKey } from '../lesson/pages.js';
 import { buildHandin, nonShaderChanges } from './bundle.js';
 import { readmeProblems, formatReadme } from '../lesson/readme.js';
-import { describeChanges } from '../lesson/line-diff.js';
 import { BLOCK, LESSON_BLOCKS } from '../lesson/metric-across.js';
 import { openFrame } from './check.js';
 import { selfCheck } from './self-check.js';
 import { selfCheckStrings, studentLanguage, percent } from './strings.js';
 import { translator } from '../js/i18n.js';
-import { compiles, describeShaderError } from '../lesson/capture.js';
 import { lessonUrl, parseSize } from '../lesson/url.js';
-import { withHint } from '../js/glsl-habits.js';
+import { el } from './elements.js';
+import { pageResult, ran } from './page-result.js';
 
 const KIT_ROOT = new URL('../', import.meta.url);
 const HERE = new URL('./', import.meta.url);
 const DEFAULT_SIZE = '256x256';
 
-const el = (tag, props = {}, ...children) => {
-  const node = Object.assign(document.createElement(tag), props);
-  node.append(...children.filter((c) => c !== null && c !== undefined));
-  return node;
-};
 const both = ({ es, en }) => el('li', {}, el('span', { lang: 'es', textContent: es }), ' · ', el('span', { lang: 'en', textContent: en }));
 
 async function loadJson(url) {
@@ -42,9 +36,6 @@ async function fetchPages() {
 // The page as the grader opens it, in the student's language (its warnings are shown as it words
 // them); each scene is then drawn on it through lab.reset (openFrame's frame).
 const pageUrl = (page, size, lang) => lessonUrl(KIT_ROOT.href, page, { size, ui: '0', lang });
-
-// Whether a page started and its shaders compiled: lab.shaderErrors, as data.
-const ran = (compiled) => !compiled.failure && compiles(compiled);
 
 export function startHandin(doc = document) {
   const $ = (sel) => doc.querySelector(sel);
@@ -76,29 +67,6 @@ export function startHandin(doc = document) {
     return frame;
   }
 
-  function showPage(page, compiled, changes) {
-    const box = el('section', { className: 'page', id: `page-${lessonKey(page)}` }, el('h3', { textContent: page }));
-    if (compiled.failure) box.append(el('p', { className: 'bad', textContent: `✗ ${compiled.failure}` }));
-    else if (!ran(compiled)) {
-      box.append(el('p', { className: 'bad', textContent: t.notCompiled }));
-      // As the lesson page shows them: its heading, the line in the HTML file, the lines around, and
-      // the hint of a GLSL ES 1.00 habit that explains the error.
-      for (const e of compiled.shaderErrors) {
-        const stage = e.stage === 'link' ? 'vertex/fragment' : e.stage;
-        box.append(
-          el('p', { className: 'bad', textContent: pageWords('shaderError', { stage, file: page }) }),
-          el('pre', {
-            className: 'error',
-            textContent: withHint(describeShaderError(e, compiled.text, { lineWord: t.lineWord }), e, lang),
-          }),
-        );
-      }
-    } else box.append(el('p', { className: 'good', textContent: t.compiles }));
-    for (const w of compiled.warnings ?? []) box.append(el('pre', { className: 'lint', textContent: w }));
-    if (changes?.length) box.append(el('p', { className: 'warn', textContent: t.changes(describeChanges(changes)) }));
-    return box;
-  }
-
   // The renderer the scenes were compared on, said once above the pages.
   function showRenderer(renderer, limits) {
     if (!renderer) return;
@@ -127,7 +95,7 @@ export function startHandin(doc = document) {
       const frame = await compile(page, pages[page]);
       try {
         const compiled = state.compiled[page];
-        const box = showPage(page, compiled, changes[page]);
+        const box = pageResult(page, compiled, changes[page], { t, pageWords, lang });
         results.append(box);
         if (!ran(compiled)) say(page, compiled.failure ? `✗ ${compiled.failure}` : t.failsCompile, false);
         else if (full) {

@@ -13,12 +13,7 @@ import { checkedScene, decodeSignatures } from '../lesson/signature.js';
 import { lookalikes, lookalikeLines, memberText } from '../lesson/lookalike-search.js';
 import { imagePixels, pixelsUrl } from './check.js';
 import { selfCheckStrings } from './strings.js';
-
-const el = (tag, props = {}, ...children) => {
-  const node = Object.assign(document.createElement(tag), props);
-  node.append(...children.filter((c) => c !== null && c !== undefined));
-  return node;
-};
+import { el } from './elements.js';
 
 /**
  * Draws and compares every scene of `page` on `frame` (openFrame's), appends the scenes
