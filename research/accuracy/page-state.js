@@ -78,7 +78,7 @@ const TEXTURE_UNIFORMS = { diffuseTexture: 'diffuse', normalMap: 'normalMap', en
  */
 export async function readPageTextures(page) {
   const raw = await page.evaluate(async (names) => {
-    const module = await import('/research/page/geometry-pass.js');
+    const module = await import('/research/page/texture-texels.js');
     const out = {};
     for (const name of names) if (window.lab.uniforms[name]?.value) out[name] = module.textureTexels(window.lab, name);
     return out;

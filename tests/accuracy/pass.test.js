@@ -239,7 +239,7 @@ test("textureTexels: the GPU holds pngjs's decode of a PNG exactly, a JPEG withi
   try {
     const read = (uniform, level) =>
       opened.page.evaluate(
-        async ([u, l]) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, u, { level: l }),
+        async ([u, l]) => (await import('/research/page/texture-texels.js')).textureTexels(window.lab, u, { level: l }),
         [uniform, level],
       );
     const normalMap = bytes(await read('normalMap', 0));
@@ -274,7 +274,7 @@ test("textureTexels: the cube map's mip levels are the reference's too, face by 
   try {
     const read = (level) =>
       opened.page.evaluate(
-        async (l) => (await import('/research/page/geometry-pass.js')).textureTexels(window.lab, 'environmentMap', { level: l }),
+        async (l) => (await import('/research/page/texture-texels.js')).textureTexels(window.lab, 'environmentMap', { level: l }),
         level,
       );
     const level0 = (await read(0)).faces.map(bytes);
