@@ -7,24 +7,13 @@
 
 import * as parser from '@shaderfrog/glsl-parser';
 import { parseGlsl } from '../../js/glsl-parse.js';
+import { typeText, qualifierText, directive, header } from './glsl-spelling.js';
 
 const FLOAT_TYPES = new Set(['float', 'vec2', 'vec3', 'vec4', 'mat2', 'mat3', 'mat4']);
 const ROUNDED_OPS = new Set(['+', '-', '*', '/']);
 const READ_ROUNDED = new Set(['uniform', 'varying', 'in']);
 
 const isFloatLiteral = (text) => !/^0[xX]/.test(text) && /[.eEfF]/.test(text) && !/[uU]$/.test(text);
-const tokenOf = (node) => node?.token ?? node?.literal ?? node?.identifier ?? '';
-/** A type_specifier's text: `vec3`, `float[2]` (the size's text given by `size`). */
-const typeText = (t, size) =>
-  `${tokenOf(t.specifier)}${(t.quantifier ?? []).map((q) => `[${q.expression ? size(q.expression) : ''}]`).join('')}`;
-const qualifierText = (q) => tokenOf(q) || q.qualifier?.token || parser.generate(q).trim();
-/** A preprocessor line as written, continuations joined and a trailing comment dropped. */
-const directive = (node) =>
-  node.line
-    .replace(/\\\r?\n/g, ' ')
-    .replace(/\/\/.*$/, '')
-    .trimEnd();
-
 /**
  * The shader with hooks.round(code) around every value the rewrite rounds: the result of each
  * + - * /, of each call to a name in hooks.calls, each read of a float uniform or varying (or
@@ -186,23 +175,6 @@ export function rewriteRounding(source, hooks) {
       default:
         return fail(node, `a ${node.type.replace(/_/g, ' ')} is not rewritten`);
     }
-  }
-
-  // A function's header, spelled as before: `vec3 to_sRGB(vec3 linear)`, `void main()`.
-  function header(prototype) {
-    const { returnType, name } = prototype.header;
-    const words = [...(returnType.qualifiers ?? []).map(qualifierText), typeText(returnType.specifier, parser.generate), name.identifier];
-    const params = (prototype.parameters ?? []).map((p) =>
-      [
-        ...(p.qualifier ?? []).map(qualifierText),
-        typeText(p.specifier, parser.generate),
-        p.identifier?.identifier,
-        ...(p.quantifier ?? []).map((q) => `[${q.expression ? parser.generate(q.expression).trim() : ''}]`),
-      ]
-        .filter(Boolean)
-        .join(' '),
-    );
-    return `${words.join(' ')}(${params.join(' , ')})`;
   }
 
   // ---- the translation unit: preprocessor lines, declarations, function definitions ----
