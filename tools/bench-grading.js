@@ -7,7 +7,8 @@
 // then the confusion table of the diagnosis (benchGrading).
 // Exit codes: 0 measured, 1 the grader could not run, 2 bad arguments.
 import { parseArgs } from 'node:util';
-import { benchGrading, gradingTable, confusionTable, diagnosisCostTable, CLASS_KINDS } from '../research/bench/grading.js';
+import { benchGrading, gradingTable, confusionTable, diagnosisCostTable } from '../research/bench/grading.js';
+import { CLASS_KINDS } from '../research/bench/grading-class.js';
 
 const USAGE = `usage: npm run bench:grading -- [--handins N (>= 1, default ${CLASS_KINDS.length}: one of each kind)] [--jobs 1,2] [--class kinds|mixed] [--only N,N (mixed)] [--baseline]`;
 let values;

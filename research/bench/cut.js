@@ -151,7 +151,7 @@ export const CUTS = [
  * identical, code }. `cases`: CUTS, or some of them.
  */
 export async function benchCut({ count = 30, jobs = 2, scenes = null, cases = CUTS, work, onLine = () => {} }) {
-  const { buildClass } = await import('./grading.js');
+  const { buildClass } = await import('./grading-class.js');
   const tmp = fs.mkdtempSync(path.join(work, 'shader-lab-bench-cut-'));
   const args = (out, extra = []) => ['in', '--out', out, '--jobs', String(jobs), ...(scenes ? ['--scenes', scenes] : []), ...extra];
   try {

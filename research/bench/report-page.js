@@ -7,7 +7,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { launchBrowser, closeBrowser } from '../../infra/browser.js';
-import { buildClass } from './grading.js';
+import { buildClass } from './grading-class.js';
 import { grade } from '../../course/grade/grade.js';
 import { sampleTreeCpu } from './process-cpu.js';
 
