@@ -9,9 +9,7 @@ import path from 'node:path';
 import { startLab, REPO_ROOT } from '../../infra/browser.js';
 import { RESEARCH_ENTRY } from '../entry.js';
 import { openPage } from '../../infra/open-page.js';
-import { compareOnMask, rgbValues, erode } from '../reference/image-diff.js';
-import { meshFromObj } from '../../js/mesh.js';
-import { sphereMesh } from '../page/variants.js';
+import { rgbValues } from '../reference/image-diff.js';
 import { LIGHTS } from '../../js/material.js';
 import { PAGES, rowsFor } from './rows.js';
 import { BASELINES } from './baselines.js';
@@ -21,51 +19,16 @@ import { measureLoads } from './loads.js';
 import { errorViewScreenshots } from './screenshots.js';
 import { measureObjCheck } from './obj-check.js';
 import { measureEngineFrames } from './engine-frames.js';
+import { float64Reference, notBackground, geometryOf, errorsOf } from './error-references.js';
 
 const SIZES = [512, 1024];
 const ERROR_SIZE = 1024;
-const CLEAR = [0x70, 0x70, 0x80];
 
 const median = (list) => [...list].sort((a, b) => a - b)[Math.floor(list.length / 2)];
 const quartiles = (list) => {
   const s = [...list].sort((a, b) => a - b);
   return [s[Math.floor(s.length / 4)], s[Math.floor((3 * s.length) / 4)]].map((x) => Math.round(10 * x) / 10);
 };
-const summary = (d) => ({ max: d.maxLsb, mean: d.meanLsb, count: d.count });
-
-/** The float64 reference of the lesson as the page now shows it, or null with the reason. */
-async function float64Reference(page) {
-  try {
-    const { measurePage } = await import('../accuracy/measure.js');
-    const m = await measurePage(page, { root: REPO_ROOT });
-    const mask = new Uint8Array(m.reference.mask.length);
-    for (let i = 0; i < mask.length; i++) mask[i] = m.reference.mask[i] && !Number.isNaN(m.reference.values[3 * i]) ? 1 : 0;
-    return {
-      values: m.reference.values,
-      mask,
-      note: `lesson row vs it: max ${m.canvas.maxLsb}, mean ${m.canvas.meanLsb.toFixed(3)} LSB on ${m.canvas.count} pixels`,
-    };
-  } catch (error) {
-    return {
-      values: null,
-      mask: null,
-      note: `unavailable (${error.message.split('\n')[0]}); error columns use the lesson's own output only`,
-    };
-  }
-}
-
-// Pixels that are not the clear colour, eroded: the mask when no float64 reference is available.
-function notBackground({ width, height, data }) {
-  const mask = new Uint8Array(width * height);
-  for (let i = 0; i < mask.length; i++) mask[i] = CLEAR.some((c, k) => data[4 * i + k] !== c) ? 1 : 0;
-  return erode(mask, width, height, 1);
-}
-
-function geometryOf(row) {
-  if (row.id === 'lesson') return meshFromObj(fs.readFileSync(path.join(REPO_ROOT, 'data/meshes/sphere.obj'), 'utf8')).geometry;
-  return row.kind === 'sphere' ? sphereMesh(row.segments).geometry : null;
-}
-
 async function benchPage(lab, lesson, { frames, log }) {
   const rows = new Map();
   let reference = null;
@@ -131,11 +94,7 @@ async function benchPage(lab, lesson, { frames, log }) {
       for (const id of ids) {
         const image = id === 'lesson' ? lessonImage : await grab(id);
         const row = rows.get(id);
-        row.error = {
-          vsLesson: summary(compareOnMask(image, lessonValues, mask)),
-          vsFloat64: reference.values ? summary(compareOnMask(image, reference.values, reference.mask)) : null,
-          vsAnalytic: analytic ? summary(compareOnMask(image, analytic.values, analytic.mask)) : null,
-        };
+        row.error = errorsOf(image, { lessonValues, mask, reference, analytic });
         const geometry = lesson === 'phong' ? geometryOf(row) : null;
         if (geometry) row.geometry = sphereDeviation(geometry, { height: ERROR_SIZE });
       }
