@@ -14,7 +14,7 @@ import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 import { refine, alternativesOf, CONFIRM } from './refine.js';
 import { candidates, MAX_SET, IMPROVE } from './candidates.js';
-import { l1, sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked } from './likeness.js';
+import { l1, sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked, reachable } from './likeness.js';
 
 export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, explains, masked } from './likeness.js';
 
@@ -140,7 +140,8 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   if (trial && !same(images)) ({ set, images } = trial);
   if (!set.length) return { set, alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images };
   const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
-  const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge });
+  const reach = reachable({ student, difference, failing });
+  const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge, reach });
   drawn += refined.drawn;
   const [chosen] = refined.options;
   const options = refined.options.map((o) => o.set);

@@ -69,6 +69,23 @@ export function explains(residual, difference, failing, { off = RESIDUAL_OFF, sh
 
 export const total = (res, names) => names.reduce((s, n) => s + res[n].meanDiff, 0);
 
+/**
+ * What a render of a scene must be for its set to still be judged `verdict` or better, scene by
+ * scene (explains() and isPart()'s conditions on one scene: necessary, not enough): (verdict) ->
+ * (scene name, image) -> boolean, or null for 'none', which any set reaches.
+ */
+export function reachable({ student, difference, failing }) {
+  const residual = (name, image) => compareImages(image, student[name]);
+  const explained = (name, image) => {
+    const r = residual(name, image);
+    if (!failing.has(name)) return r.offShare <= PASSING_FACTOR * 0.001;
+    return r.offShare <= RESIDUAL_OFF && r.meanDiff <= RESIDUAL_SHARE * difference[name].meanDiff;
+  };
+  // Explained implies a part's condition on a failing scene (RESIDUAL_SHARE < PART_SHARE); a part claims nothing of the others.
+  const part = (name, image) => !failing.has(name) || residual(name, image).meanDiff <= PART_SHARE * difference[name].meanDiff;
+  return (verdict) => ({ explained, part })[verdict] ?? null;
+}
+
 // A part: the residual at most PART_SHARE of the difference in sum and on every failing scene,
 // and explained outright on at least one failing scene where the set's render shows the surface
 // (what else differs is somewhere, not everywhere: a set that is only somewhat like the page

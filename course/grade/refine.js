@@ -22,19 +22,33 @@ const RANK = ['explained', 'part', 'none'];
 const SAME_L1 = 0.05;
 
 /**
- * refine({ set, images, student, reference, pool, draw(entries) -> Promise<images | null>, judge(set, images) -> verdict })
- * -> { options: [{ set, images, verdict }] (the best verdict's, the search's own set first when among them), drawn }.
+ * refine({ set, images, student, reference, pool, draw(entries, { keep }) -> Promise<images | null>, judge(set, images) -> verdict,
+ * reach }) -> { options: [{ set, images, verdict }] (the best verdict's, the search's own set first when among them), drawn }.
+ * `reach` (likeness.js reachable's): what a scene's render must be for a set to reach a verdict; a
+ * drawing may stop at the first scene `keep(name, image)` says no to, and resolve to null.
  */
-export async function refine({ set, images, student, reference, pool, draw, judge }) {
+export async function refine({ set, images, student, reference, pool, draw, judge, reach = () => null }) {
   const names = Object.keys(student);
   let drawn = 0;
   // Singles are the catalogue's own drawings; the empty set is the solution's.
-  const drawingOf = async (entries, budget) => {
+  const drawingOf = async (entries, budget, keep = null) => {
     if (!entries.length) return reference;
     if (entries.length === 1) return pool.find((s) => s.entry === entries[0])?.images ?? null;
     if (drawn >= budget) return null;
     drawn++;
-    return draw(entries);
+    return keep ? draw(entries, { keep }) : draw(entries);
+  };
+  // A set without a member draws until it has failed, against the student's, on as many of the
+  // scenes the set passes as thinMember asks of a needed member: then the member is needed (not
+  // harmless to remove) and not thin, whatever the other scenes show.
+  const whileUnsure = (member, withIt) => {
+    const passing = new Set(names.filter((n) => compareImages(withIt[n], student[n]).pass));
+    const need = Math.max(1, Math.min(CONFIRM, pool.find((s) => s.entry === member)?.fails?.size ?? 0));
+    let failed = 0;
+    return (name, image) => {
+      if (passing.has(name) && !compareImages(image, student[name]).pass) failed++;
+      return failed < need;
+    };
   };
   // Removing a member is harmless when every scene the set passes against the student's still
   // passes, and (unless the set is only a part, which claims nothing of the other scenes) no other
@@ -54,7 +68,7 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     const part = judge(current.set, current.images) === 'part';
     for (const m of current.set) {
       const rest = current.set.filter((x) => x !== m);
-      const got = await drawingOf(rest, MAX_NEEDED);
+      const got = await drawingOf(rest, MAX_NEEDED, whileUnsure(m, current.images));
       if (got) without.set(m, got);
       if (got && unneeded(got, current.images, part)) {
         current = { set: rest, images: got };
@@ -78,11 +92,13 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   const options = [found];
   const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
   const budget = drawn + MAX_SWAPS;
+  // Only the best verdict is named: a stand-in's drawing stops at the first scene that rules out found's.
+  const asGood = reach(found.verdict);
   for (const ids of [...swapsOf(current.set.map((m) => m.id)), ...neighboursOf(current.set, pool)]) {
     if (options.some((o) => o.set.length === ids.length && o.set.every((m) => ids.includes(m.id)))) continue;
     const entries = ids.map((id) => byId.get(id));
     if (entries.some((e) => !e) || !canCombine(entries)) continue;
-    const got = await drawingOf(entries, budget);
+    const got = await drawingOf(entries, budget, asGood);
     if (got) options.push({ set: entries, images: got, verdict: judge(entries, got) });
   }
   const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));
