@@ -112,6 +112,49 @@ test('a stand-in with a better verdict is named first, the set found not at all'
   assert.deepEqual(ids(options), [['phong-l-not-normalised']]);
 });
 
+// A drawing that stops at the first scene `keep` says no to decides what one drawing every scene
+// decides, on fewer scenes: the sets without a member stop once the member shows needed, the
+// stand-ins once they cannot be judged as the set found is.
+const STOPPING = [
+  { student: ['phong-no-exposure'], set: ['phong-no-exposure', 'phong-h-not-normalised'] },
+  { student: ['phong-no-exposure', 'phong-no-specular'], set: ['phong-no-exposure', 'phong-no-specular'] },
+  { student: ['phong-l-not-normalised', 'phong-no-exposure'], set: ['phong-inverse-distance', 'phong-no-exposure'] },
+  { student: ['phong-no-specular', 'phong-no-exposure'], set: ['phong-no-specular', 'phong-no-exposure', 'phong-inverse-distance'] },
+];
+for (const { student: made, set: ids0 } of STOPPING) {
+  test(`refine decides the same when drawings stop early: ${ids0.join(' + ')} for ${made.join(' + ')}`, async () => {
+    const outcome = async (stopping) => {
+      const w = world();
+      const student = w.imagesOf(made);
+      let scenes = 0;
+      const draw = async (entries, { keep } = {}) => {
+        const images = w.imagesOf(entries.map((m) => m.id));
+        for (const n of SCENES) {
+          scenes++;
+          if (stopping && keep && !keep(n, images[n])) return null;
+        }
+        return images;
+      };
+      const reach = (verdict) => (verdict === 'explained' ? (n, image) => compareImages(image, student[n]).pass : null);
+      const set = ids0.map(mistake);
+      const { options } = await refine({ set, images: w.imagesOf(ids0), student, ...w, draw, judge: judgeFor(student), reach });
+      return { options: ids(options), scenes };
+    };
+    const [whole, stopped] = [await outcome(false), await outcome(true)];
+    assert.deepEqual(stopped.options, whole.options);
+    assert.ok(stopped.scenes <= whole.scenes, `${stopped.scenes} scenes against ${whole.scenes}`);
+    saved.push(whole.scenes - stopped.scenes);
+  });
+}
+const saved = [];
+test('drawings that stop early draw fewer scenes somewhere in the table', () => {
+  assert.equal(saved.length, STOPPING.length);
+  assert.ok(
+    saved.some((n) => n > 0),
+    `${saved}`,
+  );
+});
+
 test('refine draws at most MAX_NEEDED + MAX_SWAPS sets, none of one entry', async () => {
   const w = world();
   const set = ['phong-l-not-normalised', 'phong-inverse-distance', 'phong-no-exposure', 'phong-h-not-normalised'].map(mistake);
