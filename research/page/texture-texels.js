@@ -17,10 +17,10 @@ import { toBase64 } from './base64.js';
 export function textureTexels(lab, uniform, { level = 0 } = {}) {
   const { renderer, uniforms } = lab;
   const texture = uniforms[uniform]?.value;
-  if (!texture) throw new Error(`geometry-pass: the page has no texture in uniform '${uniform}'`);
+  if (!texture) throw new Error(`texture-texels: the page has no texture in uniform '${uniform}'`);
   const gl = renderer.getContext();
   const handle = renderer.properties.get(texture).__webglTexture;
-  if (!handle) throw new Error(`geometry-pass: '${uniform}' is not on the GPU yet (draw a frame first)`);
+  if (!handle) throw new Error(`texture-texels: '${uniform}' is not on the GPU yet (draw a frame first)`);
   const { state } = renderer;
   const saved = renderer.getRenderTarget();
   const framebuffer = gl.createFramebuffer();
