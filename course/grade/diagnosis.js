@@ -72,7 +72,7 @@ export function createDiagnosis({ solution, kit, scenes, references, lessons, wo
         student: images,
         failing,
         singles,
-        drawSet: (set, { keep } = {}) => request(set, worker, keep),
+        drawSet: (set, { keep, first } = {}) => request(set, worker, keep, first),
         opaque: job && (() => opaqueImages(worker, job, page)),
       });
       const named = found.verdict !== 'none';

@@ -97,6 +97,11 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     // The closest of each size: two entries at once are taken only where they come closer than
     // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
     const best = {};
+    // A candidate that will not do is told so soonest where the set is still furthest from the page.
+    const worstFirst = names
+      .map((n, i) => [n, scenesNow[i]])
+      .sort((a, b) => b[1] - a[1])
+      .map(([n]) => n);
     for (const { s, add } of ranked) {
       const entries = [...set, ...add];
       const fresh = entries.length > 1;
@@ -110,7 +115,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
         const near = sofar <= goal && !(best[add.length]?.d <= sofar);
         return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
       };
-      const got = fresh ? await drawSet(entries, { keep }) : s.images;
+      const got = fresh ? await drawSet(entries, { keep, first: worstFirst }) : s.images;
       if (fresh) drawn++;
       if (!got) continue;
       const per = sceneDistances(got, student, names);

@@ -31,13 +31,16 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   const names = Object.keys(student);
   let drawn = 0;
   // Singles are the catalogue's own drawings; the empty set is the solution's.
-  const drawingOf = async (entries, budget, keep = null) => {
+  const drawingOf = async (entries, budget, keep = null, first = null) => {
     if (!entries.length) return reference;
     if (entries.length === 1) return pool.find((s) => s.entry === entries[0])?.images ?? null;
     if (drawn >= budget) return null;
     drawn++;
-    return keep ? draw(entries, { keep }) : draw(entries);
+    return keep ? draw(entries, { keep, first }) : draw(entries);
   };
+  // The scenes drawn first, where a drawing is likeliest to stop: `preferred` ones, in order.
+  const firstOf = (...preferred) => [...names].sort((a, b) => preferred.findIndex((p) => p(a)) - preferred.findIndex((p) => p(b)));
+  const failingScene = (n) => !compareImages(reference[n], student[n]).pass;
   // A set without a member draws until it has failed, against the student's, on as many of the
   // scenes the set passes as thinMember asks of a needed member: then the member is needed (not
   // harmless to remove) and not thin, whatever the other scenes show.
@@ -68,7 +71,15 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     const part = judge(current.set, current.images) === 'part';
     for (const m of current.set) {
       const rest = current.set.filter((x) => x !== m);
-      const got = await drawingOf(rest, MAX_NEEDED, whileUnsure(m, current.images));
+      // Where the set passes and the member's own render fails, the set without it fails first.
+      const passes = (n) => compareImages(current.images[n], student[n]).pass;
+      const own = pool.find((s) => s.entry === m)?.fails;
+      const first = firstOf(
+        (n) => passes(n) && own?.has(n),
+        passes,
+        () => true,
+      );
+      const got = await drawingOf(rest, MAX_NEEDED, whileUnsure(m, current.images), first);
       if (got) without.set(m, got);
       if (got && unneeded(got, current.images, part)) {
         current = { set: rest, images: got };
@@ -98,7 +109,12 @@ export async function refine({ set, images, student, reference, pool, draw, judg
     if (options.some((o) => o.set.length === ids.length && o.set.every((m) => ids.includes(m.id)))) continue;
     const entries = ids.map((id) => byId.get(id));
     if (entries.some((e) => !e) || !canCombine(entries)) continue;
-    const got = await drawingOf(entries, budget, asGood);
+    const got = await drawingOf(
+      entries,
+      budget,
+      asGood,
+      firstOf(failingScene, () => true),
+    );
     if (got) options.push({ set: entries, images: got, verdict: judge(entries, got) });
   }
   const best = Math.min(...options.map((o) => RANK.indexOf(o.verdict)));

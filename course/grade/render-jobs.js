@@ -57,10 +57,10 @@ export function handinJob({ page, kitUrl, shaders, html, composedFile, lineDelta
 
 /**
  * Draws `job` (handinJob) on `scenes` with `worker`, skipping the scenes when its shaders do not
- * compile; `each` as renderPage's.
+ * compile; `each` and `ordered` as renderPage's.
  */
-export function drawHandin(worker, job, scenes, { each } = {}) {
-  return worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure), each });
+export function drawHandin(worker, job, scenes, { each, ordered } = {}) {
+  return worker.renderPage(job, scenes, { stop: (c) => !compiles(c) || Boolean(c.failure), each, ordered });
 }
 
 /** Runs `work(item, index, worker)` over items, each worker taking the next item when it is free. */

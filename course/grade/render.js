@@ -138,9 +138,9 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
      * { png, errors, pageErrors, failure, ... }, or { trouble } for the step that failed twice
      * (the first scene when the page could not be got ready), or missing after it. `each(i, scene)`,
      * after each scene drawn, may answer false to draw no more (the diagnosis's drawings stop once
-     * a set cannot be chosen): the scenes not drawn are missing then.
+     * a set cannot be chosen): the scenes not drawn are missing then. `ordered`: in the order given.
      */
-    async renderPage(job, scenes, { stop = () => false, each = () => true } = {}) {
+    async renderPage(job, scenes, { stop = () => false, each = () => true, ordered = false } = {}) {
       const prepare = preparers[job.kind];
       const result = { compile: null, scenes: [], trouble: null };
       let ready = await attempt(() => prepare(job, timeoutMs));
@@ -159,9 +159,11 @@ export function createRenderWorker({ server, size, timeoutMs, launch, id = 'w1',
       // goes backwards, so it starts where the last one ended: fewer files to load. The order
       // changes no pixel (lab.reset restores every key; the grader's README, "Render workers",
       // has the check; the grading tests compare the control's bytes with the references).
-      const order = drawingOrder(scenes);
-      if (flipped.has(pageOf(job))) order.reverse();
-      flipped.has(pageOf(job)) ? flipped.delete(pageOf(job)) : flipped.add(pageOf(job));
+      const order = ordered ? scenes.map((_, i) => i) : drawingOrder(scenes);
+      if (!ordered) {
+        if (flipped.has(pageOf(job))) order.reverse();
+        flipped.has(pageOf(job)) ? flipped.delete(pageOf(job)) : flipped.add(pageOf(job));
+      }
       for (const i of order) {
         const { params } = scenes[i];
         let r = await attempt(() => scene(job, params, timeoutMs));

@@ -80,7 +80,7 @@ export function createSetDrawings({ solution, kit, scenes, references, work, kit
   }
 
   // Draws the scenes of `state` in `list` on `worker`, each handed to `keep(name, image)`, until it says no.
-  async function drawScenes(state, list, worker, keep) {
+  async function drawScenes(state, list, worker, keep, ordered) {
     const page = state.entries[0].page;
     const html = withMistakes(solution[page], state.entries);
     const sources = shaderSources(html);
@@ -97,6 +97,7 @@ export function createSetDrawings({ solution, kit, scenes, references, work, kit
     });
     let stopped = false;
     const rendered = await drawHandin(worker, job, list, {
+      ordered,
       each: (i, r) => {
         if (!r.png) return false;
         const name = list[i].name;
@@ -117,9 +118,11 @@ export function createSetDrawings({ solution, kit, scenes, references, work, kit
   /**
    * The images of `entries` made together on every scene of their page, or null when they cannot
    * be drawn, or when `keep(name, image)`, told each scene (those drawn already first), says no;
-   * what is drawn is kept for the next request, which draws only the rest.
+   * what is drawn is kept for the next request, which draws only the rest. `first`: scene names
+   * to draw in that order before the others (the ones most likely to be said no to: the drawing
+   * stops sooner, and what it decides is the same in any order, as long as `keep`'s is).
    */
-  async function request(entries, worker, keep = () => true) {
+  async function request(entries, worker, keep = () => true, first = null) {
     const state = stateOf(entries);
     const told = new Set();
     for (;;) {
@@ -135,9 +138,12 @@ export function createSetDrawings({ solution, kit, scenes, references, work, kit
         if (!keep(name, image)) return null;
       }
       if (state.done) return state.images;
-      const rest = listOf(entries[0].page).filter((s) => !state.images[s.name]);
+      const rank = (s) => (first?.includes(s.name) ? first.indexOf(s.name) : Infinity);
+      const rest = listOf(entries[0].page)
+        .filter((s) => !state.images[s.name])
+        .sort((a, b) => rank(a) - rank(b));
       let drawing;
-      state.busy = drawScenes(state, rest, worker, (name, image) => told.add(name) && keep(name, image))
+      state.busy = drawScenes(state, rest, worker, (name, image) => told.add(name) && keep(name, image), Boolean(first))
         .then(
           (whole) => (drawing = { whole }),
           (error) => (drawing = { error }),
