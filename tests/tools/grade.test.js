@@ -156,7 +156,8 @@ const CORPUS = {
         'README.md': readme(36),
       }),
     pages: { phong: 0, envMapping: 100 },
-    reason: /phong\.html: default timed out/,
+    // Whichever scene is drawn first (each pass over a page starts where the last ended) hangs.
+    reason: /phong\.html: (default|side-light) timed out/,
   },
   // Three extra lines above the shaders: errors must still point at the student's own lines.
   'VID_practica03_Grupo37.zip': {
@@ -347,10 +348,15 @@ for (const [name, expect] of Object.entries(CORPUS).filter(([, e]) => !e.variant
 test('an endless loop times out twice, is flagged for a look by hand, and grading goes on', () => {
   const graded = byFile('VID_practica03_Grupo36.zip');
   const phong = graded.pages['phong.html'];
-  assert.equal(phong.scenes[0].result, 'timed out twice — check this hand-in by hand');
-  assert.equal(phong.scenes[0].trouble, true);
-  assert.match(phong.scenes[1].result, /earlier scene of this page timed out twice/);
-  assert.match(graded.reason, /phong\.html: default timed out twice — check this hand-in by hand/);
+  // The scene drawn first hangs (the order a page's scenes are drawn in changes no pixel, and
+  // each pass starts where the last one ended); the other is not drawn after it.
+  const hung = phong.scenes.find((s) => s.trouble);
+  assert.equal(hung.result, 'timed out twice — check this hand-in by hand');
+  assert.deepEqual(
+    phong.scenes.filter((s) => s !== hung).map((s) => s.result.match(/earlier scene of this page timed out twice/) !== null),
+    [true],
+  );
+  assert.match(graded.reason, new RegExp(`phong\\.html: ${hung.name} timed out twice — check this hand-in by hand`));
   assert.equal(graded.pages['envMapping.html'].score, 100, 'the next page of the same hand-in is graded on a fresh browser');
   assert.ok(result.restarts >= 2, `the hung browser was replaced after each timeout (restarts: ${result.restarts})`);
 });
