@@ -1,20 +1,17 @@
 // Which set of known mistakes explains a failing page (the grader's README, "Diagnosis"):
 // greedy explain-away. Every entry of the page's lesson is drawn once per run; a set grows one
 // entry at a time (or two: an output mistake, whose render is a function of the solution's, with
-// any other), its candidates ranked without drawing (candidates.js), drawn with the set, the
-// closest kept. A step must take the distance from the student's renders down by IMPROVE at
-// least, and leave no scene further from them, or the search stops (a first step short of it is
-// taken on trial, kept if the next reaches IMPROVE²); it stops too once the set's renders pass
-// against the student's, at most MAX_SET entries. Then each member must be needed, and the sets
-// that may stand in for a part of it are drawn and judged too (refine); the best are named when
-// they explain the student's renders (explains()), or as a part with what else differs, or not at
-// all. A page whose alpha masks its renders is named that, and searched again on its colour.
+// any other), each step's candidates ranked without drawing and the closest drawn kept (grow.js).
+// Then each member must be needed, and the sets that may stand in for a part of it are drawn and
+// judged too (refine); the best are named when they explain the student's renders (explains()),
+// or as a part with what else differs, or not at all. A page on which nothing is named is searched
+// once more from the next closest entry (the first may have started from a look-alike). A page
+// whose alpha masks its renders is named that, and searched again on its colour.
 // Pure: images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
-import { canCombine } from '../mistakes/catalogue.js';
 import { refine, alternativesOf, CONFIRM } from './refine.js';
-import { candidates, MAX_SET, IMPROVE } from './candidates.js';
-import { l1, sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked } from './likeness.js';
+import { grow } from './grow.js';
+import { sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked } from './likeness.js';
 
 export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, explains, masked } from './likeness.js';
 
@@ -74,76 +71,30 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   }
   const names = Object.keys(student);
   const failingNames = names.filter((n) => failing.has(n));
-  let set = [];
-  let images = reference;
-  let scenesNow = sceneDistances(reference, student, names);
-  let current = sum(scenesNow);
-  let drawn = 0;
   const pool = singles.filter((s) => s.images);
   const difference = residuals(reference, student, names);
-  // A set that explains the page but still fails a scene against the student's goes on: a small
-  // mistake (n·l on a bumpy surface's specular) can hide in what "explained" allows for.
-  const same = (imgs) => names.every((n) => compareImages(imgs[n], student[n]).pass);
-  // A step that comes closer by less than IMPROVE is taken on trial when the first step stalls:
-  // changes that overlap (three changes to the reflection vector) can leave each entry alone
-  // short of the step while two together go far. The next step must then reach IMPROVE² of the
-  // distance before the trial, what two steps would, or the trial is undone and nothing is found;
-  // every step but the last still adds an entry, so the bound on steps holds.
-  let trial = null;
-  while (set.length < MAX_SET && !(set.length && same(images))) {
-    const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
-    const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
-    const ranked = candidates({ set, images, open, reference, student, names });
-    // The closest of each size: two entries at once are taken only where they come closer than
-    // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
-    const best = {};
-    for (const { s, add } of ranked) {
-      const entries = [...set, ...add];
-      const fresh = entries.length > 1;
-      // Whether the set can still be kept, told each scene as it is drawn (the drawer may stop at
-      // the first that says no): a scene further from the student's, or the distance so far past
-      // what a step must reach or past the closest of its size, rules it out whatever the rest.
-      let sofar = 0;
-      const keep = (name, image) => {
-        const d = l1(image.data, student[name].data, student[name].width, student[name].height);
-        sofar += d;
-        const near = sofar <= goal && !(best[add.length]?.d <= sofar);
-        return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
-      };
-      const got = fresh ? await drawSet(entries, { keep }) : s.images;
-      if (fresh) drawn++;
-      if (!got) continue;
-      const per = sceneDistances(got, student, names);
-      const d = sum(per);
-      if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
-    }
-    const pick = (limit) => {
-      const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= limit ? b : null));
-      return one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
-    };
-    let chosen = pick(goal);
-    if (chosen) trial = null;
-    else if (trial) {
-      ({ set, images } = trial);
-      break;
-    } else {
-      // A stall at the first step: the catalogue's entry that comes closest, if closer at all.
-      // Only there, where each entry's distance is known without drawing: a later candidate's
-      // drawing stops once it cannot reach the step, and drawing it on would cost every page.
-      chosen = !set.length && best[1]?.d < current ? best[1] : null;
-      if (!chosen) break;
-      trial = { set, images, current, scenesNow };
-    }
-    ({ entries: set, images, d: current, per: scenesNow } = chosen);
-  }
-  // A trial the loop ended on unconfirmed (no room left) is undone, unless its set passes.
-  if (trial && !same(images)) ({ set, images } = trial);
-  if (!set.length) return { set, alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images };
   const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
-  const refined = await refine({ set, images, student, reference, pool, draw: drawSet, judge });
-  drawn += refined.drawn;
-  const [chosen] = refined.options;
-  const options = refined.options.map((o) => o.set);
+  let drawn = 0;
+  // A greedy run from `from`, then each member needed and the stand-ins (refine): the best options.
+  const search = async (from) => {
+    const grown = await grow({ from, pool, reference, student, drawSet });
+    drawn += grown.drawn;
+    if (!grown.set.length) return null;
+    const refined = await refine({ set: grown.set, images: grown.images, student, reference, pool, draw: drawSet, judge });
+    drawn += refined.drawn;
+    return { grown: grown.set, options: refined.options };
+  };
+  let found = await search({ set: [], images: reference });
+  // A page the search names nothing on is searched once more, from the next closest entry.
+  if (found?.options[0].verdict === 'none') {
+    const start = nextStart(found, { pool, student, reference, names });
+    const again = start && (await search(start));
+    if (again && again.options[0].verdict !== 'none') found = again;
+  }
+  if (!found)
+    return { set: [], alternatives: [], options: [], verdict: 'none', residual: difference, difference, drawn, images: reference };
+  const [chosen] = found.options;
+  const options = found.options.map((o) => o.set);
   return {
     set: chosen.set,
     alternatives: alternativesOf(options, pool),
@@ -154,6 +105,21 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     drawn,
     images: chosen.images,
   };
+}
+
+// A second start: the closest entry to the student's renders that the set found does not hold
+// (closer than the solution, no scene further), as the first step would have taken it. A page
+// made dark by one mistake is close to every darkening entry (exposure left out), and the steps
+// from such a look-alike find nothing the page's own mistakes add.
+function nextStart(found, { pool, student, reference, names }) {
+  const held = new Set([...(found?.grown ?? []), ...(found?.options[0].set ?? [])]);
+  const before = sceneDistances(reference, student, names);
+  const [best] = pool
+    .filter((s) => !held.has(s.entry))
+    .map((s) => ({ s, per: sceneDistances(s.images, student, names) }))
+    .filter(({ per }) => sum(per) < sum(before) && noWorse(per, before, student, names))
+    .sort((a, b) => sum(a.per) - sum(b.per));
+  return found && best ? { set: [best.s.entry], images: best.s.images } : null;
 }
 
 // What a set's renders `imgs` say of the student's page: 'explained', 'part' or 'none'.

@@ -33,19 +33,24 @@ export function casesTable(cases) {
   );
 }
 
+/**
+ * The confusion table, then the combinations' share named right of those a public scene can
+ * decide: a smaller set drawing the very images of the set made (within the grading metric, on
+ * every public scene) is a case no image decides, as the catalogue's INDISTINCT and EQUIVALENT
+ * are, so it is said apart, neither right nor missed.
+ */
 export function confusionTable(rows) {
-  const all = rows.reduce((a, r) => Object.fromEntries(Object.keys(a).map((k) => [k, a[k] + r[k]])), {
-    cases: 0,
-    right: 0,
-    same: 0,
-    part: 0,
-    wrong: 0,
-    none: 0,
-  });
-  return table(
-    ['made', 'cases', 'named right', 'fewer, same render', 'a part named', 'wrong', 'nothing named'],
+  const add = (a, r) => Object.fromEntries(Object.keys(a).map((k) => [k, a[k] + r[k]]));
+  const zero = { cases: 0, right: 0, same: 0, part: 0, wrong: 0, none: 0 };
+  const all = rows.reduce(add, zero);
+  const combos = rows.filter((r) => r.kind !== 'single').reduce(add, zero);
+  const decided = combos.cases - combos.same;
+  const share = decided ? ((100 * combos.right) / decided).toFixed(0) : '—';
+  const body = table(
+    ['made', 'cases', 'named right', 'no public scene tells (fewer, same render)', 'a part named', 'wrong', 'nothing named'],
     [...rows, { kind: 'all', ...all }].map((r) => [r.kind, r.cases, r.right, r.same, r.part, r.wrong, r.none]),
   );
+  return `${body}\n\nCombinations: ${combos.right} of ${combos.cases} named right, ${combos.wrong} wrong; ${combos.same} that no public scene tells from a smaller set; ${combos.right} of the ${decided} a scene decides (${share} %).`;
 }
 
 /**

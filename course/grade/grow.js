@@ -1,0 +1,81 @@
+// One greedy run of the explain-away search (explain.js): from a set (the empty one, or one a
+// first run or its refinement found), a step at a time, each step's candidates ranked without
+// drawing (candidates.js), drawn with the set, the closest kept. A step must take the distance
+// from the student's renders down by IMPROVE at least and leave no scene further from them, or
+// the run stops (a first step short of it is taken on trial, kept if the next reaches IMPROVE²);
+// it stops too once the set's renders pass against the student's, at most MAX_SET entries.
+// Pure: drawing a set is the caller's `drawSet`.
+import { compareImages } from '../../lesson/metric.js';
+import { canCombine } from '../mistakes/catalogue.js';
+import { candidates, MAX_SET, IMPROVE } from './candidates.js';
+import { l1, sceneDistances, sum, noWorse } from './likeness.js';
+
+/**
+ * grow({ from: { set, images }, pool: [{ entry, images, fails }], reference, student, drawSet }) ->
+ * { set, images, drawn }: the set the run stops at (`from` itself when no step is taken).
+ */
+export async function grow({ from, pool, reference, student, drawSet }) {
+  const names = Object.keys(student);
+  let { set, images } = from;
+  let scenesNow = sceneDistances(images, student, names);
+  let current = sum(scenesNow);
+  let drawn = 0;
+  // A set that explains the page but still fails a scene against the student's goes on: a small
+  // mistake (n·l on a bumpy surface's specular) can hide in what "explained" allows for.
+  const same = (imgs) => names.every((n) => compareImages(imgs[n], student[n]).pass);
+  // A step that comes closer by less than IMPROVE is taken on trial when the first step stalls:
+  // changes that overlap (three changes to the reflection vector) can leave each entry alone
+  // short of the step while two together go far. The next step must then reach IMPROVE² of the
+  // distance before the trial, what two steps would, or the trial is undone and nothing is found;
+  // every step but the last still adds an entry, so the bound on steps holds.
+  let trial = null;
+  while (set.length < MAX_SET && !(set.length && same(images))) {
+    const goal = trial ? IMPROVE * IMPROVE * trial.current : IMPROVE * current;
+    const open = pool.filter((s) => !set.includes(s.entry) && canCombine([...set, s.entry]));
+    const ranked = candidates({ set, images, open, reference, student, names });
+    // The closest of each size: two entries at once are taken only where they come closer than
+    // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
+    const best = {};
+    for (const { s, add } of ranked) {
+      const entries = [...set, ...add];
+      const fresh = entries.length > 1;
+      // Whether the set can still be kept, told each scene as it is drawn (the drawer may stop at
+      // the first that says no): a scene further from the student's, or the distance so far past
+      // what a step must reach or past the closest of its size, rules it out whatever the rest.
+      let sofar = 0;
+      const keep = (name, image) => {
+        const d = l1(image.data, student[name].data, student[name].width, student[name].height);
+        sofar += d;
+        const near = sofar <= goal && !(best[add.length]?.d <= sofar);
+        return near && noWorse([d], [scenesNow[names.indexOf(name)]], student, [name]);
+      };
+      const got = fresh ? await drawSet(entries, { keep }) : s.images;
+      if (fresh) drawn++;
+      if (!got) continue;
+      const per = sceneDistances(got, student, names);
+      const d = sum(per);
+      if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
+    }
+    const pick = (limit) => {
+      const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= limit ? b : null));
+      return one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
+    };
+    let chosen = pick(goal);
+    if (chosen) trial = null;
+    else if (trial) {
+      ({ set, images } = trial);
+      break;
+    } else {
+      // A stall at the first step: the catalogue's entry that comes closest, if closer at all.
+      // Only there, where each entry's distance is known without drawing: a later candidate's
+      // drawing stops once it cannot reach the step, and drawing it on would cost every page.
+      chosen = !set.length && best[1]?.d < current ? best[1] : null;
+      if (!chosen) break;
+      trial = { set, images, current };
+    }
+    ({ entries: set, images, d: current, per: scenesNow } = chosen);
+  }
+  // A trial the loop ended on unconfirmed (no room left) is undone, unless its set passes.
+  if (trial && !same(images)) ({ set, images } = trial);
+  return { set, images, drawn };
+}
