@@ -1,11 +1,13 @@
-// The candidates of one step of the explain-away search (explain.js): which sets, one entry more
+// The candidates of one step of the explain-away search (grow.js): which sets, one entry more
 // than the set so far (or two: an output mistake with another), are drawn. Ranked by how close
 // each set's predicted render comes to the student's (the members' changes added, an output
 // mistake's pixel map applied; nothing drawn), the BEAM closest; and, because changes that overlap
-// predict badly, BEAM more: the entries failing just the scenes the set's render still differs on.
+// predict badly, BEAM more: the entries failing just the scenes the set's render still differs on
+// (`byScenes`), and, where a step stalls still, the entries whose change points the way the
+// student's renders still differ (aligned).
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
-import { predictedDistance, mapOf } from './likeness.js';
+import { predictedDistance, mapOf, STRIDE } from './likeness.js';
 
 export const MAX_SET = 4;
 export const BEAM = 3;
@@ -70,7 +72,44 @@ export function candidates({ set, images, open, reference, student, names }) {
         )
         .sort((a, b) => Math.abs(a.fails.size - left.size) - Math.abs(b.fails.size - left.size))
         .slice(0, BEAM)
-        .map((s) => ({ s, add: [s.entry] }))
+        .map((s) => ({ s, add: [s.entry], byScenes: true }))
     : [];
   return [...byPrediction, ...byScenes];
+}
+
+/**
+ * aligned({ images, open, reference, student, names, skip: Set, count }) -> [{ s, add: [entry] }]:
+ * the `count` entries (not in `skip`, nor output mistakes, which map exactly) whose change to the
+ * solution points most the way the student's renders still differ from the set's (cosine over
+ * the sampled channels; > 0). A change that overlaps the set's (the normal changed twice, a factor
+ * scaling what the set already scales) is mispredicted by adding it, often far off, yet points
+ * the right way: its size is what the overlap changes, its direction less.
+ */
+export function aligned({ images, open, reference, student, names, skip, count }) {
+  const scored = open
+    .filter((s) => !skip.has(s) && !mapOf(s, reference))
+    .map((s) => {
+      let dot = 0;
+      let ee = 0;
+      let xx = 0;
+      for (const n of names) {
+        const [e, r, a, x] = [s.images[n].data, reference[n].data, images[n].data, student[n].data];
+        const { width, height } = reference[n];
+        for (let y = 0; y < height; y += STRIDE)
+          for (let xi = 0; xi < width; xi += STRIDE) {
+            const i = (y * width + xi) * 4;
+            for (let c = 0; c < 3; c++) {
+              const change = e[i + c] - r[i + c];
+              const lack = x[i + c] - a[i + c];
+              dot += change * lack;
+              ee += change * change;
+              xx += lack * lack;
+            }
+          }
+      }
+      return { s, cos: ee && xx ? dot / Math.sqrt(ee * xx) : 0 };
+    })
+    .filter((c) => c.cos > 0)
+    .sort((a, b) => b.cos - a.cos);
+  return scored.slice(0, count).map(({ s }) => ({ s, add: [s.entry] }));
 }

@@ -77,7 +77,8 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   let drawn = 0;
   // A greedy run from `from`, then each member needed and the stand-ins (refine): the best options.
   const search = async (from) => {
-    const grown = await grow({ from, pool, reference, student, drawSet });
+    const explained = (imgs) => explains(residuals(imgs, student, names), difference, failing);
+    const grown = await grow({ from, pool, reference, student, drawSet, explained });
     drawn += grown.drawn;
     if (!grown.set.length) return null;
     const refined = await refine({ set: grown.set, images: grown.images, student, reference, pool, draw: drawSet, judge });

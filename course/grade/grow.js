@@ -7,14 +7,18 @@
 // Pure: drawing a set is the caller's `drawSet`.
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
-import { candidates, MAX_SET, IMPROVE } from './candidates.js';
+import { candidates, aligned, MAX_SET, IMPROVE } from './candidates.js';
 import { l1, sceneDistances, sum, noWorse } from './likeness.js';
 
+/** Entries drawn by the direction of their change when a step stalls. */
+export const ALIGNED = 2;
+
 /**
- * grow({ from: { set, images }, pool: [{ entry, images, fails }], reference, student, drawSet }) ->
- * { set, images, drawn }: the set the run stops at (`from` itself when no step is taken).
+ * grow({ from: { set, images }, pool: [{ entry, images, fails }], reference, student, drawSet,
+ * explained(images) -> whether a set's renders explain the page }) -> { set, images, drawn }: the
+ * set the run stops at (`from` itself when no step is taken).
  */
-export async function grow({ from, pool, reference, student, drawSet }) {
+export async function grow({ from, pool, reference, student, drawSet, explained = () => false }) {
   const names = Object.keys(student);
   let { set, images } = from;
   let scenesNow = sceneDistances(images, student, names);
@@ -36,7 +40,7 @@ export async function grow({ from, pool, reference, student, drawSet }) {
     // The closest of each size: two entries at once are taken only where they come closer than
     // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
     const best = {};
-    for (const { s, add } of ranked) {
+    const draw = async ({ s, add }) => {
       const entries = [...set, ...add];
       const fresh = entries.length > 1;
       // Whether the set can still be kept, told each scene as it is drawn (the drawer may stop at
@@ -51,15 +55,25 @@ export async function grow({ from, pool, reference, student, drawSet }) {
       };
       const got = fresh ? await drawSet(entries, { keep }) : s.images;
       if (fresh) drawn++;
-      if (!got) continue;
+      if (!got) return;
       const per = sceneDistances(got, student, names);
       const d = sum(per);
       if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
-    }
+    };
     const pick = (limit) => {
       const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= limit ? b : null));
       return one && two ? (two.d < IMPROVE * one.d ? two : one) : (one ?? two);
     };
+    // The predicted first; the entries failing just the scenes left only when none of those
+    // takes the step. A step that stalls still, on a set that does not explain the page yet,
+    // looks again at the entries whose change points the way the page still differs (changes
+    // that overlap the set's are mispredicted in size by their sum, less in direction).
+    for (const c of ranked) if (!c.byScenes) await draw(c);
+    if (!pick(goal)) for (const c of ranked) if (c.byScenes) await draw(c);
+    if (set.length && !pick(goal) && !explained(images)) {
+      const skip = new Set(ranked.filter((c) => c.add.length === 1).map((c) => c.s));
+      for (const c of aligned({ images, open, reference, student, names, skip, count: ALIGNED })) await draw(c);
+    }
     let chosen = pick(goal);
     if (chosen) trial = null;
     else if (trial) {

@@ -14,7 +14,7 @@ export const PASSING_FACTOR = 3;
 /** A part: the residual at most PART_SHARE of the difference, summed over the failing scenes and on each. */
 export const PART_SHARE = 0.5;
 // Pixels the ranking reads: every STRIDE-th row and column (the decisions read every pixel).
-const STRIDE = 2;
+export const STRIDE = 2;
 
 /** Sum of |a - b| over the sampled channels: alpha too (a page writing alpha 0 reads back black). */
 export function l1(a, b, width, height) {

@@ -5,7 +5,8 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { compareImages } from '../../lesson/metric.js';
 import { mistake } from '../../course/mistakes/catalogue.js';
-import { explainPage, IMPROVE } from '../../course/grade/explain.js';
+import { explainPage, IMPROVE, BEAM } from '../../course/grade/explain.js';
+import { ALIGNED } from '../../course/grade/grow.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
@@ -79,8 +80,8 @@ test('explainPage: a trial the next step does not confirm is undone, and nothing
   const found = await explainPage(w);
   assert.equal(found.verdict, 'none');
   assert.deepEqual(found.set, []);
-  // The trial's step drew at most what a step may (BEAM predicted and BEAM by scenes).
-  assert.ok(w.drawn.length <= 6, `${w.drawn.length} drawings`);
+  // The trial's step drew at most what a step may (BEAM predicted, BEAM by scenes, ALIGNED by direction).
+  assert.ok(w.drawn.length <= 2 * BEAM + ALIGNED, `${w.drawn.length} drawings`);
 });
 
 test('explainPage: a page the search from the closest entry names nothing on is searched from the next', async () => {
