@@ -61,7 +61,13 @@ export function candidates({ set, images, open, reference, student, names }) {
   // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as
   // much as a step must come closer (an entry the other hides adds nothing to name).
   const key = (c) => c.predicted / (c.add.length > 1 ? IMPROVE : 1);
-  const byPrediction = [...alone, ...pairs].sort((a, b) => key(a) - key(b)).slice(0, BEAM);
+  // An entry drawing the images of one ranked before it (a look-alike) is predicted the same, and
+  // drawn it adds nothing refine does not draw in its place: the next is drawn instead.
+  const byPrediction = distinct(
+    [...alone, ...pairs].sort((a, b) => key(a) - key(b)),
+    names,
+    BEAM,
+  );
   // Changes that overlap (a mirror and a per-vertex reflection) predict badly; so the entries
   // failing just the scenes the set's render still differs on are drawn too, the fewest first.
   const left = new Set(names.filter((n) => !compareImages(images[n], student[n]).pass));
@@ -111,5 +117,23 @@ export function aligned({ images, open, reference, student, names, skip, count }
     })
     .filter((c) => c.cos > 0)
     .sort((a, b) => b.cos - a.cos);
-  return scored.slice(0, count).map(({ s }) => ({ s, add: [s.entry] }));
+  // An entry drawing the images of one chosen before it (a look-alike) points no new way.
+  return distinct(
+    scored.map(({ s }) => ({ s, add: [s.entry] })),
+    names,
+    count,
+  );
+}
+
+// The first `count` of `ranked`, an entry added alone left out where its own renders are those of
+// one taken before it (within the grading metric, on every scene).
+function distinct(ranked, names, count) {
+  const alike = (a, b) => names.every((n) => compareImages(a.images[n], b.images[n]).pass);
+  const taken = [];
+  for (const c of ranked) {
+    if (taken.length === count) break;
+    if (c.add.length === 1 && taken.some((t) => t.add.length === 1 && alike(t.s, c.s))) continue;
+    taken.push(c);
+  }
+  return taken;
 }
