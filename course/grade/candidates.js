@@ -7,7 +7,8 @@
 // student's renders still differ (aligned).
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
-import { predictedDistance, mapOf, STRIDE } from './likeness.js';
+import { predictedDistance, mapOf } from './likeness.js';
+import { STRIDE } from './prediction.js';
 
 export const MAX_SET = 4;
 export const BEAM = 3;

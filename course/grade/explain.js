@@ -11,7 +11,7 @@
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { refine, alternativesOf, CONFIRM } from './refine.js';
 import { grow } from './grow.js';
-import { sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked } from './likeness.js';
+import { sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked, reachable } from './likeness.js';
 
 export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, explains, masked } from './likeness.js';
 
@@ -74,6 +74,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
   const pool = singles.filter((s) => s.images);
   const difference = residuals(reference, student, names);
   const judge = (members, imgs) => verdictOf({ members, imgs, student, reference, difference, failing, failingNames, pool });
+  const reach = reachable({ student, difference, failing });
   let drawn = 0;
   // A greedy run from `from`, then each member needed and the stand-ins (refine): the best options.
   const search = async (from) => {
@@ -81,7 +82,7 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     const grown = await grow({ from, pool, reference, student, drawSet, explained });
     drawn += grown.drawn;
     if (!grown.set.length) return null;
-    const refined = await refine({ set: grown.set, images: grown.images, student, reference, pool, draw: drawSet, judge });
+    const refined = await refine({ set: grown.set, images: grown.images, student, reference, pool, draw: drawSet, judge, reach });
     drawn += refined.drawn;
     return { grown: grown.set, options: refined.options };
   };
