@@ -13,6 +13,9 @@ import { STRIDE } from './prediction.js';
 export const MAX_SET = 4;
 export const BEAM = 3;
 export const IMPROVE = 0.7;
+// A change whose best multiple takes away less than 1 % of what still differs (cos² < 0.01,
+// least squares) points no way worth a drawing.
+const MIN_COS = 0.1;
 
 /**
  * candidates({ set: [entry], images (the set's renders), open: [{ entry, images, fails }] (the
@@ -88,7 +91,7 @@ export function candidates({ set, images, open, reference, student, names }) {
  * aligned({ images, open, reference, student, names, skip: Set, count }) -> [{ s, add: [entry] }]:
  * the `count` entries (not in `skip`, nor output mistakes, which map exactly) whose change to the
  * solution points most the way the student's renders still differ from the set's (cosine over
- * the sampled channels; > 0). A change that overlaps the set's (the normal changed twice, a factor
+ * the sampled channels; above MIN_COS). A change that overlaps the set's (the normal changed twice, a factor
  * scaling what the set already scales) is mispredicted by adding it, often far off, yet points
  * the right way: its size is what the overlap changes, its direction less.
  */
@@ -116,7 +119,7 @@ export function aligned({ images, open, reference, student, names, skip, count }
       }
       return { s, cos: ee && xx ? dot / Math.sqrt(ee * xx) : 0 };
     })
-    .filter((c) => c.cos > 0)
+    .filter((c) => c.cos > MIN_COS)
     .sort((a, b) => b.cos - a.cos);
   // An entry drawing the images of one chosen before it (a look-alike) points no new way.
   return distinct(

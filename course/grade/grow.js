@@ -1,9 +1,10 @@
-// One greedy run of the explain-away search (explain.js): from a set (the empty one, or one a
-// first run or its refinement found), a step at a time, each step's candidates ranked without
-// drawing (candidates.js), drawn with the set, the closest kept. A step must take the distance
-// from the student's renders down by IMPROVE at least and leave no scene further from them, or
-// the run stops (a first step short of it is taken on trial, kept if the next reaches IMPROVE²);
-// it stops too once the set's renders pass against the student's, at most MAX_SET entries.
+// One greedy run of the explain-away search (explain.js): from a set (the empty one, or the entry
+// a second start takes), a step at a time, each step's candidates ranked without drawing
+// (candidates.js: the predicted first, then by scenes, then by direction where those stall),
+// drawn with the set, the closest kept. A step must take the distance from the student's renders
+// down by IMPROVE at least and leave no scene further from them, or the run stops (a first step
+// short of it is taken on trial, kept if the next reaches IMPROVE²); it stops too once the set's
+// renders pass against the student's, at most MAX_SET entries.
 // Pure: drawing a set is the caller's `drawSet`.
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
