@@ -1,15 +1,21 @@
-// The candidates of one step of the explain-away search (explain.js): which sets, one entry more
+// The candidates of one step of the explain-away search (grow.js): which sets, one entry more
 // than the set so far (or two: an output mistake with another), are drawn. Ranked by how close
 // each set's predicted render comes to the student's (the members' changes added, an output
 // mistake's pixel map applied; nothing drawn), the BEAM closest; and, because changes that overlap
-// predict badly, BEAM more: the entries failing just the scenes the set's render still differs on.
+// predict badly, BEAM more: the entries failing just the scenes the set's render still differs on
+// (`byScenes`), and, where a step stalls still, the entries whose change points the way the
+// student's renders still differ (aligned).
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 import { predictedDistance, mapOf } from './likeness.js';
+import { STRIDE } from './prediction.js';
 
 export const MAX_SET = 4;
 export const BEAM = 3;
 export const IMPROVE = 0.7;
+// A change whose best multiple takes away less than 1 % of what still differs (cos² < 0.01,
+// least squares) points no way worth a drawing.
+const MIN_COS = 0.1;
 
 /**
  * candidates({ set: [entry], images (the set's renders), open: [{ entry, images, fails }] (the
@@ -59,7 +65,13 @@ export function candidates({ set, images, open, reference, student, names }) {
   // A pair ranks as if IMPROVE further off: it must predict closer than one entry alone by as
   // much as a step must come closer (an entry the other hides adds nothing to name).
   const key = (c) => c.predicted / (c.add.length > 1 ? IMPROVE : 1);
-  const byPrediction = [...alone, ...pairs].sort((a, b) => key(a) - key(b)).slice(0, BEAM);
+  // An entry drawing the images of one ranked before it (a look-alike) is predicted the same, and
+  // drawn it adds nothing refine does not draw in its place: the next is drawn instead.
+  const byPrediction = distinct(
+    [...alone, ...pairs].sort((a, b) => key(a) - key(b)),
+    names,
+    BEAM,
+  );
   // Changes that overlap (a mirror and a per-vertex reflection) predict badly; so the entries
   // failing just the scenes the set's render still differs on are drawn too, the fewest first.
   const left = new Set(names.filter((n) => !compareImages(images[n], student[n]).pass));
@@ -70,7 +82,62 @@ export function candidates({ set, images, open, reference, student, names }) {
         )
         .sort((a, b) => Math.abs(a.fails.size - left.size) - Math.abs(b.fails.size - left.size))
         .slice(0, BEAM)
-        .map((s) => ({ s, add: [s.entry] }))
+        .map((s) => ({ s, add: [s.entry], byScenes: true }))
     : [];
   return [...byPrediction, ...byScenes];
+}
+
+/**
+ * aligned({ images, open, reference, student, names, skip: Set, count }) -> [{ s, add: [entry] }]:
+ * the `count` entries (not in `skip`, nor output mistakes, which map exactly) whose change to the
+ * solution points most the way the student's renders still differ from the set's (cosine over
+ * the sampled channels; above MIN_COS). A change that overlaps the set's (the normal changed twice, a factor
+ * scaling what the set already scales) is mispredicted by adding it, often far off, yet points
+ * the right way: its size is what the overlap changes, its direction less.
+ */
+export function aligned({ images, open, reference, student, names, skip, count }) {
+  const scored = open
+    .filter((s) => !skip.has(s) && !mapOf(s, reference))
+    .map((s) => {
+      let dot = 0;
+      let ee = 0;
+      let xx = 0;
+      for (const n of names) {
+        const [e, r, a, x] = [s.images[n].data, reference[n].data, images[n].data, student[n].data];
+        const { width, height } = reference[n];
+        for (let y = 0; y < height; y += STRIDE)
+          for (let xi = 0; xi < width; xi += STRIDE) {
+            const i = (y * width + xi) * 4;
+            for (let c = 0; c < 3; c++) {
+              const change = e[i + c] - r[i + c];
+              const lack = x[i + c] - a[i + c];
+              dot += change * lack;
+              ee += change * change;
+              xx += lack * lack;
+            }
+          }
+      }
+      return { s, cos: ee && xx ? dot / Math.sqrt(ee * xx) : 0 };
+    })
+    .filter((c) => c.cos > MIN_COS)
+    .sort((a, b) => b.cos - a.cos);
+  // An entry drawing the images of one chosen before it (a look-alike) points no new way.
+  return distinct(
+    scored.map(({ s }) => ({ s, add: [s.entry] })),
+    names,
+    count,
+  );
+}
+
+// The first `count` of `ranked`, an entry added alone left out where its own renders are those of
+// one taken before it (within the grading metric, on every scene).
+function distinct(ranked, names, count) {
+  const alike = (a, b) => names.every((n) => compareImages(a.images[n], b.images[n]).pass);
+  const taken = [];
+  for (const c of ranked) {
+    if (taken.length === count) break;
+    if (c.add.length === 1 && taken.some((t) => t.add.length === 1 && alike(t.s, c.s))) continue;
+    taken.push(c);
+  }
+  return taken;
 }
