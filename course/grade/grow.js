@@ -41,6 +41,10 @@ export async function grow({ from, pool, reference, student, drawSet, explained 
     // The closest of each size: two entries at once are taken only where they come closer than
     // the best one alone by IMPROVE again (an entry the other hides adds nothing to name).
     const best = {};
+    // Once a set drawn takes the step and passes against the student's renders on every scene, the
+    // search would end on it: the predicted further down are not drawn (one closer still would be
+    // a set that passes as well, and naming either is refine's, which draws the look-alikes).
+    let passed = false;
     // A candidate that will not do is told so soonest where the set is still furthest from the page.
     const worstFirst = names
       .map((n, i) => [n, scenesNow[i]])
@@ -64,7 +68,10 @@ export async function grow({ from, pool, reference, student, drawSet, explained 
       if (!got) return;
       const per = sceneDistances(got, student, names);
       const d = sum(per);
-      if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) best[add.length] = { entries, images: got, d, per };
+      if (noWorse(per, scenesNow, student, names) && !(best[add.length]?.d <= d)) {
+        best[add.length] = { entries, images: got, d, per };
+        passed ||= d <= goal && same(got);
+      }
     };
     const pick = (limit) => {
       const [one, two] = [best[1], best[2]].map((b) => (b && b.d <= limit ? b : null));
@@ -74,7 +81,7 @@ export async function grow({ from, pool, reference, student, drawSet, explained 
     // takes the step. A step that stalls still, on a set that does not explain the page yet,
     // looks again at the entries whose change points the way the page still differs (changes
     // that overlap the set's are mispredicted in size by their sum, less in direction).
-    for (const c of ranked) if (!c.byScenes) await draw(c);
+    for (const c of ranked) if (!c.byScenes && !passed) await draw(c);
     if (!pick(goal)) for (const c of ranked) if (c.byScenes) await draw(c);
     if (set.length && !pick(goal) && !explained(images)) {
       const skip = new Set(ranked.filter((c) => c.add.length === 1).map((c) => c.s));
