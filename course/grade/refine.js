@@ -105,7 +105,11 @@ export async function refine({ set, images, student, reference, pool, draw, judg
   const budget = drawn + MAX_SWAPS;
   // Only the best verdict is named: a stand-in's drawing stops at the first scene that rules out found's.
   const asGood = reach(found.verdict);
+  const tried = new Set();
   for (const ids of [...swapsOf(current.set.map((m) => m.id)), ...neighboursOf(current.set, pool)]) {
+    const key = [...ids].sort().join('+');
+    if (tried.has(key)) continue;
+    tried.add(key);
     if (options.some((o) => o.set.length === ids.length && o.set.every((m) => ids.includes(m.id)))) continue;
     const entries = ids.map((id) => byId.get(id));
     if (entries.some((e) => !e) || !canCombine(entries)) continue;
@@ -139,12 +143,12 @@ export function thinMember(found, without, student, pool) {
 }
 
 // Each member's nearest entry in render space (its own renders' sampled distance to the member's
-// on every scene), in the member's place: [ids].
+// on every scene), in the member's place, one at a time, then all at once: [ids].
 const nearest = new WeakMap();
 function neighboursOf(set, pool) {
   const dist = (a, b) =>
     Object.keys(a.images).reduce((d, n) => d + l1(a.images[n].data, b.images[n].data, a.images[n].width, a.images[n].height), 0);
-  return set.flatMap((m) => {
+  const singles = set.flatMap((m) => {
     const own = pool.find((s) => s.entry === m);
     if (!own?.images) return [];
     if (!nearest.has(own)) {
@@ -153,8 +157,14 @@ function neighboursOf(set, pool) {
     }
     const near = nearest.get(own);
     if (!near || set.includes(near.entry)) return [];
-    return [[...set.filter((x) => x !== m), near.entry].map((x) => x.id)];
+    return [[m.id, near.entry.id, [...set.filter((x) => x !== m), near.entry].map((x) => x.id)]];
   });
+  // And every member in its nearest's place at once: two members can each stand in for another
+  // mistake only together (1/r for l not normalised where no highlight shows, v reversed for no
+  // specular term beside it), where neither swap alone draws the page.
+  const swapped = set.map((m) => singles.find((x) => x[0] === m.id)?.[1] ?? m.id);
+  const all = swapped.filter((id, i) => id !== set[i].id).length > 1 ? [swapped] : [];
+  return [...singles.map(([, , ids]) => ids), ...all];
 }
 
 // Look-alikes: entries whose own renders match a member's on every scene within the metric, and

@@ -155,6 +155,25 @@ test('drawings that stop early draw fewer scenes somewhere in the table', () => 
   );
 });
 
+test('two members that stand in for two others only together: both swapped at once are drawn and named beside the set', async () => {
+  // 1/r draws what l not normalised draws here, and exposure left out nearly what no specular term does.
+  const w = world({ ...CHANGES, 'phong-no-specular': CHANGES['phong-no-exposure'].map(([x, y, add]) => [x, y, add - 4]) });
+  const set = ['phong-inverse-distance', 'phong-no-exposure'].map(mistake);
+  const both = ['phong-l-not-normalised', 'phong-no-specular'];
+  assert.ok(canCombine(both.map(mistake)) && !canCombine(['phong-inverse-distance', 'phong-no-specular'].map(mistake)));
+  // The page cannot tell the set found from both swapped; the one swap that can be made does not explain it.
+  const key = (ms) =>
+    ms
+      .map((m) => m.id ?? m)
+      .sort()
+      .join('+');
+  const judge = (members) => ([key(set), key(both)].includes(key(members)) ? 'explained' : 'none');
+  const student = w.imagesOf(both);
+  const { options } = await refine({ set, images: w.imagesOf(set.map((m) => m.id)), student, ...w, judge });
+  assert.deepEqual(ids(options), [set.map((m) => m.id).sort(), [...both].sort()]);
+  assert.equal(new Set(w.drawn.map(key)).size, w.drawn.length, `no stand-in drawn twice: ${JSON.stringify(w.drawn)}`);
+});
+
 test('refine draws at most MAX_NEEDED + MAX_SWAPS sets, none of one entry', async () => {
   const w = world();
   const set = ['phong-l-not-normalised', 'phong-inverse-distance', 'phong-no-exposure', 'phong-h-not-normalised'].map(mistake);
