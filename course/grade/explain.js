@@ -9,7 +9,8 @@
 // whose alpha masks its renders is named that, and searched again on its colour.
 // Pure: images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
-import { refine, alternativesOf, CONFIRM } from './refine.js';
+import { refine, CONFIRM } from './refine.js';
+import { alternativesOf } from './alternatives.js';
 import { grow } from './grow.js';
 import { sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked, reachable } from './likeness.js';
 

@@ -3,12 +3,12 @@
 // renders is not named (a page made dark by one mistake hides others, and the search may have
 // added one that changes nothing there; of a part, one the scenes it explains do not need). Then
 // each set that may stand in for a part of it (the catalogue's SWAPS, by algebra, and each
-// member's nearest entry in render space) is drawn in its place and judged as the set was, and
-// every set with the best verdict is named ("… or …", with each member's look-alikes and the
-// catalogue's EQUIVALENT sets): the page cannot tell them apart, and naming one of them alone
-// would be a guess. Pure: drawing is the caller's `draw`.
+// member's nearest entry in render space, alone and all at once) is drawn in its place and judged
+// as the set was, and every set with the best verdict is named ("… or …", with each member's
+// look-alikes and the catalogue's EQUIVALENT sets: alternatives.js): the page cannot tell them
+// apart, and naming one of them alone would be a guess. Pure: drawing is the caller's `draw`.
 import { compareImages } from '../../lesson/metric.js';
-import { canCombine, equivalentSets } from '../mistakes/catalogue.js';
+import { canCombine } from '../mistakes/catalogue.js';
 import { swapsOf } from '../mistakes/lookalikes.js';
 import { l1, noWorse, sceneDistances } from './likeness.js';
 
@@ -18,8 +18,6 @@ export const MAX_SWAPS = 4;
 /** A member must show on this many scenes (all its own render fails, if fewer). */
 export const CONFIRM = 2;
 const RANK = ['explained', 'part', 'none'];
-// Look-alikes first differ by less than this mean per channel and pixel, then pass the metric.
-const SAME_L1 = 0.05;
 
 /**
  * refine({ set, images, student, reference, pool, draw(entries, { keep }) -> Promise<images | null>, judge(set, images) -> verdict,
@@ -165,43 +163,4 @@ function neighboursOf(set, pool) {
   const swapped = set.map((m) => singles.find((x) => x[0] === m.id)?.[1] ?? m.id);
   const all = swapped.filter((id, i) => id !== set[i].id).length > 1 ? [swapped] : [];
   return [...singles.map(([, , ids]) => ids), ...all];
-}
-
-// Look-alikes: entries whose own renders match a member's on every scene within the metric, and
-// the sets the catalogue declares draw what a set does.
-export function alternativesOf(found, pool) {
-  const keyOf = (a) =>
-    a
-      .map((m) => m.id)
-      .sort()
-      .join('+');
-  const seen = new Set();
-  return found.flatMap((set) => alternativesOfOne(set, pool)).filter((a) => !seen.has(keyOf(a)) && seen.add(keyOf(a)));
-}
-
-function alternativesOfOne(set, pool) {
-  const options = set.map((entry) => {
-    const own = pool.find((s) => s.entry === entry);
-    const names = Object.keys(own.images);
-    const near = (s) =>
-      names.every(
-        (n) => l1(own.images[n].data, s.images[n].data, own.images[n].width, own.images[n].height) < SAME_L1 * own.images[n].data.length,
-      );
-    const same = pool.filter((s) => s.entry !== entry && near(s) && names.every((n) => compareImages(own.images[n], s.images[n]).pass));
-    return [entry, ...same.map((s) => s.entry)];
-  });
-  // Two members may share a look-alike (l not normalised and 1/r draw alike where the highlight
-  // hides h): a set naming one entry twice is no set.
-  const sets = options
-    .reduce((acc, opts) => acc.flatMap((a) => opts.filter((o) => !a.includes(o)).map((o) => [...a, o])), [[]])
-    .filter((a, i) => i === 0 || (a.length === set.length && canCombine(a)))
-    .slice(0, 4);
-  // And each set the catalogue declares draws the same (EQUIVALENT), of entries drawn on the page.
-  const byId = new Map(pool.map((s) => [s.entry.id, s.entry]));
-  const equivalents = sets
-    .flatMap((a) => equivalentSets(a.map((m) => m.id)))
-    .filter((ids) => ids.every((id) => byId.has(id)))
-    .map((ids) => ids.map((id) => byId.get(id)))
-    .filter((a) => canCombine(a));
-  return [...sets, ...equivalents];
 }

@@ -6,7 +6,8 @@ import assert from 'node:assert/strict';
 import { compareImages } from '../../lesson/metric.js';
 import { mistake, canCombine } from '../../course/mistakes/catalogue.js';
 import { SWAPS, swapsOf } from '../../course/mistakes/lookalikes.js';
-import { refine, alternativesOf, thinMember, MAX_NEEDED, MAX_SWAPS, CONFIRM } from '../../course/grade/refine.js';
+import { refine, thinMember, MAX_NEEDED, MAX_SWAPS, CONFIRM } from '../../course/grade/refine.js';
+import { alternativesOf } from '../../course/grade/alternatives.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
