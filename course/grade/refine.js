@@ -20,10 +20,11 @@ export const CONFIRM = 2;
 const RANK = ['explained', 'part', 'none'];
 
 /**
- * refine({ set, images, student, reference, pool, draw(entries, { keep }) -> Promise<images | null>, judge(set, images) -> verdict,
+ * refine({ set, images, student, reference, pool, draw(entries, { keep, first }) -> Promise<images | null>, judge(set, images) -> verdict,
  * reach }) -> { options: [{ set, images, verdict }] (the best verdict's, the search's own set first when among them), drawn }.
  * `reach` (likeness.js reachable's): what a scene's render must be for a set to reach a verdict; a
- * drawing may stop at the first scene `keep(name, image)` says no to, and resolve to null.
+ * drawing may stop at the first scene `keep(name, image)` says no to, and resolve to null; `first`:
+ * the scenes to draw first (set-drawings.js request's).
  */
 export async function refine({ set, images, student, reference, pool, draw, judge, reach = () => null }) {
   const names = Object.keys(student);
