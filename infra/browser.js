@@ -16,6 +16,10 @@ export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url
 // SwiftShader (software WebGL) instead of a GPU: every machine, CI included, renders the same
 // bytes, which is what lets the reference images be compared with tight thresholds.
 // The network/update flags stop Chromium from calling home, which would fail and slow startup here.
+// ANGLE's Vulkan back end builds every program from graphics pipeline libraries when the driver
+// offers them (ANGLE's vk_features.h, supportsGraphicsPipelineLibrary); on SwiftShader that costs
+// about three times a monolithic pipeline's compile for the same pixels, byte for byte, and the
+// pipeline warmed up at link time is one the first draw does not use.
 // The window holds the largest page the tools open (a 1024×1024 canvas and its margin) and the
 // hand-in page: pages are sized by their `size=` parameter, never by viewport emulation, which
 // Firefox does not have (infra/open-page.js).
@@ -23,6 +27,7 @@ export const CHROMIUM_ARGS = [
   '--no-sandbox',
   '--disable-gpu',
   '--enable-unsafe-swiftshader',
+  '--disable-angle-features=supportsGraphicsPipelineLibrary,warmUpPipelineCacheAtLink',
   '--disable-background-networking',
   '--disable-component-update',
   '--disable-sync',
