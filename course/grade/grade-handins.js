@@ -29,7 +29,8 @@ function compare(entry, got, reference, dir) {
   entry.images.student = path.join(dir, `${entry.name}.png`);
   fs.mkdirSync(dir, { recursive: true });
   fs.writeFileSync(entry.images.student, got.png);
-  if (comparison.diffs) {
+  // The picture of the differences is shown for a failing scene only (the report, the feedback page).
+  if (comparison.diffs && !comparison.pass) {
     entry.images.diff = path.join(dir, `${entry.name}.diff.png`);
     fs.writeFileSync(entry.images.diff, encodePng(diffImage(reference, comparison.diffs)));
   }

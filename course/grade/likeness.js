@@ -2,7 +2,7 @@
 // README, "Diagnosis"): the sampled distances the search ranks by, the prediction of a set's render
 // from its members' changes, and the tests a set's residual (what still differs from the
 // student's renders) must meet to explain a page, or a part of it.
-import { compareImages, CLEAR_RGB } from '../../lesson/metric.js';
+import { compareImages, pairMemo, CLEAR_RGB } from '../../lesson/metric.js';
 import { pixelMap } from './pixel-map.js';
 import { STRIDE } from './prediction.js';
 
@@ -18,8 +18,16 @@ export const PASSING_FACTOR = 3;
 export const PART_SHARE = 0.5;
 // The ranking reads every STRIDE-th row and column (prediction.js); the decisions read every pixel.
 
+// The search and its decisions ask for the distance of one pair of renders again and again (every
+// step's ranking, each member's removal, the second start): it is summed once a pair.
+const distances = pairMemo();
+
 /** Sum of |a - b| over the sampled channels: alpha too (a page writing alpha 0 reads back black). */
 export function l1(a, b, width, height) {
+  return distances(a, b, () => sampledDistance(a, b, width, height));
+}
+
+function sampledDistance(a, b, width, height) {
   let sum = 0;
   for (let y = 0; y < height; y += STRIDE)
     for (let x = 0; x < width; x += STRIDE) {
