@@ -8,7 +8,7 @@
 import { compareImages } from '../../lesson/metric.js';
 import { canCombine } from '../mistakes/catalogue.js';
 import { predictedDistance, mapOf } from './likeness.js';
-import { STRIDE } from './prediction.js';
+import { STRIDE, changedPixels } from './prediction.js';
 
 export const MAX_SET = 4;
 export const BEAM = 3;
@@ -96,25 +96,31 @@ export function candidates({ set, images, open, reference, student, names }) {
  * the right way: its size is what the overlap changes, its direction less.
  */
 export function aligned({ images, open, reference, student, names, skip, count }) {
+  // What still differs, squared, is the same for every entry; an entry's change is zero but where
+  // its render differs from the solution's, so the sums over it are taken there only.
+  let xx = 0;
+  for (const n of names) {
+    const [a, x] = [images[n].data, student[n].data];
+    const { width, height } = reference[n];
+    for (let y = 0; y < height; y += STRIDE)
+      for (let xi = 0; xi < width; xi += STRIDE) {
+        const i = (y * width + xi) * 4;
+        for (let c = 0; c < 3; c++) xx += (x[i + c] - a[i + c]) ** 2;
+      }
+  }
   const scored = open
     .filter((s) => !skip.has(s) && !mapOf(s, reference))
     .map((s) => {
       let dot = 0;
       let ee = 0;
-      let xx = 0;
       for (const n of names) {
         const [e, r, a, x] = [s.images[n].data, reference[n].data, images[n].data, student[n].data];
         const { width, height } = reference[n];
-        for (let y = 0; y < height; y += STRIDE)
-          for (let xi = 0; xi < width; xi += STRIDE) {
-            const i = (y * width + xi) * 4;
-            for (let c = 0; c < 3; c++) {
-              const change = e[i + c] - r[i + c];
-              const lack = x[i + c] - a[i + c];
-              dot += change * lack;
-              ee += change * change;
-              xx += lack * lack;
-            }
+        for (const i of changedPixels(e, r, width, height))
+          for (let c = 0; c < 3; c++) {
+            const change = e[i + c] - r[i + c];
+            dot += change * (x[i + c] - a[i + c]);
+            ee += change * change;
           }
       }
       return { s, cos: ee && xx ? dot / Math.sqrt(ee * xx) : 0 };

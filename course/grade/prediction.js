@@ -27,8 +27,8 @@ const NO_MAP = {};
 const changes = memo2();
 const baseBy = new WeakMap(); // map (or NO_MAP) -> memo2 over (set's pixels, student's pixels)
 
-// The sampled pixels (offsets of their red byte) where `e` differs from the reference `r`.
-function changedPixels(e, r, width, height) {
+/** The sampled pixels (offsets of their red byte) where `e` differs from the reference `r`, found once a pair. */
+export function changedPixels(e, r, width, height) {
   return changes(e, r, () => {
     const at = [];
     for (let y = 0; y < height; y += STRIDE)

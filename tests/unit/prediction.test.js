@@ -8,6 +8,7 @@ import fs from 'node:fs';
 import { decodePng } from '../../infra/png.js';
 import { CLEAR_RGB } from '../../lesson/metric.js';
 import { predictedDistance, STRIDE } from '../../course/grade/prediction.js';
+import { aligned } from '../../course/grade/candidates.js';
 
 const png = (name) => decodePng(fs.readFileSync(new URL(`../references/${name}.png`, import.meta.url)));
 const scenes = (a, b) => ({ one: png(a), two: png(b) });
@@ -70,4 +71,45 @@ for (const c of CASES) {
 
 test('prediction: an entry drawing the reference adds nothing to the set', () => {
   assert.equal(predictedDistance(set, reference, reference, student, NAMES), predictedDistance(set, null, reference, student, NAMES));
+});
+
+// The look by direction (candidates.js aligned) sums its cosines only where an entry changes the
+// render; read off its definition over every sampled pixel, the order must be the same.
+function directCos(entryImages, images, reference, student) {
+  let [dot, ee, xx] = [0, 0, 0];
+  for (const n of NAMES) {
+    const { width, height } = reference[n];
+    const [e, r, a, x] = [entryImages[n].data, reference[n].data, images[n].data, student[n].data];
+    for (let y = 0; y < height; y += STRIDE)
+      for (let xi = 0; xi < width; xi += STRIDE)
+        for (let c = 0; c < 3; c++) {
+          const i = (y * width + xi) * 4 + c;
+          dot += (e[i] - r[i]) * (x[i] - a[i]);
+          ee += (e[i] - r[i]) ** 2;
+          xx += (x[i] - a[i]) ** 2;
+        }
+  }
+  return dot / Math.sqrt(ee * xx);
+}
+
+test('aligned: the entries in the order of their cosine over every sampled pixel, those above its floor', () => {
+  const open = [
+    { entry: { id: 'a' }, images: entry },
+    { entry: { id: 'b' }, images: scenes('phong/cube', 'phong/bunny') },
+    { entry: { id: 'c' }, images: scenes('phong/exposure-max', 'phong/teapot') },
+    { entry: { id: 'd' }, images: scenes('phong/bunny', 'phong/earth-above-left') },
+    { entry: { id: 'e' }, images: scenes('phong/earth', 'phong/earth-above-left') },
+    { entry: { id: 'f' }, images: scenes('phong/roughness-max', 'phong/exposure-min') },
+  ];
+  const cosines = open.map((s) => ({ id: s.entry.id, cos: directCos(s.images, set, reference, student) }));
+  const want = cosines
+    .filter((c) => c.cos > 0.1)
+    .sort((p, q) => q.cos - p.cos)
+    .map((c) => c.id);
+  assert.ok(want.length >= 2 && want.length < open.length, `cosines ${JSON.stringify(cosines)}`);
+  const got = aligned({ images: set, open, reference, student, names: NAMES, skip: new Set(), count: open.length });
+  assert.deepEqual(
+    got.map((c) => c.add[0].id),
+    want,
+  );
 });
