@@ -51,17 +51,27 @@ function term(s, e, r, x, i, mapped) {
   return t;
 }
 
-// The sampled distance of the set's render, mapped by `mapped` (or not), from the student's.
-function baseDistance(s, r, x, width, height, mapped) {
+// Each sampled pixel's term of the set's render, mapped by `mapped` (or not), against the
+// student's, with their sum: every candidate of a step reads them where its entry changes nothing.
+function baseTerms(s, r, x, width, height, mapped) {
   const key = mapped ?? NO_MAP;
   if (!baseBy.has(key)) baseBy.set(key, memo2());
   return baseBy.get(key)(s, x, () => {
+    const terms = new Int32Array(Math.ceil(height / STRIDE) * Math.ceil(width / STRIDE));
     let sum = 0;
+    let k = 0;
     for (let y = 0; y < height; y += STRIDE)
-      for (let xx = 0; xx < width; xx += STRIDE) sum += term(s, r, r, x, (y * width + xx) * 4, mapped);
-    return sum;
+      for (let xx = 0; xx < width; xx += STRIDE) sum += terms[k++] = term(s, r, r, x, (y * width + xx) * 4, mapped);
+    return { terms, sum };
   });
 }
+
+// The index in baseTerms' array of the sampled pixel whose red byte is at `i`.
+const sampleOf = (i, width) => {
+  const p = i >> 2;
+  const y = Math.floor(p / width);
+  return (y / STRIDE) * Math.ceil(width / STRIDE) + (p - y * width) / STRIDE;
+};
 
 // A pixel map's values rounded to the byte they stand for, once a map.
 const roundings = new WeakMap();
@@ -86,10 +96,11 @@ export function predictedDistance(setImages, entryImages, reference, student, na
   for (const name of names) {
     const { width, height } = reference[name];
     const [s, r, x] = [setImages[name].data, reference[name].data, student[name].data];
-    sum += baseDistance(s, r, x, width, height, mapped);
+    const base = baseTerms(s, r, x, width, height, mapped);
+    sum += base.sum;
     if (entryImages) {
       const e = entryImages[name].data;
-      for (const i of changedPixels(e, r, width, height)) sum += term(s, e, r, x, i, mapped) - term(s, r, r, x, i, mapped);
+      for (const i of changedPixels(e, r, width, height)) sum += term(s, e, r, x, i, mapped) - base.terms[sampleOf(i, width)];
     }
     if (sum / per > above) return sum;
   }
