@@ -19,7 +19,8 @@ export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url
 // ANGLE's Vulkan back end builds every program from graphics pipeline libraries when the driver
 // offers them (ANGLE's vk_features.h, supportsGraphicsPipelineLibrary); on SwiftShader that costs
 // about three times a monolithic pipeline's compile for the same pixels, byte for byte, and the
-// pipeline warmed up at link time is one the first draw does not use.
+// pipeline warmed up at link time is one the first draw does not use (bench RESULTS, "Monolithic
+// pipelines").
 // The window holds the largest page the tools open (a 1024×1024 canvas and its margin) and the
 // hand-in page: pages are sized by their `size=` parameter, never by viewport emulation, which
 // Firefox does not have (infra/open-page.js).
