@@ -12,6 +12,7 @@ import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
 import { refine, CONFIRM } from './refine.js';
 import { alternativesOf } from './alternatives.js';
 import { grow } from './grow.js';
+import { pairStart } from './pairs.js';
 import { sceneDistances, sum, noWorse, residuals, explains, total, isPart, blank, blankScene, masked, reachable } from './likeness.js';
 
 export { RESIDUAL_OFF, RESIDUAL_SHARE, PASSING_FACTOR, PART_SHARE, residuals, explains, masked } from './likeness.js';
@@ -88,6 +89,12 @@ export async function explainPage({ reference, student, failing, singles, drawSe
     return { grown: grown.set, options: refined.options };
   };
   let found = await search({ set: [], images: reference });
+  // No first step at all: changes to one quantity may each fall short alone; a pair may not.
+  if (!found) {
+    const paired = await pairStart({ pool, reference, student, failing, drawSet });
+    drawn += paired.drawn;
+    if (paired.start) found = await search(paired.start);
+  }
   // A page the search names nothing on is searched once more, from the next closest entry.
   if (found?.options[0].verdict === 'none') {
     const start = nextStart(found, { pool, student, reference, names });
