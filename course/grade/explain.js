@@ -5,7 +5,8 @@
 // Then each member must be needed, and the sets that may stand in for a part of it are drawn and
 // judged too (refine); the best are named when they explain the student's renders (explains()),
 // or as a part with what else differs, or not at all. A page on which nothing is named is searched
-// once more from the next closest entry (the first may have started from a look-alike). A page
+// once more from the next closest entry (the first may have started from a look-alike), and one
+// where no first step is taken from a pair drawn together (pairs.js). A page
 // whose alpha masks its renders is named that, and searched again on its colour.
 // Pure: images in, decisions out; drawing a set is the caller's `drawSet`.
 import { compareImages, PIXEL_THRESHOLD } from '../../lesson/metric.js';
