@@ -3,9 +3,9 @@
 // alone or on trial, while the two together draw the page.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { compareImages } from '../../lesson/metric.js';
 import { mistake } from '../../course/mistakes/catalogue.js';
 import { explainPage } from '../../course/grade/explain.js';
+import { explainWorld, setKey } from '../harness/explain-world.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
@@ -42,23 +42,8 @@ const STUDENTS = {
 };
 
 function world(entries, student) {
-  const reference = render({});
-  const imagesOf = (set) => {
-    const key = set
-      .map((m) => m.id)
-      .sort()
-      .join('+');
-    return render(key === [P.id, Q.id].sort().join('+') ? STUDENTS.pair : together(set));
-  };
-  const fails = (images) => new Set(SCENES.filter((n) => !compareImages(reference[n], images[n]).pass));
-  const singles = entries.map((entry) => ({ entry, images: imagesOf([entry]), fails: fails(imagesOf([entry])) }));
-  const drawn = [];
-  const drawSet = async (set) => {
-    drawn.push(set.map((m) => m.id));
-    return imagesOf(set);
-  };
-  const images = render(STUDENTS[student]);
-  return { reference, student: images, failing: fails(images), singles, drawSet, drawn };
+  const imagesOf = (set) => render(setKey(set) === setKey([P, Q]) ? STUDENTS.pair : together(set));
+  return explainWorld({ entries, scenes: SCENES, reference: render({}), imagesOf, student: render(STUDENTS[student]) });
 }
 
 const CASES = [

@@ -3,10 +3,10 @@
 // would; a page on which nothing is named is searched again from the next closest entry.
 import test from 'node:test';
 import assert from 'node:assert/strict';
-import { compareImages } from '../../lesson/metric.js';
 import { mistake } from '../../course/mistakes/catalogue.js';
 import { explainPage, IMPROVE, BEAM } from '../../course/grade/explain.js';
 import { ALIGNED } from '../../course/grade/grow.js';
+import { explainWorld, setKey } from '../harness/explain-world.js';
 
 const SIZE = 32;
 const SCENES = ['one', 'two'];
@@ -37,9 +37,9 @@ const DRAWS = {
   [B.id]: [[8, 16]],
   [C.id]: [[24, 32]],
   [D.id]: [[0, 16, 150]],
-  [[A.id, D.id].sort().join('+')]: [[0, 16, 150]],
-  [[B.id, D.id].sort().join('+')]: [[0, 16, 150]],
-  [[A.id, B.id].sort().join('+')]: [
+  [setKey([A, D])]: [[0, 16, 150]],
+  [setKey([B, D])]: [[0, 16, 150]],
+  [setKey([A, B])]: [
     [0, 8],
     [8, 16],
     [16, 32],
@@ -47,23 +47,8 @@ const DRAWS = {
 };
 
 function world(entries) {
-  const reference = render([]);
-  const imagesOf = (set) => {
-    const key = set
-      .map((m) => m.id)
-      .sort()
-      .join('+');
-    return DRAWS[key] ? render(DRAWS[key]) : render(set.flatMap((m) => DRAWS[m.id]));
-  };
-  const fails = (images) => new Set(SCENES.filter((n) => !compareImages(reference[n], images[n]).pass));
-  const singles = entries.map((entry) => ({ entry, images: imagesOf([entry]), fails: fails(imagesOf([entry])) }));
-  const drawn = [];
-  const drawSet = async (set) => {
-    drawn.push(set.map((m) => m.id));
-    return imagesOf(set);
-  };
-  const student = imagesOf([A, B]);
-  return { reference, student, failing: fails(student), singles, drawSet, drawn };
+  const imagesOf = (set) => render(DRAWS[setKey(set)] ?? set.flatMap((m) => DRAWS[m.id]));
+  return explainWorld({ entries, scenes: SCENES, reference: render([]), imagesOf, student: imagesOf([A, B]) });
 }
 
 test('explainPage: a stalled step taken on trial is kept when the next step confirms it', async () => {
