@@ -27,28 +27,39 @@ const NO_MAP = {};
 const changes = memo2();
 const baseBy = new WeakMap(); // map (or NO_MAP) -> memo2 over (set's pixels, student's pixels)
 
-/** The sampled pixels (offsets of their red byte) where `e` differs from the reference `r`, found once a pair. */
-export function changedPixels(e, r, width, height) {
+// Where `e` differs from the reference `r` on the sampled pixels, found once a pair: each pixel's
+// red byte's offset, its index among the sampled pixels (baseTerms' order), and whether the
+// reference shows the clear colour there (which an output mistake's map leaves as it is).
+function changesOf(e, r, width, height) {
   return changes(e, r, () => {
-    const at = [];
+    const [at, sample, clear] = [[], [], []];
+    let k = 0;
     for (let y = 0; y < height; y += STRIDE)
-      for (let x = 0; x < width; x += STRIDE) {
+      for (let x = 0; x < width; x += STRIDE, k++) {
         const i = (y * width + x) * 4;
-        if (e[i] !== r[i] || e[i + 1] !== r[i + 1] || e[i + 2] !== r[i + 2] || e[i + 3] !== r[i + 3]) at.push(i);
+        if (e[i] === r[i] && e[i + 1] === r[i + 1] && e[i + 2] === r[i + 2] && e[i + 3] === r[i + 3]) continue;
+        at.push(i);
+        sample.push(k);
+        clear.push(isClear(r, i) ? 1 : 0);
       }
-    return Int32Array.from(at);
+    return { at: Int32Array.from(at), sample: Int32Array.from(sample), clear: Uint8Array.from(clear) };
   });
 }
 
-// One pixel's term: the set's value plus the entry's change, clamped, mapped (but the clear colour).
+/** The sampled pixels (offsets of their red byte) where `e` differs from the reference `r`, found once a pair. */
+export const changedPixels = (e, r, width, height) => changesOf(e, r, width, height).at;
+
+const clamp = (v) => (v < 0 ? 0 : v > 255 ? 255 : v);
+
+// One pixel's term: the set's value plus the entry's change, clamped, against the student's;
+// with `mapped` (and not on the clear colour), the colour channels mapped first.
 function term(s, e, r, x, i, mapped) {
-  const keep = !mapped || isClear(r, i);
-  let t = 0;
-  for (let c = 0; c < 4; c++) {
-    const v = Math.min(255, Math.max(0, s[i + c] + e[i + c] - r[i + c]));
-    t += Math.abs((c < 3 && !keep ? mapped[c][v] : v) - x[i + c]);
-  }
-  return t;
+  const [v0, v1, v2] = [clamp(s[i] + e[i] - r[i]), clamp(s[i + 1] + e[i + 1] - r[i + 1]), clamp(s[i + 2] + e[i + 2] - r[i + 2])];
+  const v3 = clamp(s[i + 3] + e[i + 3] - r[i + 3]);
+  const colour = mapped
+    ? Math.abs(mapped[0][v0] - x[i]) + Math.abs(mapped[1][v1] - x[i + 1]) + Math.abs(mapped[2][v2] - x[i + 2])
+    : Math.abs(v0 - x[i]) + Math.abs(v1 - x[i + 1]) + Math.abs(v2 - x[i + 2]);
+  return colour + Math.abs(v3 - x[i + 3]);
 }
 
 // Each sampled pixel's term of the set's render, mapped by `mapped` (or not), against the
@@ -61,17 +72,13 @@ function baseTerms(s, r, x, width, height, mapped) {
     let sum = 0;
     let k = 0;
     for (let y = 0; y < height; y += STRIDE)
-      for (let xx = 0; xx < width; xx += STRIDE) sum += terms[k++] = term(s, r, r, x, (y * width + xx) * 4, mapped);
+      for (let xx = 0; xx < width; xx += STRIDE) {
+        const i = (y * width + xx) * 4;
+        sum += terms[k++] = term(s, r, r, x, i, mapped && !isClear(r, i) ? mapped : null);
+      }
     return { terms, sum };
   });
 }
-
-// The index in baseTerms' array of the sampled pixel whose red byte is at `i`.
-const sampleOf = (i, width) => {
-  const p = i >> 2;
-  const y = Math.floor(p / width);
-  return (y / STRIDE) * Math.ceil(width / STRIDE) + (p - y * width) / STRIDE;
-};
 
 // A pixel map's values rounded to the byte they stand for, once a map.
 const roundings = new WeakMap();
@@ -79,7 +86,7 @@ function rounded(table) {
   if (!roundings.has(table))
     roundings.set(
       table,
-      table.map((t) => t.map((v) => Math.round(v))),
+      table.map((t) => Int32Array.from(t, (v) => Math.round(v))),
     );
   return roundings.get(table);
 }
@@ -100,7 +107,8 @@ export function predictedDistance(setImages, entryImages, reference, student, na
     sum += base.sum;
     if (entryImages) {
       const e = entryImages[name].data;
-      for (const i of changedPixels(e, r, width, height)) sum += term(s, e, r, x, i, mapped) - base.terms[sampleOf(i, width)];
+      const { at, sample, clear } = changesOf(e, r, width, height);
+      for (let j = 0; j < at.length; j++) sum += term(s, e, r, x, at[j], clear[j] ? null : mapped) - base.terms[sample[j]];
     }
     if (sum / per > above) return sum;
   }
